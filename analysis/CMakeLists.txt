@@ -1,0 +1,1 @@
+# analysis/: no OpenFOAM, no LIGGGHTS. Targets arrive with the calibration issue.

@@ -1,0 +1,53 @@
+#include "coupling/BeetstraDrag.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace ligfoam::coupling {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+double beetstraDimensionlessDrag(double solidsFraction, double particleReynolds) {
+    const double phi = solidsFraction;
+    const double re = particleReynolds;
+    assert(phi >= 0.0 && phi < 1.0 && "solids fraction outside [0, 1)");
+    assert(re >= 0.0 && "negative Reynolds number");
+    const double eps = 1.0 - phi;
+    const double eps2 = eps * eps;
+    const double viscous = 10.0 * phi / eps2 + eps2 * (1.0 + 1.5 * std::sqrt(phi));
+    if (re == 0.0) {
+        // Re * Re^-0.343 -> 0 and the denominator -> infinity: the inertial term vanishes.
+        return viscous;
+    }
+    const double numerator = 1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(re, -0.343);
+    const double denominator = 1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -0.5 * (1.0 + 4.0 * phi));
+    return viscous + 0.413 * re / (24.0 * eps2) * numerator / denominator;
+}
+
+double superficialSlipReynolds(double voidFraction, double slipSpeed, double particleDiameter,
+                               const GasProperties& gas) {
+    return voidFraction * gas.density * std::abs(slipSpeed) * particleDiameter / gas.dynamicViscosity;
+}
+
+double beetstraParticleDragCoefficient(double solidsFraction, double slipSpeed,
+                                       double particleDiameter, const GasProperties& gas) {
+    const double eps = 1.0 - solidsFraction;
+    const double re = superficialSlipReynolds(eps, slipSpeed, particleDiameter, gas);
+    return 3.0 * pi * gas.dynamicViscosity * particleDiameter * eps
+           * beetstraDimensionlessDrag(solidsFraction, re);
+}
+
+std::array<double, 3> beetstraDragForce(double solidsFraction, const std::array<double, 3>& gasVelocity,
+                                        const std::array<double, 3>& particleVelocity,
+                                        double particleDiameter, const GasProperties& gas) {
+    const std::array<double, 3> slip{gasVelocity[0] - particleVelocity[0],
+                                     gasVelocity[1] - particleVelocity[1],
+                                     gasVelocity[2] - particleVelocity[2]};
+    const double slipSpeed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+    const double beta = beetstraParticleDragCoefficient(solidsFraction, slipSpeed, particleDiameter, gas);
+    return {beta * slip[0], beta * slip[1], beta * slip[2]};
+}
+
+}  // namespace ligfoam::coupling

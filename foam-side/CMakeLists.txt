@@ -1,0 +1,9 @@
+# foam-side/: everything that includes OpenFOAM, written in OpenFOAM's dialect. Each target
+# declares the OpenFOAM source directories it includes (lnInclude farms made in the build tree)
+# and the Debian OpenFOAM libraries it links.
+add_executable(ligfoamMeshInfo applications/ligfoamMeshInfo/ligfoamMeshInfo.C)
+set_source_files_properties(applications/ligfoamMeshInfo/ligfoamMeshInfo.C PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamMeshInfo
+  INCLUDES src/finiteVolume src/meshTools
+  LIBS finiteVolume meshTools)
+target_link_libraries(ligfoamMeshInfo PRIVATE ligfoam::warnings)

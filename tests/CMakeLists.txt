@@ -1,0 +1,59 @@
+# ligfoam's tests, in four tiers (ctest labels):
+#   unit         no OpenFOAM, no LIGGGHTS; fast
+#   integration  each needs OpenFOAM or LIGGGHTS; every LIGGGHTS test runs in its own process
+#   regression   short coupled runs against stored figures
+#   validation   physics against independent references; the slow ones also carry `slow` and
+#                are opt-in: `ctest -L slow` (the default test command excludes them and says so)
+set(LIGFOAM_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/output")
+file(MAKE_DIRECTORY "${LIGFOAM_TEST_OUTPUT_DIR}")
+
+# gtest targets with MPI_Init in main (LIGGGHTS, parallel HDF5)
+add_library(ligfoam_mpi_gtest_main STATIC support/MpiGtestMain.cpp)
+target_link_libraries(ligfoam_mpi_gtest_main PUBLIC GTest::gtest MPI::MPI_CXX)
+
+# ---- unit ---------------------------------------------------------------------------------
+add_executable(ligfoam_unit_tests
+  unit/BeetstraDragTest.cpp)
+target_link_libraries(ligfoam_unit_tests PRIVATE ligfoam::coupling GTest::gtest_main ligfoam::warnings)
+gtest_discover_tests(ligfoam_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# ---- static (labelled unit: cheap, no third-party code runs) -------------------------------
+set(_lig_inc "/usr/include/liggghts")
+if(LIGGGHTS_INCLUDE_DIR)
+  set(_lig_inc "${LIGGGHTS_INCLUDE_DIR}")
+endif()
+set(_foam_src "")
+if(OpenFOAM_SOURCE_DIR AND EXISTS "${OpenFOAM_SOURCE_DIR}")
+  set(_foam_src "${OpenFOAM_SOURCE_DIR}")
+endif()
+add_test(NAME layering.noThirdPartyHeadersInCore
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/static/check_layering.py
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/compile_commands.json ${_lig_inc} ${_foam_src})
+add_test(NAME layering.checkerCatchesPlantedIncludes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/static/check_layering.py --self-test
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/compile_commands.json ${_lig_inc} ${_foam_src})
+set_tests_properties(layering.noThirdPartyHeadersInCore layering.checkerCatchesPlantedIncludes
+  PROPERTIES LABELS unit)
+
+# ---- integration: LIGGGHTS ------------------------------------------------------------------
+if(LIGFOAM_WITH_LIGGGHTS)
+  add_executable(ligfoam_dem_integration_tests integration/DemFreeFallTest.cpp)
+  target_link_libraries(ligfoam_dem_integration_tests PRIVATE ligfoam::dem ligfoam_mpi_gtest_main
+                        ligfoam::warnings)
+  target_compile_definitions(ligfoam_dem_integration_tests PRIVATE
+    LIGFOAM_TEST_OUTPUT_DIR="${LIGFOAM_TEST_OUTPUT_DIR}")
+  gtest_discover_tests(ligfoam_dem_integration_tests
+    PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+endif()
+
+# ---- integration: OpenFOAM ------------------------------------------------------------------
+if(LIGFOAM_WITH_OPENFOAM)
+  foreach(np 1 2)
+    add_test(NAME foam.meshInfo.np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/foam_mesh_info.py
+              $<TARGET_FILE:ligfoamMeshInfo> ${PROJECT_SOURCE_DIR}/cases/smoke/bedMesh
+              ${LIGFOAM_TEST_OUTPUT_DIR}/meshInfo.np${np} --np ${np})
+    set_tests_properties(foam.meshInfo.np${np} PROPERTIES LABELS integration
+      ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" PROCESSORS ${np})
+  endforeach()
+endif()
