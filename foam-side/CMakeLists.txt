@@ -7,3 +7,8 @@ openfoam_target(ligfoamMeshInfo
   INCLUDES src/finiteVolume src/meshTools
   LIBS finiteVolume meshTools)
 target_link_libraries(ligfoamMeshInfo PRIVATE ligfoam::warnings)
+
+# The TFM side: wall patch field and Beetstra drag for twoPhaseEulerFoam (run-time loaded).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tfm/CMakeLists.txt")
+  add_subdirectory(tfm)
+endif()

@@ -57,3 +57,10 @@ if(LIGFOAM_WITH_OPENFOAM)
       ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" PROCESSORS ${np})
   endforeach()
 endif()
+
+# ---- per-area test folders, each with its own CMakeLists.txt --------------------------------
+foreach(area unit/analysis unit/geometry integration/tfm integration/dem validation)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()
