@@ -28,6 +28,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HDF5MPI REQUIRED IMPORTED_TARGET hdf5-openmpi)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)                # command-line mains
+find_package(Eigen3 3.3 REQUIRED NO_MODULE) # small dense linear algebra (fits)
+find_package(benchmark REQUIRED)            # bench/
 
 if(LIGFOAM_WITH_LIGGGHTS)
   find_package(LIGGGHTS 3.8 REQUIRED)
