@@ -1,6 +1,7 @@
 # The coupling core: no OpenFOAM, no LIGGGHTS (the layering test checks it).
 add_library(ligfoam_coupling
-  src/BeetstraDrag.cpp)
+  src/BeetstraDrag.cpp
+  src/SphereBoxVolume.cpp)
 add_library(ligfoam::coupling ALIAS ligfoam_coupling)
 target_include_directories(ligfoam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_coupling PRIVATE ligfoam::warnings)

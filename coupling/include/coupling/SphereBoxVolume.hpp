@@ -1,0 +1,50 @@
+#pragma once
+// Exact volume of the intersection of a sphere with an axis-aligned box (closed form, no
+// quadrature, no sampling). Used by the void fraction (particle volume shared over the cells it
+// overlaps) and by the wall calibration (alpha_s of 3.3 mm slab cells).
+//
+// Method. With the sphere centre at the origin and lengths in units of the radius R, let
+//   F(u, v, w) = volume of { |p| <= 1, x <= u, y <= v, z <= w }      (an "orthant" of the ball)
+// (u, v or w = +infinity drops that constraint). The box [x0,x1] x [y0,y1] x [z0,z1] is then the
+// inclusion-exclusion sum  sum_{i,j,k in {0,1}} (-1)^(i+j+k+1) F(x_i, y_j, z_k)  (times R^3).
+// Because neighbouring boxes share corner values, the volumes of any tiling of space by boxes
+// telescope to the sphere volume: sum over the tiling = 4/3 pi R^3 up to summation round-off.
+// F reduces by the ball's symmetry to three closed forms for non-negative offsets a, b, c:
+//   cap(c)          = { z >= c }                     = pi (1 - c)^2 (2 + c) / 3
+//   wedge(b, c)     = { y >= b, z >= c }
+//   corner(a, b, c) = { x >= a, y >= b, z >= c }
+// each the integral over z of the exact area of a disc cut by one or two lines, integrated in
+// closed form (arctangents and square roots; derivation in SphereBoxVolume.cpp).
+// Round-off: absolute error a few 1e-16 R^3 for any box; relative error of a box volume grows
+// only for boxes much smaller than R^3 that the sphere surface cuts.
+#include <array>
+
+namespace ligfoam::coupling {
+
+using Point3 = std::array<double, 3>;
+
+// Axis-aligned box [lower, upper] (lower <= upper componentwise) [m].
+struct AxisAlignedBox {
+    Point3 lower;
+    Point3 upper;
+};
+
+// 4/3 pi R^3 [m^3].
+double sphereVolume(double radius);
+
+// Volume [m^3] of { |p - centre| <= radius, p <= corner componentwise }. A corner component of
+// +infinity (or anything >= centre + radius) drops that constraint; -infinity gives 0.
+double sphereOrthantVolume(const Point3& centre, double radius, const Point3& corner);
+
+// Volume [m^3] of the intersection of the sphere with the box. Empty or inverted boxes give 0.
+double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox& box);
+
+// The same in units of the radius, for a unit ball at the origin: the building blocks above,
+// exposed for tests and for kernels that share corner values between neighbouring boxes.
+namespace unit_ball {
+double capVolume(double c);                          // { z >= c }, c in [-1, 1]
+double wedgeVolume(double b, double c);              // { y >= b, z >= c }, any signs
+double cornerVolume(double a, double b, double c);   // { x >= a, y >= b, z >= c }, any signs
+}  // namespace unit_ball
+
+}  // namespace ligfoam::coupling

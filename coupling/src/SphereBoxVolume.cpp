@@ -1,0 +1,203 @@
+#include "coupling/SphereBoxVolume.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+// Derivation of the closed forms (unit ball, a, b, c >= 0, a^2 + b^2 + c^2 < 1).
+//
+// At height z the ball is a disc of radius rho, rho^2 = 1 - z^2. Its part with x >= a, y >= b
+// (Green's theorem along y = b, the arc, x = a) has the area
+//   A(z) = 1/2 [ rho^2 (pi/2 - g_a - g_b) - a s_a - b s_b + 2 a b ],
+//   s_a = sqrt(k_a^2 - z^2), k_a^2 = 1 - a^2,  g_a = atan2(a, s_a)     (and the same for b),
+// and corner(a, b, c) = int_c^zm A(z) dz with zm = sqrt(1 - a^2 - b^2), where s_a = b, s_b = a.
+// The primitives, with P(z) = z - z^3/3:
+//   int s_a dz                 = H_a(z) = 1/2 [ z s_a + k_a^2 asin(z/k_a) ]
+//   int (1 - z^2) g_a dz       = G_a(z) = P g_a - a/3 [ (k_a^2/2 - 2) asin(z/k_a) - z s_a/2 ]
+//                                         - 2/3 atan2(a z, s_a)
+// (by parts: g_a' = a z / ((1 - z^2) s_a), and z^2 (3 - z^2)/(3 (1 - z^2)) =
+//  (z^2 - 2 + 2/(1 - z^2))/3, with int dz/((1 - z^2) s_a) = atan2(a z, s_a)/a). So
+//   corner = [ pi/4 P - G_a/2 - G_b/2 - a H_a/2 - b H_b/2 + a b z ]_c^zm.
+// wedge(b, c) = 2 corner(0, b, c) (G_0 = 0, the x >= 0 half doubled). asin(z/k) is evaluated as
+// atan2(z, s), which stays accurate where s -> 0.
+
+namespace ligfoam::coupling {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double unitBallVolume = 4.0 * pi / 3.0;
+
+double clampUnit(double t) { return std::clamp(t, -1.0, 1.0); }
+
+double cubicP(double z) { return z - z * z * z / 3.0; }
+
+struct DiscCutTerms {
+    double g;   // atan2(a, s)
+    double G;   // int (1 - z^2) g dz
+    double H;   // int s dz
+};
+
+// Primitives in z for the cut line at offset a >= 0 (k^2 = 1 - a^2).
+DiscCutTerms discCutTerms(double a, double z) {
+    const double k2 = 1.0 - a * a;
+    const double s = std::sqrt(std::max(0.0, k2 - z * z));
+    const double asinZOverK = std::atan2(z, s);
+    const double g = std::atan2(a, s);
+    DiscCutTerms t{};
+    t.g = g;
+    t.G = cubicP(z) * g - (a / 3.0) * ((0.5 * k2 - 2.0) * asinZOverK - 0.5 * z * s)
+          - (2.0 / 3.0) * std::atan2(a * z, s);
+    t.H = 0.5 * (z * s + k2 * asinZOverK);
+    return t;
+}
+
+double cornerPrimitive(double a, double b, double z) {
+    const DiscCutTerms ta = discCutTerms(a, z);
+    const DiscCutTerms tb = discCutTerms(b, z);
+    return 0.25 * pi * cubicP(z) - 0.5 * (ta.G + tb.G) - 0.5 * (a * ta.H + b * tb.H) + a * b * z;
+}
+
+double wedgePrimitive(double b, double z) {
+    const DiscCutTerms tb = discCutTerms(b, z);
+    return 0.25 * pi * cubicP(z) - 0.5 * tb.G - 0.5 * b * tb.H;
+}
+
+double cornerPositive(double a, double b, double c) {
+    const double r2 = a * a + b * b;
+    if (r2 + c * c >= 1.0) {
+        return 0.0;
+    }
+    const double zm = std::sqrt(1.0 - r2);
+    return std::max(0.0, cornerPrimitive(a, b, zm) - cornerPrimitive(a, b, c));
+}
+
+double wedgePositive(double b, double c) {
+    if (b * b + c * c >= 1.0) {
+        return 0.0;
+    }
+    const double zm = std::sqrt(1.0 - b * b);
+    return std::max(0.0, 2.0 * (wedgePrimitive(b, zm) - wedgePrimitive(b, c)));
+}
+
+// One axis of a box in unit-ball coordinates: up to two inclusion-exclusion terms.
+struct AxisTerms {
+    int count = 0;
+    double value[2]{};
+    double sign[2]{};
+    bool open[2]{};   // the constraint is void (upper face beyond the ball)
+};
+
+// Volume of { x <= u, y <= v, z <= w } with open (void) constraints dropped.
+double orthantUnit(const double u[3], const bool open[3]) {
+    double cut[3];
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+        if (!open[i]) {
+            cut[n++] = -u[i];   // { x <= u } = { -x >= -u }, and the ball is symmetric
+        }
+    }
+    switch (n) {
+        case 0: return unitBallVolume;
+        case 1: return unit_ball::capVolume(cut[0]);
+        case 2: return unit_ball::wedgeVolume(cut[0], cut[1]);
+        default: return unit_ball::cornerVolume(cut[0], cut[1], cut[2]);
+    }
+}
+
+}  // namespace
+
+namespace unit_ball {
+
+double capVolume(double c) {
+    c = clampUnit(c);
+    const double t = 1.0 - c;
+    return pi / 3.0 * t * t * (2.0 + c);
+}
+
+double wedgeVolume(double b, double c) {
+    b = clampUnit(b);
+    c = clampUnit(c);
+    if (b < 0.0) {
+        return capVolume(c) - wedgeVolume(-b, c);
+    }
+    if (c < 0.0) {
+        return capVolume(b) - wedgeVolume(b, -c);
+    }
+    return wedgePositive(b, c);
+}
+
+double cornerVolume(double a, double b, double c) {
+    a = clampUnit(a);
+    b = clampUnit(b);
+    c = clampUnit(c);
+    if (a < 0.0) {
+        return wedgeVolume(b, c) - cornerVolume(-a, b, c);
+    }
+    if (b < 0.0) {
+        return wedgeVolume(a, c) - cornerVolume(a, -b, c);
+    }
+    if (c < 0.0) {
+        return wedgeVolume(a, b) - cornerVolume(a, b, -c);
+    }
+    return cornerPositive(a, b, c);
+}
+
+}  // namespace unit_ball
+
+double sphereVolume(double radius) { return unitBallVolume * radius * radius * radius; }
+
+double sphereOrthantVolume(const Point3& centre, double radius, const Point3& corner) {
+    double u[3];
+    bool open[3];
+    for (int i = 0; i < 3; ++i) {
+        u[i] = (corner[i] - centre[i]) / radius;
+        if (!(u[i] > -1.0)) {
+            return 0.0;
+        }
+        open[i] = u[i] >= 1.0;
+    }
+    return orthantUnit(u, open) * radius * radius * radius;
+}
+
+double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox& box) {
+    AxisTerms axes[3];
+    double farthest2 = 0.0;   // squared distance of the farthest box corner from the centre
+    for (int i = 0; i < 3; ++i) {
+        const double lo = (box.lower[i] - centre[i]) / radius;
+        const double hi = (box.upper[i] - centre[i]) / radius;
+        if (!(hi > -1.0) || !(lo < 1.0) || !(hi > lo)) {
+            return 0.0;
+        }
+        const double far = std::max(std::abs(lo), std::abs(hi));
+        farthest2 += far * far;
+        AxisTerms& t = axes[i];
+        t.value[t.count] = hi;
+        t.sign[t.count] = 1.0;
+        t.open[t.count] = hi >= 1.0;
+        ++t.count;
+        if (lo > -1.0) {   // a lower face at or below -1 contributes F = 0
+            t.value[t.count] = lo;
+            t.sign[t.count] = -1.0;
+            t.open[t.count] = false;
+            ++t.count;
+        }
+    }
+    const double r3 = radius * radius * radius;
+    if (farthest2 <= 1.0) {   // the box lies inside the ball
+        return (box.upper[0] - box.lower[0]) * (box.upper[1] - box.lower[1])
+               * (box.upper[2] - box.lower[2]);
+    }
+    double sum = 0.0;
+    for (int i = 0; i < axes[0].count; ++i) {
+        for (int j = 0; j < axes[1].count; ++j) {
+            for (int k = 0; k < axes[2].count; ++k) {
+                const double u[3] = {axes[0].value[i], axes[1].value[j], axes[2].value[k]};
+                const bool open[3] = {axes[0].open[i], axes[1].open[j], axes[2].open[k]};
+                sum += axes[0].sign[i] * axes[1].sign[j] * axes[2].sign[k] * orthantUnit(u, open);
+            }
+        }
+    }
+    return std::max(0.0, sum) * r3;
+}
+
+}  // namespace ligfoam::coupling
