@@ -1,8 +1,17 @@
-# The LIGGGHTS adapter: the only targets that see LIGGGHTS headers.
-add_library(ligfoam_dem
-  src/DemSession.cpp)
-add_library(ligfoam::dem ALIAS ligfoam_dem)
-target_include_directories(ligfoam_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ligfoam_dem
-  PUBLIC ligfoam::coupling MPI::MPI_CXX
-  PRIVATE LIGGGHTS::LIGGGHTS ligfoam::warnings)
+# dem-side/: the DEM bed. Two targets so the parameter maths and script generation are
+# unit-tested without LIGGGHTS; only ligfoam_dem sees LIGGGHTS headers.
+add_library(ligfoam_dem_model
+  src/DemParameters.cpp
+  src/BedScript.cpp)
+add_library(ligfoam::dem_model ALIAS ligfoam_dem_model)
+target_include_directories(ligfoam_dem_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ligfoam_dem_model PUBLIC ligfoam::coupling PRIVATE fmt::fmt ligfoam::warnings)
+
+if(LIGFOAM_WITH_LIGGGHTS)
+  add_library(ligfoam_dem
+    src/DemSession.cpp)
+  add_library(ligfoam::dem ALIAS ligfoam_dem)
+  target_link_libraries(ligfoam_dem
+    PUBLIC ligfoam::dem_model MPI::MPI_CXX
+    PRIVATE LIGGGHTS::LIGGGHTS fmt::fmt ligfoam::warnings)
+endif()

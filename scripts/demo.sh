@@ -16,7 +16,7 @@ for np in 1 2; do
     "$root/cases/smoke/bedMesh" "$out/bedMesh.np$np" --np "$np"
 done
 echo "[demo] LIGGGHTS in-process: one 1.14 mm glass sphere in free fall for 0.1 s"
-"$build/tests/ligfoam_dem_integration_tests" --gtest_filter='DemFreeFall.*' >"$out/demFreeFall.log" 2>&1 \
+"$build/tests/integration/dem/ligfoam_dem_integration_tests" --gtest_filter='DemFreeFall.*' >"$out/demFreeFall.log" 2>&1 \
   || { cat "$out/demFreeFall.log"; echo "[demo] ERROR: DEM free fall failed" >&2; exit 1; }
 grep -E '^\[  PASSED  \]' "$out/demFreeFall.log" | sed 's/^/[demo] free fall within 1e-10 m of x0 + v0 t + g t^2\/2: /'
 echo "[demo] outputs and logs in $out"

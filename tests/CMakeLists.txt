@@ -35,17 +35,6 @@ add_test(NAME layering.checkerCatchesPlantedIncludes
 set_tests_properties(layering.noThirdPartyHeadersInCore layering.checkerCatchesPlantedIncludes
   PROPERTIES LABELS unit)
 
-# ---- integration: LIGGGHTS ------------------------------------------------------------------
-if(LIGFOAM_WITH_LIGGGHTS)
-  add_executable(ligfoam_dem_integration_tests integration/DemFreeFallTest.cpp)
-  target_link_libraries(ligfoam_dem_integration_tests PRIVATE ligfoam::dem ligfoam_mpi_gtest_main
-                        ligfoam::warnings)
-  target_compile_definitions(ligfoam_dem_integration_tests PRIVATE
-    LIGFOAM_TEST_OUTPUT_DIR="${LIGFOAM_TEST_OUTPUT_DIR}")
-  gtest_discover_tests(ligfoam_dem_integration_tests
-    PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
-endif()
-
 # ---- integration: OpenFOAM ------------------------------------------------------------------
 if(LIGFOAM_WITH_OPENFOAM)
   foreach(np 1 2)
@@ -59,7 +48,7 @@ if(LIGFOAM_WITH_OPENFOAM)
 endif()
 
 # ---- per-area test folders, each with its own CMakeLists.txt --------------------------------
-foreach(area unit/analysis unit/geometry integration/tfm integration/dem validation)
+foreach(area unit/analysis unit/geometry unit/dem integration/tfm integration/dem validation)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,82 @@
+#pragma once
+// Every parameter of the DEM bed, in SI units, with the defaults of the paper's base case
+// (Table 1, Table 2 case 1; ../shared/design/PHYSICS.md §1). The five cases differ only in
+// restitution, friction and (on the gas side) U/U_mf.
+//
+// Contact model: linear spring-dashpot (LIGGGHTS hooke/stiffness, tangential history),
+// particle-wall = particle-particle stiffness, restitution and friction. The dashpot is
+// derived from the restitution coefficient for each contact kind, because the effective mass
+// differs: m/2 between two equal spheres, m against a wall.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ligfoam::dem {
+
+struct BedBox {
+    double width = 0.15;      // W, x [m]
+    double height = 0.20;     // H, y [m] (gravity -y)
+    double thickness = 0.01;  // Z, z [m]
+};
+
+struct DemParameters {
+    BedBox box;
+    std::int64_t particleCount = 69611;
+    double particleDiameter = 1.14e-3;        // [m]
+    double particleDensity = 2500.0;          // [kg/m^3]
+    double normalStiffness = 1000.0;          // k_n [N/m]
+    double tangentialStiffness = 500.0;       // k_t [N/m]
+    double restitution = 0.9;                 // e, both contact kinds
+    double frictionCoefficient = 0.57735026918962573;  // mu = tan(30 deg), both contact kinds
+    double gravity = 9.81;                    // [m/s^2], along -y
+    double timeStep = 4e-6;                   // [s]
+    // The time step must resolve the shortest contact: dt <= t_c,pp / N with
+    // N = max(minStepsPerCollision, stepsPerDampingRatio * zeta). The measured restitution error
+    // grows about linearly with zeta dt / t_c (LIGGGHTS, head-on, tests/integration/dem):
+    //   e = 0.9 (zeta 0.034): 0.003 at N = 24.5 (dt 4e-6 s); 0.008 at N = 19.6 (5e-6 s)
+    //   e = 0.5 (zeta 0.215): 0.013-0.021 at N = 25; 0.006-0.003 at N = 50; 0.002-0.004 at N = 100
+    // so N >= 24 and N >= 450 zeta keep it within 0.005: dt 4e-6 s for e = 0.9, 1e-6 s for e = 0.5.
+    double minStepsPerCollision = 24.0;
+    double stepsPerDampingRatio = 450.0;
+    std::uint32_t randomSeed = 15485863;      // LIGGGHTS wants a prime > 10000
+};
+
+// Spring-dashpot coefficients in LIGGGHTS' convention (gamman, gammat are multiplied by the
+// effective mass: F_n = k_n delta + gamman m_eff v_n).
+struct ContactCoefficients {
+    double particleMass;               // m [kg]
+    double dampingRatio;               // zeta = -ln e / sqrt(pi^2 + ln^2 e)
+    double normalDampingParticle;      // gamman, particle-particle [1/s]
+    double normalDampingWall;          // gamman, particle-wall [1/s]
+    double tangentialDampingParticle;  // gammat, particle-particle [1/s]
+    double tangentialDampingWall;      // gammat, particle-wall [1/s]
+    double collisionTimeParticle;      // damped contact duration, particle-particle [s]
+    double collisionTimeWall;          // damped contact duration, particle-wall [s]
+};
+
+double sphereMass(double diameter, double density);
+
+// zeta for the linear spring-dashpot whose restitution is e (exact for that model).
+double dampingRatioFromRestitution(double restitution);
+
+// gamma = 2 zeta sqrt(k / m_eff), LIGGGHTS' mass-normalised damping.
+double massNormalisedDamping(double stiffness, double effectiveMass, double dampingRatio);
+
+// Damped contact duration pi / (omega0 sqrt(1 - zeta^2)), omega0 = sqrt(k / m_eff).
+double dampedCollisionTime(double stiffness, double effectiveMass, double dampingRatio);
+
+// Tangential damping: the paper gives none. We give the tangential spring the damping ratio of
+// the normal one (gammat = 2 zeta sqrt(k_t / m_eff)), so both springs dissipate alike.
+ContactCoefficients contactCoefficients(const DemParameters& p);
+
+// The largest admissible DEM step [s]: t_c,pp / max(minStepsPerCollision, stepsPerDampingRatio zeta).
+double maximumTimeStep(const DemParameters& p);
+
+// Every problem with `p`, each as "<where>: <key> = <given>: <what is allowed>"; empty if none.
+// `where` names the source (a file, a case). Nothing reaches LIGGGHTS unless this is empty.
+std::vector<std::string> checkDemParameters(const DemParameters& p, const std::string& where);
+
+// Static packing: particle volume fraction of `count` spheres filling the box to `bedHeight`.
+double packedSolidsFraction(const DemParameters& p, double bedHeight);
+
+}  // namespace ligfoam::dem

@@ -1,0 +1,106 @@
+#include "dem/DemParameters.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace ligfoam::dem {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+double sphereMass(double diameter, double density) {
+    return density * pi * diameter * diameter * diameter / 6.0;
+}
+
+double dampingRatioFromRestitution(double restitution) {
+    const double lnE = std::log(restitution);
+    return -lnE / std::sqrt(pi * pi + lnE * lnE);
+}
+
+double massNormalisedDamping(double stiffness, double effectiveMass, double dampingRatio) {
+    return 2.0 * dampingRatio * std::sqrt(stiffness / effectiveMass);
+}
+
+double dampedCollisionTime(double stiffness, double effectiveMass, double dampingRatio) {
+    const double omega0 = std::sqrt(stiffness / effectiveMass);
+    return pi / (omega0 * std::sqrt(1.0 - dampingRatio * dampingRatio));
+}
+
+ContactCoefficients contactCoefficients(const DemParameters& p) {
+    ContactCoefficients c{};
+    c.particleMass = sphereMass(p.particleDiameter, p.particleDensity);
+    c.dampingRatio = dampingRatioFromRestitution(p.restitution);
+    const double mPair = 0.5 * c.particleMass;  // two equal spheres
+    const double mWall = c.particleMass;         // a sphere against an immovable wall
+    c.normalDampingParticle = massNormalisedDamping(p.normalStiffness, mPair, c.dampingRatio);
+    c.normalDampingWall = massNormalisedDamping(p.normalStiffness, mWall, c.dampingRatio);
+    c.tangentialDampingParticle = massNormalisedDamping(p.tangentialStiffness, mPair, c.dampingRatio);
+    c.tangentialDampingWall = massNormalisedDamping(p.tangentialStiffness, mWall, c.dampingRatio);
+    c.collisionTimeParticle = dampedCollisionTime(p.normalStiffness, mPair, c.dampingRatio);
+    c.collisionTimeWall = dampedCollisionTime(p.normalStiffness, mWall, c.dampingRatio);
+    return c;
+}
+
+double maximumTimeStep(const DemParameters& p) {
+    const ContactCoefficients c = contactCoefficients(p);
+    const double steps = std::fmax(p.minStepsPerCollision, p.stepsPerDampingRatio * c.dampingRatio);
+    return c.collisionTimeParticle / steps;
+}
+
+std::vector<std::string> checkDemParameters(const DemParameters& p, const std::string& where) {
+    std::vector<std::string> problems;
+    auto require = [&](bool ok, const char* key, double given, const char* allowed) {
+        if (!ok) problems.push_back(fmt::format("{}: {} = {}: {}", where, key, given, allowed));
+    };
+    require(p.box.width > 0, "box.width", p.box.width, "must be > 0 m");
+    require(p.box.height > 0, "box.height", p.box.height, "must be > 0 m");
+    require(p.box.thickness > 0, "box.thickness", p.box.thickness, "must be > 0 m");
+    require(p.particleCount >= 1, "particleCount", static_cast<double>(p.particleCount), "must be >= 1");
+    require(p.particleDiameter > 0, "particleDiameter", p.particleDiameter, "must be > 0 m");
+    const double smallestSide = std::fmin(p.box.width, std::fmin(p.box.height, p.box.thickness));
+    require(!(p.particleDiameter > 0) || p.particleDiameter < smallestSide, "particleDiameter",
+            p.particleDiameter, "must be smaller than the smallest box side");
+    require(p.particleDensity > 0, "particleDensity", p.particleDensity, "must be > 0 kg/m^3");
+    require(p.normalStiffness > 0, "normalStiffness", p.normalStiffness, "must be > 0 N/m");
+    require(p.tangentialStiffness > 0, "tangentialStiffness", p.tangentialStiffness, "must be > 0 N/m");
+    require(p.restitution > 0 && p.restitution <= 1, "restitution", p.restitution,
+            "must be in (0, 1] (a linear dashpot cannot give e = 0)");
+    require(p.frictionCoefficient >= 0, "frictionCoefficient", p.frictionCoefficient,
+            "must be >= 0 (tan of the friction angle)");
+    require(p.gravity >= 0, "gravity", p.gravity, "must be >= 0 m/s^2 (it acts along -y)");
+    require(p.minStepsPerCollision >= 10, "minStepsPerCollision", p.minStepsPerCollision,
+            "must be >= 10");
+    require(p.stepsPerDampingRatio >= 0, "stepsPerDampingRatio", p.stepsPerDampingRatio, "must be >= 0");
+    require(p.timeStep > 0, "timeStep", p.timeStep, "must be > 0 s");
+    require(p.randomSeed > 10000, "randomSeed", p.randomSeed, "must be a prime > 10000 (LIGGGHTS)");
+    if (!problems.empty()) return problems;  // the collision time needs valid inputs
+
+    const ContactCoefficients c = contactCoefficients(p);
+    const double dtMax = maximumTimeStep(p);
+    if (p.timeStep > dtMax) {
+        problems.push_back(fmt::format(
+            "{}: timeStep = {:g} s: too large for the particle-particle collision time {:.4g} s at "
+            "restitution {:g}; must be <= t_c / {:.3g} = {:.4g} s",
+            where, p.timeStep, c.collisionTimeParticle, p.restitution,
+            c.collisionTimeParticle / dtMax, dtMax));
+    }
+    const double bedVolume = p.box.width * p.box.height * p.box.thickness;
+    const double solidsVolume = static_cast<double>(p.particleCount) * pi *
+                                std::pow(p.particleDiameter, 3) / 6.0;
+    if (solidsVolume > 0.64 * bedVolume) {
+        problems.push_back(fmt::format(
+            "{}: particleCount = {}: {:.4g} m^3 of spheres cannot fit in the {:.4g} m^3 box "
+            "(random close packing is 0.64)", where, p.particleCount, solidsVolume, bedVolume));
+    }
+    return problems;
+}
+
+double packedSolidsFraction(const DemParameters& p, double bedHeight) {
+    const double solidsVolume = static_cast<double>(p.particleCount) * pi *
+                                std::pow(p.particleDiameter, 3) / 6.0;
+    return solidsVolume / (p.box.width * bedHeight * p.box.thickness);
+}
+
+}  // namespace ligfoam::dem

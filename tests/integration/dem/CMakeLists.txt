@@ -1,0 +1,12 @@
+# LIGGGHTS in-process. gtest_discover_tests runs every TEST in its own process: LIGGGHTS'
+# Error::all calls exit(), and a session per process keeps tests independent.
+if(LIGFOAM_WITH_LIGGGHTS)
+  add_executable(ligfoam_dem_integration_tests
+    DemFreeFallTest.cpp DemCollisionTest.cpp DemSessionTest.cpp)
+  target_link_libraries(ligfoam_dem_integration_tests PRIVATE ligfoam::dem ligfoam_mpi_gtest_main
+                        fmt::fmt ligfoam::warnings)
+  target_compile_definitions(ligfoam_dem_integration_tests PRIVATE
+    LIGFOAM_TEST_OUTPUT_DIR="${LIGFOAM_TEST_OUTPUT_DIR}")
+  gtest_discover_tests(ligfoam_dem_integration_tests
+    PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,117 @@
+// Binary collisions in LIGGGHTS with the bed's contact model, against the closed forms of the
+// linear spring-dashpot: the measured restitution must be the e the dashpot was derived from,
+// and a sliding oblique impact must follow Coulomb's law.
+#include "dem/DemSession.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+
+namespace ld = ligfoam::dem;
+using ligfoam::coupling::ParticleBatch;
+
+namespace {
+
+std::string testLog(const std::string& name) {
+    return std::string(LIGFOAM_TEST_OUTPUT_DIR) + "/" + name + ".log";
+}
+
+ld::DemParameters collisionParameters(double restitution) {
+    ld::DemParameters p;
+    p.restitution = restitution;
+    p.gravity = 0.0;  // isolate the contact
+    // The step the parameter check admits: 4e-6 s for e = 0.9, 1e-6 s for e = 0.5.
+    p.timeStep = restitution < 0.9 ? 1e-6 : 4e-6;
+    return p;
+}
+
+void addParticle(ld::DemSession& dem, int id, const double x[3], const double v[3], const ld::DemParameters& p) {
+    dem.command(fmt::format("create_atoms 1 single {} {} {} units box", x[0], x[1], x[2]));
+    dem.command(fmt::format("set atom {} diameter {:.17g} density {:.17g} vx {} vy {} vz {}", id,
+                            p.particleDiameter, p.particleDensity, v[0], v[1], v[2]));
+}
+
+// Particles sorted by id.
+ParticleBatch particles(const ld::DemSession& dem) {
+    ParticleBatch raw, sorted;
+    dem.readLocalParticles(raw);
+    std::vector<std::size_t> order(raw.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return raw.id[a] < raw.id[b]; });
+    sorted.resize(raw.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        sorted.id[i] = raw.id[order[i]];
+        sorted.diameter[i] = raw.diameter[order[i]];
+        for (int k = 0; k < 3; ++k) {
+            sorted.position[3 * i + k] = raw.position[3 * order[i] + k];
+            sorted.velocity[3 * i + k] = raw.velocity[3 * order[i] + k];
+        }
+    }
+    return sorted;
+}
+
+double particleParticleRestitution(double e) {
+    const auto p = collisionParameters(e);
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(fmt::format("pp_e{}", e)));
+    const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.08, 0.1, 0.005};
+    const double v1[3] = {0.5, 0, 0}, v2[3] = {-0.5, 0, 0};
+    addParticle(*dem, 1, x1, v1, p);
+    addParticle(*dem, 2, x2, v2, p);
+    dem->setExpectedParticleCount(2);
+    // contact after 8.86 ms, lasting 0.1 ms: separated well before 16 ms
+    dem->run(static_cast<std::int64_t>(0.016 / p.timeStep), true);
+    const ParticleBatch b = particles(*dem);
+    const double measured = (b.velocity[3] - b.velocity[0]) / (v1[0] - v2[0]);
+    std::printf("particle-particle: e = %g, dt = %g s, measured %.5f\n", e, p.timeStep, measured);
+    return measured;
+}
+
+double particleWallRestitution(double e) {
+    const auto p = collisionParameters(e);
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(fmt::format("pw_e{}", e)));
+    const double x[3] = {0.002, 0.1, 0.005}, v[3] = {-0.5, 0, 0};
+    addParticle(*dem, 1, x, v, p);
+    dem->setExpectedParticleCount(1);
+    dem->run(static_cast<std::int64_t>(0.008 / p.timeStep), true);  // contact after 2.9 ms, 0.14 ms long
+    const ParticleBatch b = particles(*dem);
+    const double measured = -b.velocity[0] / v[0];
+    std::printf("particle-wall: e = %g, dt = %g s, measured %.5f\n", e, p.timeStep, measured);
+    return measured;
+}
+
+}  // namespace
+
+// +-0.005: the acceptance band. The dashpot gives e exactly in continuous time; the
+// error is the time discretisation (see DemParameters::stepsPerDampingRatio).
+TEST(DemCollision, ParticleParticleRestitution09) { EXPECT_NEAR(particleParticleRestitution(0.9), 0.9, 0.005); }
+TEST(DemCollision, ParticleParticleRestitution05) { EXPECT_NEAR(particleParticleRestitution(0.5), 0.5, 0.005); }
+TEST(DemCollision, ParticleWallRestitution09) { EXPECT_NEAR(particleWallRestitution(0.9), 0.9, 0.005); }
+TEST(DemCollision, ParticleWallRestitution05) { EXPECT_NEAR(particleWallRestitution(0.5), 0.5, 0.005); }
+
+TEST(DemCollision, SlidingWallImpactFollowsCoulomb) {
+    // Impact on the front wall (z = 0) with v_n = 0.2 m/s, v_t = 1.5 m/s. The contact point
+    // slides throughout if v_t > 3.5 mu (1 + e) v_n = 0.77 m/s (a solid sphere's contact-point
+    // velocity changes 3.5x its centre's), and the spring k_t |v_t| t exceeds mu k_n v_n t from
+    // the first step, so the tangential force is mu |F_n| for the whole contact and
+    // Delta v_t = -mu Delta v_n. 1 %: the band; the end of contact, where the linear
+    // dashpot's normal force turns slightly attractive, costs O(zeta^2) ~ 0.1 %.
+    const auto p = collisionParameters(0.9);
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog("oblique"));
+    const double x[3] = {0.075, 0.1, 0.5 * p.particleDiameter + 0.001}, v[3] = {1.5, 0, -0.2};
+    addParticle(*dem, 1, x, v, p);
+    dem->setExpectedParticleCount(1);
+    dem->run(2000, true);  // contact after 1250 steps, ~35 steps long
+    const ParticleBatch b = particles(*dem);
+    const double dvn = b.velocity[2] - v[2];  // normal impulse / m  (> 0)
+    const double dvt = b.velocity[0] - v[0];  // tangential impulse / m (< 0)
+    std::printf("oblique: dv_t = %.6f m/s, -mu dv_n = %.6f m/s\n", dvt, -p.frictionCoefficient * dvn);
+    ASSERT_GT(dvn, 0.3);                      // the impact happened and rebounded
+    EXPECT_NEAR(dvt, -p.frictionCoefficient * dvn, 0.01 * p.frictionCoefficient * dvn);
+    EXPECT_GT(b.velocity[0], 0.0);            // still moving forward: slid, never stuck
+}

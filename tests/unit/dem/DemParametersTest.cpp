@@ -1,0 +1,100 @@
+// DEM contact parameters against independent references: PHYSICS.md §1 (particle mass,
+// undamped collision times), BUILD-NOTES (LIGGGHTS gamman for e = 0.9), and the closed-form
+// restitution of a linear spring-dashpot, e = exp(-pi zeta / sqrt(1 - zeta^2)).
+#include "dem/BedScript.hpp"
+#include "dem/DemParameters.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ld = ligfoam::dem;
+
+TEST(DemParameters, ParticleMassAndCollisionTimesMatchPhysicsReference) {
+    const ld::DemParameters p;
+    const double m = ld::sphereMass(p.particleDiameter, p.particleDensity);
+    EXPECT_NEAR(m, 1.9393e-6, 5e-11);  // 5 digits given
+    // Undamped (zeta = 0): pi sqrt(m_eff / k_n); PHYSICS.md gives 9.78e-5 s and 1.38e-4 s (3 digits).
+    EXPECT_NEAR(ld::dampedCollisionTime(p.normalStiffness, m / 2, 0.0), 9.78e-5, 5e-8);
+    EXPECT_NEAR(ld::dampedCollisionTime(p.normalStiffness, m, 0.0), 1.38e-4, 5e-7);
+}
+
+TEST(DemParameters, DampingMatchesTheMeasuredLiggghtsCoefficients) {
+    // BUILD-NOTES: for e = 0.9, gamman = 2152.8 1/s particle-particle, 1522.3 particle-wall
+    // (given to 0.1 1/s).
+    const ld::ContactCoefficients c = ld::contactCoefficients(ld::DemParameters{});
+    EXPECT_NEAR(c.normalDampingParticle, 2152.8, 0.05);
+    EXPECT_NEAR(c.normalDampingWall, 1522.3, 0.05);
+    // Same ratio for the tangential spring: gammat/gamman = sqrt(k_t/k_n).
+    EXPECT_NEAR(c.tangentialDampingParticle / c.normalDampingParticle, std::sqrt(0.5), 1e-14);
+}
+
+TEST(DemParameters, DampingRatioReproducesTheRestitutionInClosedForm) {
+    for (double e : {0.1, 0.5, 0.9, 0.99, 1.0}) {
+        const double zeta = ld::dampingRatioFromRestitution(e);
+        const double back = std::exp(-3.14159265358979323846 * zeta / std::sqrt(1.0 - zeta * zeta));
+        EXPECT_NEAR(back, e, 1e-14) << e;  // round-off of log/exp/sqrt
+    }
+}
+
+TEST(DemParameters, DefaultBedIsValidAndPacksToThePapersHeight) {
+    const ld::DemParameters p;
+    EXPECT_TRUE(ld::checkDemParameters(p, "default").empty());
+    // PHYSICS.md §1: 69,611 particles at alpha_s = 0.60 make the 0.06 m static bed.
+    EXPECT_NEAR(ld::packedSolidsFraction(p, 0.06), 0.600, 5e-5);
+}
+
+TEST(DemParameters, EveryProblemIsReportedWithWhereWhatAndAllowed) {
+    ld::DemParameters p;
+    p.restitution = 1.2;
+    p.normalStiffness = -5;
+    p.particleDiameter = 0.02;  // larger than the 0.01 m thickness
+    const auto problems = ld::checkDemParameters(p, "cases/x/dem.json");
+    ASSERT_EQ(problems.size(), 3u);
+    EXPECT_EQ(problems[0], "cases/x/dem.json: particleDiameter = 0.02: must be smaller than the smallest box side");
+    EXPECT_EQ(problems[1], "cases/x/dem.json: normalStiffness = -5: must be > 0 N/m");
+    EXPECT_EQ(problems[2], "cases/x/dem.json: restitution = 1.2: must be in (0, 1] (a linear dashpot cannot give e = 0)");
+}
+
+TEST(DemParameters, TimeStepTooLargeForTheCollisionIsRejected) {
+    ld::DemParameters p;
+    p.timeStep = 5e-6;  // 19.6 steps per contact: restitution off by 0.008 (BUILD-NOTES)
+    const auto problems = ld::checkDemParameters(p, "case1");
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], "case1: timeStep = 5e-06 s: too large for the particle-particle "
+                           "collision time 9.788e-05 s at restitution 0.9; must be <= t_c / 24 = 4.078e-06 s");
+}
+
+TEST(DemParameters, StrongDampingNeedsAShorterStep) {
+    // e = 0.5: zeta = 0.2155, N = 450 zeta = 97 steps per contact; t_c = 1.0018e-4 s.
+    ld::DemParameters p;
+    p.restitution = 0.5;
+    EXPECT_NEAR(ld::maximumTimeStep(p), 1.0018e-4 / (450 * 0.21545), 1e-9);
+    EXPECT_FALSE(ld::checkDemParameters(p, "case3").empty());  // 4e-6 s is too large
+    p.timeStep = 1e-6;
+    EXPECT_TRUE(ld::checkDemParameters(p, "case3").empty());
+}
+
+TEST(DemParameters, TooManyParticlesForTheBoxIsRejected) {
+    ld::DemParameters p;
+    p.box.height = 0.03;
+    const auto problems = ld::checkDemParameters(p, "case1");
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("particleCount = 69611"), std::string::npos) << problems[0];
+}
+
+TEST(BedScript, CarriesTheContactCoefficientsOfEachContactKind) {
+    ld::DemParameters p;
+    p.restitution = 0.5;
+    const auto c = ld::bedSetupCommands(p);
+    const ld::ContactCoefficients k = ld::contactCoefficients(p);
+    const auto has = [&](const std::string& s) { return std::find(c.begin(), c.end(), s) != c.end(); };
+    EXPECT_TRUE(has(fmt::format("fix gamman all property/global gamman peratomtypepair 2 {:.17g} {:.17g} {:.17g} {:.17g}",
+                                k.normalDampingParticle, k.normalDampingWall, k.normalDampingWall,
+                                k.normalDampingWall)));
+    EXPECT_TRUE(has("create_box 2 bedBox"));
+    EXPECT_TRUE(has("thermo_modify lost ignore norm no"));
+    EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("wall/gran") != std::string::npos; }), 6);
+}
