@@ -1,0 +1,40 @@
+# Integration tests of foam-side/tfm: the calibrated wall slip, the Beetstra drag for
+# twoPhaseEulerFoam, and short twoPhaseEulerFoam runs of the bed case with both loaded.
+set(_tfm_out "${LIGFOAM_TEST_OUTPUT_DIR}/tfm")
+file(MAKE_DIRECTORY "${_tfm_out}")
+set(_tfm_env "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}")
+
+# ---- the wall patch field on a 4 x 2 x 3 mesh ---------------------------------------------
+add_executable(ligfoamTfmWallSlipTest ligfoamTfmWallSlipTest.C)
+set_source_files_properties(ligfoamTfmWallSlipTest.C PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamTfmWallSlipTest INCLUDES src/finiteVolume src/meshTools
+                LIBS finiteVolume meshTools)
+target_link_libraries(ligfoamTfmWallSlipTest PRIVATE ligfoamTfmWallSlip ligfoam::warnings)
+
+add_test(NAME tfm.wallSlip.mesh
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py mesh
+          ${CMAKE_CURRENT_SOURCE_DIR}/wallSlipCase ${_tfm_out}/wallSlipCase)
+set_tests_properties(tfm.wallSlip.mesh PROPERTIES LABELS integration
+  ENVIRONMENT "${_tfm_env}" FIXTURES_SETUP tfmWallSlipMesh)
+foreach(check valueFraction counters roundTrip errors)
+  add_test(NAME tfm.wallSlip.${check}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py check
+            $<TARGET_FILE:ligfoamTfmWallSlipTest> ${_tfm_out}/wallSlipCase ${check})
+  set_tests_properties(tfm.wallSlip.${check} PROPERTIES LABELS integration
+    ENVIRONMENT "${_tfm_env}" FIXTURES_REQUIRED tfmWallSlipMesh)
+endforeach()
+
+# ---- Beetstra drag against the coupling core ----------------------------------------------
+add_executable(ligfoamTfmBeetstraTest ligfoamTfmBeetstraTest.C)
+set_source_files_properties(ligfoamTfmBeetstraTest.C PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamTfmBeetstraTest
+  INCLUDES ${LIGFOAM_TFM_INCLUDES}
+  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
+  # an executable must resolve libcompressibleTwoPhaseSystem's turbulence symbols too
+  LIBS ${LIGFOAM_TFM_LIBS} phaseCompressibleTurbulenceModels turbulenceModels
+       compressibleTurbulenceModels incompressibleTransportModels fvOptions sampling)
+target_link_libraries(ligfoamTfmBeetstraTest PRIVATE ligfoamTfmBeetstraDrag ligfoam::coupling
+                      ligfoam::warnings)
+add_test(NAME tfm.beetstra.kernel COMMAND ligfoamTfmBeetstraTest -check kernel)
+set_tests_properties(tfm.beetstra.kernel PROPERTIES LABELS integration
+  ENVIRONMENT "${_tfm_env}" PASS_REGULAR_EXPRESSION "PASS kernel")
