@@ -15,3 +15,11 @@ if(LIGFOAM_WITH_LIGGGHTS)
     PUBLIC ligfoam::dem_model MPI::MPI_CXX
     PRIVATE LIGGGHTS::LIGGGHTS fmt::fmt ligfoam::warnings)
 endif()
+
+# Particle snapshots (parallel HDF5 + XDMF). No LIGGGHTS: it writes coupling::ParticleBatch.
+add_library(ligfoam_dem_output src/SnapshotWriter.cpp)
+add_library(ligfoam::dem_output ALIAS ligfoam_dem_output)
+target_include_directories(ligfoam_dem_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ligfoam_dem_output
+  PUBLIC ligfoam::coupling MPI::MPI_CXX
+  PRIVATE PkgConfig::HDF5MPI fmt::fmt ligfoam::warnings)
