@@ -38,3 +38,22 @@ target_link_libraries(ligfoamTfmBeetstraTest PRIVATE ligfoamTfmBeetstraDrag ligf
 add_test(NAME tfm.beetstra.kernel COMMAND ligfoamTfmBeetstraTest -check kernel)
 set_tests_properties(tfm.beetstra.kernel PROPERTIES LABELS integration
   ENVIRONMENT "${_tfm_env}" PASS_REGULAR_EXPRESSION "PASS kernel")
+
+add_test(NAME tfm.beetstra.K
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py check
+          $<TARGET_FILE:ligfoamTfmBeetstraTest> ${_tfm_out}/run.newBC.np1 K)
+set_tests_properties(tfm.beetstra.K PROPERTIES LABELS integration
+  ENVIRONMENT "${_tfm_env}" FIXTURES_REQUIRED tfmRun.newBC.np1)
+
+# ---- short twoPhaseEulerFoam runs of cases/tfm with both libraries (15 x 20 x 3 cells) ------
+foreach(variant newBC JJ)
+  foreach(np 1 2)
+    add_test(NAME tfm.run.${variant}.np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py run
+              ${PROJECT_SOURCE_DIR}/cases/tfm/make_case.py ${variant}
+              ${_tfm_out}/run.${variant}.np${np} ${CMAKE_BINARY_DIR}/lib ${np} 10)
+    set_tests_properties(tfm.run.${variant}.np${np} PROPERTIES LABELS integration
+      ENVIRONMENT "${_tfm_env}" PROCESSORS ${np} FIXTURES_SETUP tfmRun.${variant}.np${np}
+      TIMEOUT 120)
+  endforeach()
+endforeach()

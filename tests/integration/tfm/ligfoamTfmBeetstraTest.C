@@ -19,6 +19,8 @@ Description
 
 #include "fvCFD.H"
 #include "BeetstraMonodisperseDrag.H"
+#include "twoPhaseSystem.H"
+#include "phaseModel.H"
 #include "coupling/BeetstraDrag.hpp"
 
 #include <cmath>
@@ -70,6 +72,74 @@ void checkKernel()
         << worst << endl;
 }
 
+// In a prepared twoPhaseEulerFoam case (the bed case on a small mesh): cell-varied alpha,
+// U.air and U.particles, then the system's K against the core's n beta_p, cell by cell.
+void checkK(const Time& runTime, const fvMesh& mesh)
+{
+    #include "readGravitationalAcceleration.H"
+    twoPhaseSystem fluid(mesh, g);
+    phaseModel& particles = fluid.phase1();
+    phaseModel& air = fluid.phase2();
+    if (particles.name() != "particles" || air.name() != "air")
+    {
+        FatalErrorInFunction << "expected phases (particles air)" << exit(FatalError);
+    }
+
+    volScalarField& alphaP = particles;
+    volScalarField& alphaA = air;
+    volVectorField& Up = particles.U();
+    volVectorField& Ua = air.U();
+    const scalar golden = 0.6180339887498949;
+    forAll(alphaP, celli)
+    {
+        const scalar s = std::fmod(golden*(celli + 1), 1.0);          // in [0, 1)
+        const scalar t = std::fmod(golden*golden*(celli + 7), 1.0);
+        alphaP[celli] = 0.001 + 0.619*s;                                // 0.001 .. 0.62
+        alphaA[celli] = 1 - alphaP[celli];
+        Up[celli] = vector(0.1*t, -0.5*s, 0.05);
+        Ua[celli] = Up[celli] + vector(0.3*s*t, 12.0*pow4(t), -0.02*t); // Re 0 .. ~900
+    }
+    alphaP.correctBoundaryConditions();
+    alphaA.correctBoundaryConditions();
+    Up.correctBoundaryConditions();
+    Ua.correctBoundaryConditions();
+
+    const volScalarField K(fluid.Kd());
+    const volScalarField rhoAir(air.rho());
+    const scalar d = particles.d()().primitiveField()[0];
+    const scalar mu = 1.8e-5;   // thermophysicalProperties.air (PHYSICS.md section 1)
+    const scalar pi = constant::mathematical::pi;
+
+    label nChecked = 0;
+    scalar worst = 0, ReMin = GREAT, ReMax = 0;
+    forAll(K, celli)
+    {
+        const ligfoam::coupling::GasProperties gas{rhoAir[celli], mu};
+        const scalar phi = alphaP[celli];
+        const scalar slip = mag(Ua[celli] - Up[celli]);
+        const scalar n = 6*phi/(pi*d*d*d);
+        const double core =
+            n*ligfoam::coupling::beetstraParticleDragCoefficient(phi, slip, d, gas);
+        const scalar Re =
+            ligfoam::coupling::superficialSlipReynolds(1 - phi, slip, d, gas);
+        ReMin = min(ReMin, Re);
+        ReMax = max(ReMax, Re);
+        worst = max(worst, std::abs(K[celli] - core)/core);
+        ++nChecked;
+        if (!close(K[celli], core, 1e-12))
+        {
+            ++nFailures;
+            if (nFailures < 10)
+            {
+                Info<< "FAIL cell " << celli << ": K " << K[celli] << ", core n beta_p "
+                    << core << " (phi " << phi << ", Re " << Re << ")" << endl;
+            }
+        }
+    }
+    Info<< "K: " << nChecked << " cells, Re " << ReMin << " .. " << ReMax
+        << ", worst relative difference " << worst << endl;
+}
+
 }  // namespace
 
 
@@ -83,6 +153,12 @@ int main(int argc, char *argv[])
     if (check == "kernel")
     {
         checkKernel();
+    }
+    else if (check == "K")
+    {
+        #include "createTime.H"
+        #include "createMesh.H"
+        checkK(runTime, mesh);
     }
     else
     {

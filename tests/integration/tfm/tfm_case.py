@@ -2,11 +2,18 @@
 """Drivers of the foam-side/tfm integration tests.
 
   tfm_case.py mesh  <case template> <work dir>          copy the case, run blockMesh
+  tfm_case.py run <make_case.py> <variant> <work dir> <lib dir> <np> <steps>
+                                                        make the bed case on a 15 x 20 x 3 mesh,
+                                                        run twoPhaseEulerFoam for <steps> steps of
+                                                        2e-4 s (serial or mpirun -np <np>); it must
+                                                        end, load both libraries and (newBC) log
+                                                        the bound counts at each write
   tfm_case.py check <test app> <work dir> <check>       run one check of the app; it must print
                                                         "PASS <check>"; for `counters` the log
                                                         line of each write must carry the counts
 """
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -32,6 +39,45 @@ def main():
         shutil.copytree(template, work)
         run(["blockMesh"], work, "log.blockMesh")
         print(f"OK: mesh in {work}")
+    elif mode == "run":
+        make_case, variant, work, lib_dir, np, steps = sys.argv[2:8]
+        np, steps = int(np), int(steps)
+        dt = 2e-4
+        end = steps * dt
+        subprocess.check_call([sys.executable, make_case, "--variant", variant, "--out", work,
+                               "--cells", "15x20x3", "--end-time", repr(end), "--delta-t", repr(dt),
+                               "--fixed-step", "--write-interval", repr(end / 2),
+                               "--lib-dir", lib_dir, "--np", str(np), "--prepare"])
+        cmd = ["twoPhaseEulerFoam"]
+        if np > 1:
+            cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + cmd + ["-parallel"]
+        out = run(cmd, work, "log.twoPhaseEulerFoam")
+        errors = []
+        if not out.rstrip().endswith("End") and "Finalising parallel run" not in out[-200:]:
+            errors.append("the solver did not reach End")
+        n_steps = len(re.findall(r"^Time = ", out, re.M))
+        if n_steps != steps:
+            errors.append(f"{n_steps} time steps, expected {steps}")
+        for lib in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so"):
+            if f"{lib}" not in open(os.path.join(work, "system", "controlDict")).read():
+                errors.append(f"{lib} is not in libs")
+        if "Could not load" in out:
+            errors.append("a library did not load")
+        logs = re.findall(r"^calibratedParticleSlip: patch (\w+) of U.particles at time (\S+): "
+                          r"last update (\d+) faces", out, re.M)
+        if variant == "newBC":
+            patches = {p for p, _, _ in logs}
+            if patches != {"frontWall", "rearWall"} or len(logs) != 4:
+                errors.append(f"expected the bound log of frontWall and rearWall at 2 writes, got {logs}")
+            # 15 x 20 cells per wall; the freeboard (alpha_s < 0.01) is 14 of the 20 rows at
+            # the start, so the counts must lie in [0, 300] and be reported as whole faces
+            if any(not 0 <= int(n) <= 300 for _, _, n in logs):
+                errors.append(f"face counts outside [0, 300]: {logs}")
+        elif logs:
+            errors.append("JJ run logged calibratedParticleSlip lines")
+        if errors:
+            sys.exit("FAIL: " + "; ".join(errors) + f" (see {work}/log.twoPhaseEulerFoam)")
+        print(f"OK: {variant} on {np} rank(s), {n_steps} steps; bound logs {logs}")
     elif mode == "check":
         app, work, check = sys.argv[2:5]
         out = run([app, "-check", check], work, f"log.{check}")
@@ -45,7 +91,7 @@ def main():
             for e in expected:
                 if not any(e in l for l in logged):
                     sys.exit(f"FAIL: no write log line contains '{e}'; log lines: {logged}")
-        print("\n".join(l for l in out.splitlines() if l.startswith(("PASS", "FAIL", "kernel"))))
+        print("\n".join(l for l in out.splitlines() if l.startswith(("PASS", "FAIL", "kernel:", "K:"))))
     else:
         sys.exit(f"unknown mode {mode}")
 

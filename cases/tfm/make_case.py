@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Make a runnable TFM rerun case from cases/tfm/template and one wall variant.
+
+The two variants differ only in constant/frontRearWalls/{U,Theta}.particles (and the newBC one
+also has constant/wallCalibration); everything else is the template. The tracked files are never
+edited: the case is written to --out.
+
+usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 45x60x3]
+                    [--end-time T] [--delta-t DT] [--fixed-step] [--write-interval W]
+                    [--lib-dir DIR] [--np N] [--prepare]
+
+--prepare runs blockMesh, copies 0.orig to 0, runs setFields and (with --np > 1) decomposePar.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def set_entry(path, key, value):
+    """Replace the value of a top-level `key value;` line (the key must be there once)."""
+    with open(path) as f:
+        text = f.read()
+    pattern = re.compile(rf"^({re.escape(key)}\s+)[^;]*;", re.M)
+    text, n = pattern.subn(lambda m: m.group(1) + value + ";", text)
+    if n != 1:
+        sys.exit(f"make_case.py: expected one '{key}' entry in {path}, found {n}")
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def run(cmd, cwd):
+    log = os.path.join(cwd, "log." + os.path.basename(cmd[0]))
+    with open(log, "w") as out:
+        if subprocess.call(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT) != 0:
+            sys.exit(f"make_case.py: {' '.join(cmd)} failed; see {log}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--variant", required=True, choices=["newBC", "JJ"])
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--calibration", help="wallCalibration file (A, B, Z) for newBC; "
+                    "default: the provisional cases/tfm/variants/newBC/wallCalibration")
+    ap.add_argument("--cells", default="45x60x3", help="nx x ny x nz (default 45x60x3)")
+    ap.add_argument("--end-time", type=float)
+    ap.add_argument("--delta-t", type=float)
+    ap.add_argument("--fixed-step", action="store_true", help="adjustTimeStep no")
+    ap.add_argument("--write-interval", type=float)
+    ap.add_argument("--lib-dir", help="directory of libligfoamTfm*.so (absolute paths in libs)")
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--prepare", action="store_true")
+    a = ap.parse_args()
+
+    m = re.fullmatch(r"(\d+)x(\d+)x(\d+)", a.cells)
+    if not m:
+        sys.exit(f"make_case.py: --cells '{a.cells}' is not NXxNYxNZ, e.g. 45x60x3")
+    if a.variant == "JJ" and a.calibration:
+        sys.exit("make_case.py: --calibration is for --variant newBC only")
+
+    out = os.path.abspath(a.out)
+    shutil.rmtree(out, ignore_errors=True)
+    shutil.copytree(os.path.join(HERE, "template"), out)
+    walls = os.path.join(out, "constant", "frontRearWalls")
+    os.makedirs(walls)
+    variant = os.path.join(HERE, "variants", a.variant)
+    for name in ("U.particles", "Theta.particles"):
+        shutil.copy(os.path.join(variant, name), walls)
+    if a.variant == "newBC":
+        shutil.copy(a.calibration or os.path.join(variant, "wallCalibration"),
+                    os.path.join(out, "constant", "wallCalibration"))
+
+    density = os.path.join(out, "system", "meshDensity")
+    for key, n in zip(("nx", "ny", "nz"), m.groups()):
+        set_entry(density, key, n)
+    control = os.path.join(out, "system", "controlDict")
+    if a.end_time is not None:
+        set_entry(control, "endTime", repr(a.end_time))
+    if a.delta_t is not None:
+        set_entry(control, "deltaT", repr(a.delta_t))
+    if a.fixed_step:
+        set_entry(control, "adjustTimeStep", "no")
+    if a.write_interval is not None:
+        set_entry(control, "writeInterval", repr(a.write_interval))
+    if a.lib_dir:
+        libs = " ".join(f'"{os.path.join(os.path.abspath(a.lib_dir), n)}"'
+                        for n in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so"))
+        set_entry(control, "libs", f"({libs})")
+    if a.np > 1:
+        set_entry(os.path.join(out, "system", "decomposeParDict"), "numberOfSubdomains", str(a.np))
+        with open(os.path.join(out, "system", "decomposeParDict")) as f:
+            text = f.read()
+        with open(os.path.join(out, "system", "decomposeParDict"), "w") as f:
+            f.write(re.sub(r"n \(\d+ 1 1\)", f"n ({a.np} 1 1)", text))
+
+    if a.prepare:
+        os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+        run(["blockMesh"], out)
+        shutil.copytree(os.path.join(out, "0.orig"), os.path.join(out, "0"))
+        run(["setFields"], out)
+        if a.np > 1:
+            run(["decomposePar", "-force"], out)
+    print(f"made {a.variant} case in {out} ({a.cells} cells)")
+
+
+if __name__ == "__main__":
+    main()
