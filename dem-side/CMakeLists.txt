@@ -23,3 +23,12 @@ target_include_directories(ligfoam_dem_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(ligfoam_dem_output
   PUBLIC ligfoam::coupling MPI::MPI_CXX
   PRIVATE PkgConfig::HDF5MPI fmt::fmt ligfoam::warnings)
+
+target_sources(ligfoam_dem_model PRIVATE src/BedPacking.cpp)
+target_link_libraries(ligfoam_dem_model PUBLIC MPI::MPI_CXX)
+
+if(LIGFOAM_WITH_LIGGGHTS)
+  add_executable(ligfoam-pack-bed apps/ligfoam-pack-bed.cpp)
+  target_link_libraries(ligfoam-pack-bed PRIVATE ligfoam::dem CLI11::CLI11 fmt::fmt
+                        nlohmann_json::nlohmann_json ligfoam::warnings)
+endif()

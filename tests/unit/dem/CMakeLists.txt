@@ -1,3 +1,3 @@
-add_executable(ligfoam_dem_unit_tests DemParametersTest.cpp)
-target_link_libraries(ligfoam_dem_unit_tests PRIVATE ligfoam::dem_model fmt::fmt GTest::gtest_main ligfoam::warnings)
+add_executable(ligfoam_dem_unit_tests DemParametersTest.cpp BedPackingTest.cpp)
+target_link_libraries(ligfoam_dem_unit_tests PRIVATE ligfoam::dem_model fmt::fmt ligfoam_mpi_gtest_main ligfoam::warnings)
 gtest_discover_tests(ligfoam_dem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

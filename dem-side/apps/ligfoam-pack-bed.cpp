@@ -1,0 +1,122 @@
+// ligfoam-pack-bed: fill the bed with its particles and let them settle, once, into the packed
+// bed every case starts from. Writes <output>/packedBed.restart (LIGGGHTS restart) and
+// <output>/packedBed.json (height, solids fraction, settling history).
+//
+// The paper's static bed is 0.060 m (alpha_s = 0.60). A settle with the cases' friction
+// (mu = 0.577) gives 0.063 m; the particles are therefore poured with a lower friction
+// (--fill-friction) and the cases switch their own friction on when they read the restart.
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "dem/BedPacking.hpp"
+#include "dem/BedScript.hpp"
+#include "dem/DemSession.hpp"
+
+namespace ld = ligfoam::dem;
+
+int main(int argc, char** argv) {
+    MPI_Init(&argc, &argv);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+
+    CLI::App app{"Fill and settle the bed's particles into the packed bed all cases start from"};
+    std::filesystem::path output = "packedBed";
+    ld::DemParameters p;
+    double fillHeight = 0.12, fillFriction = 0.1, maxTime = 1.0, chunkTime = 0.01, settledSpeed = 2e-3;
+    app.add_option("-o,--output", output, "output directory (must not hold a packed bed already)");
+    app.add_option("--particles", p.particleCount, "number of particles")->capture_default_str();
+    app.add_option("--width", p.box.width, "bed width W [m]")->capture_default_str();
+    app.add_option("--fill-height", fillHeight, "top of the random fill region [m]")->capture_default_str();
+    app.add_option("--fill-friction", fillFriction, "friction coefficient while pouring")->capture_default_str();
+    app.add_option("--restitution", p.restitution, "restitution while pouring")->capture_default_str();
+    app.add_option("--max-time", maxTime, "give up settling after this simulated time [s]")->capture_default_str();
+    app.add_option("--settled-speed", settledSpeed, "settled when every particle is slower [m/s]")->capture_default_str();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        MPI_Finalize();
+        return code;
+    }
+    p.frictionCoefficient = fillFriction;
+    const std::filesystem::path restart = output / "packedBed.restart";
+    const std::filesystem::path report = output / "packedBed.json";
+    try {
+        if (std::filesystem::exists(restart)) {
+            throw ld::DemInputError(fmt::format("{} exists already; remove it to pack again", restart.string()));
+        }
+        if (!(fillHeight > 0 && fillHeight <= p.box.height)) {
+            throw ld::DemInputError(fmt::format("--fill-height = {}: must be in (0, {}] m", fillHeight, p.box.height));
+        }
+        std::filesystem::create_directories(output);
+        const auto wallStart = std::chrono::steady_clock::now();
+        auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "ligfoam-pack-bed", output / "log.liggghts");
+        for (const auto& c : ld::fillCommands(p, fillHeight)) dem->command(c);
+        dem->run(1, true);
+        const std::int64_t inserted = dem->globalParticleCount();
+        if (inserted != p.particleCount) {
+            throw ld::DemInputError(fmt::format(
+                "only {} of {} particles fit in the fill region up to {} m; raise --fill-height",
+                inserted, p.particleCount, fillHeight));
+        }
+        dem->setExpectedParticleCount(inserted);
+        const auto chunk = static_cast<std::int64_t>(std::llround(chunkTime / p.timeStep));
+        nlohmann::json history = nlohmann::json::array();
+        ligfoam::coupling::ParticleBatch particles;
+        ld::PackingReport packing{};
+        bool settled = false;
+        while (dem->simulatedTime() < maxTime) {
+            dem->run(chunk, false);
+            dem->readLocalParticles(particles);
+            packing = ld::measurePacking(MPI_COMM_WORLD, particles, p, 1e-3, 0.01, 0.04);
+            history.push_back({{"time", dem->simulatedTime()}, {"maxSpeed", packing.maxSpeed},
+                               {"meanSpeed", packing.meanSpeed}, {"bedHeight", packing.bedHeight}});
+            if (rank == 0) {
+                std::cout << fmt::format("t = {:.3f} s  max speed {:.3e} m/s  mean {:.3e} m/s  bed {:.4f} m\n",
+                                         dem->simulatedTime(), packing.maxSpeed, packing.meanSpeed,
+                                         packing.bedHeight) << std::flush;
+            }
+            if (packing.maxSpeed < settledSpeed) {
+                settled = true;
+                break;
+            }
+        }
+        if (!settled) {
+            throw std::runtime_error(fmt::format("not settled after {} s (max speed {:.3e} m/s); raise --max-time",
+                                                 maxTime, packing.maxSpeed));
+        }
+        dem->writeRestart(restart);
+        const double wallSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        if (rank == 0) {
+            const nlohmann::json out = {
+                {"particles", inserted}, {"fillHeight", fillHeight}, {"fillFriction", fillFriction},
+                {"restitution", p.restitution}, {"timeStep", p.timeStep}, {"settledTime", dem->simulatedTime()},
+                {"bedHeight", packing.bedHeight}, {"bulkSolidsFraction", packing.bulkSolidsFraction},
+                {"bulkRegion", {0.01, 0.04}}, {"highestParticleTop", packing.highestParticleTop},
+                {"solidsFractionProfile", {{"slabHeight", packing.slabHeight}, {"values", packing.solidsFraction}}},
+                {"history", history}, {"wallSeconds", wallSeconds},
+                {"restart", restart.filename().string()}};
+            std::ofstream(report) << out.dump(2) << '\n';
+            std::cout << fmt::format("packed bed: height {:.4f} m, bulk alpha_s {:.4f}, {} particles, "
+                                     "settled at t = {:.3f} s in {:.0f} s wall; {}\n",
+                                     packing.bedHeight, packing.bulkSolidsFraction, inserted,
+                                     dem->simulatedTime(), wallSeconds, restart.string());
+        }
+    } catch (const std::exception& e) {
+        // Every failure above is reached by all ranks alike (input checks, collective counts).
+        if (rank == 0) std::cerr << "ligfoam-pack-bed: " << e.what() << '\n';
+        MPI_Finalize();
+        return 1;
+    }
+    MPI_Finalize();
+    return 0;
+}
