@@ -88,7 +88,8 @@ def main():
         set_entry(control, "writeInterval", repr(a.write_interval))
     if a.lib_dir:
         libs = " ".join(f'"{os.path.join(os.path.abspath(a.lib_dir), n)}"'
-                        for n in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so"))
+                        for n in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so",
+                                  "libligfoamTfmJohnsonJackson.so"))
         set_entry(control, "libs", f"({libs})")
     if a.np > 1:
         set_entry(os.path.join(out, "system", "decomposeParDict"), "numberOfSubdomains", str(a.np))

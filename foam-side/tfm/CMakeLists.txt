@@ -45,3 +45,18 @@ target_include_directories(ligfoamTfmBeetstraDrag PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(ligfoamTfmBeetstraDrag PRIVATE ligfoam::warnings)
 set_target_properties(ligfoamTfmBeetstraDrag PROPERTIES
   OUTPUT_NAME ligfoamTfmBeetstraDrag LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# v1912's JohnsonJacksonParticleSlip with its uninitialised refValue set to zero (TypeName
+# ligfoamJohnsonJacksonParticleSlip); needs twoPhaseEulerFoam's kinetic-theory library.
+add_library(ligfoamTfmJohnsonJackson SHARED
+  JohnsonJacksonParticleSlipFixed/JohnsonJacksonParticleSlipFixedFvPatchVectorField.C)
+set_source_files_properties(
+  JohnsonJacksonParticleSlipFixed/JohnsonJacksonParticleSlipFixedFvPatchVectorField.C
+  PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamTfmJohnsonJackson
+  INCLUDES ${LIGFOAM_TFM_INCLUDES} ${_tpef}/phaseCompressibleTurbulenceModels
+  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
+  LIBS ${LIGFOAM_TFM_LIBS} phaseCompressibleTurbulenceModels)
+target_link_libraries(ligfoamTfmJohnsonJackson PRIVATE ligfoam::warnings)
+set_target_properties(ligfoamTfmJohnsonJackson PROPERTIES
+  OUTPUT_NAME ligfoamTfmJohnsonJackson LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -58,7 +58,8 @@ def main():
         n_steps = len(re.findall(r"^Time = ", out, re.M))
         if n_steps != steps:
             errors.append(f"{n_steps} time steps, expected {steps}")
-        for lib in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so"):
+        for lib in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so",
+                    "libligfoamTfmJohnsonJackson.so"):
             if f"{lib}" not in open(os.path.join(work, "system", "controlDict")).read():
                 errors.append(f"{lib} is not in libs")
         if "Could not load" in out:
