@@ -104,7 +104,17 @@ def main():
         shutil.copytree(os.path.join(out, "0.orig"), os.path.join(out, "0"))
         run(["setFields"], out)
         if a.np > 1:
-            run(["decomposePar", "-force"], out)
+            # decomposePar with our libraries loaded crashes when its processor Time objects
+            # unload them (seen with all three loaded); without them it copies the patch entries
+            # of our types verbatim (generic patch fields), which is all it needs to do.
+            with open(control) as f:
+                kept = f.read()
+            set_entry(control, "libs", "()")
+            try:
+                run(["decomposePar", "-force"], out)
+            finally:
+                with open(control, "w") as f:
+                    f.write(kept)
     print(f"made {a.variant} case in {out} ({a.cells} cells)")
 
 
