@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Fill and settle the bed's particles into the packed bed all cases start from"};
     std::filesystem::path output = "packedBed";
     ld::DemParameters p;
-    double fillHeight = 0.12, fillFriction = 0.1, maxTime = 1.0, chunkTime = 0.01, settledSpeed = 2e-3;
+    double fillHeight = 0.16, fillFriction = 0.1, maxTime = 1.0, chunkTime = 0.01, settledSpeed = 1e-3;
     app.add_option("-o,--output", output, "output directory (must not hold a packed bed already)");
     app.add_option("--particles", p.particleCount, "number of particles")->capture_default_str();
     app.add_option("--width", p.box.width, "bed width W [m]")->capture_default_str();
@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
     app.add_option("--fill-friction", fillFriction, "friction coefficient while pouring")->capture_default_str();
     app.add_option("--restitution", p.restitution, "restitution while pouring")->capture_default_str();
     app.add_option("--max-time", maxTime, "give up settling after this simulated time [s]")->capture_default_str();
-    app.add_option("--settled-speed", settledSpeed, "settled when every particle is slower [m/s]")->capture_default_str();
+    // The mean, not the maximum: a few rattlers bounce in their cages for a long time with
+    // e = 0.9 without changing the packing.
+    app.add_option("--settled-speed", settledSpeed, "settled when the mean particle speed is below [m/s]")->capture_default_str();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -84,14 +86,14 @@ int main(int argc, char** argv) {
                                          dem->simulatedTime(), packing.maxSpeed, packing.meanSpeed,
                                          packing.bedHeight) << std::flush;
             }
-            if (packing.maxSpeed < settledSpeed) {
+            if (packing.meanSpeed < settledSpeed) {
                 settled = true;
                 break;
             }
         }
         if (!settled) {
-            throw std::runtime_error(fmt::format("not settled after {} s (max speed {:.3e} m/s); raise --max-time",
-                                                 maxTime, packing.maxSpeed));
+            throw std::runtime_error(fmt::format("not settled after {} s (mean speed {:.3e} m/s); raise --max-time",
+                                                 maxTime, packing.meanSpeed));
         }
         dem->writeRestart(restart);
         const double wallSeconds =
@@ -100,6 +102,7 @@ int main(int argc, char** argv) {
             const nlohmann::json out = {
                 {"particles", inserted}, {"fillHeight", fillHeight}, {"fillFriction", fillFriction},
                 {"restitution", p.restitution}, {"timeStep", p.timeStep}, {"settledTime", dem->simulatedTime()},
+                {"settledMeanSpeed", packing.meanSpeed}, {"settledMaxSpeed", packing.maxSpeed},
                 {"bedHeight", packing.bedHeight}, {"bulkSolidsFraction", packing.bulkSolidsFraction},
                 {"bulkRegion", {0.01, 0.04}}, {"highestParticleTop", packing.highestParticleTop},
                 {"solidsFractionProfile", {{"slabHeight", packing.slabHeight}, {"values", packing.solidsFraction}}},

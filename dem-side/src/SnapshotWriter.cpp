@@ -210,7 +210,7 @@ std::string hyperSlab(const std::string& h5, const char* dataset, bool integer, 
 
 void SnapshotWriter::writeXdmfHeader() const {
     std::ofstream out(xdmf_);
-    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n<Domain>\n"
         << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" << xdmfFooter;
     if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", xdmf_.string()));
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Particle snapshots to HDF5 (schema: coupling/ParticleSnapshotSchema.hpp, docs/snapshot-schema.md)
-// with an XDMF sidecar for ParaView. Every rank writes its own particles collectively with
+// with an XDMF 2 sidecar for ParaView: open the .xdmf with ParaView's "XDMF Reader" (checked with
+// ParaView 5.11: every frame, all fields; its Xdmf3 readers reject the HyperSlab items). Every rank writes its own particles collectively with
 // parallel HDF5 (MPI-IO): no rank ever holds more than its own particles. Each frame is flushed
 // before writeFrame returns, so a crash keeps every earlier frame.
 #include <mpi.h>
