@@ -1,0 +1,74 @@
+#pragma once
+// The particle <-> cell exchange of unresolved CFD-DEM (PHYSICS.md §2), with one set of weights
+// for everything, so the exchange conserves volume and momentum to round-off:
+//
+//   w_ic = V(sphere_i ∩ cell_c) / V(sphere_i ∩ domain)           Σ_c w_ic = 1 (over all ranks)
+//   alpha_s,c = Σ_i w_ic V_p,i / V_c                             Σ_c alpha_s,c V_c = Σ_i V_p,i
+//   q(x_i)    = Σ_c w_ic q_c        (gas velocity, solids fraction, pressure gradient at a particle)
+//   F_d,i     = beta_i (u(x_i) - v_i),  beta_i from the drag law at alpha_s(x_i) and |u(x_i) - v_i|
+//   K_c = Σ_i w_ic beta_i / V_c,  S_c = Σ_i w_ic beta_i v_i / V_c
+//   gas momentum source per volume  -(K_c u_c - S_c),  and Σ_c (K_c u_c - S_c) V_c = Σ_i F_d,i.
+//
+// All arrays are structure-of-arrays in SI units; vectors are x y z per entry.
+#include <cstdint>
+#include <vector>
+
+#include "coupling/BeetstraDrag.hpp"
+#include "coupling/MeshQuery.hpp"
+#include "coupling/ParticleBatch.hpp"
+
+namespace ligfoam::coupling {
+
+// Particle i's cells and weights are entries [first[i], first[i+1]) of cell/weight.
+struct ExchangeWeights {
+    std::vector<std::size_t> first;
+    std::vector<std::int64_t> cell;
+    std::vector<double> weight;
+    std::size_t particleCount() const { return first.empty() ? 0 : first.size() - 1; }
+};
+
+ExchangeWeights computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles);
+
+// alpha_s per local cell (resized to the local cell count).
+void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
+                              std::vector<double>& solidsFraction);
+
+// Solids-volume-weighted mean particle velocity per local cell (0 where a cell holds no solids).
+void accumulateParticleVelocity(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
+                                std::vector<double>& particleVelocity);
+
+// q(x_i) = Σ_c w_ic q_c for a cell field with `components` values per cell.
+void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>& cellField, int components,
+                            std::vector<double>& particleField);
+
+struct DragSettings {
+    GasProperties gas{1.2, 1.8e-5};
+    // The drag law sees alpha_s clipped to this (a cell can momentarily be over-packed by the
+    // spread of overlapping spheres; Beetstra diverges as alpha_s -> 1).
+    double maxSolidsFraction = 0.7;
+};
+
+struct ParticleFluidForces {
+    std::vector<double> dragCoefficient;  // beta_i [kg/s]
+    std::vector<double> fluidVelocity;    // u(x_i) [m/s], 3 per particle
+    std::vector<double> pressureForce;    // -V_p grad p(x_i) [N], 3 per particle
+};
+
+// Drag coefficients, fluid velocities and pressure-gradient forces of this rank's particles from
+// the cell fields (alpha_s, gas velocity, pressure gradient [Pa/m]).
+void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& particles,
+                                const std::vector<double>& cellSolidsFraction,
+                                const std::vector<double>& cellGasVelocity,
+                                const std::vector<double>& cellPressureGradient, const DragSettings& settings,
+                                ParticleFluidForces& out);
+
+struct GasMomentumExchange {
+    std::vector<double> implicitCoefficient;  // K_c [kg/(m^3 s)]
+    std::vector<double> explicitSource;       // S_c [N/m^3], 3 per cell
+};
+
+void accumulateGasMomentumExchange(const ExchangeWeights& w, const ParticleBatch& particles,
+                                   const ParticleFluidForces& forces, const MeshQuery& mesh,
+                                   GasMomentumExchange& out);
+
+}  // namespace ligfoam::coupling

@@ -1,0 +1,168 @@
+// The particle <-> cell exchange against conservation laws: particle volume and drag momentum
+// are conserved to round-off, for random particles on the bed's 45 x 60 x 3 grid that straddle
+// cell faces, edges, corners and the domain walls.
+#include "coupling/CouplingSchedule.hpp"
+#include "coupling/ParticleCellExchange.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace lc = ligfoam::coupling;
+
+namespace {
+const lc::CartesianGrid bedGrid({0, 0, 0}, {0.15, 0.2, 0.01}, {45, 60, 3});
+constexpr double d = 1.14e-3;
+
+// Random particles; a third placed exactly on a cell face, edge or corner, a tenth touching a
+// wall (overlapping it by up to 1 % of d, as soft spheres do).
+lc::ParticleBatch randomParticles(std::size_t n, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    lc::ParticleBatch b;
+    b.resize(n);
+    const auto& h = bedGrid.spacing();
+    for (std::size_t i = 0; i < n; ++i) {
+        b.id[i] = static_cast<std::int64_t>(i + 1);
+        b.diameter[i] = d * (0.8 + 0.4 * u(rng));
+        const double r = 0.5 * b.diameter[i];
+        for (int a = 0; a < 3; ++a) {
+            const double lo = bedGrid.lower()[a] + r, hi = bedGrid.upper()[a] - r;
+            double x = lo + (hi - lo) * u(rng);
+            // i % 9 = 0, 3, 6: centre on a cell face (x), an edge (x, y) or a corner (x, y, z)
+            if (i % 3 == 0 && a <= static_cast<int>(i % 9) / 3) {
+                x = std::clamp(bedGrid.lower()[a] + h[a] * std::round((x - bedGrid.lower()[a]) / h[a]), lo, hi);
+            }
+            if (i % 10 == 1 && a == static_cast<int>(i % 3)) x = (u(rng) < 0.5 ? lo : hi) + (u(rng) < 0.5 ? -1 : 1) * 0.01 * d;
+            b.position[3 * i + a] = x;
+            b.velocity[3 * i + a] = u(rng) - 0.5;
+        }
+    }
+    return b;
+}
+
+double totalParticleVolume(const lc::ParticleBatch& b) {
+    double v = 0.0;
+    for (double di : b.diameter) v += lc::sphereVolume(0.5 * di);
+    return v;
+}
+}  // namespace
+
+TEST(ParticleCellExchange, SolidsVolumeIsConservedToRoundOff) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const auto particles = randomParticles(5000, seed);
+        const auto w = lc::computeExchangeWeights(mesh, particles);
+        std::vector<double> alpha;
+        lc::accumulateSolidsFraction(w, particles, mesh, alpha);
+        const double cellSum = std::accumulate(alpha.begin(), alpha.end(), 0.0) * bedGrid.cellVolume();
+        const double particleSum = totalParticleVolume(particles);
+        // 1e-12 relative: the bound; a sum of ~4e4 positive terms errs by ~1e-15.
+        EXPECT_NEAR(cellSum, particleSum, 1e-12 * particleSum) << "seed " << seed;
+        for (std::size_t i = 0; i < w.particleCount(); ++i) {
+            double s = 0.0;
+            for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) s += w.weight[e];
+            ASSERT_NEAR(s, 1.0, 1e-13) << "particle " << particles.id[i];
+        }
+    }
+}
+
+TEST(ParticleCellExchange, DragMomentumIsConservedToRoundOff) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto particles = randomParticles(5000, 7);
+    const auto w = lc::computeExchangeWeights(mesh, particles);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const auto cells = static_cast<std::size_t>(bedGrid.cellCount());
+    std::vector<double> alpha, gasVelocity(3 * cells), gradP(3 * cells);
+    lc::accumulateSolidsFraction(w, particles, mesh, alpha);
+    for (auto& x : gasVelocity) x = u(rng);
+    for (auto& x : gradP) x = 1e4 * u(rng);
+    lc::ParticleFluidForces forces;
+    lc::computeParticleFluidForces(w, particles, alpha, gasVelocity, gradP, lc::DragSettings{}, forces);
+    lc::GasMomentumExchange gas;
+    lc::accumulateGasMomentumExchange(w, particles, forces, mesh, gas);
+    for (int k = 0; k < 3; ++k) {
+        double onParticles = 0.0, scale = 0.0, onGas = 0.0;
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            const double f = forces.dragCoefficient[i] * (forces.fluidVelocity[3 * i + k] - particles.velocity[3 * i + k]);
+            onParticles += f;
+            scale += std::abs(f);
+        }
+        for (std::size_t c = 0; c < cells; ++c) {
+            onGas -= (gas.implicitCoefficient[c] * gasVelocity[3 * c + k] - gas.explicitSource[3 * c + k]) *
+                     bedGrid.cellVolume();
+        }
+        // round-off: 1e-12 of the sum of magnitudes (the terms cancel; ~4e4 of them)
+        EXPECT_NEAR(onParticles + onGas, 0.0, 1e-12 * scale) << "component " << k;
+    }
+}
+
+TEST(ParticleCellExchange, UniformFieldsInterpolateExactly) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto particles = randomParticles(1000, 5);
+    const auto w = lc::computeExchangeWeights(mesh, particles);
+    const auto cells = static_cast<std::size_t>(bedGrid.cellCount());
+    std::vector<double> field(3 * cells);
+    for (std::size_t c = 0; c < cells; ++c) {
+        field[3 * c] = 0.3;
+        field[3 * c + 1] = 1.24;
+        field[3 * c + 2] = -0.1;
+    }
+    std::vector<double> atParticles;
+    lc::interpolateToParticles(w, field, 3, atParticles);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        ASSERT_NEAR(atParticles[3 * i + 1], 1.24, 1e-14);  // weights sum to 1: round-off
+    }
+}
+
+TEST(ParticleCellExchange, SplitMeshesAddUpToTheWholeMesh) {
+    // Two "ranks" each own half the cells (x < 0.075 and x >= 0.075, in shuffled local order):
+    // a particle straddling the split gives each its part, and the parts add up to the full mesh.
+    const auto cells = bedGrid.cellCount();
+    std::vector<std::int64_t> left(cells, -1), right(cells, -1);
+    std::int64_t nl = 0, nr = 0;
+    for (std::int64_t c = cells - 1; c >= 0; --c) {
+        (bedGrid.cellIndices(c)[0] < 22 ? left[c] = nl++ : right[c] = nr++);
+    }
+    const lc::GridMeshQuery whole(bedGrid), meshL(bedGrid, left), meshR(bedGrid, right);
+    const auto particles = randomParticles(3000, 9);
+    std::vector<double> a, aL, aR;
+    lc::accumulateSolidsFraction(lc::computeExchangeWeights(whole, particles), particles, whole, a);
+    lc::accumulateSolidsFraction(lc::computeExchangeWeights(meshL, particles), particles, meshL, aL);
+    lc::accumulateSolidsFraction(lc::computeExchangeWeights(meshR, particles), particles, meshR, aR);
+    for (std::int64_t c = 0; c < cells; ++c) {
+        const double part = left[c] >= 0 ? aL[left[c]] : aR[right[c]];
+        ASSERT_NEAR(part, a[c], 1e-15) << "cell " << c;  // same terms, same order: round-off
+    }
+}
+
+TEST(ParticleCellExchange, ParticleOutsideTheDomainIsAnError) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    lc::ParticleBatch b;
+    b.resize(1);
+    b.id[0] = 42;
+    b.position = {0.2, 0.1, 0.005};
+    b.diameter[0] = d;
+    try {
+        lc::computeExchangeWeights(mesh, b);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "particle 42 lies outside the fluid domain");
+    }
+}
+
+TEST(CouplingSchedule, CfdStepMustBeAWholeNumberOfDemSteps) {
+    EXPECT_EQ(lc::makeCouplingSchedule(1e-4, 4e-6).demStepsPerCfdStep, 25);
+    EXPECT_EQ(lc::makeCouplingSchedule(4e-6, 4e-6).demStepsPerCfdStep, 1);
+    try {
+        lc::makeCouplingSchedule(1e-4, 3e-6);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "CFD step 0.0001 s is 33.3333 DEM steps of 3e-06 s; it must be a whole number >= 1 "
+                               "of them (e.g. 9.9e-05 s)");
+    }
+    EXPECT_THROW(lc::makeCouplingSchedule(1e-6, 4e-6), std::invalid_argument);
+}
