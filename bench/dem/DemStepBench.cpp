@@ -1,0 +1,71 @@
+// ligfoam-bench-dem: DEM step time of a packed bed and the cost of one HDF5 snapshot, on however
+// many ranks mpirun gives it. Prints one line of figures (rank 0) for bench/dem_step_time.sh.
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "dem/DemSession.hpp"
+#include "dem/SnapshotWriter.hpp"
+
+int main(int argc, char** argv) {
+    MPI_Init(&argc, &argv);
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    CLI::App app{"DEM step time and snapshot cost on a packed bed"};
+    std::filesystem::path restart = "run/packedBed/packedBed.restart", work = "run/bench-dem";
+    long steps = 500;
+    int snapshots = 5;
+    app.add_option("--restart", restart, "packed bed restart")->capture_default_str();
+    app.add_option("--work", work, "scratch directory")->capture_default_str();
+    app.add_option("--steps", steps, "timed DEM steps")->capture_default_str();
+    app.add_option("--snapshots", snapshots, "timed snapshots")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    int code = 0;
+    try {
+        ligfoam::dem::DemParameters p;  // case 1
+        std::filesystem::create_directories(work);
+        auto dem = ligfoam::dem::DemSession::restartedBed(MPI_COMM_WORLD, p, "bench", restart,
+                                                          work / fmt::format("log.np{}", size));
+        dem->run(10, true);  // setup outside the timing
+        MPI_Barrier(MPI_COMM_WORLD);
+        double t0 = MPI_Wtime();
+        dem->run(steps, false);
+        MPI_Barrier(MPI_COMM_WORLD);
+        const double perStep = (MPI_Wtime() - t0) / static_cast<double>(steps);
+
+        const std::filesystem::path h5 = work / fmt::format("bench.np{}.h5", size);
+        if (rank == 0) {
+            std::filesystem::remove(h5);
+            std::filesystem::remove(std::filesystem::path(h5).replace_extension(".xdmf"));
+        }
+        MPI_Barrier(MPI_COMM_WORLD);
+        ligfoam::coupling::ParticleBatch batch;
+        ligfoam::dem::SnapshotWriter writer(MPI_COMM_WORLD, h5, "{}", {p.box.width, p.box.height, p.box.thickness});
+        MPI_Barrier(MPI_COMM_WORLD);
+        t0 = MPI_Wtime();
+        for (int s = 0; s < snapshots; ++s) {
+            dem->readLocalParticles(batch);
+            writer.writeFrame(dem->simulatedTime(), dem->step(), batch);
+        }
+        MPI_Barrier(MPI_COMM_WORLD);
+        const double perSnapshot = (MPI_Wtime() - t0) / snapshots;
+        const auto particles = dem->globalParticleCount();
+        if (rank == 0) {
+            std::cout << fmt::format("ranks {} particles {} step_ms {:.3f} snapshot_ms {:.2f} "
+                                     "snapshot_per_step {:.2f} snapshot_share_at_50Hz {:.5f}\n",
+                                     size, particles, 1e3 * perStep, 1e3 * perSnapshot, perSnapshot / perStep,
+                                     perSnapshot / (perSnapshot + perStep * static_cast<double>(
+                                         ligfoam::dem::stepsBetweenSnapshots(50, p.timeStep))));
+        }
+    } catch (const std::exception& e) {
+        if (rank == 0) std::cerr << "ligfoam-bench-dem: " << e.what() << '\n';
+        code = 1;
+    }
+    MPI_Finalize();
+    return code;
+}
