@@ -1,0 +1,83 @@
+#pragma once
+// One frame of particles -> the wall-face samples of PHYSICS.md §3 (no I/O).
+//
+// Per slab cell: particle count and the arithmetic mean of V_y over the centres inside it.
+// Per x-y cell: alpha_s of the wall region of each wall and of the whole column, from the exact
+// sphere-box intersection volume (coupling/SphereBoxVolume).
+// Per wall face (front z = 0: slabs 1, 2; rear z = Z: slabs 6, 5; n into the bed):
+//   V_wall = 1.5 V_1 - 0.5 V_2,   (dV_y/dn)_wall = (V_2 - V_1) / Delta,
+// unless the cell is excluded: centre closer than the distributor exclusion to y = 0; centre
+// within the surface exclusion below the local surface (top of the highest cell of the column
+// whose full-thickness alpha_s >= the surface threshold) or above it; a column with no such
+// cell; fewer than the minimum particle count in either wall slab.
+#include "analysis/CalibrationOptions.hpp"
+#include "analysis/SlabGrid.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace ligfoam::analysis {
+
+// Borrowed particle arrays of one frame: position and velocity row-major N x 3 [m], [m/s],
+// diameter N [m].
+struct ParticleFrameView {
+    const double* position = nullptr;
+    const double* velocity = nullptr;
+    const double* diameter = nullptr;
+    std::size_t count = 0;
+};
+
+enum class Wall { front, rear };
+
+struct WallSample {
+    double solidsFraction;   // alpha_s of the wall region
+    double wallVelocity;     // V_wall [m/s]
+    double wallGradient;     // (dV_y/dn)_wall [1/s], n into the bed
+    int ix;
+    int iy;
+    Wall wall;
+};
+
+struct ExclusionCounts {
+    long distributor = 0;       // wall faces near the distributor
+    long surface = 0;           // wall faces near or above the local surface
+    long emptyColumn = 0;       // wall faces of columns without a surface cell
+    long fewParticles = 0;      // wall faces with a wall slab below the minimum count
+    long accepted = 0;
+    long particlesOutside = 0;  // centres outside the bed (clamped into the nearest cell)
+};
+
+class WallSampler {
+public:
+    WallSampler(const SlabGrid& grid, const CalibrationOptions& options);
+
+    // Bins one frame and returns the accepted wall-face samples (valid until the next call).
+    const std::vector<WallSample>& sampleFrame(const ParticleFrameView& frame);
+
+    const ExclusionCounts& exclusions() const { return exclusions_; }   // summed over frames
+    const SlabGrid& grid() const { return grid_; }
+
+    // The last frame's binning, for tests and diagnostics.
+    int slabParticleCount(int ix, int iy, int slab) const { return count_[grid_.slabCell(ix, iy, slab)]; }
+    double slabMeanVelocity(int ix, int iy, int slab) const;
+    double wallSolidsFraction(Wall wall, int ix, int iy) const;
+    double columnSolidsFraction(int ix, int iy) const;
+    int surfaceRow(int ix) const { return surfaceRow_[static_cast<std::size_t>(ix)]; }   // -1: none
+
+private:
+    void binParticle(const double* x, const double* v, double diameter);
+    void addVolume(const double* centre, double radius);
+    void collectSamples();
+
+    SlabGrid grid_;
+    CalibrationOptions options_;
+    double wallRegionDepth_;   // 2 Delta or Delta
+    std::vector<int> count_;
+    std::vector<double> sumVy_;
+    std::vector<double> frontVolume_, rearVolume_, columnVolume_;
+    std::vector<int> surfaceRow_;
+    std::vector<WallSample> samples_;
+    ExclusionCounts exclusions_;
+};
+
+}  // namespace ligfoam::analysis

@@ -1,0 +1,87 @@
+#include "analysis/BlockBootstrap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace ligfoam::analysis {
+
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    const double pos = p * static_cast<double>(v.size() - 1);
+    const auto i = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t j = std::min(i + 1, v.size() - 1);
+    return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+double standardDeviation(const std::vector<double>& v) {
+    double mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    double s = 0.0;
+    for (double x : v) s += (x - mean) * (x - mean);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& perFrameBins,
+                               const BootstrapSettings& s) {
+    BootstrapResult result;
+    result.blockFrames = s.blockFrames;
+    const std::size_t frames = perFrameBins.size();
+    const std::size_t block = static_cast<std::size_t>(s.blockFrames);
+    if (s.resamples == 0) {
+        result.note = "bootstrap switched off (0 resamples)";
+        return result;
+    }
+    if (frames < 2 * block) {
+        result.note = "fewer frames than two bootstrap blocks: no confidence interval";
+        return result;
+    }
+    const std::size_t binCount = perFrameBins.front().size();
+    // Sums of every block of L consecutive frames (moving blocks), built once.
+    const std::size_t starts = frames - block + 1;
+    std::vector<std::vector<RegressionSums>> blockSums(starts, std::vector<RegressionSums>(binCount));
+    for (std::size_t b = 0; b < starts; ++b) {
+        for (std::size_t f = b; f < b + block; ++f) {
+            for (std::size_t k = 0; k < binCount; ++k) blockSums[b][k].merge(perFrameBins[f][k]);
+        }
+    }
+    const std::size_t blocksPerResample = (frames + block - 1) / block;
+    std::mt19937_64 rng(s.seed);
+    std::uniform_int_distribution<std::size_t> pick(0, starts - 1);
+    std::vector<double> as, bs;
+    for (int r = 0; r < s.resamples; ++r) {
+        std::vector<RegressionSums> sums(binCount);
+        for (std::size_t b = 0; b < blocksPerResample; ++b) {
+            const std::size_t start = pick(rng);
+            for (std::size_t k = 0; k < binCount; ++k) sums[k].merge(blockSums[start][k]);
+        }
+        const BinnedFit fit = fitBins(sums, s.minPointsPerBin, s.bedThickness);
+        if (!fit.fitted) {
+            ++result.discarded;
+            continue;
+        }
+        as.push_back(fit.fit.A);
+        bs.push_back(fit.fit.B);
+    }
+    if (as.size() < 2) {
+        result.note = "fewer than two resamples gave a fit";
+        return result;
+    }
+    const double tail = 0.5 * (1.0 - s.confidenceLevel);
+    result.done = true;
+    result.resamples = static_cast<int>(as.size());
+    result.lowerA = percentile(as, tail);
+    result.upperA = percentile(as, 1.0 - tail);
+    result.lowerB = percentile(bs, tail);
+    result.upperB = percentile(bs, 1.0 - tail);
+    result.standardErrorA = standardDeviation(as);
+    result.standardErrorB = standardDeviation(bs);
+    return result;
+}
+
+}  // namespace ligfoam::analysis

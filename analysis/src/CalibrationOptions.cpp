@@ -1,0 +1,91 @@
+#include "analysis/CalibrationOptions.hpp"
+
+#include "analysis/CalibrationError.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ligfoam::analysis {
+
+namespace {
+
+// Levenshtein distance, for "did you mean".
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+void require(bool ok, std::string_view name, double value, std::string_view allowed) {
+    if (!ok) {
+        throw CalibrationError(fmt::format("calibration option {}: {} is not allowed; allowed: {}", name, value, allowed));
+    }
+}
+
+}  // namespace
+
+std::string_view toString(WallAlphaRegion region) {
+    for (const auto& [value, name] : wallAlphaRegionNames) {
+        if (value == region) return name;
+    }
+    return "?";
+}
+
+WallAlphaRegion parseWallAlphaRegion(std::string_view text, std::string_view where) {
+    std::string allowed;
+    std::string_view closest;
+    std::size_t best = 1000;
+    for (const auto& [value, name] : wallAlphaRegionNames) {
+        if (name == text) return value;
+        allowed += (allowed.empty() ? "" : ", ") + std::string(name);
+        const std::size_t d = editDistance(text, name);
+        if (d < best) {
+            best = d;
+            closest = name;
+        }
+    }
+    throw CalibrationError(fmt::format("{}: unknown wall alpha region '{}'; allowed: {}; did you mean '{}'?", where,
+                                       text, allowed, closest));
+}
+
+void validateOptions(const CalibrationOptions& o) {
+    require(o.nominalCellSize > 0.0, "cell-size", o.nominalCellSize, "> 0 m");
+    require(o.slabCount >= 4 && o.slabCount % 2 == 0, "slabs", o.slabCount,
+            "an even number >= 4 (two wall slabs on each side)");
+    require(o.distributorExclusion >= 0.0, "distributor-exclusion", o.distributorExclusion, ">= 0 m");
+    require(o.surfaceExclusion >= 0.0, "surface-exclusion", o.surfaceExclusion, ">= 0 m");
+    require(o.surfaceSolidsFraction > 0.0 && o.surfaceSolidsFraction < 1.0, "surface-alpha", o.surfaceSolidsFraction,
+            "0 < alpha < 1");
+    require(o.minParticlesPerSlab >= 1, "min-particles", o.minParticlesPerSlab, ">= 1 (a mean needs a particle)");
+    require(o.binLow > 0.0, "bin-low", o.binLow, "> 0 (the fit takes ln alpha_s)");
+    require(o.binWidth > 0.0, "bin-width", o.binWidth, "> 0");
+    require(o.binHigh > o.binLow && o.binHigh <= 1.0, "bin-high", o.binHigh, "bin-low < bin-high <= 1");
+    require(std::abs(std::round((o.binHigh - o.binLow) / o.binWidth) - (o.binHigh - o.binLow) / o.binWidth) < 1e-9,
+            "bin-width", o.binWidth, "a width that divides bin-high - bin-low");
+    require(o.minPointsPerBin >= 3, "min-bin-points", static_cast<double>(o.minPointsPerBin),
+            ">= 3 (a line with a standard error needs n - 2 >= 1)");
+    require(o.bootstrapBlockFrames >= 1, "block-frames", o.bootstrapBlockFrames, ">= 1");
+    require(o.bootstrapResamples >= 0, "bootstrap", o.bootstrapResamples, ">= 0 (0 switches it off)");
+    require(o.confidenceLevel > 0.0 && o.confidenceLevel < 1.0, "confidence", o.confidenceLevel, "0 < level < 1");
+    require(o.specularity > 0.0 && o.specularity <= 1.0, "specularity", o.specularity, "0 < phi' <= 1");
+    require(o.restitution > 0.0 && o.restitution <= 1.0, "restitution", o.restitution, "0 < e <= 1");
+    require(o.alphaMax > 0.0 && o.alphaMax < 1.0, "alpha-max", o.alphaMax, "0 < alphaMax < 1");
+    require(o.alphaMinFriction > 0.0 && o.alphaMinFriction < o.alphaMax, "alpha-min-friction", o.alphaMinFriction,
+            "0 < alphaMinFriction < alphaMax");
+    require(o.particleDiameter > 0.0, "particle-diameter", o.particleDiameter, "> 0 m");
+    require(o.scatterPoints >= 0, "scatter-points", static_cast<double>(o.scatterPoints), ">= 0");
+}
+
+}  // namespace ligfoam::analysis

@@ -1,0 +1,167 @@
+#include "analysis/WallSampler.hpp"
+
+#include "coupling/SphereBoxVolume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ligfoam::analysis {
+
+namespace {
+
+int cellIndex(double coordinate, double size, int n) {
+    const int i = static_cast<int>(std::floor(coordinate / size));
+    return std::clamp(i, 0, n - 1);
+}
+
+}  // namespace
+
+WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options)
+    : grid_(grid),
+      options_(options),
+      wallRegionDepth_(options.alphaRegion == WallAlphaRegion::twoWallSlabs ? 2.0 * grid.dz : grid.dz),
+      count_(grid.columnCells() * grid.slabs),
+      sumVy_(grid.columnCells() * grid.slabs),
+      frontVolume_(grid.columnCells()),
+      rearVolume_(grid.columnCells()),
+      columnVolume_(grid.columnCells()),
+      surfaceRow_(static_cast<std::size_t>(grid.nx)) {}
+
+double WallSampler::slabMeanVelocity(int ix, int iy, int slab) const {
+    const std::size_t c = grid_.slabCell(ix, iy, slab);
+    return count_[c] > 0 ? sumVy_[c] / count_[c] : 0.0;
+}
+
+double WallSampler::wallSolidsFraction(Wall wall, int ix, int iy) const {
+    const std::size_t c = grid_.column(ix, iy);
+    const double v = wall == Wall::front ? frontVolume_[c] : rearVolume_[c];
+    return v / (grid_.dx * grid_.dy * wallRegionDepth_);
+}
+
+double WallSampler::columnSolidsFraction(int ix, int iy) const {
+    return columnVolume_[grid_.column(ix, iy)] / (grid_.dx * grid_.dy * grid_.bed.thickness);
+}
+
+void WallSampler::addVolume(const double* c, double radius) {
+    using coupling::AxisAlignedBox;
+    const double thickness = grid_.bed.thickness;
+    const int ix0 = cellIndex(c[0] - radius, grid_.dx, grid_.nx);
+    const int ix1 = cellIndex(c[0] + radius, grid_.dx, grid_.nx);
+    const int iy0 = cellIndex(c[1] - radius, grid_.dy, grid_.ny);
+    const int iy1 = cellIndex(c[1] + radius, grid_.dy, grid_.ny);
+    const bool front = c[2] - radius < wallRegionDepth_;
+    const bool rear = c[2] + radius > thickness - wallRegionDepth_;
+    const coupling::Point3 centre{c[0], c[1], c[2]};
+    if (ix0 == ix1 && iy0 == iy1 && c[0] - radius >= ix0 * grid_.dx && c[0] + radius <= (ix0 + 1) * grid_.dx
+        && c[1] - radius >= iy0 * grid_.dy && c[1] + radius <= (iy0 + 1) * grid_.dy) {
+        // Inside one x-y cell: only the planes across z cut, and the volumes are cap differences.
+        const std::size_t col = grid_.column(ix0, iy0);
+        const double lo = -std::numeric_limits<double>::infinity();
+        const double hi = std::numeric_limits<double>::infinity();
+        columnVolume_[col] += coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{lo, lo, 0.0}, {hi, hi, thickness}});
+        if (front) {
+            frontVolume_[col] += coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{lo, lo, 0.0}, {hi, hi, wallRegionDepth_}});
+        }
+        if (rear) {
+            rearVolume_[col] += coupling::sphereBoxVolume(
+                centre, radius, AxisAlignedBox{{lo, lo, thickness - wallRegionDepth_}, {hi, hi, thickness}});
+        }
+        return;
+    }
+    for (int iy = iy0; iy <= iy1; ++iy) {
+        for (int ix = ix0; ix <= ix1; ++ix) {
+            const std::size_t col = grid_.column(ix, iy);
+            const double x0 = ix * grid_.dx, x1 = (ix + 1) * grid_.dx;
+            const double y0 = iy * grid_.dy, y1 = (iy + 1) * grid_.dy;
+            columnVolume_[col] += coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, thickness}});
+            if (front) {
+                frontVolume_[col] +=
+                    coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, wallRegionDepth_}});
+            }
+            if (rear) {
+                rearVolume_[col] += coupling::sphereBoxVolume(
+                    centre, radius, AxisAlignedBox{{x0, y0, thickness - wallRegionDepth_}, {x1, y1, thickness}});
+            }
+        }
+    }
+}
+
+void WallSampler::binParticle(const double* x, const double* v, double diameter) {
+    const BedSize& bed = grid_.bed;
+    if (x[0] < 0.0 || x[0] > bed.width || x[1] < 0.0 || x[1] > bed.height || x[2] < 0.0 || x[2] > bed.thickness) {
+        ++exclusions_.particlesOutside;
+    }
+    const int ix = cellIndex(x[0], grid_.dx, grid_.nx);
+    const int iy = cellIndex(x[1], grid_.dy, grid_.ny);
+    const int slab = cellIndex(x[2], grid_.dz, grid_.slabs);
+    const std::size_t cell = grid_.slabCell(ix, iy, slab);
+    ++count_[cell];
+    sumVy_[cell] += v[1];
+    addVolume(x, 0.5 * diameter);
+}
+
+void WallSampler::collectSamples() {
+    const double columnCellVolume = grid_.dx * grid_.dy * grid_.bed.thickness;
+    const double wallCellVolume = grid_.dx * grid_.dy * wallRegionDepth_;
+    const int last = grid_.slabs - 1;
+    samples_.clear();
+    for (int ix = 0; ix < grid_.nx; ++ix) {
+        int surface = -1;
+        for (int iy = grid_.ny - 1; iy >= 0; --iy) {
+            if (columnVolume_[grid_.column(ix, iy)] >= options_.surfaceSolidsFraction * columnCellVolume) {
+                surface = iy;
+                break;
+            }
+        }
+        surfaceRow_[static_cast<std::size_t>(ix)] = surface;
+        const double surfaceHeight = (surface + 1) * grid_.dy;
+        for (int iy = 0; iy < grid_.ny; ++iy) {
+            const double yc = grid_.cellCentreY(iy);
+            for (Wall wall : {Wall::front, Wall::rear}) {
+                if (yc < options_.distributorExclusion) {
+                    ++exclusions_.distributor;
+                    continue;
+                }
+                if (surface < 0) {
+                    ++exclusions_.emptyColumn;
+                    continue;
+                }
+                if (yc > surfaceHeight - options_.surfaceExclusion) {
+                    ++exclusions_.surface;
+                    continue;
+                }
+                const int s1 = wall == Wall::front ? 0 : last;       // slab at the wall
+                const int s2 = wall == Wall::front ? 1 : last - 1;   // next slab into the bed
+                const int n1 = count_[grid_.slabCell(ix, iy, s1)];
+                const int n2 = count_[grid_.slabCell(ix, iy, s2)];
+                if (n1 < options_.minParticlesPerSlab || n2 < options_.minParticlesPerSlab) {
+                    ++exclusions_.fewParticles;
+                    continue;
+                }
+                const double v1 = sumVy_[grid_.slabCell(ix, iy, s1)] / n1;
+                const double v2 = sumVy_[grid_.slabCell(ix, iy, s2)] / n2;
+                const std::size_t col = grid_.column(ix, iy);
+                const double volume = wall == Wall::front ? frontVolume_[col] : rearVolume_[col];
+                samples_.push_back(WallSample{volume / wallCellVolume, 1.5 * v1 - 0.5 * v2, (v2 - v1) / grid_.dz, ix, iy,
+                                              wall});
+                ++exclusions_.accepted;
+            }
+        }
+    }
+}
+
+const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView& frame) {
+    std::fill(count_.begin(), count_.end(), 0);
+    std::fill(sumVy_.begin(), sumVy_.end(), 0.0);
+    std::fill(frontVolume_.begin(), frontVolume_.end(), 0.0);
+    std::fill(rearVolume_.begin(), rearVolume_.end(), 0.0);
+    std::fill(columnVolume_.begin(), columnVolume_.end(), 0.0);
+    for (std::size_t i = 0; i < frame.count; ++i) {
+        binParticle(frame.position + 3 * i, frame.velocity + 3 * i, frame.diameter[i]);
+    }
+    collectSamples();
+    return samples_;
+}
+
+}  // namespace ligfoam::analysis

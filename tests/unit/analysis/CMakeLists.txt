@@ -1,0 +1,16 @@
+# Calibration maths, reader and writers of analysis/ on synthetic snapshots (no OpenFOAM, no LIGGGHTS).
+add_executable(ligfoam_analysis_tests
+  SyntheticBed.cpp
+  CalibrationRecoveryTest.cpp
+  WallSamplerTest.cpp
+  SnapshotReaderTest.cpp
+  SlipRegressionTest.cpp
+  CalibrationOutputTest.cpp)
+target_link_libraries(ligfoam_analysis_tests PRIVATE ligfoam::analysis ligfoam::analysis_testing GTest::gtest_main
+                      ligfoam::warnings)
+target_compile_definitions(ligfoam_analysis_tests PRIVATE
+  LIGFOAM_TEST_OUTPUT_DIR="${LIGFOAM_TEST_OUTPUT_DIR}"
+  LIGFOAM_CALIBRATE_EXE="$<TARGET_FILE:ligfoam-calibrate>"
+  LIGFOAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(ligfoam_analysis_tests ligfoam-calibrate)
+gtest_discover_tests(ligfoam_analysis_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
