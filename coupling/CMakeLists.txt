@@ -5,7 +5,8 @@ add_library(ligfoam_coupling
   src/CartesianGrid.cpp
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
-  src/CouplingSchedule.cpp)
+  src/CouplingSchedule.cpp
+  src/DistributedExchange.cpp)
 add_library(ligfoam::coupling ALIAS ligfoam_coupling)
 target_include_directories(ligfoam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ligfoam_coupling PRIVATE fmt::fmt ligfoam::warnings)
+target_link_libraries(ligfoam_coupling PUBLIC MPI::MPI_CXX PRIVATE fmt::fmt ligfoam::warnings)

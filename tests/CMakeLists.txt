@@ -54,3 +54,16 @@ foreach(area unit/analysis unit/geometry unit/dem integration/tfm integration/de
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# ---- the distributed exchange: unit (MPI only), on 1, 2 and 3 ranks, matched and mismatched --
+add_executable(ligfoam_exchange_tests unit/DistributedExchangeTest.cpp)
+target_link_libraries(ligfoam_exchange_tests PRIVATE ligfoam::coupling ligfoam_mpi_gtest_main ligfoam::warnings)
+foreach(variant "1;x" "2;x" "2;y" "3;y")
+  list(GET variant 0 np)
+  list(GET variant 1 split)
+  add_test(NAME exchange.distributed.np${np}.dem${split}
+    COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}
+            $<TARGET_FILE:ligfoam_exchange_tests>)
+  set_tests_properties(exchange.distributed.np${np}.dem${split} PROPERTIES LABELS unit
+    ENVIRONMENT "LIGFOAM_DEM_SPLIT=${split}" PROCESSORS ${np})
+endforeach()

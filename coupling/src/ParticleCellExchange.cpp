@@ -100,11 +100,21 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
     const std::size_t cells = cellSolidsFraction.size();
     checkSize(cellGasVelocity, 3 * cells, "gas velocity");
     checkSize(cellPressureGradient, 3 * cells, "pressure gradient");
-    const std::size_t n = w.particleCount();
-    std::vector<double> phi, gradP;
+    std::vector<double> phi, u, gradP;
     interpolateToParticles(w, cellSolidsFraction, 1, phi);
-    interpolateToParticles(w, cellGasVelocity, 3, out.fluidVelocity);
+    interpolateToParticles(w, cellGasVelocity, 3, u);
     interpolateToParticles(w, cellPressureGradient, 3, gradP);
+    particleFluidForcesFromInterpolated(particles, phi, std::move(u), gradP, settings, out);
+}
+
+void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& phi,
+                                         std::vector<double> fluidVelocity, const std::vector<double>& gradP,
+                                         const DragSettings& settings, ParticleFluidForces& out) {
+    const std::size_t n = particles.size();
+    checkSize(phi, n, "solids fraction at particles");
+    checkSize(fluidVelocity, 3 * n, "gas velocity at particles");
+    checkSize(gradP, 3 * n, "pressure gradient at particles");
+    out.fluidVelocity = std::move(fluidVelocity);
     out.dragCoefficient.resize(n);
     out.pressureForce.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i) {

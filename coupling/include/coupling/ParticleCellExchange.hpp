@@ -62,6 +62,13 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
                                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
                                 ParticleFluidForces& out);
 
+// The second half of computeParticleFluidForces: forces from fields already interpolated to
+// the particles (alpha_s, gas velocity, pressure gradient at x_i). The distributed exchange
+// calls it on the particle's owner once the partial interpolations of all ranks are summed.
+void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& solidsFraction,
+                                         std::vector<double> fluidVelocity, const std::vector<double>& pressureGradient,
+                                         const DragSettings& settings, ParticleFluidForces& out);
+
 struct GasMomentumExchange {
     std::vector<double> implicitCoefficient;  // K_c [kg/(m^3 s)]
     std::vector<double> explicitSource;       // S_c [N/m^3], 3 per cell

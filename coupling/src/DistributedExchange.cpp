@@ -1,0 +1,210 @@
+#include "coupling/DistributedExchange.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <numeric>
+#include <stdexcept>
+
+namespace ligfoam::coupling {
+
+namespace {
+
+bool intersects(const AxisAlignedBox& a, const AxisAlignedBox& b) {
+    for (int k = 0; k < 3; ++k) {
+        if (a.lower[k] > b.upper[k] || b.lower[k] > a.upper[k]) return false;
+    }
+    return true;
+}
+
+bool contains(const AxisAlignedBox& outer, const AxisAlignedBox& inner) {
+    for (int k = 0; k < 3; ++k) {
+        if (inner.lower[k] < outer.lower[k] || inner.upper[k] > outer.upper[k]) return false;
+    }
+    return true;
+}
+
+std::array<double, 6> flatten(const AxisAlignedBox& b) {
+    return {b.lower[0], b.lower[1], b.lower[2], b.upper[0], b.upper[1], b.upper[2]};
+}
+
+AxisAlignedBox unflatten(const double* v) { return {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}}; }
+
+std::vector<int> displacements(const std::vector<int>& counts, int perItem) {
+    std::vector<int> d(counts.size(), 0);
+    for (std::size_t n = 1; n < counts.size(); ++n) d[n] = d[n - 1] + counts[n - 1] * perItem;
+    return d;
+}
+
+std::vector<int> scaled(const std::vector<int>& counts, int perItem) {
+    std::vector<int> s(counts);
+    for (int& c : s) c *= perItem;
+    return s;
+}
+
+constexpr int particleRecord = 8;  // id, x(3), v(3), d
+constexpr int interpolationRecord = 7;  // alpha_s, u(3), grad p(3)
+
+}  // namespace
+
+DistributedExchange::DistributedExchange(MPI_Comm comm, const MeshQuery& localMesh, const AxisAlignedBox& cfdBox,
+                                         const AxisAlignedBox& demBox, double reach)
+    : comm_(comm), mesh_(localMesh), reach_(reach) {
+    int size = 1, rank = 0;
+    MPI_Comm_size(comm_, &size);
+    MPI_Comm_rank(comm_, &rank);
+    AxisAlignedBox demReach = demBox;
+    for (int k = 0; k < 3; ++k) {
+        demReach.lower[k] -= reach;
+        demReach.upper[k] += reach;
+    }
+    std::array<double, 12> mine{};
+    const auto c = flatten(cfdBox), d = flatten(demReach);
+    std::copy(c.begin(), c.end(), mine.begin());
+    std::copy(d.begin(), d.end(), mine.begin() + 6);
+    std::vector<double> all(12 * static_cast<std::size_t>(size));
+    MPI_Allgather(mine.data(), 12, MPI_DOUBLE, all.data(), 12, MPI_DOUBLE, comm_);  // once, O(P)
+    for (int r = 0; r < size; ++r) {
+        const AxisAlignedBox theirCfd = unflatten(&all[12 * static_cast<std::size_t>(r)]);
+        const AxisAlignedBox theirDem = unflatten(&all[12 * static_cast<std::size_t>(r) + 6]);
+        if (intersects(demReach, theirCfd)) {
+            cfdRanks_.push_back(r);
+            cfdBoxes_.push_back(theirCfd);
+        }
+        if (intersects(theirDem, cfdBox)) ownerRanks_.push_back(r);
+    }
+    demReach_ = demReach;
+    const auto nOut = static_cast<int>(cfdRanks_.size()), nIn = static_cast<int>(ownerRanks_.size());
+    MPI_Dist_graph_create_adjacent(comm_, nIn, ownerRanks_.data(), MPI_UNWEIGHTED, nOut, cfdRanks_.data(),
+                                   MPI_UNWEIGHTED, MPI_INFO_NULL, 0, &toCfd_);
+    MPI_Dist_graph_create_adjacent(comm_, nOut, cfdRanks_.data(), MPI_UNWEIGHTED, nIn, ownerRanks_.data(),
+                                   MPI_UNWEIGHTED, MPI_INFO_NULL, 0, &toOwner_);
+}
+
+DistributedExchange::~DistributedExchange() {
+    if (toCfd_ != MPI_COMM_NULL) MPI_Comm_free(&toCfd_);
+    if (toOwner_ != MPI_COMM_NULL) MPI_Comm_free(&toOwner_);
+}
+
+template <class T>
+void DistributedExchange::forward(const std::vector<T>& send, int perItem, std::vector<T>& recv, MPI_Datatype type) {
+    const auto sc = scaled(sendCounts_, perItem), rc = scaled(recvCounts_, perItem);
+    const auto sd = displacements(sendCounts_, perItem), rd = displacements(recvCounts_, perItem);
+    recv.resize(static_cast<std::size_t>(std::accumulate(rc.begin(), rc.end(), 0)));
+    MPI_Neighbor_alltoallv(send.data(), sc.data(), sd.data(), type, recv.data(), rc.data(), rd.data(), type, toCfd_);
+    doublesSent_ += static_cast<long long>(send.size());
+}
+
+template <class T>
+void DistributedExchange::backward(const std::vector<T>& send, int perItem, std::vector<T>& recv, MPI_Datatype type) {
+    const auto sc = scaled(recvCounts_, perItem), rc = scaled(sendCounts_, perItem);
+    const auto sd = displacements(recvCounts_, perItem), rd = displacements(sendCounts_, perItem);
+    recv.resize(static_cast<std::size_t>(std::accumulate(rc.begin(), rc.end(), 0)));
+    MPI_Neighbor_alltoallv(send.data(), sc.data(), sd.data(), type, recv.data(), rc.data(), rd.data(), type, toOwner_);
+    doublesSent_ += static_cast<long long>(send.size());
+}
+
+void DistributedExchange::route(const ParticleBatch& particles) {
+    owner_ = &particles;
+    doublesSent_ = 0;
+    const std::size_t n = particles.size();
+    sendCounts_.assign(cfdRanks_.size(), 0);
+    std::vector<std::vector<std::size_t>> perNeighbour(cfdRanks_.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = 0.5 * particles.diameter[i];
+        const double* x = &particles.position[3 * i];
+        const AxisAlignedBox bounds{{x[0] - r, x[1] - r, x[2] - r}, {x[0] + r, x[1] + r, x[2] + r}};
+        if (!contains(demReach_, bounds)) {
+            throw std::runtime_error(fmt::format(
+                "DistributedExchange: particle {} at ({}, {}, {}) reaches beyond its DEM subdomain plus {} m; "
+                "the exchange neighbourhood would miss ranks (raise the reach)",
+                particles.id[i], x[0], x[1], x[2], reach_));
+        }
+        bool sent = false;
+        for (std::size_t m = 0; m < cfdRanks_.size(); ++m) {
+            if (intersects(bounds, cfdBoxes_[m])) {
+                perNeighbour[m].push_back(i);
+                sent = true;
+            }
+        }
+        if (!sent) {
+            throw std::runtime_error(fmt::format("DistributedExchange: particle {} at ({}, {}, {}) overlaps no "
+                                                 "CFD subdomain", particles.id[i], x[0], x[1], x[2]));
+        }
+    }
+    sendIndex_.clear();
+    std::vector<double> records;
+    for (std::size_t m = 0; m < cfdRanks_.size(); ++m) {
+        sendCounts_[m] = static_cast<int>(perNeighbour[m].size());
+        for (std::size_t i : perNeighbour[m]) {
+            sendIndex_.push_back(i);
+            records.push_back(static_cast<double>(particles.id[i]));  // exact below 2^53
+            for (int k = 0; k < 3; ++k) records.push_back(particles.position[3 * i + k]);
+            for (int k = 0; k < 3; ++k) records.push_back(particles.velocity[3 * i + k]);
+            records.push_back(particles.diameter[i]);
+        }
+    }
+    recvCounts_.assign(ownerRanks_.size(), 0);
+    MPI_Neighbor_alltoall(sendCounts_.data(), 1, MPI_INT, recvCounts_.data(), 1, MPI_INT, toCfd_);
+    std::vector<double> received;
+    forward(records, particleRecord, received, MPI_DOUBLE);
+    const std::size_t copies = received.size() / particleRecord;
+    routed_.resize(copies);
+    for (std::size_t c = 0; c < copies; ++c) {
+        const double* rec = &received[particleRecord * c];
+        routed_.id[c] = static_cast<std::int64_t>(rec[0]);
+        for (int k = 0; k < 3; ++k) {
+            routed_.position[3 * c + k] = rec[1 + k];
+            routed_.velocity[3 * c + k] = rec[4 + k];
+        }
+        routed_.diameter[c] = rec[7];
+    }
+    weights_ = computeExchangeWeights(mesh_, routed_);
+}
+
+void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
+                                 const std::vector<double>& cellGasVelocity,
+                                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
+                                 ParticleFluidForces& ownerForces, GasMomentumExchange& gas) {
+    if (owner_ == nullptr) throw std::logic_error("DistributedExchange::forces before route()");
+    // CFD side: this rank's share of each routed particle's interpolation.
+    std::vector<double> phi, u, gradP;
+    interpolateToParticles(weights_, cellSolidsFraction, 1, phi);
+    interpolateToParticles(weights_, cellGasVelocity, 3, u);
+    interpolateToParticles(weights_, cellPressureGradient, 3, gradP);
+    std::vector<double> partial(interpolationRecord * routed_.size());
+    for (std::size_t c = 0; c < routed_.size(); ++c) {
+        double* rec = &partial[interpolationRecord * c];
+        rec[0] = phi[c];
+        for (int k = 0; k < 3; ++k) {
+            rec[1 + k] = u[3 * c + k];
+            rec[4 + k] = gradP[3 * c + k];
+        }
+    }
+    std::vector<double> returned;
+    backward(partial, interpolationRecord, returned, MPI_DOUBLE);
+
+    // Owner: the sums of the shares are the full interpolations.
+    const ParticleBatch& own = *owner_;
+    const std::size_t n = own.size();
+    std::vector<double> ownPhi(n, 0.0), ownU(3 * n, 0.0), ownGradP(3 * n, 0.0);
+    for (std::size_t c = 0; c < sendIndex_.size(); ++c) {
+        const std::size_t i = sendIndex_[c];
+        const double* rec = &returned[interpolationRecord * c];
+        ownPhi[i] += rec[0];
+        for (int k = 0; k < 3; ++k) {
+            ownU[3 * i + k] += rec[1 + k];
+            ownGradP[3 * i + k] += rec[4 + k];
+        }
+    }
+    particleFluidForcesFromInterpolated(own, ownPhi, std::move(ownU), ownGradP, settings, ownerForces);
+
+    // Owner -> CFD: beta for every copy; CFD side accumulates K and S with the same weights.
+    std::vector<double> beta(sendIndex_.size());
+    for (std::size_t c = 0; c < sendIndex_.size(); ++c) beta[c] = ownerForces.dragCoefficient[sendIndex_[c]];
+    ParticleFluidForces routedForces;
+    forward(beta, 1, routedForces.dragCoefficient, MPI_DOUBLE);
+    accumulateGasMomentumExchange(weights_, routed_, routedForces, mesh_, gas);
+}
+
+}  // namespace ligfoam::coupling
