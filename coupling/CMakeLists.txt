@@ -6,7 +6,8 @@ add_library(ligfoam_coupling
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
   src/CouplingSchedule.cpp
-  src/DistributedExchange.cpp)
+  src/DistributedExchange.cpp
+  src/DidYouMean.cpp)
 add_library(ligfoam::coupling ALIAS ligfoam_coupling)
 target_include_directories(ligfoam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_coupling PUBLIC MPI::MPI_CXX PRIVATE fmt::fmt ligfoam::warnings)

@@ -2,7 +2,8 @@
 # unit-tested without LIGGGHTS; only ligfoam_dem sees LIGGGHTS headers.
 add_library(ligfoam_dem_model
   src/DemParameters.cpp
-  src/BedScript.cpp)
+  src/BedScript.cpp
+  src/DemParameterTable.cpp)
 add_library(ligfoam::dem_model ALIAS ligfoam_dem_model)
 target_include_directories(ligfoam_dem_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_dem_model PUBLIC ligfoam::coupling PRIVATE fmt::fmt ligfoam::warnings)

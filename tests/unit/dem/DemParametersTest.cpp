@@ -98,3 +98,35 @@ TEST(BedScript, CarriesTheContactCoefficientsOfEachContactKind) {
     EXPECT_TRUE(has("thermo_modify lost ignore norm no"));
     EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("wall/gran") != std::string::npos; }), 6);
 }
+
+#include "dem/DemParameterTable.hpp"
+
+TEST(DemParameterTable, UnknownKeysGetAHintAndNothingIsApplied) {
+    ld::DemParameters p;
+    const auto problems = ld::applyDemParameters({{"restitushun", 0.5}, {"colour", 3}, {"particleCount", 10.5}},
+                                                 "case3/couplingProperties.dem", p);
+    ASSERT_EQ(problems.size(), 3u);
+    EXPECT_EQ(problems[0], "case3/couplingProperties.dem: unknown DEM key 'restitushun'; did you mean 'restitution'?");
+    EXPECT_EQ(problems[1].rfind("case3/couplingProperties.dem: unknown DEM key 'colour'; allowed: width, height,", 0), 0u)
+        << problems[1];
+    EXPECT_EQ(problems[2], "case3/couplingProperties.dem: particleCount = 10.5: must be a non-negative whole number");
+    EXPECT_EQ(p.restitution, 0.9);  // defaults untouched
+}
+
+TEST(DemParameterTable, ValuesAreAppliedThenRangeChecked) {
+    ld::DemParameters p;
+    EXPECT_TRUE(ld::applyDemParameters({{"restitution", 0.5}, {"timeStep", 1e-6}, {"frictionCoefficient", 0.1}},
+                                       "case", p).empty());
+    EXPECT_EQ(p.restitution, 0.5);
+    EXPECT_EQ(p.timeStep, 1e-6);
+    EXPECT_EQ(p.frictionCoefficient, 0.1);
+    const auto problems = ld::applyDemParameters({{"normalStiffness", -1}}, "case", p);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], "case: normalStiffness = -1: must be > 0 N/m");
+    // every key reads back what was set
+    for (const auto& k : ld::demParameterKeys()) {
+        ld::DemParameters q;
+        k.set(q, k.get(q));
+        EXPECT_EQ(k.get(q), k.get(ld::DemParameters{})) << k.name;
+    }
+}

@@ -1,0 +1,28 @@
+#pragma once
+// The one table of DEM parameter keys: names as users write them (in a case's couplingProperties
+// `dem` dictionary, a JSON file or ligfoam options), units and descriptions. Every reader maps
+// key/value pairs through it, so unknown keys, missing values and range checks behave alike.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dem/DemParameters.hpp"
+
+namespace ligfoam::dem {
+
+struct DemParameterKey {
+    const char* name;
+    const char* unit;
+    const char* description;
+    double (*get)(const DemParameters&);
+    void (*set)(DemParameters&, double);
+};
+
+const std::vector<DemParameterKey>& demParameterKeys();
+
+// Applies `values` over `p` (its defaults stay for keys not given). Returns every problem:
+// unknown keys (with a "did you mean"), non-integral counts and seeds, then checkDemParameters().
+std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::string, double>>& values,
+                                            const std::string& where, DemParameters& p);
+
+}  // namespace ligfoam::dem

@@ -1,0 +1,67 @@
+#include "dem/DemParameterTable.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "coupling/DidYouMean.hpp"
+
+namespace ligfoam::dem {
+
+namespace {
+#define LIGFOAM_DEM_KEY(key, member, unit, text)                                       \
+    DemParameterKey {                                                                  \
+        key, unit, text, [](const DemParameters& p) { return static_cast<double>(p.member); }, \
+            [](DemParameters& p, double v) { p.member = static_cast<decltype(p.member)>(v); } \
+    }
+}  // namespace
+
+const std::vector<DemParameterKey>& demParameterKeys() {
+    static const std::vector<DemParameterKey> keys{
+        LIGFOAM_DEM_KEY("width", box.width, "m", "bed width W (x)"),
+        LIGFOAM_DEM_KEY("height", box.height, "m", "bed height H (y, gravity along -y)"),
+        LIGFOAM_DEM_KEY("thickness", box.thickness, "m", "bed thickness Z (z)"),
+        LIGFOAM_DEM_KEY("particleCount", particleCount, "1", "number of spheres"),
+        LIGFOAM_DEM_KEY("particleDiameter", particleDiameter, "m", "sphere diameter d_p"),
+        LIGFOAM_DEM_KEY("particleDensity", particleDensity, "kg/m^3", "solids density rho_s"),
+        LIGFOAM_DEM_KEY("normalStiffness", normalStiffness, "N/m", "linear spring k_n"),
+        LIGFOAM_DEM_KEY("tangentialStiffness", tangentialStiffness, "N/m", "linear spring k_t"),
+        LIGFOAM_DEM_KEY("restitution", restitution, "1", "restitution coefficient e (both contact kinds)"),
+        LIGFOAM_DEM_KEY("frictionCoefficient", frictionCoefficient, "1", "Coulomb mu = tan(friction angle)"),
+        LIGFOAM_DEM_KEY("gravity", gravity, "m/s^2", "gravitational acceleration along -y"),
+        LIGFOAM_DEM_KEY("timeStep", timeStep, "s", "DEM time step"),
+        LIGFOAM_DEM_KEY("minStepsPerCollision", minStepsPerCollision, "1", "least DEM steps per contact"),
+        LIGFOAM_DEM_KEY("stepsPerDampingRatio", stepsPerDampingRatio, "1", "DEM steps per contact per unit zeta"),
+        LIGFOAM_DEM_KEY("randomSeed", randomSeed, "1", "LIGGGHTS seed (prime > 10000)"),
+    };
+    return keys;
+}
+#undef LIGFOAM_DEM_KEY
+
+std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::string, double>>& values,
+                                            const std::string& where, DemParameters& p) {
+    std::vector<std::string> problems;
+    std::vector<std::string> names;
+    for (const auto& k : demParameterKeys()) names.emplace_back(k.name);
+    for (const auto& [key, value] : values) {
+        const DemParameterKey* match = nullptr;
+        for (const auto& k : demParameterKeys()) {
+            if (key == k.name) match = &k;
+        }
+        if (match == nullptr) {
+            problems.push_back(fmt::format("{}: {}", where, coupling::unknownKeyMessage("DEM key", key, names)));
+            continue;
+        }
+        const bool integral = key == "particleCount" || key == "randomSeed";
+        if (!std::isfinite(value) || (integral && (value != std::floor(value) || value < 0))) {
+            problems.push_back(fmt::format("{}: {} = {}: must be a {}", where, key, value,
+                                           integral ? "non-negative whole number" : "finite number"));
+            continue;
+        }
+        match->set(p, value);
+    }
+    if (!problems.empty()) return problems;
+    return checkDemParameters(p, where);
+}
+
+}  // namespace ligfoam::dem
