@@ -33,3 +33,7 @@ if(LIGFOAM_WITH_LIGGGHTS)
   target_link_libraries(ligfoam-pack-bed PRIVATE ligfoam::dem CLI11::CLI11 fmt::fmt
                         nlohmann_json::nlohmann_json ligfoam::warnings)
 endif()
+
+add_executable(ligfoam-dem-check apps/ligfoam-dem-check.cpp)
+target_link_libraries(ligfoam-dem-check PRIVATE ligfoam::dem_model fmt::fmt nlohmann_json::nlohmann_json
+                      ligfoam::warnings)

@@ -67,3 +67,16 @@ foreach(variant "1;x" "2;x" "2;y" "3;y")
   set_tests_properties(exchange.distributed.np${np}.dem${split} PROPERTIES LABELS unit
     ENVIRONMENT "LIGFOAM_DEM_SPLIT=${split}" PROCESSORS ${np})
 endforeach()
+
+# ---- the ligfoam launcher: checks without running -------------------------------------------
+add_test(NAME launcher.check.validCase COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check case3)
+set_tests_properties(launcher.check.validCase PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "ligfoam check case3: no problems")
+add_test(NAME launcher.check.caseNameWithSpace COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check "case 1")
+set_tests_properties(launcher.check.caseNameWithSpace PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME launcher.check.caseNameWithSpaceMessage COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check "case 1")
+set_tests_properties(launcher.check.caseNameWithSpaceMessage PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "case name 'case 1': use letters, digits, '_', '.', '-' only \\(no spaces or quotes\\)")
+add_test(NAME launcher.check.everyDemProblemMessages
+  COMMAND ${Python3_EXECUTABLE} -c "import subprocess,sys; r=subprocess.run(sys.argv[1:],capture_output=True,text=True); e=r.stderr.splitlines(); ok=r.returncode==1 and len(e)==2 and e[0].startswith(\"broken: unknown DEM key 'kn'\") and e[1]=='broken: restitution = 1.5: must be in (0, 1] (a linear dashpot cannot give e = 0)'; print(r.stderr); sys.exit(0 if ok else 1)"
+          $<TARGET_FILE:ligfoam-dem-check> --where broken restitution=1.5 kn=1)
+set_tests_properties(launcher.check.everyDemProblemMessages PROPERTIES LABELS unit)

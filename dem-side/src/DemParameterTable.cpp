@@ -60,8 +60,9 @@ std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::str
         }
         match->set(p, value);
     }
-    if (!problems.empty()) return problems;
-    return checkDemParameters(p, where);
+    // every problem at once: the range checks of what was applied follow the key problems
+    for (auto& problem : checkDemParameters(p, where)) problems.push_back(std::move(problem));
+    return problems;
 }
 
 }  // namespace ligfoam::dem

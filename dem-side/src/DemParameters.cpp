@@ -75,7 +75,11 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     require(p.stepsPerDampingRatio >= 0, "stepsPerDampingRatio", p.stepsPerDampingRatio, "must be >= 0");
     require(p.timeStep > 0, "timeStep", p.timeStep, "must be > 0 s");
     require(p.randomSeed > 10000, "randomSeed", p.randomSeed, "must be a prime > 10000 (LIGGGHTS)");
-    if (!problems.empty()) return problems;  // the collision time needs valid inputs
+    // The collision time needs valid diameter, density, stiffness and restitution.
+    const bool contactValid = p.particleDiameter > 0 && p.particleDensity > 0 && p.normalStiffness > 0 &&
+                              p.tangentialStiffness > 0 && p.restitution > 0 && p.restitution <= 1 &&
+                              p.minStepsPerCollision >= 10 && p.stepsPerDampingRatio >= 0 && p.timeStep > 0;
+    if (!contactValid) return problems;
 
     const ContactCoefficients c = contactCoefficients(p);
     const double dtMax = maximumTimeStep(p);
@@ -86,6 +90,7 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
             where, p.timeStep, c.collisionTimeParticle, p.restitution,
             c.collisionTimeParticle / dtMax, dtMax));
     }
+    if (!(p.box.width > 0 && p.box.height > 0 && p.box.thickness > 0 && p.particleCount >= 1)) return problems;
     const double bedVolume = p.box.width * p.box.height * p.box.thickness;
     const double solidsVolume = static_cast<double>(p.particleCount) * pi *
                                 std::pow(p.particleDiameter, 3) / 6.0;

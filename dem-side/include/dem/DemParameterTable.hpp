@@ -21,7 +21,8 @@ struct DemParameterKey {
 const std::vector<DemParameterKey>& demParameterKeys();
 
 // Applies `values` over `p` (its defaults stay for keys not given). Returns every problem:
-// unknown keys (with a "did you mean"), non-integral counts and seeds, then checkDemParameters().
+// unknown keys (with a "did you mean") and non-integral counts and seeds, which are not applied,
+// followed by checkDemParameters() of the result.
 std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::string, double>>& values,
                                             const std::string& where, DemParameters& p);
 

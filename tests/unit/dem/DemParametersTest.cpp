@@ -101,7 +101,7 @@ TEST(BedScript, CarriesTheContactCoefficientsOfEachContactKind) {
 
 #include "dem/DemParameterTable.hpp"
 
-TEST(DemParameterTable, UnknownKeysGetAHintAndNothingIsApplied) {
+TEST(DemParameterTable, UnknownKeysGetAHintAndBadValuesAreNotApplied) {
     ld::DemParameters p;
     const auto problems = ld::applyDemParameters({{"restitushun", 0.5}, {"colour", 3}, {"particleCount", 10.5}},
                                                  "case3/couplingProperties.dem", p);
@@ -111,6 +111,13 @@ TEST(DemParameterTable, UnknownKeysGetAHintAndNothingIsApplied) {
         << problems[1];
     EXPECT_EQ(problems[2], "case3/couplingProperties.dem: particleCount = 10.5: must be a non-negative whole number");
     EXPECT_EQ(p.restitution, 0.9);  // defaults untouched
+}
+
+TEST(DemParameterTable, KeyProblemsAndRangeProblemsAreReportedTogether) {
+    ld::DemParameters p;
+    const auto problems = ld::applyDemParameters({{"kn", 3}, {"frictionCoefficient", -1}}, "case", p);
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[1], "case: frictionCoefficient = -1: must be >= 0 (tan of the friction angle)");
 }
 
 TEST(DemParameterTable, ValuesAreAppliedThenRangeChecked) {

@@ -1,0 +1,55 @@
+// ligfoam-dem-check: check DEM parameters given as key=value pairs (the keys of
+// DemParameterTable) without starting LIGGGHTS; print every problem, or the derived contact
+// numbers as JSON. Exit status 1 if there is any problem. Used by `ligfoam check`.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "dem/DemParameterTable.hpp"
+
+namespace ld = ligfoam::dem;
+
+int main(int argc, char** argv) {
+    std::string where = "command line";
+    std::vector<std::pair<std::string, double>> values;
+    std::vector<std::string> problems;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--where" && i + 1 < argc) {
+            where = argv[++i];
+            continue;
+        }
+        if (arg == "--help" || arg == "-h") {
+            std::cout << "usage: ligfoam-dem-check [--where SOURCE] key=value ...\nkeys:\n";
+            for (const auto& k : ld::demParameterKeys()) {
+                std::cout << fmt::format("  {:22} [{}] {} (default {})\n", k.name, k.unit, k.description,
+                                         k.get(ld::DemParameters{}));
+            }
+            return 0;
+        }
+        const auto eq = arg.find('=');
+        char* end = nullptr;
+        const double v = eq == std::string::npos ? 0.0 : std::strtod(arg.c_str() + eq + 1, &end);
+        if (eq == std::string::npos || end == arg.c_str() + eq + 1 || *end != '\0') {
+            problems.push_back(fmt::format("{}: '{}': expected key=number", where, arg));
+            continue;
+        }
+        values.emplace_back(arg.substr(0, eq), v);
+    }
+    ld::DemParameters p;
+    for (auto& msg : ld::applyDemParameters(values, where, p)) problems.push_back(std::move(msg));
+    if (!problems.empty()) {
+        for (const auto& msg : problems) std::cerr << msg << '\n';
+        return 1;
+    }
+    const ld::ContactCoefficients c = ld::contactCoefficients(p);
+    nlohmann::json out{{"collisionTimeParticle", c.collisionTimeParticle}, {"collisionTimeWall", c.collisionTimeWall},
+                       {"maximumTimeStep", ld::maximumTimeStep(p)}, {"timeStep", p.timeStep},
+                       {"normalDampingParticle", c.normalDampingParticle}, {"normalDampingWall", c.normalDampingWall}};
+    std::cout << out.dump(2) << '\n';
+    return 0;
+}
