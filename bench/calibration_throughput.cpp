@@ -95,6 +95,9 @@ int main(int argc, char** argv) {
     }
     t1 = std::chrono::steady_clock::now();
     const double totalRate = particleFrames / seconds(t0, t1);
+    std::string cppCounts = "points per bin [";
+    for (const BinSummary& b : accumulator.finish().bins) cppCounts += fmt::format("{}{}", b.lower > 0.06 ? ", " : "", b.points);
+    cppCounts += "]";
 
     // numpy, same file, same binning
     const std::string command = fmt::format("{} {} {} 2>&1", LIGFOAM_PYTHON, LIGFOAM_NUMPY_BENCH, path);
@@ -114,6 +117,10 @@ int main(int argc, char** argv) {
     fmt::print("  {:<34} {:>14.4g}\n", "C++ binning only (in memory)", binRate);
     fmt::print("  {:<34} {:>14.4g}\n", "C++ read + binning", totalRate);
     fmt::print("  {:<34} {:>14.4g}\n", "numpy read + binning", numpyRate);
+    fmt::print("  C++   {}\n", cppCounts);
+    if (numpyOut.find("points per bin") != std::string::npos) {
+        fmt::print("  numpy {}", numpyOut.substr(numpyOut.find("points per bin"), numpyOut.find('\n', numpyOut.find("points per bin")) - numpyOut.find("points per bin") + 1));
+    }
     if (numpyRate > 0.0) {
         fmt::print("  C++ / numpy: {:.1f}x\n", totalRate / numpyRate);
     } else {

@@ -10,9 +10,28 @@ namespace ligfoam::analysis {
 
 namespace {
 
+// Cell of a coordinate, clamped to [0, n - 1]. Truncation instead of std::floor (a libm call on
+// baseline x86-64) gives the same cell after the clamp: it differs only for negative quotients,
+// which clamp to 0 either way. Quotients are bounded first so the cast is always defined.
 int cellIndex(double coordinate, double size, int n) {
-    const int i = static_cast<int>(std::floor(coordinate / size));
-    return std::clamp(i, 0, n - 1);
+    const double q = std::clamp(coordinate / size, 0.0, static_cast<double>(n - 1));
+    return static_cast<int>(q);
+}
+
+// Unit-ball volume of { x <= u, y <= v, z <= w }; an argument >= 1 drops its constraint.
+double unitOrthant(double u, double v, double w) {
+    namespace ub = coupling::unit_ball;
+    constexpr double ball = 4.0 * 3.14159265358979323846 / 3.0;
+    if (w <= -1.0 || u <= -1.0 || v <= -1.0) return 0.0;
+    const bool ou = u >= 1.0, ov = v >= 1.0, ow = w >= 1.0;
+    if (ow) {
+        if (ou) return ov ? ball : ub::capVolume(-v);
+        return ov ? ub::capVolume(-u) : ub::wedgeVolume(-u, -v);
+    }
+    if (ou && ov) return ub::capVolume(-w);
+    if (ou) return ub::wedgeVolume(-v, -w);
+    if (ov) return ub::wedgeVolume(-u, -w);
+    return ub::cornerVolume(-u, -v, -w);
 }
 
 }  // namespace
@@ -43,9 +62,16 @@ double WallSampler::columnSolidsFraction(int ix, int iy) const {
     return columnVolume_[grid_.column(ix, iy)] / (grid_.dx * grid_.dy * grid_.bed.thickness);
 }
 
+// Exact volumes of one sphere in the x-y cells it overlaps, for the column and the two wall
+// regions. When the sphere is cut by at most one plane per axis (d_p < cell size) and stays
+// inside the bed in x-y, the cumulative volumes F(x <= X, y <= Y, z0 <= z <= z1) at the cut
+// corners are evaluated once and the (up to four) cell pieces follow by differencing: one
+// corner and three wedges at most, instead of one box per cell. Otherwise: one box per cell.
 void WallSampler::addVolume(const double* c, double radius) {
     using coupling::AxisAlignedBox;
-    const double thickness = grid_.bed.thickness;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const BedSize& bed = grid_.bed;
+    const double thickness = bed.thickness;
     const int ix0 = cellIndex(c[0] - radius, grid_.dx, grid_.nx);
     const int ix1 = cellIndex(c[0] + radius, grid_.dx, grid_.nx);
     const int iy0 = cellIndex(c[1] - radius, grid_.dy, grid_.ny);
@@ -53,20 +79,45 @@ void WallSampler::addVolume(const double* c, double radius) {
     const bool front = c[2] - radius < wallRegionDepth_;
     const bool rear = c[2] + radius > thickness - wallRegionDepth_;
     const coupling::Point3 centre{c[0], c[1], c[2]};
-    if (ix0 == ix1 && iy0 == iy1 && c[0] - radius >= ix0 * grid_.dx && c[0] + radius <= (ix0 + 1) * grid_.dx
-        && c[1] - radius >= iy0 * grid_.dy && c[1] + radius <= (iy0 + 1) * grid_.dy) {
-        // Inside one x-y cell: only the planes across z cut, and the volumes are cap differences.
-        const std::size_t col = grid_.column(ix0, iy0);
-        const double lo = -std::numeric_limits<double>::infinity();
-        const double hi = std::numeric_limits<double>::infinity();
-        columnVolume_[col] += coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{lo, lo, 0.0}, {hi, hi, thickness}});
-        if (front) {
-            frontVolume_[col] += coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{lo, lo, 0.0}, {hi, hi, wallRegionDepth_}});
-        }
-        if (rear) {
-            rearVolume_[col] += coupling::sphereBoxVolume(
-                centre, radius, AxisAlignedBox{{lo, lo, thickness - wallRegionDepth_}, {hi, hi, thickness}});
-        }
+    const bool shared = ix1 - ix0 <= 1 && iy1 - iy0 <= 1 && c[0] - radius >= 0.0 && c[0] + radius <= bed.width
+                        && c[1] - radius >= 0.0 && c[1] + radius <= bed.height;
+    if (shared) {
+        const double cutX[2] = {ix1 > ix0 ? ix1 * grid_.dx : inf, inf};
+        const double cutY[2] = {iy1 > iy0 ? iy1 * grid_.dy : inf, inf};
+        const int nxCut = ix1 > ix0 ? 2 : 1;   // corner values needed per axis
+        const int nyCut = iy1 > iy0 ? 2 : 1;
+        const int xFirst = 2 - nxCut, yFirst = 2 - nyCut;   // skip the cut entry when there is none
+        // unit-ball coordinates of the cut planes (>= 1: no constraint)
+        const double u[2] = {nxCut == 2 ? (cutX[0] - c[0]) / radius : 1.0, 1.0};
+        const double v[2] = {nyCut == 2 ? (cutY[0] - c[1]) / radius : 1.0, 1.0};
+        const double r3 = radius * radius * radius;
+        auto addRegion = [&](std::vector<double>& target, double z0, double z1) {
+            const double w1 = (z1 - c[2]) / radius;
+            const double w0 = (z0 - c[2]) / radius;
+            double cum[2][2] = {{0.0, 0.0}, {0.0, 0.0}};   // cum[i][j]: x <= cutX[i], y <= cutY[j]
+            for (int i = xFirst; i < 2; ++i) {
+                for (int j = yFirst; j < 2; ++j) {
+                    cum[i][j] = r3 * (unitOrthant(u[i], v[j], w1) - unitOrthant(u[i], v[j], w0));
+                }
+            }
+            if (nxCut == 2 && nyCut == 2) {
+                target[grid_.column(ix0, iy0)] += cum[0][0];
+                target[grid_.column(ix1, iy0)] += cum[1][0] - cum[0][0];
+                target[grid_.column(ix0, iy1)] += cum[0][1] - cum[0][0];
+                target[grid_.column(ix1, iy1)] += cum[1][1] - cum[1][0] - cum[0][1] + cum[0][0];
+            } else if (nxCut == 2) {
+                target[grid_.column(ix0, iy0)] += cum[0][1];
+                target[grid_.column(ix1, iy0)] += cum[1][1] - cum[0][1];
+            } else if (nyCut == 2) {
+                target[grid_.column(ix0, iy0)] += cum[1][0];
+                target[grid_.column(ix0, iy1)] += cum[1][1] - cum[1][0];
+            } else {
+                target[grid_.column(ix0, iy0)] += cum[1][1];
+            }
+        };
+        addRegion(columnVolume_, 0.0, thickness);
+        if (front) addRegion(frontVolume_, 0.0, wallRegionDepth_);
+        if (rear) addRegion(rearVolume_, thickness - wallRegionDepth_, thickness);
         return;
     }
     for (int iy = iy0; iy <= iy1; ++iy) {

@@ -62,6 +62,17 @@ double wedgePrimitive(double b, double z) {
     return 0.25 * pi * cubicP(z) - 0.5 * tb.G - 0.5 * b * tb.H;
 }
 
+// wedgePrimitive(b, z) at the top z = k = sqrt(1 - b^2), where s = 0 and the arctangents are
+// pi/2 (b > 0) or 0 (b = 0): no transcendental function needed.
+double wedgePrimitiveTop(double b) {
+    const double k2 = 1.0 - b * b;
+    const double k = std::sqrt(k2);
+    const double halfPi = 0.5 * pi;
+    const double G = b > 0.0 ? cubicP(k) * halfPi - (b / 3.0) * (0.5 * k2 - 2.0) * halfPi - (2.0 / 3.0) * halfPi : 0.0;
+    const double H = 0.5 * k2 * halfPi;
+    return 0.25 * pi * cubicP(k) - 0.5 * G - 0.5 * b * H;
+}
+
 double cornerPositive(double a, double b, double c) {
     const double r2 = a * a + b * b;
     if (r2 + c * c >= 1.0) {
@@ -75,8 +86,7 @@ double wedgePositive(double b, double c) {
     if (b * b + c * c >= 1.0) {
         return 0.0;
     }
-    const double zm = std::sqrt(1.0 - b * b);
-    return std::max(0.0, 2.0 * (wedgePrimitive(b, zm) - wedgePrimitive(b, c)));
+    return std::max(0.0, 2.0 * (wedgePrimitiveTop(b) - wedgePrimitive(b, c)));
 }
 
 // One axis of a box in unit-ball coordinates: up to two inclusion-exclusion terms.
