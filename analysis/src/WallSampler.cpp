@@ -91,13 +91,20 @@ void WallSampler::addVolume(const double* c, double radius) {
         const double u[2] = {nxCut == 2 ? (cutX[0] - c[0]) / radius : 1.0, 1.0};
         const double v[2] = {nyCut == 2 ? (cutY[0] - c[1]) / radius : 1.0, 1.0};
         const double r3 = radius * radius * radius;
+        // the z-free values, shared by every region that holds the sphere's whole z extent
+        double free[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+        for (int i = xFirst; i < 2; ++i) {
+            for (int j = yFirst; j < 2; ++j) free[i][j] = r3 * unitOrthant(u[i], v[j], 1.0);
+        }
         auto addRegion = [&](std::vector<double>& target, double z0, double z1) {
             const double w1 = (z1 - c[2]) / radius;
             const double w0 = (z0 - c[2]) / radius;
             double cum[2][2] = {{0.0, 0.0}, {0.0, 0.0}};   // cum[i][j]: x <= cutX[i], y <= cutY[j]
+            const bool wholeZ = w1 >= 1.0 && w0 <= -1.0;
             for (int i = xFirst; i < 2; ++i) {
                 for (int j = yFirst; j < 2; ++j) {
-                    cum[i][j] = r3 * (unitOrthant(u[i], v[j], w1) - unitOrthant(u[i], v[j], w0));
+                    cum[i][j] = wholeZ ? free[i][j]
+                                       : r3 * (unitOrthant(u[i], v[j], w1) - unitOrthant(u[i], v[j], w0));
                 }
             }
             if (nxCut == 2 && nyCut == 2) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace {
@@ -156,6 +157,46 @@ TEST(WallSampler, minimumParticleCountAppliesToEitherWallSlab) {
     o.minParticlesPerSlab = 1;   // the default keeps it
     WallSampler lenient(g, o);
     EXPECT_EQ(lenient.sampleFrame(steppedBed(g, 7).view()).size(), 18u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(WallSampler, solidsFractionsEqualBruteForceBoxVolumes) {
+    // The sampler shares cut-corner values between the cells a sphere overlaps; every cell's
+    // volume must equal the direct sphere-box volume of that cell, and the column volumes must
+    // add up to the particle volume (1e-12 relative: closed forms and summation round-off).
+    const SlabGrid g = grid();
+    FrameBuilder f;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> ux(0.0, bed.width), uy(0.0, bed.height), uz(0.57e-3, bed.thickness - 0.57e-3);
+    for (int i = 0; i < 3000; ++i) f.add(ux(rng), uy(rng), uz(rng), 0.0);
+    WallSampler sampler(g, CalibrationOptions{});
+    sampler.sampleFrame(f.view());
+    const double r = 0.5 * d;
+    double total = 0.0, inside = 0.0;
+    for (int iy = 0; iy < g.ny; ++iy) {
+        for (int ix = 0; ix < g.nx; ++ix) {
+            double column = 0.0, front = 0.0, rear = 0.0;
+            for (std::size_t p = 0; p < f.dia.size(); ++p) {
+                const ligfoam::coupling::Point3 c{f.x[3 * p], f.x[3 * p + 1], f.x[3 * p + 2]};
+                const double x0 = ix * g.dx, x1 = (ix + 1) * g.dx, y0 = iy * g.dy, y1 = (iy + 1) * g.dy;
+                using ligfoam::coupling::AxisAlignedBox;
+                column += ligfoam::coupling::sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, bed.thickness}});
+                front += ligfoam::coupling::sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, 2 * g.dz}});
+                rear += ligfoam::coupling::sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 4 * g.dz}, {x1, y1, bed.thickness}});
+            }
+            const double vp = pi * d * d * d / 6.0;
+            const double vc = g.dx * g.dy;
+            EXPECT_NEAR(sampler.columnSolidsFraction(ix, iy) * vc * bed.thickness, column, 1e-12 * vp) << ix << " " << iy;
+            EXPECT_NEAR(sampler.wallSolidsFraction(Wall::front, ix, iy) * vc * 2 * g.dz, front, 1e-12 * vp);
+            EXPECT_NEAR(sampler.wallSolidsFraction(Wall::rear, ix, iy) * vc * 2 * g.dz, rear, 1e-12 * vp);
+            total += sampler.columnSolidsFraction(ix, iy) * vc * bed.thickness;
+            inside += column;
+        }
+    }
+    EXPECT_NEAR(total / inside, 1.0, 1e-12);   // volume beyond the side walls is in no cell, for both
 }
 
 }  // namespace
