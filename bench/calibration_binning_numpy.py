@@ -160,7 +160,7 @@ def main():
         nx, ny = int(round(W / (0.01 / 3))), int(round(H / (0.01 / 3)))
         offsets, counts = f["frames/offset"][:], f["frames/count"][:]
         state = {k: np.zeros(12) for k in ("n", "x", "y", "xx", "xy", "yy")}
-        t0 = time.perf_counter()
+        t0 = time.process_time()   # CPU time, as the C++ side
         total = 0
         for o, n in zip(offsets, counts):
             pos = f["particles/position"][o:o + n]
@@ -168,7 +168,7 @@ def main():
             dia = f["particles/diameter"][o:o + n]
             frame_binning(pos, vel, dia, W, H, Z, nx, ny, state)
             total += n
-        elapsed = time.perf_counter() - t0
+        elapsed = time.process_time() - t0
     print(f"points per bin {state['n'].astype(int).tolist()}")
     print(f"particle_frames_per_s {total / elapsed:.6g}")
 

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -46,9 +46,17 @@ testing::SnapshotFrame benchFrame(const BedSize& bed, int f) {
     return frame;
 }
 
-double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-}
+// Rates use the process's CPU time, not wall time: the machine is shared, and CPU time is what
+// "one core" means. (Page-cache copies done by the kernel on our behalf count as system time.)
+struct CpuClock {
+    using time_point = double;
+    static double now() {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    }
+};
+double seconds(double a, double b) { return b - a; }
 
 }  // namespace
 
@@ -74,26 +82,26 @@ int main(int argc, char** argv) {
     const double particleFrames = static_cast<double>(bedParticles) * frames;
 
     // read only
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = CpuClock::now();
     for (int f = 0; f < frames; ++f) reader.readFrame(static_cast<std::size_t>(f), buffer);
-    auto t1 = std::chrono::steady_clock::now();
+    auto t1 = CpuClock::now();
     const double readRate = particleFrames / seconds(t0, t1);
 
     // binning only (one frame in memory, repeated)
     CalibrationAccumulator binOnly(grid, options);
-    t0 = std::chrono::steady_clock::now();
+    t0 = CpuClock::now();
     for (int f = 0; f < frames; ++f) binOnly.addFrame(buffer.view());
-    t1 = std::chrono::steady_clock::now();
+    t1 = CpuClock::now();
     const double binRate = particleFrames / seconds(t0, t1);
 
     // read + bin, the command's loop
     CalibrationAccumulator accumulator(grid, options);
-    t0 = std::chrono::steady_clock::now();
+    t0 = CpuClock::now();
     for (int f = 0; f < frames; ++f) {
         reader.readFrame(static_cast<std::size_t>(f), buffer);
         accumulator.addFrame(buffer.view());
     }
-    t1 = std::chrono::steady_clock::now();
+    t1 = CpuClock::now();
     const double totalRate = particleFrames / seconds(t0, t1);
     std::string cppCounts = "points per bin [";
     for (const BinSummary& b : accumulator.finish().bins) cppCounts += fmt::format("{}{}", b.lower > 0.06 ? ", " : "", b.points);
@@ -111,7 +119,7 @@ int main(int argc, char** argv) {
         }
         pclose(pipe);
     }
-    fmt::print("calibration throughput, {} frames x {} particles, one core, file in page cache\n", frames, bedParticles);
+    fmt::print("calibration throughput, {} frames x {} particles, one core (process CPU time), file in page cache\n", frames, bedParticles);
     fmt::print("  {:<34} {:>14}\n", "", "particle-frames/s");
     fmt::print("  {:<34} {:>14.4g}\n", "C++ HDF5 read only", readRate);
     fmt::print("  {:<34} {:>14.4g}\n", "C++ binning only (in memory)", binRate);

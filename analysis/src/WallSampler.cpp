@@ -13,8 +13,8 @@ namespace {
 // Cell of a coordinate, clamped to [0, n - 1]. Truncation instead of std::floor (a libm call on
 // baseline x86-64) gives the same cell after the clamp: it differs only for negative quotients,
 // which clamp to 0 either way. Quotients are bounded first so the cast is always defined.
-int cellIndex(double coordinate, double size, int n) {
-    const double q = std::clamp(coordinate / size, 0.0, static_cast<double>(n - 1));
+int cellIndex(double coordinate, double inverseSize, int n) {
+    const double q = std::clamp(coordinate * inverseSize, 0.0, static_cast<double>(n - 1));
     return static_cast<int>(q);
 }
 
@@ -39,6 +39,9 @@ double unitOrthant(double u, double v, double w) {
 WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options)
     : grid_(grid),
       options_(options),
+      inverseDx_(1.0 / grid.dx),
+      inverseDy_(1.0 / grid.dy),
+      inverseDz_(1.0 / grid.dz),
       wallRegionDepth_(options.alphaRegion == WallAlphaRegion::twoWallSlabs ? 2.0 * grid.dz : grid.dz),
       count_(grid.columnCells() * grid.slabs),
       sumVy_(grid.columnCells() * grid.slabs),
@@ -72,10 +75,10 @@ void WallSampler::addVolume(const double* c, double radius) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const BedSize& bed = grid_.bed;
     const double thickness = bed.thickness;
-    const int ix0 = cellIndex(c[0] - radius, grid_.dx, grid_.nx);
-    const int ix1 = cellIndex(c[0] + radius, grid_.dx, grid_.nx);
-    const int iy0 = cellIndex(c[1] - radius, grid_.dy, grid_.ny);
-    const int iy1 = cellIndex(c[1] + radius, grid_.dy, grid_.ny);
+    const int ix0 = cellIndex(c[0] - radius, inverseDx_, grid_.nx);
+    const int ix1 = cellIndex(c[0] + radius, inverseDx_, grid_.nx);
+    const int iy0 = cellIndex(c[1] - radius, inverseDy_, grid_.ny);
+    const int iy1 = cellIndex(c[1] + radius, inverseDy_, grid_.ny);
     const bool front = c[2] - radius < wallRegionDepth_;
     const bool rear = c[2] + radius > thickness - wallRegionDepth_;
     const coupling::Point3 centre{c[0], c[1], c[2]};
@@ -88,8 +91,9 @@ void WallSampler::addVolume(const double* c, double radius) {
         const int nyCut = iy1 > iy0 ? 2 : 1;
         const int xFirst = 2 - nxCut, yFirst = 2 - nyCut;   // skip the cut entry when there is none
         // unit-ball coordinates of the cut planes (>= 1: no constraint)
-        const double u[2] = {nxCut == 2 ? (cutX[0] - c[0]) / radius : 1.0, 1.0};
-        const double v[2] = {nyCut == 2 ? (cutY[0] - c[1]) / radius : 1.0, 1.0};
+        const double inverseRadius = 1.0 / radius;
+        const double u[2] = {nxCut == 2 ? (cutX[0] - c[0]) * inverseRadius : 1.0, 1.0};
+        const double v[2] = {nyCut == 2 ? (cutY[0] - c[1]) * inverseRadius : 1.0, 1.0};
         const double r3 = radius * radius * radius;
         // the z-free values, shared by every region that holds the sphere's whole z extent
         double free[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
@@ -97,8 +101,8 @@ void WallSampler::addVolume(const double* c, double radius) {
             for (int j = yFirst; j < 2; ++j) free[i][j] = r3 * unitOrthant(u[i], v[j], 1.0);
         }
         auto addRegion = [&](std::vector<double>& target, double z0, double z1) {
-            const double w1 = (z1 - c[2]) / radius;
-            const double w0 = (z0 - c[2]) / radius;
+            const double w1 = (z1 - c[2]) * inverseRadius;
+            const double w0 = (z0 - c[2]) * inverseRadius;
             double cum[2][2] = {{0.0, 0.0}, {0.0, 0.0}};   // cum[i][j]: x <= cutX[i], y <= cutY[j]
             const bool wholeZ = w1 >= 1.0 && w0 <= -1.0;
             for (int i = xFirst; i < 2; ++i) {
@@ -150,9 +154,9 @@ void WallSampler::binParticle(const double* x, const double* v, double diameter)
     if (x[0] < 0.0 || x[0] > bed.width || x[1] < 0.0 || x[1] > bed.height || x[2] < 0.0 || x[2] > bed.thickness) {
         ++exclusions_.particlesOutside;
     }
-    const int ix = cellIndex(x[0], grid_.dx, grid_.nx);
-    const int iy = cellIndex(x[1], grid_.dy, grid_.ny);
-    const int slab = cellIndex(x[2], grid_.dz, grid_.slabs);
+    const int ix = cellIndex(x[0], inverseDx_, grid_.nx);
+    const int iy = cellIndex(x[1], inverseDy_, grid_.ny);
+    const int slab = cellIndex(x[2], inverseDz_, grid_.slabs);
     const std::size_t cell = grid_.slabCell(ix, iy, slab);
     ++count_[cell];
     sumVy_[cell] += v[1];

@@ -71,6 +71,7 @@ private:
 
     SlabGrid grid_;
     CalibrationOptions options_;
+    double inverseDx_, inverseDy_, inverseDz_;   // [1/m]
     double wallRegionDepth_;   // 2 Delta or Delta
     std::vector<int> count_;
     std::vector<double> sumVy_;
