@@ -1,6 +1,9 @@
 #include "analysis/WallSampler.hpp"
 
+#include "analysis/CalibrationError.hpp"
 #include "coupling/SphereBoxVolume.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -220,7 +223,16 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
     std::fill(rearVolume_.begin(), rearVolume_.end(), 0.0);
     std::fill(columnVolume_.begin(), columnVolume_.end(), 0.0);
     for (std::size_t i = 0; i < frame.count; ++i) {
-        binParticle(frame.position + 3 * i, frame.velocity + 3 * i, frame.diameter[i]);
+        const double* x = frame.position + 3 * i;
+        const double dp = frame.diameter[i];
+        // one predictable branch per particle; NaN fails every comparison
+        if (!(dp > 0.0 && dp < grid_.dx && std::abs(x[0]) < 1e3 && std::abs(x[1]) < 1e3 && std::abs(x[2]) < 1e3)) {
+            throw CalibrationError(fmt::format(
+                "particle row {} of the frame: diameter {} m and position ({}, {}, {}) m; allowed: "
+                "0 < diameter < cell size {} m and finite positions",
+                i, dp, x[0], x[1], x[2], grid_.dx));
+        }
+        binParticle(x, frame.velocity + 3 * i, dp);
     }
     collectSamples();
     return samples_;

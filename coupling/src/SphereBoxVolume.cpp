@@ -1,6 +1,7 @@
 #include "coupling/SphereBoxVolume.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 // Derivation of the closed forms (unit ball, a, b, c >= 0, a^2 + b^2 + c^2 < 1).
@@ -157,6 +158,7 @@ double cornerVolume(double a, double b, double c) {
 double sphereVolume(double radius) { return unitBallVolume * radius * radius * radius; }
 
 double sphereOrthantVolume(const Point3& centre, double radius, const Point3& corner) {
+    assert(radius > 0.0 && "sphere radius must be positive");
     double u[3];
     bool open[3];
     for (int i = 0; i < 3; ++i) {
@@ -170,6 +172,7 @@ double sphereOrthantVolume(const Point3& centre, double radius, const Point3& co
 }
 
 double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox& box) {
+    assert(radius > 0.0 && "sphere radius must be positive");
     AxisTerms axes[3];
     double farthest2 = 0.0;   // squared distance of the farthest box corner from the centre
     for (int i = 0; i < 3; ++i) {

@@ -52,6 +52,8 @@ public:
     WallSampler(const SlabGrid& grid, const CalibrationOptions& options);
 
     // Bins one frame and returns the accepted wall-face samples (valid until the next call).
+    // Throws CalibrationError for a particle with a non-positive diameter, a diameter not
+    // smaller than the cell, or a non-finite position (the row is named).
     const std::vector<WallSample>& sampleFrame(const ParticleFrameView& frame);
 
     const ExclusionCounts& exclusions() const { return exclusions_; }   // summed over frames

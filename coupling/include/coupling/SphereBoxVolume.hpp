@@ -29,6 +29,7 @@ struct AxisAlignedBox {
     Point3 upper;
 };
 
+// radius > 0 everywhere (asserted).
 // 4/3 pi R^3 [m^3].
 double sphereVolume(double radius);
 

@@ -1,12 +1,15 @@
 // Binning, alpha_s, the rear-wall sign convention and the exclusion rules of WallSampler.
 #include "analysis/WallSampler.hpp"
 
+#include "analysis/CalibrationError.hpp"
+
 #include "coupling/SphereBoxVolume.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -197,6 +200,33 @@ TEST(WallSampler, solidsFractionsEqualBruteForceBoxVolumes) {
         }
     }
     EXPECT_NEAR(total / inside, 1.0, 1e-12);   // volume beyond the side walls is in no cell, for both
+}
+
+}  // namespace
+
+namespace {
+
+TEST(WallSampler, rejectsImpossibleParticles) {
+    const SlabGrid g = grid();
+    WallSampler sampler(g, CalibrationOptions{});
+    FrameBuilder f;
+    f.add(0.01, 0.01, 0.005, 0.0);
+    f.add(0.02, 0.02, 0.005, 0.0);
+    f.dia[1] = 0.0;
+    try {
+        sampler.sampleFrame(f.view());
+        FAIL() << "no error";
+    } catch (const CalibrationError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("particle row 1 of the frame: diameter 0 m and position (0.02, 0.02, "
+                                              "0.005) m; allowed: 0 < diameter < cell size 0.00333",
+                                              0),
+                  0u)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(" m and finite positions"), std::string::npos) << e.what();
+    }
+    f.dia[1] = d;
+    f.x[3] = std::nan("");
+    EXPECT_THROW(sampler.sampleFrame(f.view()), CalibrationError);
 }
 
 }  // namespace
