@@ -16,7 +16,13 @@ add_library(ligfoam_analysis
   src/SnapshotReader.cpp
   src/CalibrateSnapshots.cpp
   src/CalibrationOutput.cpp
-  src/Sha256.cpp)
+  src/Sha256.cpp
+  # DEM/TFM comparison (figures 4-6)
+  src/PlaneFields.cpp
+  src/BedMetrics.cpp
+  src/FieldSnapshotReader.cpp
+  src/CompareAnalysis.cpp
+  src/CompareOutput.cpp)
 add_library(ligfoam::analysis ALIAS ligfoam_analysis)
 target_include_directories(ligfoam_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_analysis
@@ -41,3 +47,11 @@ target_link_libraries(ligfoam_bench_calibration PRIVATE ligfoam::analysis ligfoa
 target_compile_definitions(ligfoam_bench_calibration PRIVATE
   LIGFOAM_PYTHON="${Python3_EXECUTABLE}"
   LIGFOAM_NUMPY_BENCH="${PROJECT_SOURCE_DIR}/bench/calibration_binning_numpy.py")
+
+# ligfoam-compare: DEM and TFM metrics of PHYSICS.md §5, figures 4-6 (scripts/plot_compare.py).
+add_executable(ligfoam-compare apps/ligfoamCompare.cpp)
+target_compile_definitions(ligfoam-compare PRIVATE
+  LIGFOAM_CODE_VERSION="${PROJECT_VERSION}+${_ligfoam_git}"
+  LIGFOAM_PYTHON="${Python3_EXECUTABLE}"
+  LIGFOAM_PLOT_COMPARE="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_compare.py")
+target_link_libraries(ligfoam-compare PRIVATE ligfoam::analysis CLI11::CLI11 fmt::fmt ligfoam::warnings)

@@ -12,3 +12,8 @@ target_link_libraries(ligfoamMeshInfo PRIVATE ligfoam::warnings)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tfm/CMakeLists.txt")
   add_subdirectory(tfm)
 endif()
+
+# HDF5 field snapshots of TFM runs (the ligfoamFieldSnapshots function object).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tfm-sampling/CMakeLists.txt")
+  add_subdirectory(tfm-sampling)
+endif()

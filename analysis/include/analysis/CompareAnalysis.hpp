@@ -1,0 +1,89 @@
+#pragma once
+// The DEM/TFM comparison of PHYSICS.md §5 for one source at a time, and the differences of
+// each TFM source from the DEM. analyseFrames() is the maths on a stream of plane frames;
+// analyseDem() and analyseTfm() feed it from the two readers.
+#include "analysis/BedMetrics.hpp"
+#include "analysis/PlaneFields.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace ligfoam::analysis {
+
+class SnapshotReader;
+class FieldSnapshotReader;
+
+// Frames with start <= t <= end [s].
+struct TimeWindow {
+    double start = -std::numeric_limits<double>::infinity();
+    double end = std::numeric_limits<double>::infinity();
+    bool contains(double t) const { return t >= start && t <= end; }
+};
+
+struct CompareOptions {
+    double nominalCellSize = 0.01 / 3.0;   // DEM binning: n = round(L / size) [m] (45 x 60 on the bed)
+    TimeWindow fieldWindow;            // alpha_s map, velocity, hold-up (paper: 55 s)
+    TimeWindow bubbleWindow;           // bubbles (paper: 25 s)
+    double profileHeight = 0.055;      // [m] Figure 5b
+    double signDeadBand = 0.005;       // [m/s] |V_y| below this does not change sign
+    double surfaceHoldUp = 0.1;        // bed surface: hold-up falls below this
+    BubbleOptions bubbles;
+    TrackOptions tracking;
+    double maxFrameGap = 0.03;         // [s]: frames further apart are not tracked (50 Hz: 0.02)
+    double heightBinWidth = 0.01;      // [m] Figure 6a
+    double diameterBinWidth = 0.005;   // [m] Figure 6b
+    double diameterBinMax = 0.08;      // [m]
+    double gravity = 9.81;             // [m/s^2] for the 0.711 sqrt(g D) anchor
+
+    // Throws CompareError naming the option for a value outside its range.
+    void validate() const;
+    nlohmann::json toJson() const;
+};
+
+struct SourceMetrics {
+    std::string label;      // "DEM", "TFM new BC", "TFM JJ"
+    std::string path;
+    std::string caseJson = "{}";
+    PlaneGrid grid;
+    // windows as used
+    std::size_t fieldFrames = 0, bubbleFrames = 0;
+    double fieldFirst = 0.0, fieldLast = 0.0, bubbleFirst = 0.0, bubbleLast = 0.0;
+    // Figure 4
+    std::vector<double> meanSolidsFraction, meanVelocityX, meanVelocityY;
+    // Figure 5a
+    std::vector<double> holdUp;        // per row
+    double surfaceHeight = 0.0;        // [m]
+    double solidsHeight = 0.0;         // integral of the hold-up over y [m] (0.036 m for the bed)
+    // Figure 5b
+    int profileRow = 0;
+    double profileHeight = 0.0;        // row centre [m]
+    std::vector<double> profileVelocityY;
+    int convectionCells = 0;
+    // Figure 6
+    long bubbleCount = 0;
+    double meanDiameter = 0.0, stdDiameter = 0.0;
+    BinStatistics diameterByHeight;
+    long trackCount = 0;
+    double meanRiseVelocity = 0.0;
+    double riseCoefficient = 0.0;      // k of v = k sqrt(g D)
+    BinStatistics riseVelocityByDiameter;
+};
+
+using FrameLoader = std::function<void(std::size_t, PlaneFrame&)>;
+
+// frameTimes[i] is frame i's time; load(i, frame) fills it. Frames outside both windows are
+// never loaded. Throws CompareError if a window holds no frame.
+SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& frameTimes, const FrameLoader& load,
+                            const CompareOptions& options);
+
+SourceMetrics analyseDem(const SnapshotReader& reader, const CompareOptions& options);
+SourceMetrics analyseTfm(const FieldSnapshotReader& reader, const CompareOptions& options);
+
+// A TFM source against the DEM (same grid required; otherwise "comparable": false).
+nlohmann::json differenceFromReference(const SourceMetrics& reference, const SourceMetrics& source);
+
+}  // namespace ligfoam::analysis

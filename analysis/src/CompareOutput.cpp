@@ -1,0 +1,237 @@
+#include "analysis/CompareOutput.hpp"
+
+#include "analysis/CompareError.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ligfoam::analysis {
+
+namespace {
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json numbers(const std::vector<double>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (double x : v) a.push_back(number(x));
+    return a;
+}
+
+nlohmann::json binsJson(const BinStatistics& s) {
+    return {{"edges", numbers(s.edges)}, {"mean", numbers(s.mean)}, {"std", numbers(s.stdDev)}, {"count", s.count}};
+}
+
+std::ofstream openCsv(const std::string& directory, const std::string& name) {
+    const std::string path = (std::filesystem::path(directory) / name).string();
+    std::ofstream out(path);
+    if (!out) throw CompareError(fmt::format("cannot write '{}'", path));
+    out.precision(10);
+    return out;
+}
+
+std::string csvNumber(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string(); }
+
+std::string text(const nlohmann::json& j) { return j.is_string() ? j.get_ref<const std::string&>() : std::string(); }
+
+double value(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+std::string fmtNum(const nlohmann::json& j, const char* spec, double scale = 1.0) {
+    const double v = value(j);
+    return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v * scale) : std::string("n/a");
+}
+
+}  // namespace
+
+std::string slug(const std::string& label) {
+    std::string s;
+    for (char c : label) s += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
+    return s;
+}
+
+nlohmann::json sourceJson(const SourceMetrics& m) {
+    nlohmann::json caseJson = nlohmann::json::parse(m.caseJson, nullptr, false);
+    if (caseJson.is_discarded()) caseJson = m.caseJson;
+    return {{"label", m.label},
+            {"path", m.path},
+            {"case", caseJson},
+            {"grid", {{"nx", m.grid.nx}, {"ny", m.grid.ny}, {"dx_m", m.grid.dx}, {"dy_m", m.grid.dy}}},
+            {"field_window_used", {{"frames", m.fieldFrames}, {"first_s", m.fieldFirst}, {"last_s", m.fieldLast}}},
+            {"bubble_window_used", {{"frames", m.bubbleFrames}, {"first_s", m.bubbleFirst}, {"last_s", m.bubbleLast}}},
+            {"map", {{"alpha_s", numbers(m.meanSolidsFraction)},
+                     {"velocity_x_m_per_s", numbers(m.meanVelocityX)},
+                     {"velocity_y_m_per_s", numbers(m.meanVelocityY)},
+                     {"layout", "row-major, index iy * nx + ix"}}},
+            {"holdup", {{"alpha_s", numbers(m.holdUp)},
+                        {"surface_height_m", number(m.surfaceHeight)},
+                        {"solids_height_m", number(m.solidsHeight)}}},
+            {"velocity_profile", {{"row", m.profileRow},
+                                  {"height_m", m.profileHeight},
+                                  {"velocity_y_m_per_s", numbers(m.profileVelocityY)},
+                                  {"convection_cells", m.convectionCells}}},
+            {"bubbles", {{"count", m.bubbleCount},
+                         {"mean_diameter_m", number(m.meanDiameter)},
+                         {"std_diameter_m", number(m.stdDiameter)},
+                         {"diameter_by_height", binsJson(m.diameterByHeight)},
+                         {"tracks", m.trackCount},
+                         {"mean_rise_velocity_m_per_s", number(m.meanRiseVelocity)},
+                         {"rise_coefficient", number(m.riseCoefficient)},
+                         {"rise_velocity_by_diameter", binsJson(m.riseVelocityByDiameter)}}}};
+}
+
+nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const CompareOptions& options,
+                           const CompareProvenance& provenance) {
+    nlohmann::json j;
+    j["tool"] = "ligfoam-compare";
+    j["code_version"] = provenance.codeVersion;
+    j["command_line"] = provenance.commandLine;
+    j["options"] = options.toJson();
+    j["sources"] = nlohmann::json::array();
+    for (const SourceMetrics& m : sources) j["sources"].push_back(sourceJson(m));
+    j["differences"] = nlohmann::json::array();
+    if (!sources.empty() && sources.front().label == "DEM") {
+        for (std::size_t i = 1; i < sources.size(); ++i) {
+            j["differences"].push_back(differenceFromReference(sources.front(), sources[i]));
+        }
+    }
+    return j;
+}
+
+void writeCompareCsv(const std::vector<SourceMetrics>& sources, const std::string& directory) {
+    if (sources.empty()) return;
+    {
+        auto out = openCsv(directory, "holdup.csv");
+        out << "source,y_m,alpha_s\n";
+        for (const SourceMetrics& m : sources) {
+            for (int iy = 0; iy < m.grid.ny; ++iy) {
+                out << m.label << ',' << csvNumber(m.grid.centreY(iy)) << ',' << csvNumber(m.holdUp[iy]) << '\n';
+            }
+        }
+    }
+    {
+        auto out = openCsv(directory, "velocity_profile.csv");
+        out << "source,height_m,x_m,velocity_y_m_per_s\n";
+        for (const SourceMetrics& m : sources) {
+            for (int ix = 0; ix < m.grid.nx; ++ix) {
+                out << m.label << ',' << csvNumber(m.profileHeight) << ',' << csvNumber(m.grid.centreX(ix)) << ','
+                    << csvNumber(m.profileVelocityY[ix]) << '\n';
+            }
+        }
+    }
+    for (const SourceMetrics& m : sources) {
+        auto out = openCsv(directory, "map_" + slug(m.label) + ".csv");
+        out << "ix,iy,x_m,y_m,alpha_s,velocity_x_m_per_s,velocity_y_m_per_s\n";
+        for (int iy = 0; iy < m.grid.ny; ++iy) {
+            for (int ix = 0; ix < m.grid.nx; ++ix) {
+                const std::size_t c = m.grid.cell(ix, iy);
+                out << ix << ',' << iy << ',' << csvNumber(m.grid.centreX(ix)) << ',' << csvNumber(m.grid.centreY(iy))
+                    << ',' << csvNumber(m.meanSolidsFraction[c]) << ',' << csvNumber(m.meanVelocityX[c]) << ','
+                    << csvNumber(m.meanVelocityY[c]) << '\n';
+            }
+        }
+    }
+    auto writeBins = [&](const char* name, const char* key, auto get) {
+        auto out = openCsv(directory, name);
+        out << "source," << key << "_low_m," << key << "_high_m,mean,std,count\n";
+        for (const SourceMetrics& m : sources) {
+            const BinStatistics& s = get(m);
+            for (std::size_t b = 0; b + 1 < s.edges.size(); ++b) {
+                out << m.label << ',' << csvNumber(s.edges[b]) << ',' << csvNumber(s.edges[b + 1]) << ','
+                    << csvNumber(s.mean[b]) << ',' << csvNumber(s.stdDev[b]) << ',' << s.count[b] << '\n';
+            }
+        }
+    };
+    writeBins("bubble_diameter_height.csv", "height", [](const SourceMetrics& m) -> const BinStatistics& {
+        return m.diameterByHeight;
+    });
+    writeBins("bubble_velocity_diameter.csv", "diameter", [](const SourceMetrics& m) -> const BinStatistics& {
+        return m.riseVelocityByDiameter;
+    });
+}
+
+std::string compareReport(const nlohmann::json& r, const std::vector<std::string>& figures) {
+    std::ostringstream md;
+    md << "# DEM and TFM comparison (PHYSICS.md §5, the paper's figures 4-6)\n\n";
+    md << "Made by `" << text(r["command_line"]) << "` (ligfoam " << text(r["code_version"])
+       << "). Every number below is in `compare.json`; the CSVs hold the curves.\n\n";
+    md << "## Sources and windows\n\n| source | file | field frames (first–last s) | bubble frames (first–last s) |\n"
+          "|---|---|---|---|\n";
+    for (const auto& s : r["sources"]) {
+        md << "| " << text(s["label"]) << " | `" << text(s["path"]) << "` | "
+           << s["field_window_used"]["frames"] << " (" << fmtNum(s["field_window_used"]["first_s"], "{:.2f}") << "–"
+           << fmtNum(s["field_window_used"]["last_s"], "{:.2f}") << ") | " << s["bubble_window_used"]["frames"] << " ("
+           << fmtNum(s["bubble_window_used"]["first_s"], "{:.2f}") << "–"
+           << fmtNum(s["bubble_window_used"]["last_s"], "{:.2f}") << ") |\n";
+    }
+    const auto& o = r["options"];
+    md << "\nOptions: bubble threshold α_s < " << o["bubble_threshold"] << ", " << o["connectivity"]
+       << "-connected, at least " << o["min_bubble_cells"] << " cells; velocity profile at y = "
+       << fmtNum(o["profile_height_m"], "{:.4f}") << " m, sign dead band " << fmtNum(o["sign_dead_band_m_per_s"], "{:.3f}")
+       << " m/s; bed surface where the hold-up falls below " << o["surface_holdup"] << "; tracking: at most "
+       << o["max_bubble_speed_m_per_s"] << " m/s, area ratio ≤ " << o["max_area_ratio"] << ", frame gap ≤ "
+       << o["max_frame_gap_s"] << " s.\n\n";
+
+    md << "## Summary\n\n| metric | ";
+    for (const auto& s : r["sources"]) md << text(s["label"]) << " | ";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < r["sources"].size(); ++i) md << "---|";
+    md << "\n";
+    auto row = [&](const char* name, auto get) {
+        md << "| " << name << " | ";
+        for (const auto& s : r["sources"]) md << get(s) << " | ";
+        md << "\n";
+    };
+    row("convection cells at the profile height", [](const nlohmann::json& s) {
+        return std::to_string(s["velocity_profile"]["convection_cells"].get<int>());
+    });
+    row("bed surface height [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["surface_height_m"], "{:.2f}", 100.0); });
+    row("solids height ∫α_s dy [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["solids_height_m"], "{:.3f}", 100.0); });
+    row("bubbles counted", [](const nlohmann::json& s) { return std::to_string(s["bubbles"]["count"].get<long>()); });
+    row("mean D_b ± std [cm]", [](const nlohmann::json& s) {
+        return fmtNum(s["bubbles"]["mean_diameter_m"], "{:.2f}", 100.0) + " ± " +
+               fmtNum(s["bubbles"]["std_diameter_m"], "{:.2f}", 100.0);
+    });
+    row("tracked bubble pairs", [](const nlohmann::json& s) { return std::to_string(s["bubbles"]["tracks"].get<long>()); });
+    row("mean rise velocity [m/s]", [](const nlohmann::json& s) { return fmtNum(s["bubbles"]["mean_rise_velocity_m_per_s"], "{:.3f}"); });
+    row("k in v_b = k √(g D_b) (3-D isolated: 0.711)", [](const nlohmann::json& s) { return fmtNum(s["bubbles"]["rise_coefficient"], "{:.3f}"); });
+
+    if (!r["differences"].empty()) {
+        md << "\n## Differences from the DEM\n\n";
+        for (const auto& d : r["differences"]) {
+            md << "### " << text(d["source"]) << "\n\n";
+            md << "- convection cells: " << d["convection_cells"]["source"] << " (DEM " << d["convection_cells"]["reference"]
+               << ")\n";
+            md << "- bed surface: " << fmtNum(d["surface_height_m"]["difference"], "{:+.2f}", 100.0) << " cm from the DEM's\n";
+            md << "- mean bubble diameter: " << fmtNum(d["mean_bubble_diameter_m"]["difference"], "{:+.2f}", 100.0)
+               << " cm from the DEM's\n";
+            if (d["comparable"].get<bool>()) {
+                md << "- hold-up: mean |Δα_s| over the height " << fmtNum(d["holdup_mean_abs_difference"], "{:.4f}")
+                   << ", largest " << fmtNum(d["holdup_max_abs_difference"], "{:.4f}") << "\n";
+                md << "- vertical solids velocity at the profile height: RMS difference "
+                   << fmtNum(d["profile_velocity_rms_difference_m_per_s"], "{:.4f}") << " m/s\n";
+                if (!d["bubble_diameter_by_height"].empty()) {
+                    md << "\n| height [cm] | D_b [cm] | DEM D_b [cm] | difference [cm] |\n|---|---|---|---|\n";
+                    for (const auto& b : d["bubble_diameter_by_height"]) {
+                        md << "| " << fmtNum(b["height_low_m"], "{:.0f}", 100.0) << "–"
+                           << fmtNum(b["height_high_m"], "{:.0f}", 100.0) << " | " << fmtNum(b["source_m"], "{:.2f}", 100.0)
+                           << " | " << fmtNum(b["reference_m"], "{:.2f}", 100.0) << " | "
+                           << fmtNum(b["difference_m"], "{:+.2f}", 100.0) << " |\n";
+                    }
+                }
+            } else {
+                md << "- grids differ: no cell-by-cell differences\n";
+            }
+            md << "\n";
+        }
+    }
+    md << "\n## Figures\n\n";
+    if (figures.empty()) md << "No figures were made (--no-figures, or the plot script failed).\n";
+    for (const std::string& f : figures) md << "![" << f << "](" << f << ")\n\n";
+    return md.str();
+}
+
+}  // namespace ligfoam::analysis
