@@ -13,6 +13,11 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tfm/CMakeLists.txt")
   add_subdirectory(tfm)
 endif()
 
+# The coupled CFD-DEM gas solver (OpenFOAM + the coupling core + LIGGGHTS).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/solvers/CMakeLists.txt")
+  add_subdirectory(solvers)
+endif()
+
 # HDF5 field snapshots of TFM runs (the ligfoamFieldSnapshots function object).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tfm-sampling/CMakeLists.txt")
   add_subdirectory(tfm-sampling)

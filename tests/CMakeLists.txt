@@ -49,7 +49,7 @@ if(LIGFOAM_WITH_OPENFOAM)
 endif()
 
 # ---- per-area test folders, each with its own CMakeLists.txt --------------------------------
-foreach(area unit/analysis unit/geometry unit/dem unit/compare integration/tfm integration/tfm-sampling integration/dem validation)
+foreach(area unit/analysis unit/geometry unit/dem unit/compare integration/tfm integration/tfm-sampling integration/dem integration/solver validation)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,128 @@
+#pragma once
+// Every setting of a coupled CFD-DEM run that is not a DEM parameter (those are
+// dem::DemParameters), with its default in one place, and the table of its keys, ranges and
+// units that feeds the reader of constant/couplingProperties, its error messages and the docs
+// (docs/coupled-solver.md). Header-only, no OpenFOAM, no LIGGGHTS.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "coupling/ParticleCellExchange.hpp"
+#include "coupling/SphereBoxVolume.hpp"
+
+namespace ligfoam::coupling {
+
+// Where the particles of the run come from.
+enum class ParticleSource {
+    restart,  // a LIGGGHTS restart written by ligfoam-pack-bed (the beds)
+    list      // explicit positions, at rest (single-particle validation cases)
+};
+inline constexpr std::array<const char*, 2> particleSourceNames{"restart", "list"};
+
+struct CouplingSettings {
+    ParticleSource particleSource = ParticleSource::restart;
+    std::string restartFile;               // relative to the case directory (particleSource restart)
+    std::vector<Point3> particlePositions; // [m] (particleSource list)
+    bool frozenParticles = false;          // particles held fixed (v = 0): no DEM advance
+    double snapshotRate = 50.0;            // particle snapshots [Hz]; 0: none
+    std::string snapshotFile = "particles.h5";  // relative to the case directory
+    DragSettings drag;                     // gas density, viscosity, drag clip
+    // The gas equations see eps = max(1 - alpha_s, minVoidFraction): a cell can momentarily be
+    // over-packed by the spread of overlapping spheres. 1 - drag.maxSolidsFraction by default,
+    // so the drag law and the gas see the same bound.
+    double minVoidFraction = 0.3;
+};
+
+// A scalar key of couplingProperties: its range (inclusive unless open), unit and meaning.
+struct ScalarKey {
+    const char* name;
+    double lower, upper;
+    bool lowerOpen, upperOpen;
+    const char* unit;
+    const char* meaning;
+    double CouplingSettings::*member;            // either a member of CouplingSettings ...
+    double DragSettings::*dragMember;            // ... or of its DragSettings
+    double GasProperties::*gasMember;            // ... or of the gas properties
+};
+
+inline constexpr double unbounded = std::numeric_limits<double>::infinity();
+
+inline const std::vector<ScalarKey>& couplingScalarKeys() {
+    static const std::vector<ScalarKey> keys{
+        {"gasDensity", 0.0, unbounded, true, true, "kg/m^3", "rho_g", nullptr, nullptr,
+         &GasProperties::density},
+        {"gasDynamicViscosity", 0.0, unbounded, true, true, "Pa s", "mu_g", nullptr, nullptr,
+         &GasProperties::dynamicViscosity},
+        {"maxSolidsFraction", 0.0, 0.95, true, false, "-", "alpha_s seen by the drag law is clipped to it",
+         nullptr, &DragSettings::maxSolidsFraction, nullptr},
+        {"minVoidFraction", 0.05, 1.0, false, true, "-", "eps seen by the gas equations is bounded below by it",
+         &CouplingSettings::minVoidFraction, nullptr, nullptr},
+        {"snapshotRate", 0.0, 1e6, false, false, "Hz", "particle snapshots per simulated second (0: none)",
+         &CouplingSettings::snapshotRate, nullptr, nullptr},
+    };
+    return keys;
+}
+
+inline double& scalarKeyValue(const ScalarKey& key, CouplingSettings& s) {
+    if (key.member != nullptr) return s.*key.member;
+    if (key.dragMember != nullptr) return s.drag.*key.dragMember;
+    return s.drag.gas.*key.gasMember;
+}
+
+inline bool inRange(const ScalarKey& key, double v) {
+    if (!std::isfinite(v)) return false;
+    const bool aboveLower = key.lowerOpen ? v > key.lower : v >= key.lower;
+    const bool belowUpper = key.upperOpen ? v < key.upper : v <= key.upper;
+    return aboveLower && belowUpper;
+}
+
+// "(0, 0.95]", "[0.05, 1)", "(0, inf)"
+inline std::string rangeText(const ScalarKey& key) {
+    auto num = [](double v) {
+        if (std::isinf(v)) return std::string("inf");
+        std::string s = std::to_string(v);
+        s.erase(s.find_last_not_of('0') + 1);
+        if (!s.empty() && s.back() == '.') s.pop_back();
+        return s;
+    };
+    return std::string(key.lowerOpen ? "(" : "[") + num(key.lower) + ", " + num(key.upper) +
+           (key.upperOpen ? ")" : "]");
+}
+
+// Levenshtein distance, case-insensitive: for "did you mean" hints.
+inline std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                              std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// The known name closest to `given`, or "" if none is within a third of its length (at least 2).
+inline std::string closestName(const std::string& given, const std::vector<std::string>& known) {
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(2, given.size() / 3) + 1;
+    for (const std::string& k : known) {
+        const std::size_t d = editDistance(given, k);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = k;
+        }
+    }
+    return best;
+}
+
+}  // namespace ligfoam::coupling

@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+Application
+    ligfoamCoupledFoam
+
+Description
+    Unresolved CFD-DEM of a gas-fluidized bed: incompressible, volume-averaged
+    Navier-Stokes for the gas ("model A": both phases share the pressure
+    gradient), coupled in-process with LIGGGHTS (../shared/design/PHYSICS.md
+    section 2):
+
+        ddt(eps) + div(eps U) = 0
+        ddt(eps U) + div(eps U U) - div(eps nu grad U)
+            = -eps grad p_rgh - (K/rho_g) U + S/rho_g
+
+    p_rgh: kinematic pressure without its hydrostatic part [m^2/s^2], i.e.
+    p = rho_g (p_rgh + g & (x - x_top)) [Pa]; the particles get
+    -V_p grad p with grad p = rho_g (grad p_rgh + g) [Pa/m]. The drag
+    -(K u - S) [N/m^3] is implicit in U (fvm::Sp(K/rho_g)), explicit in the
+    particle velocities (S = sum w beta v / V). PIMPLE (nOuterCorrectors 1:
+    PISO) with the void fraction as the "density" of the continuity equation.
+
+    Settings: constant/couplingProperties (see couplingPropertiesReader.H).
+    Output: U, p_rgh, p [Pa], voidfraction, alpha.particles, Us, Ksl, phi
+    (superficial flux) as OpenFOAM fields; particle snapshots to HDF5 + XDMF.
+
+Usage
+    ligfoamCoupledFoam [-case dir]
+
+    Log lines per step (parsed by tests):
+        particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>
+        momentumBudget particles (..) gas (..) sumOfMagnitudes <N>
+            relativeResidual <r>
+        bedPressure inlet <Pa> outlet <Pa>     (patch-averaged p)
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "constrainHbyA.H"
+#include "constrainPressure.H"
+#include "harmonic.H"
+#include "IOmanip.H"
+
+#include <chrono>
+
+#include "particleCoupling.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Coupled CFD-DEM (LIGGGHTS in-process) gas solver, model A,"
+        " Beetstra drag"
+    );
+    argList::noFunctionObjects();
+
+    #include "setRootCase.H"
+    // LIGGGHTS needs MPI also in a serial run (OpenFOAM starts it only with
+    // -parallel); OpenFOAM then finalises it at exit.
+    UPstream::initNull();
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pimpleControl pimple(mesh);
+
+    #include "createFields.H"
+
+    const auto wallStart = std::chrono::steady_clock::now();
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        #include "updateParticleFields.H"
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        #include "advanceParticles.H"
+
+        runTime.write();
+        runTime.printExecutionTime(Info);
+    }
+
+    particles.printTimings
+    (
+        std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - wallStart
+        ).count()
+    );
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

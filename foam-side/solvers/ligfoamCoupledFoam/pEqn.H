@@ -1,0 +1,70 @@
+// Pressure equation: continuity with the void fraction as "density",
+//     ddt(eps) + div(phi) = 0,    phi = Dp ((H/eps)_f . Sf - snGrad(p_rgh) |Sf|),
+// from the cell relation  eps U = eps^2 rAU (H/eps - grad p_rgh),  H = UEqn.H().
+// Dp is the harmonic mean of the cells' eps^2 rAU and H/eps is interpolated
+// linearly: between two cells of different drag (the bed surface) this gives
+// the series resistance of the two half cells, so a 1D fixed bed has exactly
+// the pressure drop of its cells' drag (linear means of eps, rAU eps and
+// HbyA, as rhoPimpleFoam interpolates rho, were 9 % low on the fixed bed).
+volScalarField rAU(1.0/UEqn.A());
+volScalarField Dpc("Dpc", sqr(voidfraction)*rAU);
+volVectorField Hbyeps("Hbyeps", UEqn.H()/voidfraction);
+
+// On the boundary, Dp and H/eps are those of the boundary cell (the half cell
+// next to a boundary has its drag): fixedFluxPressure then gets the gradient
+// of that half cell's momentum balance, e.g. -Ksl U/eps at the distributor
+// below a packed bed (with HbyA = U there it would be 0: half the drag of the
+// bottom half cell missing from the inlet pressure and from the pressure
+// force on the particles of the bottom cell).
+forAll(mesh.boundary(), patchi)
+{
+    if (!mesh.boundary()[patchi].coupled())
+    {
+        Dpc.boundaryFieldRef()[patchi] =
+            Dpc.boundaryField()[patchi].patchInternalField();
+        Hbyeps.boundaryFieldRef()[patchi] =
+            Hbyeps.boundaryField()[patchi].patchInternalField();
+    }
+}
+surfaceScalarField Dp("Dp", harmonic(mesh).interpolate(Dpc));
+surfaceScalarField phiHbyA("phiHbyA", Dp*fvc::flux(Hbyeps));
+
+// fixedFluxPressure: the boundary gradient that gives the boundary flux
+constrainPressure(p_rgh, voidfraction, U, phiHbyA, Dp);
+
+while (pimple.correctNonOrthogonal())
+{
+    fvScalarMatrix pEqn
+    (
+        fvm::laplacian(Dp, p_rgh)
+     ==
+        fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+    );
+
+    pEqn.setReference(pRefCell, pRefValue);
+
+    pEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
+
+    if (pimple.finalNonOrthogonalIter())
+    {
+        phi = phiHbyA - pEqn.flux();
+    }
+}
+
+{
+    // Continuity error of the volume-averaged equation
+    const volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
+    const scalar sumLocalContErr =
+        runTime.deltaTValue()*mag(contErr)().weightedAverage(mesh.V()).value();
+    Info<< "time step continuity errors (eps): sum local = "
+        << sumLocalContErr << endl;
+}
+
+// The cell velocity from the fluxes, U = reconstruct(phi)/eps, rather than
+// HbyA - rAU eps grad(p_rgh): with drag, rAU eps changes by orders of
+// magnitude across the bed surface and the cell-averaged face gradients give
+// cell velocities that violate continuity there (in a 1D fixed bed U = U_s/eps
+// exactly; the momentum form was 35 % low in the top bed cell). The
+// particles' drag uses this U.
+U = fvc::reconstruct(phi)/voidfraction;
+U.correctBoundaryConditions();

@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::particleCoupling
+
+Description
+    The one place where the gas solver and the DEM meet: owns the in-process
+    LIGGGHTS session (dem::DemSession, on a duplicate of the solver's MPI
+    communicator), the coupling core's view of the mesh, the particle <-> cell
+    exchange and the particle snapshots.
+
+    Per CFD step (t -> t + dt), called from the solver's loop:
+      1. updateGasSources(): read the particles (x, v at t; v = 0 if frozen),
+         exchange weights, void fraction eps = max(1 - alpha_s, minVoidFraction),
+         mean particle velocity Us, per-particle drag coefficient beta_i from
+         Beetstra at alpha_s(x_i) and the slip to the current gas velocity,
+         and the implicit gas drag  K/rho_g  and explicit part  S/rho_g
+         (gas source per volume -(K u - S)).
+      2. the solver advances the gas with them;
+      3. advanceParticles(): gas velocity and pressure gradient at the
+         particles from the new gas fields, the momentum budget
+         (sum of particle drag + sum of gas sources, printed), the fluid forces
+         to LIGGGHTS (drag beta_i (u(x_i) - v) applied implicitly in v every
+         DEM step, plus -V_p grad p), the DEM advance of dt (none if frozen) and
+         the snapshots at their rate.
+
+    Pressure: the solver works with the kinematic pressure without its
+    hydrostatic part, p_rgh [m^2/s^2]; the particles get
+        grad p [Pa/m] = rho_g (grad p_rgh + g).
+
+SourceFiles
+    particleCoupling.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCoupling_H
+#define particleCoupling_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <memory>
+
+#include "coupling/CouplingSchedule.hpp"
+#include "coupling/MeshQuery.hpp"
+#include "coupling/ParticleCellExchange.hpp"
+#include "couplingPropertiesReader.H"
+
+namespace ligfoam
+{
+namespace dem
+{
+class DemSession;
+class SnapshotWriter;
+}
+}
+
+namespace Foam
+{
+
+class particleCoupling
+{
+    // Private data
+
+        const fvMesh& mesh_;
+        const couplingInput input_;
+        const ::ligfoam::coupling::CouplingSchedule schedule_;
+        MPI_Comm comm_;
+        ::ligfoam::coupling::GridMeshQuery query_;
+        std::unique_ptr<::ligfoam::dem::DemSession> dem_;
+        std::unique_ptr<::ligfoam::dem::SnapshotWriter> snapshots_;
+        std::int64_t demStepsPerSnapshot_;
+        std::int64_t demStepsDone_;
+        bool demSetupDone_;
+
+        ::ligfoam::coupling::ParticleBatch particles_;
+        ::ligfoam::coupling::ExchangeWeights weights_;
+        ::ligfoam::coupling::ParticleFluidForces forces_;
+        ::ligfoam::coupling::GasMomentumExchange gas_;
+        std::vector<double> cellSolidsFraction_;
+
+        // Wall time [s] per phase, summed over the run
+        double exchangeSeconds_, demSeconds_, outputSeconds_;
+        label steps_;
+
+
+    // Private Member Functions
+
+        void checkDomain() const;
+        void openDem();
+        void writeSnapshot();
+        std::vector<double> cellVectors(const volVectorField& f) const;
+
+public:
+
+    // Constructors
+
+        //- Opens LIGGGHTS with the particles of `input`; `cfdTimeStep` [s]
+        //  must be a whole number of DEM steps.
+        particleCoupling
+        (
+            const fvMesh& mesh,
+            const couplingInput& input,
+            const scalar cfdTimeStep
+        );
+
+        ~particleCoupling();
+
+
+    // Member Functions
+
+        //- Step 1 above. Returns the number of cells whose void fraction was
+        //  bounded by minVoidFraction.
+        label updateGasSources
+        (
+            const volVectorField& U,
+            const volVectorField& gradP,
+            volScalarField& voidfraction,
+            volVectorField& Us,
+            volScalarField& Ksl,
+            volVectorField& dragSource
+        );
+
+        //- Step 3 above. gradP: the full pressure gradient [Pa/m].
+        void advanceParticles
+        (
+            const volVectorField& U,
+            const volVectorField& gradP
+        );
+
+        //- Wall-time split per CFD step, printed at the end of the run.
+        void printTimings(const scalar totalSeconds) const;
+
+        const couplingInput& input() const { return input_; }
+        label nParticles() const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,45 @@
+# Validation of the coupled CFD-DEM solver against independent references
+# (tests/validation/beetstra_reference.py: Beetstra drag, 1D fixed bed, settling ODE, U_mf).
+# Label validation; the U_mf sweep also carries `slow` (opt-in: ctest -L slow).
+if(NOT TARGET ligfoamCoupledFoam)
+  return()
+endif()
+set(_val_out "${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled")
+set(_val_py ${CMAKE_CURRENT_SOURCE_DIR}/coupled_validation.py)
+set(_val_args
+  --solver $<TARGET_FILE:ligfoamCoupledFoam>
+  --make-case ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
+  --blockmesh ${OpenFOAM_BLOCKMESH}
+  --pack-bed $<TARGET_FILE:ligfoam-pack-bed>)
+set(_val_env "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}")
+
+# The small packed bed (2320 spheres in a 0.01 x 0.01 m column, ~20 s), shared by fixedBed and budget.
+add_test(NAME validation.coupled.pack
+  COMMAND ${Python3_EXECUTABLE} ${_val_py} pack ${_val_args} --work ${_val_out}/column)
+set_tests_properties(validation.coupled.pack PROPERTIES LABELS validation
+  ENVIRONMENT "${_val_env}" FIXTURES_SETUP coupledColumnBed TIMEOUT 300)
+
+foreach(check fixedBed budget)
+  add_test(NAME validation.coupled.${check}
+    COMMAND ${Python3_EXECUTABLE} ${_val_py} ${check} ${_val_args} --work ${_val_out}/column)
+  set_tests_properties(validation.coupled.${check} PROPERTIES LABELS validation
+    ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledColumnBed TIMEOUT 300)
+endforeach()
+
+foreach(check settling terminal hydrostatic)
+  add_test(NAME validation.coupled.${check}
+    COMMAND ${Python3_EXECUTABLE} ${_val_py} ${check} ${_val_args} --work ${_val_out}/${check})
+  set_tests_properties(validation.coupled.${check} PROPERTIES LABELS validation
+    ENVIRONMENT "${_val_env}" TIMEOUT 300)
+endforeach()
+
+# U_mf from a stepped sweep up and down on a wider bed (4640 spheres, 0.02 x 0.01 m; ~15 min).
+add_test(NAME validation.coupled.umfSweep.pack
+  COMMAND ${Python3_EXECUTABLE} ${_val_py} pack ${_val_args} --work ${_val_out}/sweep
+          --particles 4640 --width 0.02)
+set_tests_properties(validation.coupled.umfSweep.pack PROPERTIES LABELS "validation;slow"
+  ENVIRONMENT "${_val_env}" FIXTURES_SETUP coupledSweepBed TIMEOUT 600)
+add_test(NAME validation.coupled.umfSweep
+  COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep ${_val_args} --work ${_val_out}/sweep --width 0.02)
+set_tests_properties(validation.coupled.umfSweep PROPERTIES LABELS "validation;slow"
+  ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledSweepBed TIMEOUT 7200)

@@ -1,0 +1,125 @@
+"""Independent references for the coupled-solver validation (numpy only, no ligfoam code).
+
+Beetstra, van der Hoef & Kuipers (2007) monodisperse drag exactly as PHYSICS.md section 2, the
+1D fixed-bed pressure drop of a particle set on a column of full-section layers, the
+single-particle settling curve and the minimum fluidization velocity.
+"""
+import math
+
+import numpy as np
+
+RHO_G = 1.2
+MU_G = 1.8e-5
+G = 9.81
+
+
+def beetstra_F(phi, re):
+    phi = np.asarray(phi, dtype=float)
+    re = np.asarray(re, dtype=float)
+    eps = 1.0 - phi
+    f = 10.0 * phi / eps**2 + eps**2 * (1.0 + 1.5 * np.sqrt(phi))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inertial = 0.413 * re / (24.0 * eps**2) * (1.0 / eps + 3.0 * eps * phi + 8.4 * re**-0.343) \
+            / (1.0 + 10.0**(3.0 * phi) * re**(-(1.0 + 4.0 * phi) / 2.0))
+    return f + np.where(re > 0, inertial, 0.0)
+
+
+def beta(phi, slip, d, rho=RHO_G, mu=MU_G):
+    """Drag coefficient [kg/s] of one particle: F_d = beta (u - v)."""
+    eps = 1.0 - np.asarray(phi, dtype=float)
+    re = eps * rho * np.abs(slip) * d / mu
+    return 3.0 * math.pi * mu * d * eps * beetstra_F(phi, re)
+
+
+def volume_below(y_plane, y_centre, r):
+    """Volume of a sphere below the plane y = y_plane (closed-form cap)."""
+    c = np.clip(y_plane - (y_centre - r), 0.0, 2.0 * r)
+    return math.pi * c * c * (3.0 * r - c) / 3.0
+
+
+def layer_weights(y, d, H, ny):
+    """w[i, c]: share of sphere i in layer c of a column of full-section layers (spheres inside
+    the section in x and z, as the DEM walls keep them)."""
+    r = 0.5 * d
+    planes = np.linspace(0.0, H, ny + 1)
+    below = volume_below(planes[None, :], y[:, None], r[:, None])
+    vol = math.pi / 6.0 * d**3
+    return np.diff(below, axis=1) / vol[:, None]
+
+
+def fixed_bed_pressure_drop(y, d, U, W, H, Z, ny, max_solids=0.7, min_void=0.3):
+    """Dynamic pressure drop [Pa] of frozen particles (centre heights y, diameters d) in a 1D
+    column of ny layers at superficial velocity U, with the model of PHYSICS.md section 2:
+    alpha_s per layer from the exact overlap, alpha_s and u at the particles with the same
+    weights, beta_i from Beetstra, K_c = sum_i w_ic beta_i / V_c, and in 1D steady state
+    eps dp/dy = -K u with u = U / eps (continuity): dp = sum_c K_c U / eps_c^2 dy."""
+    w = layer_weights(y, d, H, ny)
+    vp = math.pi / 6.0 * d**3
+    dy = H / ny
+    vc = W * Z * dy
+    alpha = (w * vp[:, None]).sum(axis=0) / vc
+    eps = np.maximum(1.0 - alpha, min_void)
+    u_cell = U / eps
+    phi_p = np.clip(w @ alpha, 0.0, max_solids)
+    u_p = w @ u_cell
+    b = beta(phi_p, u_p, d)
+    K = (w * b[:, None]).sum(axis=0) / vc
+    return float(np.sum(K * U / eps**2 * dy)), alpha
+
+
+def uniform_bed_gradient(alpha_s, U, d, rho=RHO_G, mu=MU_G):
+    """-dp/dy [Pa/m] of a uniform fixed bed (PHYSICS.md: 5526 Pa/m at 0.6, 0.3 m/s)."""
+    eps = 1.0 - alpha_s
+    n = alpha_s / (math.pi / 6.0 * d**3)
+    re = rho * U * d / mu  # eps rho |u - v| d / mu with u = U / eps
+    fd = 3.0 * math.pi * mu * d * U * float(beetstra_F(alpha_s, re))
+    return n * fd / eps
+
+
+def minimum_fluidization_velocity(alpha_s, d, rho_s, rho=RHO_G, mu=MU_G, g=G):
+    """U at which the uniform-bed drag gradient carries the buoyant weight alpha_s (rho_s - rho) g."""
+    target = alpha_s * (rho_s - rho) * g
+    lo, hi = 1e-6, 10.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if uniform_bed_gradient(alpha_s, mid, d, rho, mu) < target:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def settling_curve(t_end, phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G, dt=1e-5):
+    """Velocity v(t) (negative: down) of a sphere released at rest in still gas, by RK4 of
+    m dv/dt = -(m - V_p rho) g - beta(phi, |v|) v.  Returns (t, v) arrays."""
+    vp = math.pi / 6.0 * d**3
+    m = vp * rho_s
+
+    def acc(v):
+        return (-(m - vp * rho) * g - float(beta(phi, abs(v), d, rho, mu)) * v) / m
+
+    n = int(round(t_end / dt))
+    ts, vs = [0.0], [0.0]
+    v = 0.0
+    for i in range(n):
+        k1 = acc(v)
+        k2 = acc(v + 0.5 * dt * k1)
+        k3 = acc(v + 0.5 * dt * k2)
+        k4 = acc(v + dt * k3)
+        v += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        ts.append((i + 1) * dt)
+        vs.append(v)
+    return np.array(ts), np.array(vs)
+
+
+def terminal_velocity(phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G):
+    vp = math.pi / 6.0 * d**3
+    weight = vp * (rho_s - rho) * g
+    lo, hi = 0.0, 100.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if float(beta(phi, mid, d, rho, mu)) * mid < weight:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)

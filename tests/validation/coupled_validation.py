@@ -1,0 +1,277 @@
+#!/usr/bin/env python3
+"""Validation of ligfoamCoupledFoam against independent references (beetstra_reference.py).
+
+    coupled_validation.py <check> --solver EXE --make-case PY --blockmesh EXE --work DIR [...]
+
+Checks (each prints its figures and PASS/FAIL with the tolerance and its reason):
+  pack         pack the small bed the other checks use (ligfoam-pack-bed, --pack-bed EXE)
+  fixedBed     frozen packed bed, pressure drop vs Beetstra for the measured packing, 3 velocities
+  settling     one sphere released at rest in still gas, v(t) vs the Beetstra ODE
+  terminal     one sphere at rest in gas rising at the Beetstra terminal velocity stays at rest
+  hydrostatic  a neutrally buoyant sphere at rest in a still gas column stays at rest
+  budget       sum of drag on particles + sum of gas sources = 0, every step of a fluidizing run
+  umfSweep     stepped velocity sweep up and down: U_mf and plateau vs Beetstra (slow)
+"""
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import beetstra_reference as ref  # noqa: E402
+
+D_P = 1.14e-3
+RHO_S = 2500.0
+
+
+def run(cmd, cwd, log):
+    with open(log, "w") as f:
+        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited with {r.returncode}; see {log}:\n" + open(log).read()[-3000:])
+
+
+def make_and_run(a, preset, name, *extra):
+    case = os.path.join(a.work, name)
+    shutil.rmtree(case, ignore_errors=True)
+    run([sys.executable, a.make_case, preset, case, *extra], a.work, os.path.join(a.work, name + ".make.log"))
+    run([a.blockmesh], case, os.path.join(case, "log.blockMesh"))
+    start = time.time()
+    run([a.solver], case, os.path.join(case, "log.run"))
+    print(f"{name}: ran in {time.time() - start:.1f} s wall")
+    return case
+
+
+def log_lines(case, prefix):
+    return [l for l in open(os.path.join(case, "log.run")) if l.startswith(prefix)]
+
+
+def particle_history(case):
+    """(t, mean velocity, mean position) per step from the solver's 'particles' lines."""
+    num = r"(\S+)"
+    pat = re.compile(rf"particles t = {num} meanVelocity \({num} {num} {num}\) meanPosition \({num} {num} {num}\)")
+    rows = [[float(g) for g in pat.match(l).groups()] for l in log_lines(case, "particles t =")]
+    a = np.array(rows[1:])  # the first line is the constructor's, repeated by step 1
+    return a[:, 0], a[:, 1:4], a[:, 4:7]
+
+
+def verdict(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    return ok
+
+
+def frame0(case):
+    import h5py
+    with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
+        n = int(f["frames/count"][0])
+        return f["particles/position"][:n], f["particles/diameter"][:n]
+
+
+def check_pack(a):
+    out = os.path.join(a.work, "packedBed")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(a.work, exist_ok=True)
+    run([a.pack_bed, "-o", out, "--particles", str(a.particles), "--width", str(a.width),
+         "--fill-height", "0.1"], a.work, os.path.join(a.work, "pack.log"))
+    print(open(os.path.join(a.work, "pack.log")).read().splitlines()[-1])
+    return True
+
+
+def restart(a):
+    r = os.path.join(a.work, "packedBed", "packedBed.restart")
+    if not os.path.exists(r):
+        sys.exit(f"FAIL: {r} missing (the pack check makes it)")
+    return r
+
+
+def check_fixed_bed(a):
+    ok = True
+    H, ny = 0.2, 60
+    # U_mf of this packing, to show that the three velocities are below it
+    for U in (0.1, 0.3, 0.5):
+        case = make_and_run(a, "fixedBed", f"fixedBed.U{U}", "--restart", restart(a), "--velocity", str(U),
+                            "--width", str(a.width), "--snapshot-rate", "100")
+        x, d = frame0(case)
+        predicted, alpha = ref.fixed_bed_pressure_drop(x[:, 1], d, U, a.width, H, 0.01, ny)
+        last = log_lines(case, "bedPressure")[-2:]
+        dps = [float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * H for l in last]
+        measured = dps[-1]
+        bulk = float(np.mean(alpha[2:int(0.7 * np.argmax(alpha < 0.3))]))
+        umf = ref.minimum_fluidization_velocity(bulk, D_P, RHO_S)
+        height = float(np.sum(alpha) * H / ny / bulk)
+        uniform = ref.uniform_bed_gradient(bulk, U, D_P) * height
+        rel = measured / predicted - 1.0
+        print(f"fixedBed U = {U} m/s: measured dp {measured:.4f} Pa, Beetstra for the measured packing "
+              f"{predicted:.4f} Pa ({100 * rel:+.3f} %); steady to {abs(dps[1] - dps[0]):.1e} Pa/step; "
+              f"for information: bulk alpha_s {bulk:.4f}, bed height {height:.4f} m, uniform-bed Beetstra "
+              f"{uniform:.2f} Pa, U_mf at the bulk packing {umf:.3f} m/s")
+        ok &= verdict(U < umf, f"U = {U} m/s is below U_mf = {umf:.3f} m/s of this packing")
+        # 2 %: the prediction is the 1D steady balance eps dp/dy = -K u of the same model (Beetstra
+        # at alpha_s(x_i), exact layer overlaps); what it leaves out -- convection across the bed
+        # surface (rho u^2 / 2 ~ 1 Pa), viscous stress, the discrete face interpolation -- is
+        # below 1 % here.
+        ok &= verdict(abs(rel) < 0.02, f"fixedBed U = {U}: |dp / dp_Beetstra - 1| = {abs(rel):.2e} < 0.02")
+    return ok
+
+
+def check_settling(a):
+    case = make_and_run(a, "settling", "settling")
+    t, v, x = particle_history(case)
+    phi = math.pi / 6.0 * D_P**3 / 0.02**3  # one sphere in one 20 mm cell
+    T, V = ref.settling_curve(t[-1] + 1e-3, phi, D_P, RHO_S)
+    expected = np.interp(t, T, V)
+    sel = t >= 0.01
+    rel = np.abs(v[sel, 1] / expected[sel] - 1.0)
+    vt = ref.terminal_velocity(phi, D_P, RHO_S)
+    print(f"settling: v({t[-1]:.3f} s) = {v[-1, 1]:.6f} m/s, Beetstra ODE {expected[-1]:.6f} m/s; max relative "
+          f"deviation over t >= 0.01 s {rel.max():.2e}; terminal velocity of the ODE {vt:.4f} m/s at "
+          f"alpha_s {phi:.2e} (PHYSICS.md: 6.04 m/s at alpha_s -> 0); the 0.2 m box allows "
+          f"{-v[-1, 1] / vt:.0%} of it (98 % would need ~6.5 m of fall), see the terminal check")
+    # 2 %: the brief's tolerance; what differs from the ODE -- alpha_s(x_i) changing by 1e-4 as the
+    # sphere crosses cell faces, the gas displaced by the sphere (~1e-4 m/s), the DEM's
+    # velocity-Verlet with the drag coefficient held over a CFD step -- is ~1e-5 here.
+    return verdict(rel.max() < 0.02, f"settling: max |v / v_ODE - 1| = {rel.max():.2e} < 0.02")
+
+
+def check_terminal(a):
+    phi = math.pi / 6.0 * D_P**3 / 0.02**3
+    vt = ref.terminal_velocity(phi, D_P, RHO_S)
+    # The sphere sees the interstitial velocity U_s / eps of its cell: the slip is vt at U_s = eps vt.
+    U = (1.0 - phi) * vt
+    case = make_and_run(a, "terminal", "terminal", "--velocity", f"{U:.9g}")
+    t, v, x = particle_history(case)
+    # The drift a 2 % error in the terminal velocity would give after the same time: the ODE of a
+    # sphere at rest in gas at U whose drag is scaled so its terminal velocity is 0.98 vt.
+    vp = math.pi / 6.0 * D_P**3
+    m = vp * RHO_S
+    weight = vp * (RHO_S - ref.RHO_G) * ref.G
+    scale = weight / (float(ref.beta(phi, 0.98 * vt, D_P)) * 0.98 * vt)
+    w, dt = 0.0, 1e-5
+    for _ in range(int(round(t[-1] / dt))):
+        w += dt * (-weight + scale * float(ref.beta(phi, abs(U / (1 - phi) - w), D_P)) * (U / (1 - phi) - w)) / m
+    drift = abs(v[-1, 1])
+    print(f"terminal: gas U_s = {U:.5f} m/s (terminal velocity {vt:.5f} m/s at alpha_s {phi:.2e}); after "
+          f"{t[-1]:.3f} s the sphere moves at {v[-1, 1]:+.3e} m/s and moved {x[-1, 1] - 0.1:+.3e} m; "
+          f"a 2 % terminal-velocity error would give {w:+.3e} m/s")
+    # The tolerance is the drift of a 2 % error in v_t (the brief), from the same ODE.
+    return verdict(drift < abs(w), f"terminal: |v| = {drift:.3e} m/s < {abs(w):.3e} m/s (2 % of v_t)")
+
+
+def check_hydrostatic(a):
+    case = make_and_run(a, "hydrostatic", "hydrostatic")
+    t, v, x = particle_history(case)
+    speed = np.abs(v).max()
+    moved = np.abs(x - np.array([0.01, 0.1, 0.01])).max()
+    print(f"hydrostatic: over {t[-1]:.3f} s max |v| {speed:.3e} m/s, max displacement {moved:.3e} m "
+          f"(without the pressure-gradient force it would fall at g t = {ref.G * t[-1]:.2f} m/s)")
+    # 1e-9: rho_s = rho_g, so -V_p grad p = V_p rho_g g balances m g to round-off (1e-16 relative);
+    # a pressure conversion off by 1e-6 relative would already give 1e-6 m/s.
+    return verdict(speed < 1e-9 and moved < 1e-9, "hydrostatic: max |v| < 1e-9 m/s and displacement < 1e-9 m")
+
+
+def check_budget(a):
+    case = make_and_run(a, "budget", "budget", "--restart", restart(a), "--width", str(a.width))
+    pat = re.compile(r"momentumBudget particles \((\S+) (\S+) (\S+)\) gas \((\S+) (\S+) (\S+)\) "
+                     r"sumOfMagnitudes (\S+) relativeResidual (\S+)")
+    rows = np.array([[float(g) for g in pat.match(l).groups()] for l in log_lines(case, "momentumBudget")])
+    worst = rows[:, 7].max()
+    t, v, x = particle_history(case)
+    moving = np.abs(v).max()
+    print(f"budget: {len(rows)} steps; particle drag y from {rows[0, 1]:.6e} to {rows[-1, 1]:.6e} N, gas "
+          f"{rows[0, 4]:.6e} to {rows[-1, 4]:.6e} N; worst |sum| / sum |F_i| = {worst:.2e}; mean particle "
+          f"speed up to {moving:.3e} m/s (the DEM advanced)")
+    ok = verdict(len(rows) >= 50 and moving > 1e-4, "budget: a fluidizing run of >= 50 steps with moving particles")
+    # 1e-12: both sums use the same weights, beta_i and v_i (sum_c w_ic = 1 per particle), so they
+    # differ only by the round-off of ~1e4 terms (~1e-15 each, relative).
+    return ok & verdict(worst < 1e-12, f"budget: max relative residual {worst:.2e} < 1e-12")
+
+
+def check_umf_sweep(a):
+    up = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+    speeds = up + up[-2::-1]
+    hold = a.hold
+    case = make_and_run(a, "sweep", "umfSweep", "--restart", restart(a), "--width", str(a.width),
+                        "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary")
+    t, v, x = particle_history(case)
+    dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
+                   for l in log_lines(case, "bedPressure")])
+    tp = np.arange(1, len(dp) + 1) * 1e-4
+    means = []
+    for i, u in enumerate(speeds):
+        sel = (tp > i * hold + 0.5 * hold) & (tp <= (i + 1) * hold)
+        means.append(float(dp[sel].mean()))
+    report = json.load(open(os.path.join(a.work, "packedBed", "packedBed.json")))
+    n = report["particles"]
+    m = math.pi / 6.0 * D_P**3 * RHO_S
+    weight = n * m * ref.G * (1.0 - ref.RHO_G / RHO_S) / (a.width * 0.01)
+    prof = np.array(report["solidsFractionProfile"]["values"])
+    filled = prof[prof > 0.5]
+    bulk = float(np.mean(filled[2:-2]))
+    umf_pred = ref.minimum_fluidization_velocity(bulk, D_P, RHO_S)
+    down = list(zip(speeds[len(up) - 1:], means[len(up) - 1:]))
+    plateau = float(np.mean([p for u, p in down if u >= 0.8]))
+    fixed = [(u, p) for u, p in down if u <= 0.4]
+    slope = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
+    roots = [r.real for r in np.roots(slope - np.array([0, 0, plateau])) if abs(r.imag) < 1e-12 and r.real > 0]
+    umf = min(roots) if roots else float("nan")
+    print("umfSweep: U [m/s] -> dp [Pa] (mean over the second half of each hold):")
+    for u, p in zip(speeds, means):
+        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight)")
+    print(f"umfSweep: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%}); "
+          f"U_mf from the down branch {umf:.4f} m/s, Beetstra at the bulk alpha_s {bulk:.4f}: {umf_pred:.4f} m/s "
+          f"({umf / umf_pred - 1:+.2%})")
+    with open(os.path.join(a.work, "umfSweep.json"), "w") as f:
+        json.dump({"speeds": speeds, "dp": means, "weight": weight, "plateau": plateau, "umf": umf,
+                   "umfBeetstra": umf_pred, "bulkSolidsFraction": bulk}, f, indent=1)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        ax.plot(speeds[:len(up)], means[:len(up)], "o-", label="up")
+        ax.plot(speeds[len(up) - 1:], means[len(up) - 1:], "s--", label="down")
+        ax.axhline(weight, color="k", lw=0.8, label="bed weight / area")
+        ax.axvline(umf_pred, color="r", lw=0.8, label=f"Beetstra U_mf {umf_pred:.3f} m/s")
+        ax.set_xlabel("superficial velocity U [m/s]")
+        ax.set_ylabel("bed pressure drop [Pa]")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.work, "umfSweep.png"), dpi=120)
+        print(f"umfSweep: figure {os.path.join(a.work, 'umfSweep.png')}")
+    except ImportError:
+        pass
+    # 5 % on U_mf and 3 % on the plateau: the issue's tolerances (U_mf from a sweep in 0.1 m/s steps
+    # with quadratic fixed-bed fit; plateau: wall friction and the bed's fluctuations).
+    ok = verdict(abs(umf / umf_pred - 1) < 0.05, f"umfSweep: |U_mf / U_mf,Beetstra - 1| < 0.05")
+    return ok & verdict(abs(plateau / weight - 1) < 0.03, "umfSweep: |plateau / weight - 1| < 0.03")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("check", choices=["pack", "fixedBed", "settling", "terminal", "hydrostatic", "budget", "umfSweep"])
+    ap.add_argument("--solver")
+    ap.add_argument("--make-case")
+    ap.add_argument("--blockmesh")
+    ap.add_argument("--pack-bed")
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--particles", type=int, default=2320)
+    ap.add_argument("--width", type=float, default=0.01)
+    ap.add_argument("--hold", type=float, default=0.25)
+    a = ap.parse_args()
+    os.makedirs(a.work, exist_ok=True)
+    checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
+              "terminal": check_terminal, "hydrostatic": check_hydrostatic, "budget": check_budget,
+              "umfSweep": check_umf_sweep}
+    ok = checks[a.check](a)
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
