@@ -49,11 +49,25 @@ if(LIGFOAM_WITH_OPENFOAM)
 endif()
 
 # ---- per-area test folders, each with its own CMakeLists.txt --------------------------------
-foreach(area unit/analysis unit/geometry unit/dem unit/compare integration/tfm integration/tfm-sampling integration/dem integration/solver validation)
+# Areas that need OpenFOAM are left out of a build without it (LIGFOAM_WITH_OPENFOAM=OFF); the
+# LIGGGHTS parts of integration/dem guard themselves.
+set(_areas_core unit/analysis unit/geometry unit/dem unit/compare integration/dem)
+set(_areas_openfoam integration/tfm integration/tfm-sampling integration/solver validation)
+set(_areas ${_areas_core})
+if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
+  list(APPEND _areas ${_areas_openfoam})
+endif()
+foreach(area IN LISTS _areas)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The core configures without OpenFOAM and LIGGGHTS (the README promises it): configure-only check.
+add_test(NAME build.coreOnlyConfigures
+  COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/core-only
+          -DLIGFOAM_WITH_OPENFOAM=OFF -DLIGFOAM_WITH_LIGGGHTS=OFF)
+set_tests_properties(build.coreOnlyConfigures PROPERTIES LABELS unit)
 
 # ---- the distributed exchange: unit (MPI only), on 1, 2 and 3 ranks, matched and mismatched --
 add_executable(ligfoam_exchange_tests unit/DistributedExchangeTest.cpp)

@@ -1,6 +1,7 @@
 #include "analysis/CalibrationOptions.hpp"
 
 #include "analysis/CalibrationError.hpp"
+#include "coupling/DidYouMean.hpp"
 
 #include <fmt/format.h>
 
@@ -11,22 +12,6 @@
 namespace ligfoam::analysis {
 
 namespace {
-
-// Levenshtein distance, for "did you mean".
-std::size_t editDistance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
 
 void require(bool ok, std::string_view name, double value, std::string_view allowed) {
     if (!ok) {
@@ -45,19 +30,15 @@ std::string_view toString(WallAlphaRegion region) {
 
 WallAlphaRegion parseWallAlphaRegion(std::string_view text, std::string_view where) {
     std::string allowed;
-    std::string_view closest;
-    std::size_t best = 1000;
+    std::vector<std::string> names;
     for (const auto& [value, name] : wallAlphaRegionNames) {
         if (name == text) return value;
         allowed += (allowed.empty() ? "" : ", ") + std::string(name);
-        const std::size_t d = editDistance(text, name);
-        if (d < best) {
-            best = d;
-            closest = name;
-        }
+        names.emplace_back(name);
     }
-    throw CalibrationError(fmt::format("{}: unknown wall alpha region '{}'; allowed: {}; did you mean '{}'?", where,
-                                       text, allowed, closest));
+    const std::string closest = coupling::closestMatch(std::string(text), names);
+    throw CalibrationError(fmt::format("{}: unknown wall alpha region '{}'; allowed: {}{}", where, text, allowed,
+                                       closest.empty() ? "" : fmt::format("; did you mean '{}'?", closest)));
 }
 
 void validateOptions(const CalibrationOptions& o) {
