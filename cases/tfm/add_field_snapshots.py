@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Add HDF5 field snapshots (the ligfoamFieldSnapshots function object of
+foam-side/tfm-sampling) to a TFM case made by make_case.py.
+
+Writes <case>/system/fieldSnapshots and includes it from the case's controlDict
+(`functions { #include "fieldSnapshots" }`); the tracked template is not touched.
+
+usage: add_field_snapshots.py --case DIR --lib-dir DIR [--interval 0.02] [--file NAME]
+                              [--cells NXxNYxNZ] [--variant NAME] [--overwrite]
+"""
+import argparse
+import os
+import re
+import sys
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--case", required=True)
+    ap.add_argument("--lib-dir", required=True, help="directory of libligfoamTfmSampling.so")
+    ap.add_argument("--interval", type=float, default=0.02, help="frame interval [s] (50 Hz: 0.02)")
+    ap.add_argument("--file", default="fieldSnapshots.h5", help="output, relative to the case")
+    ap.add_argument("--cells", help="grid nx x ny x nz (default: the mesh at 3.333 mm cells)")
+    ap.add_argument("--variant", help="recorded in the file's case JSON (default: from the case)")
+    ap.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+    a = ap.parse_args()
+
+    case = os.path.abspath(a.case)
+    control = os.path.join(case, "system", "controlDict")
+    if not os.path.isfile(control):
+        sys.exit(f"add_field_snapshots.py: no {control} (make the case with make_case.py first)")
+    lib = os.path.join(os.path.abspath(a.lib_dir), "libligfoamTfmSampling.so")
+    if not os.path.isfile(lib):
+        sys.exit(f"add_field_snapshots.py: {lib} not found (build the target ligfoamTfmSampling)")
+    with open(control) as f:
+        text = f.read()
+    if re.search(r"^functions\b", text, re.M):
+        sys.exit(f"add_field_snapshots.py: {control} already has a 'functions' entry")
+    variant = a.variant
+    if variant is None:
+        variant = "newBC" if os.path.isfile(os.path.join(case, "constant", "wallCalibration")) else "JJ"
+    cells = ""
+    if a.cells:
+        m = re.fullmatch(r"(\d+)x(\d+)x(\d+)", a.cells)
+        if not m:
+            sys.exit(f"add_field_snapshots.py: --cells '{a.cells}' is not NXxNYxNZ, e.g. 45x60x3")
+        cells = f"    cells           ({' '.join(m.groups())});\n"
+    entry = (
+        "// ligfoam: alpha.particles and U.particles on the bed grid into HDF5 (add_field_snapshots.py)\n"
+        "fieldSnapshots\n{\n"
+        "    type            ligfoamFieldSnapshots;\n"
+        f'    libs            ("{lib}");\n'
+        "    writeControl    adjustableRunTime;\n"
+        f"    writeInterval   {a.interval!r};\n"
+        f'    file            "{a.file}";\n'
+        f"{cells}"
+        f"    overwrite       {'true' if a.overwrite else 'false'};\n"
+        f"    caseInfo        {{ variant {variant}; }}\n"
+        "}\n")
+    with open(os.path.join(case, "system", "fieldSnapshots"), "w") as f:
+        f.write(entry)
+    with open(control, "a") as f:
+        f.write('\nfunctions\n{\n    #include "fieldSnapshots"\n}\n')
+    print(f"field snapshots every {a.interval} s into {os.path.join(case, a.file)}")
+
+
+if __name__ == "__main__":
+    main()
