@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
     app.add_option("--restitution", o.restitution, "e for the JJ curve (the case's)")->capture_default_str();
     app.add_option("--alpha-max", o.alphaMax, "kineticTheory alphaMax")->capture_default_str();
     app.add_option("--alpha-min-friction", o.alphaMinFriction, "kineticTheory alphaMinFriction")->capture_default_str();
+    app.add_flag("--gidaspow-sinclair-jackson", o.gidaspowSinclairJackson,
+                 "JJ curve with Gidaspow viscosity and SinclairJackson g0 (default: Syamlal and "
+                 "CarnahanStarling, the closures of cases/tfm)");
     app.add_option("--particle-diameter", o.particleDiameter, "d_p for the JJ curve [m]")->capture_default_str();
     app.add_option("--scatter-points", o.scatterPoints, "scatter subsample size in scatter.csv")->capture_default_str();
     app.add_option("--first-frame", range.first, "first frame index")->capture_default_str();

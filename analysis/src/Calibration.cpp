@@ -94,8 +94,12 @@ CalibrationResult CalibrationAccumulator::finish() const {
     if (!r.bootstrap.done) r.warnings.push_back(r.bootstrap.note);
     r.scatter = scatter_;
 
-    const KineticTheoryClosures closures{options_.restitution, options_.alphaMax, options_.alphaMinFriction,
-                                         options_.particleDiameter};
+    KineticTheoryClosures closures{options_.restitution, options_.alphaMax, options_.alphaMinFriction,
+                                   options_.particleDiameter};
+    if (options_.gidaspowSinclairJackson) {
+        closures.viscosity = ViscosityModel::Gidaspow;
+        closures.radial = RadialModel::SinclairJackson;
+    }
     const double top = std::min(options_.binHigh, options_.alphaMax - 1e-3);
     const int n = 61;
     for (int i = 0; i < n; ++i) {

@@ -42,6 +42,8 @@ nlohmann::json optionsToJson(const CalibrationOptions& o) {
         {"restitution", o.restitution},
         {"alphaMax", o.alphaMax},
         {"alphaMinFriction", o.alphaMinFriction},
+        {"kineticTheoryClosures", o.gidaspowSinclairJackson ? "Gidaspow viscosity, SinclairJackson g0"
+                                                            : "Syamlal viscosity, CarnahanStarling g0"},
         {"particleDiameter_m", o.particleDiameter},
         {"scatterPoints", o.scatterPoints},
     };

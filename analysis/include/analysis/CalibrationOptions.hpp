@@ -53,8 +53,9 @@ struct CalibrationOptions {
     // Johnson & Jackson comparison curve (closures of the TFM case's kineticTheory)
     double specularity = 0.005;
     double restitution = 0.9;   // particle-particle e of the case
-    double alphaMax = 0.62;
+    double alphaMax = 0.63;          // cases/tfm: MFIX's kineticTheory closures
     double alphaMinFriction = 0.5;
+    bool gidaspowSinclairJackson = false;  // false: Syamlal + CarnahanStarling (the TFM case's)
     double particleDiameter = 1.14e-3;   // [m], used when the file has no diameters to average
 
     // output

@@ -73,7 +73,7 @@ TEST(LogLawFit, recoversExactPointsAndWeights) {
 }
 
 TEST(JohnsonJackson, isIndependentOfGranularTemperatureAndMatchesTheFormula) {
-    const KineticTheoryClosures k{0.9, 0.62, 0.5, 1.14e-3};
+    const KineticTheoryClosures k{0.9, 0.62, 0.5, 1.14e-3, ViscosityModel::Gidaspow, RadialModel::SinclairJackson};
     const double pi = 3.14159265358979323846;
     // Independent transcription with Theta kept: h = pi sqrt(3) phi' alpha rho g0 sqrt(Theta) /
     // (6 alphaMax mu_s), mu_s = rho nu(Gidaspow); Theta = 0.01 and 1 must agree (1e-12: the
@@ -95,6 +95,25 @@ TEST(JohnsonJackson, isIndependentOfGranularTemperatureAndMatchesTheFormula) {
         EXPECT_GT(h[1], 0.0);   // JJ always retards the particles
     }
     EXPECT_NEAR(sinclairJacksonRadialDistribution(0.6, k), sinclairJacksonRadialDistribution(0.5, k), 0.0);
+}
+
+TEST(JohnsonJackson, syamlalCarnahanStarlingMatchesTheFormulaOfTheTfmCase) {
+    // The TFM case's closures (cases/tfm: Syamlal viscosity, CarnahanStarling g0, alphaMax 0.63),
+    // transcribed from v1912's SyamlalViscosity.C and CarnahanStarlingRadial.C with Theta kept.
+    const KineticTheoryClosures k;  // the defaults are the TFM case's
+    ASSERT_EQ(k.viscosity, ViscosityModel::Syamlal);
+    ASSERT_EQ(k.alphaMax, 0.63);
+    const double pi = 3.14159265358979323846, e = 0.9, dp = 1.14e-3, theta = 0.04;
+    for (double alpha : {0.1, 0.3, 0.55}) {
+        const double g0 = 1.0 / (1.0 - alpha) + 3.0 * alpha / (2.0 * std::pow(1.0 - alpha, 2))
+                          + alpha * alpha / (2.0 * std::pow(1.0 - alpha, 3));
+        const double nu = dp * std::sqrt(theta)
+                          * (4.0 / 5.0 * alpha * alpha * g0 * (1 + e) / std::sqrt(pi)
+                             + std::sqrt(pi) / 15.0 * g0 * (1 + e) * (3 * e - 1) * alpha * alpha / (3 - e)
+                             + std::sqrt(pi) / 6.0 * alpha / (3 - e));
+        const double h = pi * alpha * g0 * 0.005 * std::sqrt(3.0 * theta) / (6.0 * nu * 0.63) * 0.01;
+        EXPECT_NEAR(johnsonJacksonNormalizedSlip(alpha, 0.005, 0.01, k), h, 1e-12 * h);  // round-off
+    }
 }
 
 TEST(Sha256, matchesTheFipsTestVectors) {
