@@ -4,30 +4,52 @@
   ligfoam cases                          the Table 2 cases and their derived parameters
   ligfoam check <case>                   validate a case without running; print every problem
   ligfoam pack-bed [--np N] ...          fill and settle the packed bed all cases start from
-  ligfoam tfm <case> --wall-bc <result.foam|jj> [--np N] [--end-time T]
+  ligfoam run <case> [--end-time T] [--width W] [--restart FILE]
+                                         the coupled CFD-DEM run (ligfoamCoupledFoam)
+  ligfoam calibrate <particles.h5> [-o DIR] [--from T]   the wall-BC fit (ligfoam-calibrate)
+  ligfoam tfm <case> --wall-bc <wallCalibration|jj> [--np N] [--end-time T] [--width W]
                                          a twoPhaseEulerFoam rerun with the calibrated or the
-                                         Johnson & Jackson front/rear-wall BC
+                                         Johnson & Jackson front/rear-wall BC, sampled at 50 Hz
+  ligfoam compare --dem F --tfm-new F --tfm-jj F [-o DIR] [...]   figures 4-6 and the report
+  ligfoam pipeline <case> [--end-time T] [--width W] [--from T]
+                                         run, calibrate, both TFM reruns, compare
+  ligfoam demo                           the pipeline on a reduced bed (0.03 m wide, 13,922
+                                         spheres, 0.5 s of case 1)
 
-Coming with their issues: run (coupled CFD-DEM), calibrate, compare, pipeline, demo.
-Every subcommand has --help.
+Runs go to run/ (LIGFOAM_RUN_DIR overrides it); nothing tracked is ever edited, and an existing
+run directory is never overwritten. Every subcommand has --help.
 """
 import argparse
 import csv
-import json
 import math
 import os
 import re
 import subprocess
 import sys
+import time
 
 ROOT = os.environ.get("LIGFOAM_ROOT", "@LIGFOAM_SOURCE_DIR@")
 BUILD = os.environ.get("LIGFOAM_BUILD_DIR", "@LIGFOAM_BINARY_DIR@")
+RUN = os.environ.get("LIGFOAM_RUN_DIR", os.path.join(ROOT, "run"))
+SOLVER = os.path.join(BUILD, "foam-side", "solvers", "ligfoamCoupledFoam")
+CALIBRATE = os.path.join(BUILD, "analysis", "ligfoam-calibrate")
+COMPARE = os.path.join(BUILD, "analysis", "ligfoam-compare")
+PACK_BED = os.path.join(BUILD, "dem-side", "ligfoam-pack-bed")
+DEM_CHECK = os.path.join(BUILD, "dem-side", "ligfoam-dem-check")
 U_MF = 0.62  # m/s, Table 1
+FULL_BED_PARTICLES = 69611
+FULL_BED_WIDTH = 0.15
+# The demo: case 1 on a bed 1/5 as wide (same thickness, particles and packing), 0.5 s.
+DEMO = {"case": "case1", "width": 0.03, "endTime": 0.5, "calibrateFrom": 0.2}
 CASE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
 def fail(msg):
     sys.exit(f"ligfoam: {msg}")
+
+
+def say(msg):
+    print(f"[ligfoam] {msg}", flush=True)
 
 
 def mpi_env():
@@ -41,7 +63,7 @@ def mpi_env():
 def table():
     path = os.path.join(ROOT, "cases", "table2.csv")
     with open(path) as f:
-        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     cases = {}
     for line, r in enumerate(rows, start=2):
         name = r["case"]
@@ -68,6 +90,171 @@ def case_or_fail(name):
     return cases[name]
 
 
+def fresh_dir(path):
+    if os.path.exists(path):
+        fail(f"{path} exists already; ligfoam never overwrites a run (remove it or choose another)")
+    return path
+
+
+def run_checked(cmd, label, cwd=None):
+    r = subprocess.run(cmd, cwd=cwd, env=mpi_env(), capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.stderr.write(r.stdout[-3000:] + r.stderr[-3000:])
+        fail(f"{label}: {' '.join(cmd)} failed (exit {r.returncode})")
+    return r.stdout
+
+
+def progress_run(cmd, cwd, log_name, end_time, label):
+    """Run `cmd` in `cwd` with its output in `log_name`; print the simulated time, the wall
+    seconds per simulated second and an ETA from its 'Time = ' lines every 10 s."""
+    start = time.time()
+    last = 0.0
+    sim = 0.0
+    with open(os.path.join(cwd, log_name), "w") as log:
+        proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                env=mpi_env())
+        for line in proc.stdout:
+            log.write(line)
+            if not line.startswith("Time = "):
+                continue
+            try:
+                sim = float(line.split()[2])
+            except (IndexError, ValueError):
+                continue
+            now = time.time()
+            if now - last > 10 and sim > 0:
+                ratio = (now - start) / sim
+                say(f"{label}: t = {sim:.3f} of {end_time:g} s, {ratio:.0f} wall-s per simulated s, "
+                    f"ETA {ratio * max(end_time - sim, 0.0):.0f} s")
+                last = now
+        rc = proc.wait()
+    wall = time.time() - start
+    if rc != 0:
+        fail(f"{label}: {' '.join(cmd)} failed (exit {rc}); see {os.path.join(cwd, log_name)}")
+    say(f"{label}: {sim:g} s simulated in {wall:.0f} s wall")
+    return wall
+
+
+def end_time_of(case_dir):
+    with open(os.path.join(case_dir, "system", "controlDict")) as f:
+        m = re.search(r"^endTime\s+([^;]+);", f.read(), re.M)
+    return float(m.group(1)) if m else 0.0
+
+
+# ---- the steps --------------------------------------------------------------------------------
+
+def pack_bed(out, np_, width, extra=()):
+    particles = round(FULL_BED_PARTICLES * width / FULL_BED_WIDTH)
+    cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", out, "--width", repr(width),
+           "--particles", str(particles), *extra]
+    say(f"packing {particles} spheres into a {width:g} m wide bed ({np_} ranks)")
+    rc = subprocess.call(cmd, env=mpi_env())
+    if rc != 0:
+        fail(f"packing the bed failed (exit {rc})")
+    return os.path.join(out, "packedBed.restart")
+
+
+def coupled_run(name, case, out, end_time, width, restart):
+    make = [sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", out,
+            "--restart", os.path.abspath(restart), "--velocity", repr(case["superficialVelocity"]), "--binary",
+            "--dem", f"restitution={case['restitution']!r}",
+            "--dem", f"frictionCoefficient={case['frictionCoefficient']!r}",
+            "--dem", f"timeStep={case['timeStep']!r}"]
+    if end_time:
+        make += ["--end-time", repr(end_time)]
+    if width:
+        make += ["--width", repr(width)]
+    run_checked(make, "making the coupled case")
+    run_checked(["blockMesh"], "blockMesh", cwd=out)
+    progress_run([SOLVER], out, "log.ligfoamCoupledFoam", end_time_of(out), f"{name} CFD-DEM")
+    return os.path.join(out, "particles.h5")
+
+
+def first_frame_at(snapshots, t):
+    import h5py  # Debian's python3-h5py
+    with h5py.File(snapshots, "r") as f:
+        times = f["frames/time"][:]
+    for i, ti in enumerate(times):
+        if ti >= t - 1e-9:
+            return i
+    fail(f"{snapshots}: no frame at or after t = {t} s")
+
+
+def calibrate(snapshots, out, restitution, first_time=None, extra=()):
+    cmd = [CALIBRATE, snapshots, "-o", out, "--restitution", repr(restitution), *extra]
+    if first_time:
+        cmd += ["--first-frame", str(first_frame_at(snapshots, first_time))]
+    output = run_checked(cmd, "calibration").strip()
+    say("calibration: " + (output.splitlines()[-1] if output else f"written to {out}"))
+    return os.path.join(out, "wallCalibration")
+
+
+def tfm_case(case_name, out, wall_bc, end_time, width, np_):
+    make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
+            "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare"]
+    if wall_bc == "jj":
+        make += ["--variant", "JJ"]
+    else:
+        if not os.path.isfile(wall_bc):
+            fail(f"--wall-bc {wall_bc!r}: no such calibration file (give the wallCalibration include "
+                 "file written by ligfoam calibrate, or 'jj')")
+        make += ["--variant", "newBC", "--calibration", wall_bc]
+    if end_time:
+        make += ["--end-time", repr(end_time)]
+    if width:
+        make += ["--width", repr(width)]
+    run_checked(make, "making the TFM case")
+    run_checked([sys.executable, os.path.join(ROOT, "cases", "tfm", "add_field_snapshots.py"), "--case", out,
+                 "--lib-dir", os.path.join(BUILD, "lib")], "adding the field snapshots")
+    solver = ["twoPhaseEulerFoam"] if np_ == 1 else ["mpirun", "-np", str(np_), "twoPhaseEulerFoam", "-parallel"]
+    return solver
+
+
+def tfm_runs(case_name, runs, end_time, width):
+    """Run TFM cases side by side (one core each): runs = [(out, wall_bc)]."""
+    procs = []
+    for out, wall_bc in runs:
+        solver = tfm_case(case_name, out, wall_bc, end_time, width, 1)
+        log = open(os.path.join(out, "log.twoPhaseEulerFoam"), "w")
+        procs.append((out, subprocess.Popen(solver, cwd=out, stdout=log, stderr=subprocess.STDOUT, env=mpi_env()), log))
+        say(f"TFM {os.path.basename(out)} started")
+    start = time.time()
+    for out, proc, log in procs:
+        rc = proc.wait()
+        log.close()
+        if rc != 0:
+            fail(f"twoPhaseEulerFoam failed in {out} (exit {rc}); see {out}/log.twoPhaseEulerFoam")
+    say(f"TFM runs done in {time.time() - start:.0f} s wall")
+    return [os.path.join(out, "fieldSnapshots.h5") for out, _ in runs]
+
+
+def compare(dem, tfm_new, tfm_jj, out, windows=None, extra=()):
+    cmd = [COMPARE, "-o", out]
+    for flag, path in (("--dem", dem), ("--tfm-new", tfm_new), ("--tfm-jj", tfm_jj)):
+        if path:
+            cmd += [flag, path]
+    if windows:
+        cmd += ["--field-window", *map(repr, windows), "--bubble-window", *map(repr, windows)]
+    run_checked([*cmd, *extra], "comparison")
+    say(f"comparison: report {os.path.join(out, 'report.md')}")
+    return os.path.join(out, "report.md")
+
+
+def pipeline(name, case, top, end_time, width, restart, calibrate_from):
+    os.makedirs(top, exist_ok=True)
+    t0 = time.time()
+    snapshots = coupled_run(name, case, fresh_dir(os.path.join(top, "coupled")), end_time, width, restart)
+    wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")), case["restitution"], calibrate_from)
+    fields = tfm_runs(name, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
+                             (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time, width)
+    window = (calibrate_from, end_time) if calibrate_from and end_time else None
+    report = compare(snapshots, fields[0], fields[1], fresh_dir(os.path.join(top, "compare")), window)
+    say(f"pipeline of {name} done in {time.time() - t0:.0f} s: {report}")
+    return report
+
+
+# ---- the subcommands --------------------------------------------------------------------------
+
 def cmd_cases(args):
     print(f"{'case':8} {'U/Umf':>6} {'U [m/s]':>8} {'e':>5} {'angle':>6} {'mu':>6} {'DEM dt [s]':>10}")
     for name, c in table().items():
@@ -75,15 +262,11 @@ def cmd_cases(args):
               f"{c['frictionAngleDeg']:6.2f} {c['frictionCoefficient']:6.3f} {c['timeStep']:10.1e}")
 
 
-def dem_values(case):
-    return {k: case[k] for k in ("restitution", "frictionCoefficient", "timeStep")}
-
-
 def cmd_check(args):
     case = case_or_fail(args.case)
-    tool = os.path.join(BUILD, "dem-side", "ligfoam-dem-check")
-    values = [f"{k}={v!r}" for k, v in dem_values(case).items()]
-    r = subprocess.run([tool, "--where", f"cases/table2.csv:{args.case}", *values], capture_output=True, text=True)
+    values = [f"{k}={case[k]!r}" for k in ("restitution", "frictionCoefficient", "timeStep")]
+    r = subprocess.run([DEM_CHECK, "--where", f"cases/table2.csv:{args.case}", *values],
+                       capture_output=True, text=True)
     sys.stdout.write(r.stdout)
     sys.stderr.write(r.stderr)
     if r.returncode == 0:
@@ -92,34 +275,60 @@ def cmd_check(args):
 
 
 def cmd_pack_bed(args, extra):
-    tool = os.path.join(BUILD, "dem-side", "ligfoam-pack-bed")
-    cmd = ["mpirun", "-np", str(args.np), tool, "-o", args.output, *extra]
-    sys.exit(subprocess.call(cmd, env=mpi_env()))
+    pack_bed(fresh_dir(args.output or os.path.dirname(default_restart(args.width))), args.np, args.width, extra)
+
+
+def default_restart(width):
+    return os.path.join(RUN, "packedBed" if width in (None, FULL_BED_WIDTH) else f"packedBed-w{width:g}",
+                        "packedBed.restart")
+
+
+def cmd_run(args):
+    case = case_or_fail(args.case)
+    restart = args.restart or default_restart(args.width)
+    if not os.path.isfile(restart):
+        fail(f"no packed bed {restart}; make it with: ligfoam pack-bed"
+             + (f" --width {args.width:g} --output {os.path.dirname(restart)}" if args.width else ""))
+    out = fresh_dir(args.out or os.path.join(RUN, args.case))
+    coupled_run(args.case, case, out, args.end_time, args.width, restart)
+
+
+def cmd_calibrate(args, extra):
+    calibrate(args.snapshots, args.output, args.restitution, args.first_time, extra)
 
 
 def cmd_tfm(args):
     case_or_fail(args.case)
-    out = args.out or os.path.join(ROOT, "run", f"{args.case}-tfm-{'jj' if args.wall_bc == 'jj' else 'newBC'}")
-    if os.path.exists(out):
-        fail(f"{out} exists already; ligfoam never overwrites a run (choose --out)")
-    make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
-            "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(args.np), "--prepare"]
-    if args.wall_bc == "jj":
-        make += ["--variant", "JJ"]
+    out = fresh_dir(args.out or os.path.join(RUN, f"{args.case}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
+    solver = tfm_case(args.case, out, args.wall_bc, args.end_time, args.width, args.np)
+    progress_run(solver, out, "log.twoPhaseEulerFoam", end_time_of(out), f"{args.case} TFM")
+
+
+def cmd_compare(args, extra):
+    compare(args.dem, args.tfm_new, args.tfm_jj, args.output, None, extra)
+
+
+def cmd_pipeline(args):
+    case = case_or_fail(args.case)
+    restart = args.restart or default_restart(args.width)
+    if not os.path.isfile(restart):
+        fail(f"no packed bed {restart}; make it with ligfoam pack-bed")
+    pipeline(args.case, case, fresh_dir(args.out or os.path.join(RUN, f"{args.case}-pipeline")),
+             args.end_time, args.width, restart, args.calibrate_from)
+
+
+def cmd_demo(args):
+    top = fresh_dir(args.out or os.path.join(RUN, time.strftime("demo-%Y%m%d-%H%M%S")))
+    t0 = time.time()
+    os.makedirs(top)
+    restart = default_restart(DEMO["width"])
+    if os.path.isfile(restart):
+        say(f"reusing the demo's packed bed {restart}")
     else:
-        if not os.path.isfile(args.wall_bc):
-            fail(f"--wall-bc {args.wall_bc!r}: no such calibration file (give the OpenFOAM include file "
-                 "written by the calibration, or 'jj')")
-        make += ["--variant", "newBC", "--calibration", args.wall_bc]
-    if args.end_time:
-        make += ["--end-time", str(args.end_time)]
-    if subprocess.call(make, env=mpi_env()) != 0:
-        fail("making the TFM case failed")
-    solver = ["twoPhaseEulerFoam"] if args.np == 1 else ["mpirun", "-np", str(args.np), "twoPhaseEulerFoam", "-parallel"]
-    with open(os.path.join(out, "log.twoPhaseEulerFoam"), "w") as log:
-        rc = subprocess.call(solver, cwd=out, stdout=log, stderr=subprocess.STDOUT, env=mpi_env())
-    print(f"ligfoam tfm: {'finished' if rc == 0 else 'FAILED'}; case and log in {out}")
-    sys.exit(rc)
+        pack_bed(os.path.dirname(restart), 2, DEMO["width"])
+    report = pipeline(DEMO["case"], case_or_fail(DEMO["case"]), top, DEMO["endTime"], DEMO["width"], restart,
+                      DEMO["calibrateFrom"])
+    say(f"demo done in {time.time() - t0:.0f} s; open {report} (figures beside it)")
 
 
 def main():
@@ -128,21 +337,53 @@ def main():
     sub.add_parser("cases", help="list the Table 2 cases with derived parameters")
     p = sub.add_parser("check", help="validate a case without running; print every problem")
     p.add_argument("case")
-    p = sub.add_parser("pack-bed", help="fill and settle the packed bed (other options go to ligfoam-pack-bed; "
-                                        "see ligfoam-pack-bed --help)")
+    p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "
+                                        "ligfoam-pack-bed, see its --help)")
     p.add_argument("--np", type=int, default=2, help="MPI ranks (default 2)")
-    p.add_argument("--output", default=os.path.join(ROOT, "run", "packedBed"), help="output directory")
+    p.add_argument("--width", type=float, default=FULL_BED_WIDTH, help="bed width [m]; the particle count "
+                   "scales with it (default 0.15: 69,611 spheres)")
+    p.add_argument("--output", help="output directory (new; default run/packedBed, or run/packedBed-w<W> "
+                   "for another width, where run and pipeline look for it)")
+    for name, text in (("run", "the coupled CFD-DEM run of a case"),
+                       ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
+        p = sub.add_parser(name, help=text)
+        p.add_argument("case")
+        p.add_argument("--end-time", type=float, help="simulated time [s] (default: the template's)")
+        p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
+        p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
+        p.add_argument("--out", help="run directory (new)")
+        if name == "pipeline":
+            p.add_argument("--calibrate-from", type=float, help="start of the calibration and averaging window [s]")
+    p = sub.add_parser("calibrate", help="the wall-BC fit of particle snapshots (further options go to "
+                                         "ligfoam-calibrate, see its --help)")
+    p.add_argument("snapshots")
+    p.add_argument("-o", "--output", default=".", help="output directory")
+    p.add_argument("--restitution", type=float, default=0.9, help="e of the case, for the JJ curve")
+    p.add_argument("--from", dest="first_time", type=float, help="first snapshot time used [s]")
     p = sub.add_parser("tfm", help="twoPhaseEulerFoam rerun with the new or the JJ front/rear-wall BC")
     p.add_argument("case")
-    p.add_argument("--wall-bc", required=True, help="calibration include file (newBC) or 'jj'")
+    p.add_argument("--wall-bc", required=True, help="wallCalibration include file (new BC) or 'jj'")
     p.add_argument("--np", type=int, default=1)
     p.add_argument("--end-time", type=float)
+    p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
     p.add_argument("--out", help="run directory (default run/<case>-tfm-<bc>)")
+    p = sub.add_parser("compare", help="DEM vs TFM metrics, figures 4-6 and report (further options go to "
+                                       "ligfoam-compare, see its --help)")
+    p.add_argument("--dem")
+    p.add_argument("--tfm-new")
+    p.add_argument("--tfm-jj")
+    p.add_argument("-o", "--output", default=".", help="output directory")
+    p = sub.add_parser("demo", help="the whole pipeline on a reduced bed (0.03 m wide, 0.5 s of case 1)")
+    p.add_argument("--out", help="demo directory (new; default run/demo-<date>-<time>)")
     args, extra = ap.parse_known_args()
-    if args.command != "pack-bed" and extra:
+    passes_extra = {"pack-bed": cmd_pack_bed, "calibrate": cmd_calibrate, "compare": cmd_compare}
+    if args.command not in passes_extra and extra:
         ap.error(f"unrecognized arguments: {' '.join(extra)}")
-    {"cases": lambda: cmd_cases(args), "check": lambda: cmd_check(args),
-     "pack-bed": lambda: cmd_pack_bed(args, extra), "tfm": lambda: cmd_tfm(args)}[args.command]()
+    if args.command in passes_extra:
+        passes_extra[args.command](args, extra)
+    else:
+        {"cases": cmd_cases, "check": cmd_check, "run": cmd_run, "tfm": cmd_tfm, "pipeline": cmd_pipeline,
+         "demo": cmd_demo}[args.command](args)
 
 
 if __name__ == "__main__":

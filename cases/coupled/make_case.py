@@ -86,6 +86,8 @@ def main():
     ap.add_argument("--sweep", help="sweep preset: comma-separated superficial velocities [m/s]")
     ap.add_argument("--hold", type=float, default=0.25, help="sweep preset: time per velocity [s]")
     ap.add_argument("--snapshot-rate", type=float)
+    ap.add_argument("--dem", action="append", default=[], metavar="KEY=VALUE",
+                    help="a DEM parameter of the case (repeatable), e.g. restitution=0.5 timeStep=1e-6")
     ap.add_argument("--binary", action="store_true", help="binary field output")
     ap.add_argument("--relative-restart", action="store_true",
                     help="write the restart path relative to the case (the committed template)")
@@ -254,6 +256,15 @@ boundaryField
             dem["particleCount"] = str(json.load(open(report))["particles"])
     for k, v in p.get("dem", {}).items():
         dem[k] = repr(float(v))
+    for item in a.dem:  # the case's own values (cases/table2.csv via ligfoam run) win
+        key, sep, value = item.partition("=")
+        try:
+            float(value)
+        except ValueError:
+            sep = ""
+        if not sep or not key or key == "box":
+            sys.exit(f"make_case.py: --dem {item!r}: expected KEY=NUMBER")
+        dem[key] = repr(float(value))
     cp["dem"] = dem
     foam_file(f"{out}/constant/couplingProperties", pr, "dictionary", "couplingProperties",
               "\n// Every key: foam-side/solvers/ligfoamCoupledFoam/couplingPropertiesReader.H\n" + dict_text(cp))

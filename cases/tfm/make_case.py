@@ -46,7 +46,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--calibration", help="wallCalibration file (A, B, Z) for newBC; "
                     "default: the provisional cases/tfm/variants/newBC/wallCalibration")
-    ap.add_argument("--cells", default="45x60x3", help="nx x ny x nz (default 45x60x3)")
+    ap.add_argument("--cells", help="nx x ny x nz (default 45x60x3, or W / 3.333 mm x 60 x 3 with --width)")
+    ap.add_argument("--width", type=float, help="bed width W [m] (default 0.15; the demo's reduced bed is narrower)")
     ap.add_argument("--end-time", type=float)
     ap.add_argument("--delta-t", type=float)
     ap.add_argument("--fixed-step", action="store_true", help="adjustTimeStep no")
@@ -56,6 +57,10 @@ def main():
     ap.add_argument("--prepare", action="store_true")
     a = ap.parse_args()
 
+    if a.width is not None and not 0 < a.width <= 1:
+        sys.exit(f"make_case.py: --width {a.width} m: must be in (0, 1] m")
+    if a.cells is None:
+        a.cells = f"{round((a.width or 0.15) / (0.2 / 60))}x60x3"
     m = re.fullmatch(r"(\d+)x(\d+)x(\d+)", a.cells)
     if not m:
         sys.exit(f"make_case.py: --cells '{a.cells}' is not NXxNYxNZ, e.g. 45x60x3")
@@ -74,6 +79,15 @@ def main():
         shutil.copy(a.calibration or os.path.join(variant, "wallCalibration"),
                     os.path.join(out, "constant", "wallCalibration"))
 
+    if a.width is not None:
+        mesh = os.path.join(out, "system", "blockMeshDict")
+        with open(mesh) as f:
+            text = f.read()
+        text, n = re.subn(r"\(0\.15 ", f"({a.width!r} ", text)
+        if n != 4:
+            sys.exit(f"make_case.py: expected 4 vertices at x = 0.15 in {mesh}, found {n}")
+        with open(mesh, "w") as f:
+            f.write(text)
     density = os.path.join(out, "system", "meshDensity")
     for key, n in zip(("nx", "ny", "nz"), m.groups()):
         set_entry(density, key, n)
