@@ -33,7 +33,7 @@ foreach(check settling terminal hydrostatic)
     ENVIRONMENT "${_val_env}" TIMEOUT 300)
 endforeach()
 
-# U_mf from a stepped sweep up and down on a wider bed (4640 spheres, 0.02 x 0.01 m; ~15 min).
+# U_mf from a stepped sweep up and down on a wider bed (4640 spheres, 0.02 x 0.01 m; 15 holds of 0.2 s, ~20 min on a free core).
 add_test(NAME validation.coupled.umfSweep.pack
   COMMAND ${Python3_EXECUTABLE} ${_val_py} pack ${_val_args} --work ${_val_out}/sweep
           --particles 4640 --width 0.02)

@@ -194,12 +194,13 @@ def check_budget(a):
 
 
 def check_umf_sweep(a):
-    up = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+    # Up and down around U_mf (~0.6 m/s): three fixed-bed points, three fluidized ones.
+    up = [0.15, 0.3, 0.45, 0.55, 0.65, 0.75, 0.9, 1.05]
     speeds = up + up[-2::-1]
     hold = a.hold
     case = make_and_run(a, "sweep", "umfSweep", "--restart", restart(a), "--width", str(a.width),
-                        "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary")
-    t, v, x = particle_history(case)
+                        "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary",
+                        "--snapshot-rate", str(1.0 / hold))
     dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
                    for l in log_lines(case, "bedPressure")])
     tp = np.arange(1, len(dp) + 1) * 1e-4
@@ -211,25 +212,48 @@ def check_umf_sweep(a):
     n = report["particles"]
     m = math.pi / 6.0 * D_P**3 * RHO_S
     weight = n * m * ref.G * (1.0 - ref.RHO_G / RHO_S) / (a.width * 0.01)
-    prof = np.array(report["solidsFractionProfile"]["values"])
-    filled = prof[prof > 0.5]
-    bulk = float(np.mean(filled[2:-2]))
-    umf_pred = ref.minimum_fluidization_velocity(bulk, D_P, RHO_S)
+
+    # The measured packing: bulk alpha_s of the bed at the start (up branch) and at the end of
+    # the sweep (the down branch's fixed bed, re-settled from fluidization: looser), from the
+    # exact layer fractions over the full section, without the two layers at each end of the bed.
+    import h5py
+    with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
+        offsets, counts = f["frames/offset"][:], f["frames/count"][:]
+        packings = []
+        for frame in (0, len(counts) - 1):
+            rows = slice(int(offsets[frame]), int(offsets[frame] + counts[frame]))
+            y, d = f["particles/position"][rows][:, 1], f["particles/diameter"][rows]
+            w = ref.layer_weights(y, d, 0.2, 60)
+            alpha = (w * (math.pi / 6.0 * d**3)[:, None]).sum(axis=0) / (a.width * 0.01 * 0.2 / 60)
+            filled = alpha[alpha > 0.5]
+            packings.append(float(np.mean(filled[2:-2])))
+    bulk_up, bulk_down = packings
+
+    def crossing(branch):
+        fixed = [(u, p) for u, p in branch if u <= 0.55 and p < 0.9 * weight]
+        coeff = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
+        roots = [r.real for r in np.roots(coeff - np.array([0, 0, plateau]))
+                 if abs(r.imag) < 1e-12 and r.real > 0]
+        return min(roots) if roots else float("nan")
+
     down = list(zip(speeds[len(up) - 1:], means[len(up) - 1:]))
-    plateau = float(np.mean([p for u, p in down if u >= 0.8]))
-    fixed = [(u, p) for u, p in down if u <= 0.4]
-    slope = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
-    roots = [r.real for r in np.roots(slope - np.array([0, 0, plateau])) if abs(r.imag) < 1e-12 and r.real > 0]
-    umf = min(roots) if roots else float("nan")
+    plateau = float(np.mean([p for u, p in down if u >= 0.75]))
+    umf = crossing(down)
+    umf_up = crossing(list(zip(speeds[:len(up)], means[:len(up)])))
+    umf_pred = ref.minimum_fluidization_velocity(bulk_down, D_P, RHO_S)
+    umf_pred_up = ref.minimum_fluidization_velocity(bulk_up, D_P, RHO_S)
     print("umfSweep: U [m/s] -> dp [Pa] (mean over the second half of each hold):")
     for u, p in zip(speeds, means):
         print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight)")
-    print(f"umfSweep: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%}); "
-          f"U_mf from the down branch {umf:.4f} m/s, Beetstra at the bulk alpha_s {bulk:.4f}: {umf_pred:.4f} m/s "
-          f"({umf / umf_pred - 1:+.2%})")
+    print(f"umfSweep: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
+    print(f"umfSweep: down branch U_mf {umf:.4f} m/s, Beetstra at its packing (alpha_s {bulk_down:.4f} at the "
+          f"end) {umf_pred:.4f} m/s ({umf / umf_pred - 1:+.2%})")
+    print(f"umfSweep: up branch U_mf {umf_up:.4f} m/s, Beetstra at its packing (alpha_s {bulk_up:.4f} at the "
+          f"start) {umf_pred_up:.4f} m/s ({umf_up / umf_pred_up - 1:+.2%})")
     with open(os.path.join(a.work, "umfSweep.json"), "w") as f:
         json.dump({"speeds": speeds, "dp": means, "weight": weight, "plateau": plateau, "umf": umf,
-                   "umfBeetstra": umf_pred, "bulkSolidsFraction": bulk}, f, indent=1)
+                   "umfBeetstra": umf_pred, "bulkSolidsFractionEnd": bulk_down,
+                   "umfUp": umf_up, "umfBeetstraUp": umf_pred_up, "bulkSolidsFractionStart": bulk_up}, f, indent=1)
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -238,7 +262,8 @@ def check_umf_sweep(a):
         ax.plot(speeds[:len(up)], means[:len(up)], "o-", label="up")
         ax.plot(speeds[len(up) - 1:], means[len(up) - 1:], "s--", label="down")
         ax.axhline(weight, color="k", lw=0.8, label="bed weight / area")
-        ax.axvline(umf_pred, color="r", lw=0.8, label=f"Beetstra U_mf {umf_pred:.3f} m/s")
+        ax.axvline(umf_pred, color="r", lw=0.8, label=f"Beetstra U_mf, end packing {umf_pred:.3f} m/s")
+        ax.axvline(umf_pred_up, color="r", ls=":", lw=0.8, label=f"Beetstra U_mf, start packing {umf_pred_up:.3f} m/s")
         ax.set_xlabel("superficial velocity U [m/s]")
         ax.set_ylabel("bed pressure drop [Pa]")
         ax.legend(fontsize=7)
@@ -247,9 +272,11 @@ def check_umf_sweep(a):
         print(f"umfSweep: figure {os.path.join(a.work, 'umfSweep.png')}")
     except ImportError:
         pass
-    # 5 % on U_mf and 3 % on the plateau: the tolerances (U_mf from a sweep in 0.1 m/s steps
-    # with quadratic fixed-bed fit; plateau: wall friction and the bed's fluctuations).
-    ok = verdict(abs(umf / umf_pred - 1) < 0.05, f"umfSweep: |U_mf / U_mf,Beetstra - 1| < 0.05")
+    # 5 % on U_mf and 3 % on the plateau: the tolerances (U_mf: the quadratic through the
+    # three fixed-bed points of the down branch meets the plateau; plateau: wall friction and the
+    # bed's fluctuations, averaged over the second half of each hold).
+    ok = verdict(abs(umf / umf_pred - 1) < 0.05, "umfSweep: down branch |U_mf / U_mf,Beetstra - 1| < 0.05")
+    ok &= verdict(abs(umf_up / umf_pred_up - 1) < 0.05, "umfSweep: up branch |U_mf / U_mf,Beetstra - 1| < 0.05")
     return ok & verdict(abs(plateau / weight - 1) < 0.03, "umfSweep: |plateau / weight - 1| < 0.03")
 
 
@@ -263,7 +290,7 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--particles", type=int, default=2320)
     ap.add_argument("--width", type=float, default=0.01)
-    ap.add_argument("--hold", type=float, default=0.25)
+    ap.add_argument("--hold", type=float, default=0.2)
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
