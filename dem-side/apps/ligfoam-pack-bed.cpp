@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
         }
         dem->setExpectedParticleCount(inserted);
         const auto chunk = static_cast<std::int64_t>(std::llround(chunkTime / p.timeStep));
+        // The bulk band for alpha_s: away from the bottom wall's layering and the surface, in
+        // proportion to the bed (0.01-0.04 m for the paper's 0.06 m bed at alpha_s 0.6).
+        const double expectedHeight = ld::packedSolidsFraction(p, 1.0) / 0.6;
+        const double bulkLower = expectedHeight / 6.0, bulkUpper = 2.0 * expectedHeight / 3.0;
         nlohmann::json history = nlohmann::json::array();
         ligfoam::coupling::ParticleBatch particles;
         ld::PackingReport packing{};
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
         while (dem->simulatedTime() < maxTime) {
             dem->run(chunk, false);
             dem->readLocalParticles(particles);
-            packing = ld::measurePacking(MPI_COMM_WORLD, particles, p, 1e-3, 0.01, 0.04);
+            packing = ld::measurePacking(MPI_COMM_WORLD, particles, p, 1e-3, bulkLower, bulkUpper);
             history.push_back({{"time", dem->simulatedTime()}, {"maxSpeed", packing.maxSpeed},
                                {"meanSpeed", packing.meanSpeed}, {"bedHeight", packing.bedHeight}});
             if (rank == 0) {
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
                 {"restitution", p.restitution}, {"timeStep", p.timeStep}, {"settledTime", dem->simulatedTime()},
                 {"settledMeanSpeed", packing.meanSpeed}, {"settledMaxSpeed", packing.maxSpeed},
                 {"bedHeight", packing.bedHeight}, {"bulkSolidsFraction", packing.bulkSolidsFraction},
-                {"bulkRegion", {0.01, 0.04}}, {"highestParticleTop", packing.highestParticleTop},
+                {"bulkRegion", {bulkLower, bulkUpper}}, {"highestParticleTop", packing.highestParticleTop},
                 {"solidsFractionProfile", {{"slabHeight", packing.slabHeight}, {"values", packing.solidsFraction}}},
                 {"history", history}, {"wallSeconds", wallSeconds},
                 {"restart", restart.filename().string()}};

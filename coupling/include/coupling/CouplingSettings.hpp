@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/DidYouMean.hpp"
 #include "coupling/ParticleCellExchange.hpp"
 #include "coupling/SphereBoxVolume.hpp"
 
@@ -91,38 +92,6 @@ inline std::string rangeText(const ScalarKey& key) {
     };
     return std::string(key.lowerOpen ? "(" : "[") + num(key.lower) + ", " + num(key.upper) +
            (key.upperOpen ? ")" : "]");
-}
-
-// Levenshtein distance, case-insensitive: for "did you mean" hints.
-inline std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                              std::tolower(static_cast<unsigned char>(b[j - 1]));
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
-
-// The known name closest to `given`, or "" if none is within a third of its length (at least 2).
-inline std::string closestName(const std::string& given, const std::vector<std::string>& known) {
-    std::string best;
-    std::size_t bestDistance = std::max<std::size_t>(2, given.size() / 3) + 1;
-    for (const std::string& k : known) {
-        const std::size_t d = editDistance(given, k);
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = k;
-        }
-    }
-    return best;
 }
 
 }  // namespace ligfoam::coupling

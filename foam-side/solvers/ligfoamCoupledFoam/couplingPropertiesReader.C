@@ -30,7 +30,7 @@ void checkKeys(const dictionary& dict, const std::vector<std::string>& known)
         {
             continue;
         }
-        const std::string hint = lc::closestName(key, known);
+        const std::string hint = lc::closestMatch(key, known);
         OStringStream allowed;
         for (const std::string& k : known)
         {
@@ -146,7 +146,7 @@ Foam::couplingInput Foam::readCouplingProperties
     const word dragModel = dict.lookupOrDefault<word>("dragModel", "Beetstra");
     if (dragModel != "Beetstra")
     {
-        const std::string hint = lc::closestName(dragModel, {"Beetstra"});
+        const std::string hint = lc::closestMatch(dragModel, {"Beetstra"});
         FatalIOErrorInFunction(dict)
             << dict.name() << ": dragModel = " << dragModel
             << ": must be one of: Beetstra"
