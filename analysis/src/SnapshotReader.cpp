@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include "Hdf5Support.hpp"
+
 #include <algorithm>
 #include <array>
 
@@ -15,53 +17,15 @@ namespace schema = coupling::snapshot_schema;
 
 namespace {
 
-// Silences HDF5's own error stack printing while it lives (we report errors ourselves).
-struct QuietHdf5 {
-    H5E_auto2_t function = nullptr;
-    void* data = nullptr;
-    QuietHdf5() {
-        H5Eget_auto2(H5E_DEFAULT, &function, &data);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    }
-    ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, function, data); }
-    QuietHdf5(const QuietHdf5&) = delete;
-    QuietHdf5& operator=(const QuietHdf5&) = delete;
-};
-
-struct Handle {   // closes an HDF5 id with the matching function
-    hid_t id;
-    herr_t (*close)(hid_t);
-    ~Handle() {
-        if (id >= 0) close(id);
-    }
-};
+using hdf5::Handle;
+using hdf5::QuietHdf5;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
     throw CalibrationError(fmt::format("snapshot file '{}': {}", path, what));
 }
 
 std::string readStringAttribute(const std::string& path, hid_t file, const char* name) {
-    if (H5Aexists(file, name) <= 0) fail(path, fmt::format("root attribute '{}' is missing", name));
-    Handle attr{H5Aopen(file, name, H5P_DEFAULT), H5Aclose};
-    Handle type{H5Aget_type(attr.id), H5Tclose};
-    if (H5Tget_class(type.id) != H5T_STRING) fail(path, fmt::format("root attribute '{}' is not a string", name));
-    if (H5Tis_variable_str(type.id) > 0) {
-        Handle memType{H5Tcopy(H5T_C_S1), H5Tclose};
-        H5Tset_size(memType.id, H5T_VARIABLE);
-        char* value = nullptr;
-        if (H5Aread(attr.id, memType.id, &value) < 0) fail(path, fmt::format("cannot read attribute '{}'", name));
-        std::string s = value ? value : "";
-        Handle space{H5Aget_space(attr.id), H5Sclose};
-        H5Dvlen_reclaim(memType.id, space.id, H5P_DEFAULT, &value);
-        return s;
-    }
-    const std::size_t size = H5Tget_size(type.id);
-    std::string s(size, '\0');
-    Handle memType{H5Tcopy(H5T_C_S1), H5Tclose};
-    H5Tset_size(memType.id, size);
-    if (H5Aread(attr.id, memType.id, s.data()) < 0) fail(path, fmt::format("cannot read attribute '{}'", name));
-    s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
-    return s;
+    return hdf5::readStringAttribute(file, name, [&](const std::string& what) { fail(path, what); });
 }
 
 // Opens a dataset and checks its class, rank and second dimension; returns rows.
