@@ -23,23 +23,24 @@
 // dx = W/nx, dy = H/ny, dz = Z/nz; x across the bed, y up (gravity -y), z through the thickness.
 #include <cstdint>
 
+#include "coupling/ParticleSnapshotSchema.hpp"
+
 namespace ligfoam::coupling::field_schema {
 
 inline constexpr const char* schemaName = "ligfoam-fields";
 inline constexpr std::int64_t version = 1;
 
-// root attributes
-inline constexpr const char* attrSchema = "schema";
-inline constexpr const char* attrVersion = "schema_version";
-inline constexpr const char* attrUnits = "units";
-inline constexpr const char* attrCase = "case";
-inline constexpr const char* attrBedSize = "bed_size";
+// root attributes and the frame table: the particle snapshots' own names (one convention)
+inline constexpr const char* attrSchema = snapshot_schema::attrSchema;
+inline constexpr const char* attrVersion = snapshot_schema::attrVersion;
+inline constexpr const char* attrUnits = snapshot_schema::attrUnits;
+inline constexpr const char* attrCase = snapshot_schema::attrCase;
+inline constexpr const char* attrBedSize = snapshot_schema::attrBedSize;
 inline constexpr const char* attrGridCells = "grid_cells";
 
-// frame table
-inline constexpr const char* framesGroup = "frames";
-inline constexpr const char* frameTime = "frames/time";
-inline constexpr const char* frameStep = "frames/step";
+inline constexpr const char* framesGroup = snapshot_schema::framesGroup;
+inline constexpr const char* frameTime = snapshot_schema::frameTime;
+inline constexpr const char* frameStep = snapshot_schema::frameStep;
 
 // fields
 inline constexpr const char* fieldsGroup = "fields";
