@@ -144,13 +144,22 @@ def end_time_of(case_dir):
 # ---- the steps --------------------------------------------------------------------------------
 
 def pack_bed(out, np_, width, extra=()):
+    """Pack into <out>.partial and rename it to <out> once complete: a failed or interrupted
+    packing never leaves something that looks like a packed bed (its .partial folder, with the
+    logs, is replaced by the next attempt)."""
     particles = round(FULL_BED_PARTICLES * width / FULL_BED_WIDTH)
-    cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", out, "--width", repr(width),
+    partial = out + ".partial"
+    if os.path.exists(partial):
+        import shutil
+        say(f"removing {partial}, left by an earlier packing that did not finish")
+        shutil.rmtree(partial)
+    cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", partial, "--width", repr(width),
            "--particles", str(particles), *extra]
     say(f"packing {particles} spheres into a {width:g} m wide bed ({np_} ranks)")
     rc = subprocess.call(cmd, env=mpi_env())
     if rc != 0:
-        fail(f"packing the bed failed (exit {rc})")
+        fail(f"packing the bed failed (exit {rc}); logs in {partial}")
+    os.rename(partial, out)
     return os.path.join(out, "packedBed.restart")
 
 

@@ -94,3 +94,11 @@ add_test(NAME launcher.check.everyDemProblemMessages
   COMMAND ${Python3_EXECUTABLE} -c "import subprocess,sys; r=subprocess.run(sys.argv[1:],capture_output=True,text=True); e=r.stderr.splitlines(); ok=r.returncode==1 and len(e)==2 and e[0].startswith(\"broken: unknown DEM key 'kn'\") and e[1]=='broken: restitution = 1.5: must be in (0, 1] (a linear dashpot cannot give e = 0)'; print(r.stderr); sys.exit(0 if ok else 1)"
           $<TARGET_FILE:ligfoam-dem-check> --where broken restitution=1.5 kn=1)
 set_tests_properties(launcher.check.everyDemProblemMessages PROPERTIES LABELS unit)
+
+# ---- the launcher end to end: pack a 0.01 m bed, then `ligfoam pipeline` for 0.2 s (about 1 min)
+if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
+  add_test(NAME launcher.pipelineSmoke
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/pipeline_smoke.py
+            ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline)
+  set_tests_properties(launcher.pipelineSmoke PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 900)
+endif()

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -30,11 +31,13 @@ int main(int argc, char** argv) {
     CLI::App app{"Fill and settle the bed's particles into the packed bed all cases start from"};
     std::filesystem::path output = "packedBed";
     ld::DemParameters p;
-    double fillHeight = 0.16, fillFriction = 0.1, maxTime = 1.0, chunkTime = 0.01, settledSpeed = 1e-3;
+    double fillHeight = 0.0, fillFriction = 0.1, maxTime = 1.0, chunkTime = 0.01, settledSpeed = 1e-3;
     app.add_option("-o,--output", output, "output directory (must not hold a packed bed already)");
     app.add_option("--particles", p.particleCount, "number of particles")->capture_default_str();
     app.add_option("--width", p.box.width, "bed width W [m]")->capture_default_str();
-    app.add_option("--fill-height", fillHeight, "top of the random fill region [m]")->capture_default_str();
+    app.add_option("--fill-height", fillHeight,
+                   "top of the random fill region [m]; default: where the spheres fill a quarter of the "
+                   "region (insert/pack fails above about 0.29), at most the box height");
     app.add_option("--fill-friction", fillFriction, "friction coefficient while pouring")->capture_default_str();
     app.add_option("--restitution", p.restitution, "restitution while pouring")->capture_default_str();
     app.add_option("--max-time", maxTime, "give up settling after this simulated time [s]")->capture_default_str();
@@ -54,6 +57,15 @@ int main(int argc, char** argv) {
     try {
         if (std::filesystem::exists(restart)) {
             throw ld::DemInputError(fmt::format("{} exists already; remove it to pack again", restart.string()));
+        }
+        if (fillHeight == 0.0) {
+            // insert/pack places spheres at random without overlap: it stalls near a solids
+            // fraction of 0.29 in the region it may use (the box inset by a radius). A quarter
+            // leaves room: 0.165 m for the full bed, 0.184 m for a 0.01 m wide one.
+            const double r = 0.5 * p.particleDiameter;
+            const double solids = ld::packedSolidsFraction(p, 1.0) * p.box.width * p.box.thickness;
+            fillHeight = std::min(p.box.height - r,
+                                  r + solids / (0.25 * (p.box.width - 2 * r) * (p.box.thickness - 2 * r)));
         }
         if (!(fillHeight > 0 && fillHeight <= p.box.height)) {
             throw ld::DemInputError(fmt::format("--fill-height = {}: must be in (0, {}] m", fillHeight, p.box.height));
