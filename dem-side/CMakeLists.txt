@@ -35,5 +35,5 @@ if(LIGFOAM_WITH_LIGGGHTS)
 endif()
 
 add_executable(ligfoam-dem-check apps/ligfoam-dem-check.cpp)
-target_link_libraries(ligfoam-dem-check PRIVATE ligfoam::dem_model fmt::fmt nlohmann_json::nlohmann_json
-                      ligfoam::warnings)
+target_link_libraries(ligfoam-dem-check PRIVATE ligfoam::dem_model ligfoam::dem_output fmt::fmt
+                      nlohmann_json::nlohmann_json ligfoam::warnings)

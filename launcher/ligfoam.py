@@ -274,13 +274,21 @@ def cmd_cases(args):
 def cmd_check(args):
     case = case_or_fail(args.case)
     values = [f"{k}={case[k]!r}" for k in ("restitution", "frictionCoefficient", "timeStep")]
-    r = subprocess.run([DEM_CHECK, "--where", f"cases/table2.csv:{args.case}", *values],
-                       capture_output=True, text=True)
-    sys.stdout.write(r.stdout)
-    sys.stderr.write(r.stderr)
-    if r.returncode == 0:
-        print(f"ligfoam check {args.case}: no problems")
-    sys.exit(r.returncode)
+    # the coupled run's CFD step and snapshot rate (cases/coupled/make_case.py's bed preset)
+    r = subprocess.run([DEM_CHECK, "--where", f"cases/table2.csv:{args.case}", "--cfd-time-step", "1e-4",
+                        "--snapshot-rate", "50", *values], capture_output=True, text=True)
+    problems = [line for line in r.stderr.splitlines() if line.strip()]
+    if r.returncode not in (0, 1):
+        problems.append(f"{DEM_CHECK} exited {r.returncode}")
+    restart = default_restart(args.width)
+    if not os.path.isfile(restart):
+        problems.append(f"no packed bed {restart}: make it with ligfoam pack-bed"
+                        + (f" --width {args.width:g}" if args.width else ""))
+    for p in problems:
+        print(p, file=sys.stderr)
+    if problems:
+        sys.exit(1)
+    print(f"ligfoam check {args.case}: no problems")
 
 
 def cmd_pack_bed(args, extra):
@@ -344,8 +352,10 @@ def main():
     ap = argparse.ArgumentParser(prog="ligfoam", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
     sub.add_parser("cases", help="list the Table 2 cases with derived parameters")
-    p = sub.add_parser("check", help="validate a case without running; print every problem")
+    p = sub.add_parser("check", help="validate a case without running (DEM parameters, DEM/CFD/snapshot "
+                                     "steps, the packed bed); print every problem")
     p.add_argument("case")
+    p.add_argument("--width", type=float, help="bed width [m] of the run to check (default 0.15)")
     p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "
                                         "ligfoam-pack-bed, see its --help)")
     p.add_argument("--np", type=int, default=2, help="MPI ranks (default 2)")

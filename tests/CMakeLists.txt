@@ -83,8 +83,22 @@ foreach(variant "1;x" "2;x" "2;y" "3;y")
 endforeach()
 
 # ---- the ligfoam launcher: checks without running -------------------------------------------
+# `check` also wants the packed bed: a run directory with a (placeholder) one, and one without.
+set(_check_run "${LIGFOAM_TEST_OUTPUT_DIR}/launcher-check")
+add_test(NAME launcher.check.setUpRunDir
+  COMMAND ${Python3_EXECUTABLE} -c "import os,sys; d=os.path.join(sys.argv[1],'packedBed'); os.makedirs(d,exist_ok=True); open(os.path.join(d,'packedBed.restart'),'a').close()" ${_check_run})
+set_tests_properties(launcher.check.setUpRunDir PROPERTIES LABELS unit FIXTURES_SETUP launcherRunDir)
 add_test(NAME launcher.check.validCase COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check case3)
-set_tests_properties(launcher.check.validCase PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "ligfoam check case3: no problems")
+set_tests_properties(launcher.check.validCase PROPERTIES LABELS unit FIXTURES_REQUIRED launcherRunDir
+  ENVIRONMENT "LIGFOAM_RUN_DIR=${_check_run}" PASS_REGULAR_EXPRESSION "ligfoam check case3: no problems")
+add_test(NAME launcher.check.missingPackedBed COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check case1 --width 0.05)
+set_tests_properties(launcher.check.missingPackedBed PROPERTIES LABELS unit FIXTURES_REQUIRED launcherRunDir
+  ENVIRONMENT "LIGFOAM_RUN_DIR=${_check_run}"
+  PASS_REGULAR_EXPRESSION "no packed bed .*/packedBed-w0.05/packedBed.restart: make it with ligfoam pack-bed --width 0.05")
+add_test(NAME launcher.check.cfdStepNotWholeDemSteps
+  COMMAND $<TARGET_FILE:ligfoam-dem-check> --where case --cfd-time-step 1e-4 --snapshot-rate 50 timeStep=3e-6)
+set_tests_properties(launcher.check.cfdStepNotWholeDemSteps PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "case: CFD step 0.0001 s is 33.3333 DEM steps of 3e-06 s; it must be a whole number >= 1 of them.*case: snapshot rate 50 Hz with DEM step 3e-06 s: the interval is 6666.67 DEM steps")
 add_test(NAME launcher.check.caseNameWithSpace COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check "case 1")
 set_tests_properties(launcher.check.caseNameWithSpace PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME launcher.check.caseNameWithSpaceMessage COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check "case 1")

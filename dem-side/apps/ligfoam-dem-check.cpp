@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "coupling/CouplingSchedule.hpp"
 #include "dem/DemParameterTable.hpp"
+#include "dem/SnapshotWriter.hpp"
 
 namespace ld = ligfoam::dem;
 
@@ -17,14 +19,30 @@ int main(int argc, char** argv) {
     std::string where = "command line";
     std::vector<std::pair<std::string, double>> values;
     std::vector<std::string> problems;
+    double cfdTimeStep = 0.0, snapshotRate = 0.0;  // 0: not checked
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--where" && i + 1 < argc) {
             where = argv[++i];
             continue;
         }
+        if ((arg == "--cfd-time-step" || arg == "--snapshot-rate") && i + 1 < argc) {
+            char* end = nullptr;
+            const double v = std::strtod(argv[i + 1], &end);
+            if (end == argv[i + 1] || *end != '\0') {
+                problems.push_back(fmt::format("{}: {} '{}': expected a number", where, arg, argv[i + 1]));
+            } else {
+                (arg == "--cfd-time-step" ? cfdTimeStep : snapshotRate) = v;
+            }
+            ++i;
+            continue;
+        }
         if (arg == "--help" || arg == "-h") {
-            std::cout << "usage: ligfoam-dem-check [--where SOURCE] key=value ...\nkeys:\n";
+            std::cout << "usage: ligfoam-dem-check [--where SOURCE] [--cfd-time-step DT] [--snapshot-rate HZ] "
+                         "key=value ...\n"
+                         "  --cfd-time-step: also check that the CFD step is a whole number of DEM steps\n"
+                         "  --snapshot-rate: also check that the snapshot interval is a whole number of DEM steps\n"
+                         "keys:\n";
             for (const auto& k : ld::demParameterKeys()) {
                 std::cout << fmt::format("  {:22} [{}] {} (default {})\n", k.name, k.unit, k.description,
                                          k.get(ld::DemParameters{}));
@@ -42,6 +60,21 @@ int main(int argc, char** argv) {
     }
     ld::DemParameters p;
     for (auto& msg : ld::applyDemParameters(values, where, p)) problems.push_back(std::move(msg));
+    // The schedule checks of the coupled run, with the same functions the solver uses.
+    if (cfdTimeStep != 0.0) {
+        try {
+            ligfoam::coupling::makeCouplingSchedule(cfdTimeStep, p.timeStep);
+        } catch (const std::invalid_argument& e) {
+            problems.push_back(fmt::format("{}: {}", where, e.what()));
+        }
+    }
+    if (snapshotRate != 0.0) {
+        try {
+            ld::stepsBetweenSnapshots(snapshotRate, p.timeStep);
+        } catch (const std::invalid_argument& e) {
+            problems.push_back(fmt::format("{}: {}", where, e.what()));
+        }
+    }
     if (!problems.empty()) {
         for (const auto& msg : problems) std::cerr << msg << '\n';
         return 1;
