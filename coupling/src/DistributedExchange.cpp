@@ -86,22 +86,24 @@ DistributedExchange::~DistributedExchange() {
     if (toOwner_ != MPI_COMM_NULL) MPI_Comm_free(&toOwner_);
 }
 
-template <class T>
-void DistributedExchange::forward(const std::vector<T>& send, int perItem, std::vector<T>& recv, MPI_Datatype type) {
-    const auto sc = scaled(sendCounts_, perItem), rc = scaled(recvCounts_, perItem);
-    const auto sd = displacements(sendCounts_, perItem), rd = displacements(recvCounts_, perItem);
+// One neighbourhood all-to-all of `perItem` doubles per item: counts are items per neighbour.
+void DistributedExchange::neighbourExchange(const std::vector<double>& send, int perItem, std::vector<double>& recv,
+                                            const std::vector<int>& sendItems, const std::vector<int>& recvItems,
+                                            MPI_Comm graph) {
+    const auto sc = scaled(sendItems, perItem), rc = scaled(recvItems, perItem);
+    const auto sd = displacements(sendItems, perItem), rd = displacements(recvItems, perItem);
     recv.resize(static_cast<std::size_t>(std::accumulate(rc.begin(), rc.end(), 0)));
-    MPI_Neighbor_alltoallv(send.data(), sc.data(), sd.data(), type, recv.data(), rc.data(), rd.data(), type, toCfd_);
+    MPI_Neighbor_alltoallv(send.data(), sc.data(), sd.data(), MPI_DOUBLE, recv.data(), rc.data(), rd.data(),
+                           MPI_DOUBLE, graph);
     doublesSent_ += static_cast<long long>(send.size());
 }
 
-template <class T>
-void DistributedExchange::backward(const std::vector<T>& send, int perItem, std::vector<T>& recv, MPI_Datatype type) {
-    const auto sc = scaled(recvCounts_, perItem), rc = scaled(sendCounts_, perItem);
-    const auto sd = displacements(recvCounts_, perItem), rd = displacements(sendCounts_, perItem);
-    recv.resize(static_cast<std::size_t>(std::accumulate(rc.begin(), rc.end(), 0)));
-    MPI_Neighbor_alltoallv(send.data(), sc.data(), sd.data(), type, recv.data(), rc.data(), rd.data(), type, toOwner_);
-    doublesSent_ += static_cast<long long>(send.size());
+void DistributedExchange::forward(const std::vector<double>& send, int perItem, std::vector<double>& recv) {
+    neighbourExchange(send, perItem, recv, sendCounts_, recvCounts_, toCfd_);
+}
+
+void DistributedExchange::backward(const std::vector<double>& send, int perItem, std::vector<double>& recv) {
+    neighbourExchange(send, perItem, recv, recvCounts_, sendCounts_, toOwner_);
 }
 
 void DistributedExchange::route(const ParticleBatch& particles) {
@@ -147,7 +149,7 @@ void DistributedExchange::route(const ParticleBatch& particles) {
     recvCounts_.assign(ownerRanks_.size(), 0);
     MPI_Neighbor_alltoall(sendCounts_.data(), 1, MPI_INT, recvCounts_.data(), 1, MPI_INT, toCfd_);
     std::vector<double> received;
-    forward(records, particleRecord, received, MPI_DOUBLE);
+    forward(records, particleRecord, received);
     const std::size_t copies = received.size() / particleRecord;
     routed_.resize(copies);
     for (std::size_t c = 0; c < copies; ++c) {
@@ -182,7 +184,7 @@ void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
         }
     }
     std::vector<double> returned;
-    backward(partial, interpolationRecord, returned, MPI_DOUBLE);
+    backward(partial, interpolationRecord, returned);
 
     // Owner: the sums of the shares are the full interpolations.
     const ParticleBatch& own = *owner_;
@@ -203,7 +205,7 @@ void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
     std::vector<double> beta(sendIndex_.size());
     for (std::size_t c = 0; c < sendIndex_.size(); ++c) beta[c] = ownerForces.dragCoefficient[sendIndex_[c]];
     ParticleFluidForces routedForces;
-    forward(beta, 1, routedForces.dragCoefficient, MPI_DOUBLE);
+    forward(beta, 1, routedForces.dragCoefficient);
     accumulateGasMomentumExchange(weights_, routed_, routedForces, mesh_, gas);
 }
 

@@ -53,10 +53,10 @@ public:
     int cfdNeighbours() const { return static_cast<int>(cfdRanks_.size()); }
 
 private:
-    template <class T>
-    void forward(const std::vector<T>& send, int perItem, std::vector<T>& recv, MPI_Datatype type);
-    template <class T>
-    void backward(const std::vector<T>& send, int perItem, std::vector<T>& recv, MPI_Datatype type);
+    void neighbourExchange(const std::vector<double>& send, int perItem, std::vector<double>& recv,
+                           const std::vector<int>& sendItems, const std::vector<int>& recvItems, MPI_Comm graph);
+    void forward(const std::vector<double>& send, int perItem, std::vector<double>& recv);   // owner -> CFD
+    void backward(const std::vector<double>& send, int perItem, std::vector<double>& recv);  // CFD -> owner
 
     MPI_Comm comm_;
     MPI_Comm toCfd_ = MPI_COMM_NULL;    // edges DEM owner -> CFD rank
