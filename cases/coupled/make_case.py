@@ -88,6 +88,16 @@ def main():
     ap.add_argument("--snapshot-rate", type=float)
     ap.add_argument("--dem", action="append", default=[], metavar="KEY=VALUE",
                     help="a DEM parameter of the case (repeatable), e.g. restitution=0.5 timeStep=1e-6")
+    ap.add_argument("--write-interval", type=float, help="OpenFOAM field output interval [s]")
+    ap.add_argument("--frozen", action="store_true", help="particles held fixed (no DEM advance)")
+    ap.add_argument("--np", type=int, default=1,
+                    help="ranks: writes system/decomposeParDict (simple; run decomposePar, then "
+                         "mpirun -np N ligfoamCoupledFoam -parallel)")
+    ap.add_argument("--decompose", choices=["x", "y"], default="x",
+                    help="axis of the OpenFOAM split (x: along LIGGGHTS' split, mostly local exchange; "
+                         "y: across it, for tests)")
+    ap.add_argument("--particle-forces", metavar="FILE",
+                    help="diagnostic: per-particle beta and drag of every step to FILE.<rank>")
     ap.add_argument("--binary", action="store_true", help="binary field output")
     ap.add_argument("--relative-restart", action="store_true",
                     help="write the restart path relative to the case (the committed template)")
@@ -104,6 +114,12 @@ def main():
         p["deltaT"] = a.delta_t
     if a.snapshot_rate is not None:
         p["snapshotRate"] = a.snapshot_rate
+    if a.write_interval is not None:
+        p["writeInterval"] = a.write_interval
+    if a.frozen:
+        p["frozen"] = True
+    if a.np < 1:
+        sys.exit(f"make_case.py: --np {a.np}: must be at least 1")
     W, H, Z = p["size"]
     nx, ny, nz = p["cells"]
     if a.width is not None:
@@ -161,6 +177,20 @@ timeFormat      general;
 timePrecision   8;
 runTimeModifiable false;
 adjustTimeStep  no;
+""")
+    if a.np > 1:
+        # LIGGGHTS splits the box along x into equal slabs (BedScript: processors * 1 1); the same
+        # split of the mesh keeps most particles' cells on their own rank
+        # (docs/parallel-exchange.md). Any split is correct, only slower.
+        n = f"({a.np} 1 1)" if a.decompose == "x" else f"(1 {a.np} 1)"
+        foam_file(f"{out}/system/decomposeParDict", pr, "dictionary", "decomposeParDict", f"""
+numberOfSubdomains {a.np};
+method          simple;
+coeffs
+{{
+    n           {n};
+    delta       0.001;
+}}
 """)
     foam_file(f"{out}/system/fvSchemes", pr, "dictionary", "fvSchemes", """
 ddtSchemes      { default Euler; }
@@ -245,6 +275,8 @@ boundaryField
         cp["restartFile"] = f'"{restart}"'
     cp["frozenParticles"] = "true" if p["frozen"] else "false"
     cp["snapshotRate"] = f"{p['snapshotRate']:.9g}"
+    if a.particle_forces:
+        cp["particleForcesFile"] = f'"{a.particle_forces}"'
     cp["gasDensity"] = "1.2"
     cp["gasDynamicViscosity"] = "1.8e-5"
     cp["dragModel"] = "Beetstra"

@@ -164,39 +164,55 @@ void DistributedExchange::route(const ParticleBatch& particles) {
     weights_ = computeExchangeWeights(mesh_, routed_);
 }
 
+void DistributedExchange::interpolateToOwners(const std::vector<double>& cellField, int components,
+                                              std::vector<double>& ownerField) {
+    if (owner_ == nullptr) throw std::logic_error("DistributedExchange::interpolateToOwners before route()");
+    // CFD side: this rank's share of each routed particle's interpolation.
+    std::vector<double> partial, returned;
+    interpolateToParticles(weights_, cellField, components, partial);
+    backward(partial, components, returned);
+    // Owner: the sums of the shares are the full interpolations.
+    const auto m = static_cast<std::size_t>(components);
+    ownerField.assign(m * owner_->size(), 0.0);
+    for (std::size_t c = 0; c < sendIndex_.size(); ++c) {
+        const std::size_t i = sendIndex_[c];
+        for (std::size_t k = 0; k < m; ++k) ownerField[m * i + k] += returned[m * c + k];
+    }
+}
+
 void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
                                  const std::vector<double>& cellGasVelocity,
                                  const std::vector<double>& cellPressureGradient, const DragSettings& settings,
                                  ParticleFluidForces& ownerForces, GasMomentumExchange& gas) {
     if (owner_ == nullptr) throw std::logic_error("DistributedExchange::forces before route()");
-    // CFD side: this rank's share of each routed particle's interpolation.
-    std::vector<double> phi, u, gradP;
-    interpolateToParticles(weights_, cellSolidsFraction, 1, phi);
-    interpolateToParticles(weights_, cellGasVelocity, 3, u);
-    interpolateToParticles(weights_, cellPressureGradient, 3, gradP);
-    std::vector<double> partial(interpolationRecord * routed_.size());
-    for (std::size_t c = 0; c < routed_.size(); ++c) {
-        double* rec = &partial[interpolationRecord * c];
-        rec[0] = phi[c];
-        for (int k = 0; k < 3; ++k) {
-            rec[1 + k] = u[3 * c + k];
-            rec[4 + k] = gradP[3 * c + k];
+    // alpha_s, u, grad p in one record per cell, so one message carries all three.
+    const std::size_t cells = cellSolidsFraction.size();
+    if (cellGasVelocity.size() != 3 * cells || cellPressureGradient.size() != 3 * cells) {
+        throw std::invalid_argument(fmt::format(
+            "DistributedExchange::forces: {} cells of alpha_s but {} gas-velocity and {} pressure-gradient "
+            "values (3 per cell expected)", cells, cellGasVelocity.size(), cellPressureGradient.size()));
+    }
+    std::vector<double> cellRecords(interpolationRecord * cells);
+    for (std::size_t c = 0; c < cells; ++c) {
+        double* rec = &cellRecords[interpolationRecord * c];
+        rec[0] = cellSolidsFraction[c];
+        for (std::size_t k = 0; k < 3; ++k) {
+            rec[1 + k] = cellGasVelocity[3 * c + k];
+            rec[4 + k] = cellPressureGradient[3 * c + k];
         }
     }
-    std::vector<double> returned;
-    backward(partial, interpolationRecord, returned);
+    std::vector<double> atOwner;
+    interpolateToOwners(cellRecords, interpolationRecord, atOwner);
 
-    // Owner: the sums of the shares are the full interpolations.
     const ParticleBatch& own = *owner_;
     const std::size_t n = own.size();
-    std::vector<double> ownPhi(n, 0.0), ownU(3 * n, 0.0), ownGradP(3 * n, 0.0);
-    for (std::size_t c = 0; c < sendIndex_.size(); ++c) {
-        const std::size_t i = sendIndex_[c];
-        const double* rec = &returned[interpolationRecord * c];
-        ownPhi[i] += rec[0];
-        for (int k = 0; k < 3; ++k) {
-            ownU[3 * i + k] += rec[1 + k];
-            ownGradP[3 * i + k] += rec[4 + k];
+    std::vector<double> ownPhi(n), ownU(3 * n), ownGradP(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double* rec = &atOwner[interpolationRecord * i];
+        ownPhi[i] = rec[0];
+        for (std::size_t k = 0; k < 3; ++k) {
+            ownU[3 * i + k] = rec[1 + k];
+            ownGradP[3 * i + k] = rec[4 + k];
         }
     }
     particleFluidForcesFromInterpolated(own, ownPhi, std::move(ownU), ownGradP, settings, ownerForces);

@@ -2,10 +2,12 @@
 
 // LIGGGHTS headers: only here.
 #include <atom.h>
+#include <domain.h>
 #include <fix.h>
 #include <input.h>
 #include <lammps.h>
 #include <modify.h>
+#include <neighbor.h>
 #include <update.h>
 
 #include <fmt/format.h>
@@ -123,6 +125,13 @@ std::int64_t DemSession::globalParticleCount() const {
 std::size_t DemSession::localParticleCount() const {
     return static_cast<std::size_t>(impl_->lmp->atom->nlocal);
 }
+
+coupling::AxisAlignedBox DemSession::subdomain() const {
+    const LAMMPS_NS::Domain& domain = *impl_->lmp->domain;
+    return {{domain.sublo[0], domain.sublo[1], domain.sublo[2]}, {domain.subhi[0], domain.subhi[1], domain.subhi[2]}};
+}
+
+double DemSession::neighbourSkin() const { return impl_->lmp->neighbor->skin; }
 
 void DemSession::readLocalParticles(coupling::ParticleBatch& batch) const {
     const LAMMPS_NS::Atom& atom = *impl_->lmp->atom;

@@ -173,6 +173,17 @@ TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
             expectRelative(forces.pressureForce[3 * j + k], forcesAll.pressureForce[3 * i + k], 1e-6, "pressure force");
         }
     }
+
+    // After the gas step the solver interpolates the new fields to the owners on their own.
+    std::vector<double> gradPAll, gradPOwner;
+    lc::interpolateToParticles(wAll, gradP, 3, gradPAll);
+    exchange.interpolateToOwners(gradPLocal, 3, gradPOwner);
+    ASSERT_EQ(gradPOwner.size(), 3 * mine.size());
+    for (std::size_t j = 0; j < mine.size(); ++j) {
+        for (int k = 0; k < 3; ++k) {
+            expectRelative(gradPOwner[3 * j + k], gradPAll[3 * mineToAll[j] + k], 1e4, "grad p at particle");
+        }
+    }
 }
 
 TEST(DistributedExchange, ParticleOnAProcessorBoundaryCountsOnceInFull) {

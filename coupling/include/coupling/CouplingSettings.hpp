@@ -31,6 +31,10 @@ struct CouplingSettings {
     bool frozenParticles = false;          // particles held fixed (v = 0): no DEM advance
     double snapshotRate = 50.0;            // particle snapshots [Hz]; 0: none
     std::string snapshotFile = "particles.h5";  // relative to the case directory
+    // Diagnostic: every CFD step, each particle's id, beta and drag (at the slip the gas step is
+    // solved with) appended as text to this file + ".<rank>" (case-relative); empty: none.
+    // Large (a line per particle and step): for tests and debugging, not production runs.
+    std::string particleForcesFile;
     DragSettings drag;                     // gas density, viscosity, drag clip
     // The gas equations see eps = max(1 - alpha_s, minVoidFraction): a cell can momentarily be
     // over-packed by the spread of overlapping spheres. 1 - drag.maxSolidsFraction by default,

@@ -48,6 +48,12 @@ public:
                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
                 ParticleFluidForces& ownerForces, GasMomentumExchange& gas);
 
+    // Collective, after route(): q(x_i) = Σ_c w_ic q_c of this rank's DEM particles (order of
+    // route()'s batch) for a field with `components` values per local CFD cell. Each CFD rank
+    // interpolates over its own cells; the owner sums the shares (one backward message). The
+    // solver calls it after the gas step, for the new gas velocity and pressure gradient.
+    void interpolateToOwners(const std::vector<double>& cellField, int components, std::vector<double>& ownerField);
+
     // Traffic of the last step on this rank [doubles sent] and neighbour counts, for the docs.
     long long doublesSent() const { return doublesSent_; }
     int cfdNeighbours() const { return static_cast<int>(cfdRanks_.size()); }

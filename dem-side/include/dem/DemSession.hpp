@@ -15,6 +15,7 @@
 #include <string>
 
 #include "coupling/ParticleBatch.hpp"
+#include "coupling/SphereBoxVolume.hpp"
 #include "dem/DemParameters.hpp"
 
 namespace ligfoam::dem {
@@ -75,6 +76,12 @@ public:
     // Copies this rank's particles (id, x, v, d) into `batch`, resizing it. The order is the
     // local order that setFluidForces() expects until the next run().
     void readLocalParticles(coupling::ParticleBatch& batch) const;
+
+    // This rank's LIGGGHTS subdomain [m]. Between two re-neighbourings a local particle's centre
+    // may lie outside it by up to half the neighbour skin (LIGGGHTS migrates particles only when
+    // it re-neighbours).
+    coupling::AxisAlignedBox subdomain() const;
+    double neighbourSkin() const;  // [m]
 
     // Fluid forces on this rank's particles, in the order of the last readLocalParticles():
     // each DEM step LIGGGHTS adds  explicitForce + dragCoefficient (fluidVelocity - v),

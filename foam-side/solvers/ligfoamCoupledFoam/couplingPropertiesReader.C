@@ -117,7 +117,8 @@ Foam::couplingInput Foam::readCouplingProperties
     std::vector<std::string> known
     {
         "particleSource", "restartFile", "particlePositions",
-        "frozenParticles", "snapshotFile", "dragModel", "dem"
+        "frozenParticles", "snapshotFile", "particleForcesFile", "dragModel",
+        "dem"
     };
     for (const lc::ScalarKey& key : lc::couplingScalarKeys())
     {
@@ -173,6 +174,8 @@ Foam::couplingInput Foam::readCouplingProperties
         dict.lookupOrDefault<Switch>("frozenParticles", Switch(false));
     s.snapshotFile =
         dict.lookupOrDefault<fileName>("snapshotFile", fileName(s.snapshotFile));
+    s.particleForcesFile =
+        dict.lookupOrDefault<fileName>("particleForcesFile", fileName());
 
     // Where the particles come from
     if (s.particleSource == lc::ParticleSource::restart)

@@ -19,6 +19,7 @@ Usage
         frozenParticles     | particles held fixed, no DEM advance | no | false
         snapshotRate        | particle snapshots [Hz], 0: none | no | 50
         snapshotFile        | HDF5 file (case-relative)       | no  | particles.h5
+        particleForcesFile  | diagnostic: per-particle beta and drag of every step, text, one file per rank (case-relative) | no | none
         gasDensity          | rho_g [kg/m^3]                  | no  | 1.2
         gasDynamicViscosity | mu_g [Pa s]                     | no  | 1.8e-5
         dragModel           | Beetstra                        | no  | Beetstra

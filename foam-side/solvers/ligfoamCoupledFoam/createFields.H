@@ -98,12 +98,13 @@ volScalarField Ksl
     dimensionedScalar(dimless/dimTime, Zero),
     zeroGradientFvPatchScalarField::typeName
 );
+// S/rho_g: the explicit part of the gas drag source -(K u - S)/rho_g
 volVectorField dragSource
 (
     IOobject
     (
         "dragSource", runTime.timeName(), mesh,
-        IOobject::NO_READ, IOobject::NO_WRITE
+        IOobject::NO_READ, IOobject::AUTO_WRITE
     ),
     mesh,
     dimensionedVector(dimAcceleration, Zero),

@@ -20,11 +20,15 @@ Description
     PISO) with the void fraction as the "density" of the continuity equation.
 
     Settings: constant/couplingProperties (see couplingPropertiesReader.H).
-    Output: U, p_rgh, p [Pa], voidfraction, alpha.particles, Us, Ksl, phi
-    (superficial flux) as OpenFOAM fields; particle snapshots to HDF5 + XDMF.
+    Output: U, p_rgh, p [Pa], voidfraction, alpha.particles, Us, Ksl (K/rho_g),
+    dragSource (S/rho_g), phi (superficial flux) as OpenFOAM fields; particle
+    snapshots to HDF5 + XDMF.
+
+    Parallel: decomposePar the case (simple, n (P 1 1) for the bed: LIGGGHTS
+    splits along x too), then mpirun -np P ligfoamCoupledFoam -parallel.
 
 Usage
-    ligfoamCoupledFoam [-case dir]
+    ligfoamCoupledFoam [-case dir] [-parallel]
 
     Log lines per step (parsed by tests):
         particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>

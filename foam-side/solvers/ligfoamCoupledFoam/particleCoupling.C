@@ -3,6 +3,7 @@
 #include "cartesianMeshQuery.H"
 #include "Time.H"
 #include "IOmanip.H"
+#include "boundBox.H"
 
 #include <fmt/format.h>
 
@@ -83,22 +84,26 @@ void Foam::particleCoupling::checkDomain() const
 }
 
 
+Foam::fileName Foam::particleCoupling::inCase(const fileName& file) const
+{
+    fileName f(file);
+    f.expand();
+    // globalPath: the case, also when this rank runs in processorN
+    return f.isAbsolute() ? f : mesh_.time().globalPath()/f;
+}
+
+
 void Foam::particleCoupling::openDem()
 {
-    const Time& runTime = mesh_.time();
-    const fileName log(runTime.path()/"log.liggghts");
-    const std::string where(runTime.path()/"constant/couplingProperties");
+    // LIGGGHTS writes its log on its rank 0 only
+    const fileName log(inCase("log.liggghts"));
+    const std::string where(inCase("constant/couplingProperties"));
     const lc::CouplingSettings& s = input_.settings;
     try
     {
         if (s.particleSource == lc::ParticleSource::restart)
         {
-            fileName restart(s.restartFile);
-            restart.expand();
-            if (!restart.isAbsolute())
-            {
-                restart = runTime.path()/restart;
-            }
+            const fileName restart(inCase(s.restartFile));
             dem_ = ld::DemSession::restartedBed
             (
                 comm_, input_.dem, where, std::string(restart), std::string(log)
@@ -141,6 +146,87 @@ void Foam::particleCoupling::openDem()
         dem_->enableFluidForces();
         dem_->run(0, true);
     }
+}
+
+
+void Foam::particleCoupling::openDistributedExchange()
+{
+    // The exchange neighbourhood: a particle's sphere reaches at most a
+    // diameter plus the skin beyond its DEM subdomain (LIGGGHTS migrates
+    // particles only when it re-neighbours, i.e. before they move half the
+    // skin).
+    dem_->readLocalParticles(particles_);
+    double maxDiameter = 0;
+    for (const double d : particles_.diameter)
+    {
+        maxDiameter = std::max(maxDiameter, d);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &maxDiameter, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    const double reach = maxDiameter + dem_->neighbourSkin();
+
+    const boundBox local(mesh_.points(), false);
+    const lc::AxisAlignedBox cfdBox
+    {
+        {local.min().x(), local.min().y(), local.min().z()},
+        {local.max().x(), local.max().y(), local.max().z()}
+    };
+    exchange_ = std::make_unique<lc::DistributedExchange>
+    (
+        comm_, query_, cfdBox, dem_->subdomain(), reach
+    );
+    label neighbours = exchange_->cfdNeighbours();
+    reduce(neighbours, maxOp<label>());
+    Info<< "Coupling: distributed exchange over " << Pstream::nProcs()
+        << " ranks, at most " << neighbours << " CFD ranks per DEM rank,"
+        << " reach " << reach << " m" << nl;
+}
+
+
+void Foam::particleCoupling::openForcesDump()
+{
+    const std::string& name = input_.settings.particleForcesFile;
+    if (name.empty())
+    {
+        return;
+    }
+    const fileName file(inCase(name + "." + Foam::name(Pstream::myProcNo())));
+    forcesDump_ = std::make_unique<std::ofstream>(file);
+    if (!*forcesDump_)
+    {
+        FatalErrorInFunction
+            << "constant/couplingProperties particleForcesFile: cannot write "
+            << file << exit(FatalError);
+    }
+    *forcesDump_ << "# t [s], id, beta [kg/s], drag beta (u(x) - v) [N]\n";
+}
+
+
+void Foam::particleCoupling::dumpForces()
+{
+    if (!forcesDump_)
+    {
+        return;
+    }
+    const double t =
+        mesh_.time().startTime().value()
+      + double(demStepsDone_)*schedule_.demTimeStep;
+    std::string out;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+    {
+        const double beta = forces_.dragCoefficient[i];
+        out += fmt::format("{:.9g} {} {:.17g}", t, particles_.id[i], beta);
+        for (int d = 0; d < 3; ++d)
+        {
+            out += fmt::format
+            (
+                " {:.17g}",
+                beta
+               *(forces_.fluidVelocity[3*i + d] - particles_.velocity[3*i + d])
+            );
+        }
+        out += '\n';
+    }
+    *forcesDump_ << out << std::flush;
 }
 
 
@@ -200,15 +286,6 @@ Foam::particleCoupling::particleCoupling
     outputSeconds_(0),
     steps_(0)
 {
-    if (Pstream::parRun())
-    {
-        // Spheres straddling a processor boundary overlap cells of two
-        // ranks: their weights need a halo exchange (issue 5).
-        FatalErrorInFunction
-            << "ligfoamCoupledFoam runs serial for now: the particle <-> cell"
-            << " exchange across processor boundaries is issue 5"
-            << exit(FatalError);
-    }
     checkDomain();
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
 
@@ -240,6 +317,11 @@ Foam::particleCoupling::particleCoupling
     }
 
     openDem();
+    if (Pstream::parRun())
+    {
+        openDistributedExchange();
+    }
+    openForcesDump();
 
     Info<< "Coupling: " << nParticles() << " particles, "
         << query_.grid().cells()[0] << " x " << query_.grid().cells()[1]
@@ -251,18 +333,14 @@ Foam::particleCoupling::particleCoupling
 
     if (s.snapshotRate > 0)
     {
-        fileName file(s.snapshotFile);
-        if (!file.isAbsolute())
-        {
-            file = mesh.time().path()/file;
-        }
+        const fileName file(inCase(s.snapshotFile));
         const std::string caseJson = fmt::format
         (
             "{{\"solver\": \"ligfoamCoupledFoam\", \"case\": \"{}\", "
             "\"frozenParticles\": {}, \"cfdTimeStep\": {:.17g}, "
             "\"demTimeStep\": {:.17g}, \"particleCount\": {}, "
             "\"restitution\": {:.17g}, \"frictionCoefficient\": {:.17g}}}",
-            std::string(mesh.time().path()),
+            std::string(mesh.time().globalPath()),
             s.frozenParticles ? "true" : "false", schedule_.cfdTimeStep,
             schedule_.demTimeStep, nParticles(), input_.dem.restitution,
             input_.dem.frictionCoefficient
@@ -295,6 +373,7 @@ Foam::particleCoupling::particleCoupling
 Foam::particleCoupling::~particleCoupling()
 {
     snapshots_.reset();
+    exchange_.reset();
     dem_.reset();
     if (comm_ != MPI_COMM_NULL)
     {
@@ -329,24 +408,58 @@ Foam::label Foam::particleCoupling::updateGasSources
     {
         std::fill(particles_.velocity.begin(), particles_.velocity.end(), 0.0);
     }
+    // The particles overlapping this rank's cells, with their weights: this
+    // rank's own (serial), or those routed here from their DEM owners.
+    const lc::ParticleBatch* cellParticles = &particles_;
+    const lc::ExchangeWeights* cellWeights = &weights_;
     try
     {
-        weights_ = lc::computeExchangeWeights(query_, particles_);
+        if (exchange_)
+        {
+            exchange_->route(particles_);
+            cellParticles = &exchange_->routedParticles();
+            cellWeights = &exchange_->routedWeights();
+        }
+        else
+        {
+            weights_ = lc::computeExchangeWeights(query_, particles_);
+        }
     }
-    catch (const std::invalid_argument& e)
+    catch (const std::exception& e)
     {
         FatalErrorInFunction
             << "particle exchange: " << e.what() << exit(FatalError);
     }
-    lc::accumulateSolidsFraction(weights_, particles_, query_, cellSolidsFraction_);
-    std::vector<double> particleVelocity;
-    lc::accumulateParticleVelocity(weights_, particles_, query_, particleVelocity);
-    lc::computeParticleFluidForces
+    lc::accumulateSolidsFraction
     (
-        weights_, particles_, cellSolidsFraction_, cellVectors(U),
-        cellVectors(gradP), s.drag, forces_
+        *cellWeights, *cellParticles, query_, cellSolidsFraction_
     );
-    lc::accumulateGasMomentumExchange(weights_, particles_, forces_, query_, gas_);
+    std::vector<double> particleVelocity;
+    lc::accumulateParticleVelocity
+    (
+        *cellWeights, *cellParticles, query_, particleVelocity
+    );
+    if (exchange_)
+    {
+        exchange_->forces
+        (
+            cellSolidsFraction_, cellVectors(U), cellVectors(gradP), s.drag,
+            forces_, gas_
+        );
+    }
+    else
+    {
+        lc::computeParticleFluidForces
+        (
+            weights_, particles_, cellSolidsFraction_, cellVectors(U),
+            cellVectors(gradP), s.drag, forces_
+        );
+        lc::accumulateGasMomentumExchange
+        (
+            weights_, particles_, forces_, query_, gas_
+        );
+    }
+    dumpForces();
 
     const double rhoGas = s.drag.gas.density;
     label nBounded = 0;
@@ -410,16 +523,36 @@ void Foam::particleCoupling::advanceParticles
 
     // u(x_i) and -V_p grad p(x_i) from the new gas fields; beta_i stays the
     // one the gas momentum equation was solved with.
-    lc::interpolateToParticles(weights_, cellVectors(U), 3, forces_.fluidVelocity);
-    std::vector<double> particleGradP;
-    lc::interpolateToParticles(weights_, cellVectors(gradP), 3, particleGradP);
+    // Both fields in one record per cell: one interpolation (one message in
+    // parallel).
+    std::vector<double> cellRecords(6*std::size_t(U.size()));
+    forAll(U, celli)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            cellRecords[6*celli + d] = U[celli][d];
+            cellRecords[6*celli + 3 + d] = gradP[celli][d];
+        }
+    }
+    std::vector<double> atParticles;
+    if (exchange_)
+    {
+        exchange_->interpolateToOwners(cellRecords, 6, atParticles);
+    }
+    else
+    {
+        lc::interpolateToParticles(weights_, cellRecords, 6, atParticles);
+    }
     const std::size_t n = particles_.size();
+    forces_.fluidVelocity.resize(3*n);
+    forces_.pressureForce.resize(3*n);
     for (std::size_t i = 0; i < n; ++i)
     {
         const double volume = lc::sphereVolume(0.5*particles_.diameter[i]);
         for (int d = 0; d < 3; ++d)
         {
-            forces_.pressureForce[3*i + d] = -volume*particleGradP[3*i + d];
+            forces_.fluidVelocity[3*i + d] = atParticles[6*i + d];
+            forces_.pressureForce[3*i + d] = -volume*atParticles[6*i + 3 + d];
         }
     }
 

@@ -8,6 +8,12 @@ Description
     communicator), the coupling core's view of the mesh, the particle <-> cell
     exchange and the particle snapshots.
 
+    Parallel (-parallel): each rank holds an OpenFOAM subdomain and a LIGGGHTS
+    subdomain (both split along x for the bed, docs/parallel-exchange.md; any
+    decomposition is correct). coupling::DistributedExchange routes each
+    particle to the ranks owning the cells its sphere overlaps and brings the
+    interpolations back to its owner; serial runs use the local exchange.
+
     Per CFD step (t -> t + dt), called from the solver's loop:
       1. updateGasSources(): read the particles (x, v at t; v = 0 if frozen),
          exchange weights, void fraction eps = max(1 - alpha_s, minVoidFraction),
@@ -40,9 +46,11 @@ SourceFiles
 #include <mpi.h>
 
 #include <chrono>
+#include <fstream>
 #include <memory>
 
 #include "coupling/CouplingSchedule.hpp"
+#include "coupling/DistributedExchange.hpp"
 #include "coupling/MeshQuery.hpp"
 #include "coupling/ParticleCellExchange.hpp"
 #include "couplingPropertiesReader.H"
@@ -70,6 +78,10 @@ class particleCoupling
         ::ligfoam::coupling::GridMeshQuery query_;
         std::unique_ptr<::ligfoam::dem::DemSession> dem_;
         std::unique_ptr<::ligfoam::dem::SnapshotWriter> snapshots_;
+        //- Only in parallel runs
+        std::unique_ptr<::ligfoam::coupling::DistributedExchange> exchange_;
+        //- Diagnostic per-particle forces (particleForcesFile), or null
+        std::unique_ptr<std::ofstream> forcesDump_;
         std::int64_t demStepsPerSnapshot_;
         std::int64_t demStepsDone_;
         bool demSetupDone_;
@@ -88,7 +100,13 @@ class particleCoupling
     // Private Member Functions
 
         void checkDomain() const;
+        //- `file` relative to the case directory (not processorN) unless
+        //  absolute, with environment variables expanded.
+        fileName inCase(const fileName& file) const;
         void openDem();
+        void openDistributedExchange();
+        void openForcesDump();
+        void dumpForces();
         void writeSnapshot();
         std::vector<double> cellVectors(const volVectorField& f) const;
 

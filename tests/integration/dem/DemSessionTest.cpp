@@ -34,6 +34,20 @@ TEST(DemSession, FilledBedKeepsEveryParticleWhileSettling) {
     EXPECT_EQ(dem->globalParticleCount(), p.particleCount);
 }
 
+// The coupling's exchange neighbourhood is built from these: on one rank the subdomain is the
+// whole box, and the skin is BedScript's quarter diameter.
+TEST(DemSession, SubdomainIsTheBoxOnOneRankAndTheSkinAQuarterDiameter) {
+    const auto p = smallBed();
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", outputPath("subdomain.log"));
+    const auto box = dem->subdomain();
+    const double upper[3] = {p.box.width, p.box.height, p.box.thickness};
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_DOUBLE_EQ(box.lower[k], 0.0) << "axis " << k;
+        EXPECT_DOUBLE_EQ(box.upper[k], upper[k]) << "axis " << k;
+    }
+    EXPECT_DOUBLE_EQ(dem->neighbourSkin(), 0.25 * p.particleDiameter);
+}
+
 TEST(DemSession, ParticleLeavingTheBoxStopsTheRunWithAClearMessage) {
     auto p = smallBed();
     p.gravity = 0;

@@ -13,3 +13,19 @@ foreach(check unknownKey unknownDemKey range demRange enum dragModel missingRest
   set_tests_properties(solver.inputs.${check} PROPERTIES LABELS integration
     ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" TIMEOUT 120)
 endforeach()
+
+# Under mpirun (issue 5): 1 vs 2 ranks with matched and mismatched decompositions, and a dynamic
+# 2-rank run. They use the column packed bed of the coupled validation (fixture coupledColumnBed).
+foreach(check equality dynamic)
+  add_test(NAME solver.parallel.${check}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_parallel.py ${check}
+            --solver $<TARGET_FILE:ligfoamCoupledFoam>
+            --make-case ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
+            --blockmesh ${OpenFOAM_BLOCKMESH} --mpiexec ${MPIEXEC_EXECUTABLE}
+            --restart ${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled/column/packedBed/packedBed.restart
+            --work ${LIGFOAM_TEST_OUTPUT_DIR}/solver-parallel/${check})
+  set_tests_properties(solver.parallel.${check} PROPERTIES LABELS integration PROCESSORS 2
+    FIXTURES_REQUIRED coupledColumnBed
+    ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    TIMEOUT 300)
+endforeach()
