@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "coupling/ParticleSnapshotSchema.hpp"
 
@@ -83,6 +84,40 @@ void appendRows(hid_t file, const char* name, hid_t memType, int columns, hsize_
     H5Dclose(set);
 }
 
+std::string readStringAttribute(hid_t object, const char* name) {
+    if (H5Aexists(object, name) <= 0) return {};
+    hid_t attr = H5Aopen(object, name, H5P_DEFAULT);
+    hid_t type = H5Aget_type(attr);
+    std::string value(H5Tget_size(type), '\0');
+    hid_t memType = H5Tcopy(H5T_C_S1);
+    H5Tset_size(memType, value.size());
+    H5Aread(attr, memType, value.data());
+    H5Tclose(memType);
+    H5Tclose(type);
+    H5Aclose(attr);
+    return value.c_str();  // up to the terminating NUL
+}
+
+template <class T>
+std::vector<T> readColumn(hid_t file, const char* name, hid_t memType, const std::filesystem::path& path) {
+    hid_t set = checkId(H5Dopen2(file, name, H5P_DEFAULT), name, path);
+    hid_t space = H5Dget_space(set);
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    std::vector<T> values(dims[0]);
+    if (dims[0] > 0) check(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), name, path);
+    H5Sclose(space);
+    H5Dclose(set);
+    return values;
+}
+
+void shrink(hid_t file, const char* name, int columns, hsize_t rows, const std::filesystem::path& path) {
+    hid_t set = checkId(H5Dopen2(file, name, H5P_DEFAULT), name, path);
+    const hsize_t dims[2] = {rows, static_cast<hsize_t>(columns)};
+    check(H5Dset_extent(set, dims), "H5Dset_extent", path);
+    H5Dclose(set);
+}
+
 }  // namespace
 
 std::int64_t stepsBetweenSnapshots(double rateHz, double timeStep) {
@@ -147,6 +182,68 @@ SnapshotWriter::SnapshotWriter(MPI_Comm comm, const std::filesystem::path& file,
     createExtendable(id, schema::particleDiameter, H5T_IEEE_F64LE, 1, particleChunk, file_);
     check(H5Fflush(id, H5F_SCOPE_GLOBAL), "H5Fflush", file_);
     if (rank == 0) writeXdmfHeader();
+}
+
+SnapshotWriter::SnapshotWriter(MPI_Comm comm, const std::filesystem::path& file, Resume resume)
+    : comm_(comm), file_(file), xdmf_(std::filesystem::path(file).replace_extension(".xdmf")) {
+    int rank = 0;
+    MPI_Comm_rank(comm_, &rank);
+    int exists = rank == 0 ? std::filesystem::is_regular_file(file_) : 0;
+    MPI_Bcast(&exists, 1, MPI_INT, 0, comm_);
+    if (!exists) {
+        throw std::runtime_error(fmt::format("resuming the particle snapshots: '{}' does not exist (the "
+                                             "checkpoint says it holds {} frames)", file_.string(),
+                                             resume.keepFrames));
+    }
+    H5E_auto2_t handler = nullptr;
+    void* handlerData = nullptr;
+    H5Eget_auto2(H5E_DEFAULT, &handler, &handlerData);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // a damaged file is reported below, not on stderr
+    hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_mpio(access, comm_, MPI_INFO_NULL);
+    const hid_t id = H5Fopen(file_.c_str(), H5F_ACC_RDWR, access);
+    H5Pclose(access);
+    H5Eset_auto2(H5E_DEFAULT, handler, handlerData);
+    if (id < 0) {
+        throw std::runtime_error(fmt::format("resuming the particle snapshots: '{}' cannot be opened by HDF5 "
+                                             "(damaged?); it is left as it is", file_.string()));
+    }
+    fileId_ = id;
+    const std::string name = readStringAttribute(id, schema::attrSchema);
+    if (name != schema::schemaName) {
+        throw std::runtime_error(fmt::format("resuming the particle snapshots: '{}' has schema '{}', expected "
+                                             "'{}'; it is left as it is", file_.string(), name, schema::schemaName));
+    }
+    const auto times = readColumn<double>(id, schema::frameTime, H5T_NATIVE_DOUBLE, file_);
+    const auto offsets = readColumn<std::int64_t>(id, schema::frameOffset, H5T_NATIVE_INT64, file_);
+    const auto counts = readColumn<std::int64_t>(id, schema::frameCount, H5T_NATIVE_INT64, file_);
+    const auto keep = resume.keepFrames;
+    if (keep < 0 || static_cast<std::size_t>(keep) > counts.size() || offsets.size() != counts.size() ||
+        times.size() < counts.size()) {
+        throw std::runtime_error(fmt::format(
+            "resuming the particle snapshots: '{}' holds {} complete frames, the checkpoint needs the first {}; "
+            "it is left as it is", file_.string(), counts.size(), keep));
+    }
+    frames_ = keep;
+    rows_ = keep > 0 ? offsets[static_cast<std::size_t>(keep - 1)] + counts[static_cast<std::size_t>(keep - 1)] : 0;
+    // Frames written after the checkpoint are dropped: the resumed run writes them again.
+    for (const char* frameSet : {schema::frameTime, schema::frameStep, schema::frameOffset, schema::frameCount}) {
+        shrink(id, frameSet, 1, static_cast<hsize_t>(frames_), file_);
+    }
+    shrink(id, schema::particleId, 1, static_cast<hsize_t>(rows_), file_);
+    shrink(id, schema::particlePosition, 3, static_cast<hsize_t>(rows_), file_);
+    shrink(id, schema::particleVelocity, 3, static_cast<hsize_t>(rows_), file_);
+    shrink(id, schema::particleDiameter, 1, static_cast<hsize_t>(rows_), file_);
+    check(H5Fflush(id, H5F_SCOPE_GLOBAL), "H5Fflush", file_);
+    if (rank == 0) {
+        writeXdmfHeader();
+        const std::int64_t total = frames_;
+        for (frames_ = 0; frames_ < total; ++frames_) {
+            const auto f = static_cast<std::size_t>(frames_);
+            appendXdmfFrame(times[f], offsets[f], counts[f]);
+        }
+    }
+    frames_ = keep;
 }
 
 SnapshotWriter::~SnapshotWriter() {

@@ -23,6 +23,15 @@ public:
     // stored as the root attribute "case". Collective over `comm`.
     SnapshotWriter(MPI_Comm comm, const std::filesystem::path& file, const std::string& caseJson,
                    const std::array<double, 3>& bedSize);
+    // Resumes `file` (written by this class) after a crash: keeps its first `keepFrames` frames
+    // (those of the checkpoint the run resumes from), drops any written after them, and rewrites
+    // the XDMF sidecar to match; new frames are appended. Throws std::runtime_error, naming the
+    // file, if it is not a snapshot file of this schema or holds fewer than `keepFrames` frames.
+    // Collective over `comm`.
+    struct Resume {
+        std::int64_t keepFrames;
+    };
+    SnapshotWriter(MPI_Comm comm, const std::filesystem::path& file, Resume resume);
     ~SnapshotWriter();
     SnapshotWriter(const SnapshotWriter&) = delete;
     SnapshotWriter& operator=(const SnapshotWriter&) = delete;

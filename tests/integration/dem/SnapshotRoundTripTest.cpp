@@ -117,6 +117,79 @@ TEST(SnapshotWriter, RoundTripFromAllRanks) {
     EXPECT_NE(text.str().find("</Xdmf>"), std::string::npos);
 }
 
+// A run killed after its checkpoint has written frames past it: resuming keeps the checkpoint's
+// frames, drops the rest, and the frames written again appear once, with the new values.
+TEST(SnapshotWriter, ResumeKeepsTheCheckpointFramesAndDropsLaterOnes) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    const std::filesystem::path file = std::string(LIGFOAM_TEST_OUTPUT_DIR) + "/snapshots.resume.np" +
+                                       std::to_string(size) + ".h5";
+    const auto xdmfFile = std::filesystem::path(file).replace_extension(".xdmf");
+    if (rank == 0) {
+        std::filesystem::remove(file);
+        std::filesystem::remove(xdmfFile);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    const std::int64_t total = 101;
+    auto frame = [&](int valueFrame) {
+        ParticleBatch b;
+        for (std::int64_t id = 1; id <= total; ++id) {
+            if (static_cast<int>(id % size) != rank) continue;
+            b.id.push_back(id);
+            for (int k = 0; k < 3; ++k) {
+                b.position.push_back(value(id, valueFrame, k));
+                b.velocity.push_back(0.0);
+            }
+            b.diameter.push_back(1.14e-3);
+        }
+        return b;
+    };
+    {
+        ligfoam::dem::SnapshotWriter writer(MPI_COMM_WORLD, file, "{}", {0.15, 0.2, 0.01});
+        for (int f = 0; f < 3; ++f) writer.writeFrame(0.02 * f, 10 * f, frame(f));
+    }
+    using Resume = ligfoam::dem::SnapshotWriter::Resume;
+    EXPECT_THROW(ligfoam::dem::SnapshotWriter(MPI_COMM_WORLD, file, Resume{4}), std::runtime_error);
+    EXPECT_THROW(ligfoam::dem::SnapshotWriter(MPI_COMM_WORLD, file.string() + ".missing", Resume{1}),
+                 std::runtime_error);
+    {
+        ligfoam::dem::SnapshotWriter writer(MPI_COMM_WORLD, file, Resume{2});  // checkpoint after frame 1
+        EXPECT_EQ(writer.frameCount(), 2);
+        writer.writeFrame(0.04, 20, frame(7));
+        writer.writeFrame(0.06, 30, frame(8));
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank != 0) return;
+    hid_t h5 = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(h5, 0);
+    const auto time = readDoubles(h5, schema::frameTime);
+    const auto offset = readInts(h5, schema::frameOffset);
+    const auto id = readInts(h5, schema::particleId);
+    const auto x = readDoubles(h5, schema::particlePosition);
+    H5Fclose(h5);
+    ASSERT_EQ(time, (std::vector<double>{0.0, 0.02, 0.04, 0.06}));
+    ASSERT_EQ(id.size(), static_cast<std::size_t>(4 * total));
+    const int valueFrame[4] = {0, 1, 7, 8};
+    for (int f = 0; f < 4; ++f) {
+        EXPECT_EQ(offset[f], total * f);
+        for (std::int64_t r = offset[f]; r < offset[f] + total; ++r) {
+            ASSERT_EQ(x[3 * r], value(id[r], valueFrame[f], 0)) << "frame " << f << " id " << id[r];
+        }
+    }
+    std::ifstream xdmf(xdmfFile);
+    std::stringstream text;
+    text << xdmf.rdbuf();
+    const std::string sidecar = text.str();
+    for (const char* grid : {"\"frame0\"", "\"frame1\"", "\"frame2\"", "\"frame3\""}) {
+        const auto at = sidecar.find(grid);
+        EXPECT_NE(at, std::string::npos) << grid;
+        EXPECT_EQ(sidecar.find(grid, at + 1), std::string::npos) << grid << " twice";
+    }
+    EXPECT_EQ(sidecar.find("\"frame4\""), std::string::npos);
+    EXPECT_NE(sidecar.find("</Xdmf>"), std::string::npos);
+}
+
 TEST(SnapshotWriter, IntervalMustBeWholeSteps) {
     EXPECT_EQ(ligfoam::dem::stepsBetweenSnapshots(50, 4e-6), 5000);
     EXPECT_EQ(ligfoam::dem::stepsBetweenSnapshots(50, 1e-6), 20000);
