@@ -7,6 +7,7 @@ namespace ligfoam::coupling {
 
 namespace {
 constexpr double pi = 3.14159265358979323846;
+constexpr double ln10 = 2.30258509299404568402;
 }
 
 double beetstraDimensionlessDrag(double solidsFraction, double particleReynolds) {
@@ -21,8 +22,12 @@ double beetstraDimensionlessDrag(double solidsFraction, double particleReynolds)
         // Re * Re^-0.343 -> 0 and the denominator -> infinity: the inertial term vanishes.
         return viscous;
     }
-    const double numerator = 1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(re, -0.343);
-    const double denominator = 1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -0.5 * (1.0 + 4.0 * phi));
+    // One logarithm and two exponentials for the three powers: Re^-0.343 = exp(-0.343 ln Re),
+    // 10^(3 phi) Re^(-(1 + 4 phi)/2) = exp(3 phi ln 10 - (1 + 4 phi)/2 ln Re). The same values to
+    // a few ulps (|exponent| <~ 10 here); an overflow (Re < 1e-160) gives the Re -> 0 limit as before.
+    const double logRe = std::log(re);
+    const double numerator = 1.0 / eps + 3.0 * eps * phi + 8.4 * std::exp(-0.343 * logRe);
+    const double denominator = 1.0 + std::exp(3.0 * ln10 * phi - 0.5 * (1.0 + 4.0 * phi) * logRe);
     return viscous + 0.413 * re / (24.0 * eps2) * numerator / denominator;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 // Derivation of the closed forms (unit ball, a, b, c >= 0, a^2 + b^2 + c^2 < 1).
 //
@@ -115,6 +116,22 @@ double orthantUnit(const double u[3], const bool open[3]) {
     }
 }
 
+// The box contains the sphere with a margin far above rounding: every axis then has its lower
+// term dropped (lo <= -1) and its upper one open (hi >= 1), so sphereBoxVolume's sum is the single
+// term unitBallVolume and the result is exactly wholeSphere(radius) below. A shortcut for the
+// common case (a particle inside one cell, or the domain), not a different formula.
+bool containsSphereWithMargin(const Point3& centre, double radius, const Point3& lower, const Point3& upper) {
+    const double reach = radius * (1.0 + 1e-9);
+    for (int i = 0; i < 3; ++i) {
+        if (!(lower[i] <= centre[i] - reach) || !(upper[i] >= centre[i] + reach)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+double wholeSphere(double radius) { return std::max(0.0, unitBallVolume) * (radius * radius * radius); }
+
 }  // namespace
 
 namespace unit_ball {
@@ -173,6 +190,9 @@ double sphereOrthantVolume(const Point3& centre, double radius, const Point3& co
 
 double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox& box) {
     assert(radius > 0.0 && "sphere radius must be positive");
+    if (containsSphereWithMargin(centre, radius, box.lower, box.upper)) {
+        return wholeSphere(radius);
+    }
     AxisTerms axes[3];
     double farthest2 = 0.0;   // squared distance of the farthest box corner from the centre
     for (int i = 0; i < 3; ++i) {
@@ -211,6 +231,106 @@ double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox
         }
     }
     return std::max(0.0, sum) * r3;
+}
+
+void sphereBlockVolumes(const Point3& centre, double radius, const double* const planes[3], const int boxes[3],
+                        double* volumes) {
+    assert(radius > 0.0 && "sphere radius must be positive");
+    const int nx = boxes[0], ny = boxes[1], nz = boxes[2];
+    assert(nx >= 1 && ny >= 1 && nz >= 1 && "a block needs at least one box per axis");
+    if (nx > sphereBlockMaxBoxes || ny > sphereBlockMaxBoxes || nz > sphereBlockMaxBoxes) {
+        for (int k = 0; k < nz; ++k) {
+            for (int j = 0; j < ny; ++j) {
+                for (int i = 0; i < nx; ++i) {
+                    const AxisAlignedBox box{{planes[0][i], planes[1][j], planes[2][k]},
+                                             {planes[0][i + 1], planes[1][j + 1], planes[2][k + 1]}};
+                    volumes[i + nx * (j + ny * k)] = sphereBoxVolume(centre, radius, box);
+                }
+            }
+        }
+        return;
+    }
+    if (nx == 1 && ny == 1 && nz == 1
+        && containsSphereWithMargin(centre, radius, {planes[0][0], planes[1][0], planes[2][0]},
+                                    {planes[0][1], planes[1][1], planes[2][1]})) {
+        volumes[0] = wholeSphere(radius);
+        return;
+    }
+    constexpr int maxPlanes = sphereBlockMaxBoxes + 1;
+    // The plane offsets in units of the radius: the same expression as sphereBoxVolume's lo and hi,
+    // so each box sees exactly the values it would see alone.
+    double t[3][maxPlanes];
+    for (int a = 0; a < 3; ++a) {
+        for (int p = 0; p <= boxes[a]; ++p) {
+            t[a][p] = (planes[a][p] - centre[a]) / radius;
+        }
+    }
+    // F at grid point (p, q, s), evaluated on first use (NaN: not yet).
+    const int px = nx + 1, py = ny + 1;
+    double F[maxPlanes * maxPlanes * maxPlanes];
+    std::fill(F, F + px * py * (nz + 1), std::numeric_limits<double>::quiet_NaN());
+    auto orthant = [&](int p, int q, int s) {
+        double& f = F[p + px * (q + py * s)];
+        if (std::isnan(f)) {
+            const double u[3] = {t[0][p], t[1][q], t[2][s]};
+            const bool open[3] = {u[0] >= 1.0, u[1] >= 1.0, u[2] >= 1.0};
+            f = orthantUnit(u, open);
+        }
+        return f;
+    };
+    const double r3 = radius * radius * radius;
+    for (int k = 0; k < nz; ++k) {
+        for (int j = 0; j < ny; ++j) {
+            for (int i = 0; i < nx; ++i) {
+                double& out = volumes[i + nx * (j + ny * k)];
+                out = 0.0;
+                // One axis of the box as in sphereBoxVolume: the upper face (+), and the lower
+                // face (-) unless it lies at or below -1 (F = 0 there).
+                const int first[3] = {i, j, k};
+                int plane[3][2];
+                double sign[3][2];
+                int count[3];
+                double farthest2 = 0.0;
+                bool empty = false;
+                for (int a = 0; a < 3; ++a) {
+                    const double lo = t[a][first[a]];
+                    const double hi = t[a][first[a] + 1];
+                    if (!(hi > -1.0) || !(lo < 1.0) || !(hi > lo)) {
+                        empty = true;
+                        break;
+                    }
+                    const double far = std::max(std::abs(lo), std::abs(hi));
+                    farthest2 += far * far;
+                    plane[a][0] = first[a] + 1;
+                    sign[a][0] = 1.0;
+                    count[a] = 1;
+                    if (lo > -1.0) {
+                        plane[a][1] = first[a];
+                        sign[a][1] = -1.0;
+                        count[a] = 2;
+                    }
+                }
+                if (empty) {
+                    continue;
+                }
+                if (farthest2 <= 1.0) {   // the box lies inside the ball
+                    out = (planes[0][i + 1] - planes[0][i]) * (planes[1][j + 1] - planes[1][j])
+                          * (planes[2][k + 1] - planes[2][k]);
+                    continue;
+                }
+                double sum = 0.0;
+                for (int a0 = 0; a0 < count[0]; ++a0) {
+                    for (int a1 = 0; a1 < count[1]; ++a1) {
+                        for (int a2 = 0; a2 < count[2]; ++a2) {
+                            sum += sign[0][a0] * sign[1][a1] * sign[2][a2]
+                                   * orthant(plane[0][a0], plane[1][a1], plane[2][a2]);
+                        }
+                    }
+                }
+                out = std::max(0.0, sum) * r3;
+            }
+        }
+    }
 }
 
 }  // namespace ligfoam::coupling

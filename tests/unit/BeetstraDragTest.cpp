@@ -93,3 +93,29 @@ TEST(BeetstraDrag, ForceIsAlignedWithTheSlipAndOddInIt) {
         EXPECT_DOUBLE_EQ(fr[k], -f[k]) << k;
     }
 }
+
+TEST(BeetstraDrag, ExponentialFormMatchesThePowerForm) {
+    // The kernel evaluates Re^-0.343 and 10^(3 phi) Re^(-(1 + 4 phi)/2) as exp(a ln Re) (one log,
+    // two exp); against the textbook pow() form over the whole range the solver uses (alpha_s up
+    // to the 0.7 clip, Re from creeping flow to beyond the bed's ~100): round-off only, 1e-14.
+    const auto powForm = [](double phi, double re) {
+        const double eps = 1.0 - phi;
+        const double eps2 = eps * eps;
+        const double viscous = 10.0 * phi / eps2 + eps2 * (1.0 + 1.5 * std::sqrt(phi));
+        const double numerator = 1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(re, -0.343);
+        const double denominator = 1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -0.5 * (1.0 + 4.0 * phi));
+        return viscous + 0.413 * re / (24.0 * eps2) * numerator / denominator;
+    };
+    for (double phi = 0.0; phi <= 0.7 + 1e-12; phi += 0.025) {
+        for (double logRe = -8.0; logRe <= 4.0 + 1e-12; logRe += 0.1) {
+            const double re = std::pow(10.0, logRe);
+            const double expected = powForm(phi, re);
+            EXPECT_NEAR(lc::beetstraDimensionlessDrag(phi, re), expected, 1e-14 * expected)
+                << "phi " << phi << " Re " << re;
+        }
+    }
+    // tiny Re: the inertial term vanishes continuously (no overflow to NaN)
+    for (double re : {1e-200, 1e-300, 5e-324}) {
+        EXPECT_NEAR(lc::beetstraDimensionlessDrag(0.6, re), lc::beetstraDimensionlessDrag(0.6, 0.0), 1e-12);
+    }
+}

@@ -166,3 +166,97 @@ TEST(CouplingSchedule, CfdStepMustBeAWholeNumberOfDemSteps) {
     }
     EXPECT_THROW(lc::makeCouplingSchedule(1e-6, 4e-6), std::invalid_argument);
 }
+
+namespace {
+// The mesh query as it was before the block kernel: each cell of the sphere's bounding range
+// alone, cellBox + sphereBoxVolume (the reference for the shared-corner fast path).
+std::vector<lc::CellOverlap> overlapsBoxByBox(const lc::CartesianGrid& g, const std::vector<std::int64_t>& localCell,
+                                              const lc::Point3& c, double r) {
+    std::vector<lc::CellOverlap> out;
+    const lc::IndexRange range = g.cellsOverlapping({c[0] - r, c[1] - r, c[2] - r}, {c[0] + r, c[1] + r, c[2] + r});
+    for (std::int64_t k = range.lower[2]; k <= range.upper[2]; ++k)
+        for (std::int64_t j = range.lower[1]; j <= range.upper[1]; ++j)
+            for (std::int64_t i = range.lower[0]; i <= range.upper[0]; ++i) {
+                const std::int64_t linear = g.linearIndex(i, j, k);
+                const std::int64_t cell = localCell.empty() ? linear : localCell[linear];
+                if (cell < 0) continue;
+                const double v = lc::sphereBoxVolume(c, r, g.cellBox(i, j, k));
+                if (v > 0.0) out.push_back({cell, v});
+            }
+    return out;
+}
+
+void expectSameOverlaps(const lc::GridMeshQuery& mesh, const std::vector<std::int64_t>& localCell,
+                        const lc::ParticleBatch& particles) {
+    std::vector<lc::CellOverlap> fast;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const lc::Point3 c{particles.position[3 * i], particles.position[3 * i + 1], particles.position[3 * i + 2]};
+        const double r = 0.5 * particles.diameter[i];
+        fast.clear();
+        mesh.sphereOverlaps(c, r, fast);
+        const auto reference = overlapsBoxByBox(mesh.grid(), localCell, c, r);
+        ASSERT_EQ(fast.size(), reference.size()) << "particle " << particles.id[i];
+        for (std::size_t e = 0; e < fast.size(); ++e) {
+            ASSERT_EQ(fast[e].cell, reference[e].cell) << "particle " << particles.id[i];
+            // bit for bit under the project's flags; 1e-15 V_p leaves room for FMA contraction
+            ASSERT_NEAR(fast[e].volume, reference[e].volume, 1e-15 * lc::sphereVolume(r))
+                << "particle " << particles.id[i] << " cell " << fast[e].cell;
+        }
+    }
+}
+}  // namespace
+
+TEST(ParticleCellExchange, BlockOverlapsMatchCellByCellVolumesOnFacesEdgesCornersAndWalls) {
+    // randomParticles: a third centred exactly on a cell face, edge or corner, a tenth overlapping
+    // a wall; the whole mesh and a split one (non-local cells are skipped by both).
+    const auto particles = randomParticles(20000, 13);
+    expectSameOverlaps(lc::GridMeshQuery(bedGrid), {}, particles);
+    const auto cells = bedGrid.cellCount();
+    std::vector<std::int64_t> left(cells, -1);
+    std::int64_t nl = 0;
+    for (std::int64_t c = 0; c < cells; ++c) {
+        if (bedGrid.cellIndices(c)[0] < 22) left[c] = nl++;
+    }
+    expectSameOverlaps(lc::GridMeshQuery(bedGrid, left), left, particles);
+    // spheres wider than the cells (several planes per axis, and the box-by-box fallback)
+    const lc::CartesianGrid fine({0, 0, 0}, {0.01, 0.01, 0.01}, {40, 30, 12});
+    auto big = randomParticles(500, 19);
+    std::mt19937_64 rng(41);
+    std::uniform_real_distribution<double> u(0.0, 0.01);
+    for (std::size_t i = 0; i < big.size(); ++i) {
+        big.diameter[i] = (i % 2 ? 2.5 : 0.9) * 1e-3;   // 10 and 3.6 cells wide in x
+        for (int a = 0; a < 3; ++a) big.position[3 * i + a] = u(rng);
+    }
+    expectSameOverlaps(lc::GridMeshQuery(fine), {}, big);
+}
+
+TEST(ParticleCellExchange, ReusedWeightsAndFusedForcesMatchTheSeparateSteps) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto particles = randomParticles(5000, 29);
+    const auto w = lc::computeExchangeWeights(mesh, particles);
+    lc::ExchangeWeights reused = lc::computeExchangeWeights(mesh, randomParticles(7000, 31));  // other storage
+    lc::computeExchangeWeights(mesh, particles, reused);
+    ASSERT_EQ(reused.first, w.first);
+    ASSERT_EQ(reused.cell, w.cell);
+    ASSERT_EQ(reused.weight, w.weight);
+
+    // computeParticleFluidForces (one fused pass) = interpolateToParticles three times and
+    // particleFluidForcesFromInterpolated: the same sums in the same order, so identical.
+    std::mt19937_64 rng(37);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const auto cells = static_cast<std::size_t>(bedGrid.cellCount());
+    std::vector<double> alpha, gasVelocity(3 * cells), gradP(3 * cells);
+    lc::accumulateSolidsFraction(w, particles, mesh, alpha);
+    for (auto& x : gasVelocity) x = u(rng);
+    for (auto& x : gradP) x = 1e4 * u(rng);
+    lc::ParticleFluidForces fused, separate;
+    lc::computeParticleFluidForces(w, particles, alpha, gasVelocity, gradP, lc::DragSettings{}, fused);
+    std::vector<double> phi, gasAt, gradPAt;
+    lc::interpolateToParticles(w, alpha, 1, phi);
+    lc::interpolateToParticles(w, gasVelocity, 3, gasAt);
+    lc::interpolateToParticles(w, gradP, 3, gradPAt);
+    lc::particleFluidForcesFromInterpolated(particles, phi, gasAt, gradPAt, lc::DragSettings{}, separate);
+    EXPECT_EQ(fused.dragCoefficient, separate.dragCoefficient);
+    EXPECT_EQ(fused.fluidVelocity, separate.fluidVelocity);
+    EXPECT_EQ(fused.pressureForce, separate.pressureForce);
+}

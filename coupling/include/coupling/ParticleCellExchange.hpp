@@ -28,6 +28,9 @@ struct ExchangeWeights {
 };
 
 ExchangeWeights computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles);
+// The same into `out`, reusing its storage: a caller that keeps its weights from one CFD step to
+// the next saves the allocation and the first-touch page faults of ~4 MB per 70,000 particles.
+void computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& out);
 
 // alpha_s per local cell (resized to the local cell count).
 void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,

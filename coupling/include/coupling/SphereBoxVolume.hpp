@@ -40,6 +40,21 @@ double sphereOrthantVolume(const Point3& centre, double radius, const Point3& co
 // Volume [m^3] of the intersection of the sphere with the box. Empty or inverted boxes give 0.
 double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox& box);
 
+// The volumes of the sphere's intersections with every box of a rectilinear block, in one call.
+// Along axis a the block has boxes[a] >= 1 boxes between boxes[a] + 1 increasing plane
+// coordinates planes[a][0 .. boxes[a]]; box (i, j, k) is [planes[0][i], planes[0][i + 1]] x
+// [planes[1][j], planes[1][j + 1]] x [planes[2][k], planes[2][k + 1]] and its volume goes to
+// volumes[i + boxes[0] (j + boxes[1] k)].
+// Each volume is bit for bit sphereBoxVolume of its box (the same terms summed in the same order);
+// what differs is the cost: the orthant values F at the block's grid points, which up to eight
+// neighbouring boxes share, are evaluated once each. A sphere cutting one grid vertex of a
+// 2 x 2 x 2 block needs one corner and six wedge closed forms instead of eight corners and
+// thirty-six wedges. Blocks of more than sphereBlockMaxBoxes boxes along an axis are evaluated box
+// by box (same results).
+constexpr int sphereBlockMaxBoxes = 4;
+void sphereBlockVolumes(const Point3& centre, double radius, const double* const planes[3], const int boxes[3],
+                        double* volumes);
+
 // The same in units of the radius, for a unit ball at the origin: the building blocks above,
 // exposed for tests and for kernels that share corner values between neighbouring boxes.
 namespace unit_ball {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -195,6 +196,72 @@ TEST(SphereBoxVolume, volumesOverATilingSumToTheSphereVolume) {
             const Point3 origin = trial % 5 == 0 ? Point3{0, 0, 0} : Point3{u(rng) * h[0], u(rng) * h[1], u(rng) * h[2]};
             EXPECT_NEAR(tiledSum(c, r, h, origin) / sphereVolume(r), 1.0, 1e-12) << "trial " << trial;
         }
+    }
+}
+
+
+// The block kernel against sphereBoxVolume of each box alone. Under the project's flags (no FMA
+// contraction) the two are bit for bit equal (same terms, same order); the tolerance, 1e-15 of the
+// sphere volume, only leaves room for a compiler that contracts the two paths differently.
+void expectBlockMatchesBoxes(const Point3& c, double r, const std::vector<double> planes[3], const char* what,
+                             int trial) {
+    const double* p[3] = {planes[0].data(), planes[1].data(), planes[2].data()};
+    const int n[3] = {static_cast<int>(planes[0].size()) - 1, static_cast<int>(planes[1].size()) - 1,
+                      static_cast<int>(planes[2].size()) - 1};
+    std::vector<double> volumes(static_cast<std::size_t>(n[0] * n[1] * n[2]), -1.0);
+    ligfoam::coupling::sphereBlockVolumes(c, r, p, n, volumes.data());
+    for (int k = 0; k < n[2]; ++k) {
+        for (int j = 0; j < n[1]; ++j) {
+            for (int i = 0; i < n[0]; ++i) {
+                const AxisAlignedBox box{{p[0][i], p[1][j], p[2][k]}, {p[0][i + 1], p[1][j + 1], p[2][k + 1]}};
+                ASSERT_NEAR(volumes[static_cast<std::size_t>(i + n[0] * (j + n[1] * k))], sphereBoxVolume(c, r, box),
+                            1e-15 * sphereVolume(r))
+                    << what << " trial " << trial << " box " << i << ' ' << j << ' ' << k;
+            }
+        }
+    }
+}
+
+TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxOnFacesEdgesCornersAndWalls) {
+    // A sphere of the bed in a 2 x 2 x 2 block of 3.333 mm cells around one grid vertex: its centre
+    // on or near 0, 1, 2 or 3 of the vertex's planes (face, edge, corner), exactly on them, and
+    // blocks cut by a wall (the block ends where the domain does, inside the sphere).
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double h = 3.333e-3, r = 0.57e-3;
+    for (int trial = 0; trial < 4000; ++trial) {
+        const int cut = trial % 4;                  // planes within reach of the centre
+        const bool exact = trial % 8 >= 4;          // centre exactly on them
+        Point3 c{};
+        std::vector<double> planes[3];
+        for (int a = 0; a < 3; ++a) {
+            const double vertex = 0.01 + h;         // a grid plane
+            const double off = a < cut ? (exact ? 0.0 : (2 * u(rng) - 1) * 0.99 * r) : (0.2 + 0.6 * u(rng)) * h;
+            c[a] = vertex + off;
+            planes[a] = {vertex - h, vertex, vertex + h};
+            if (trial % 16 == 15 && a == 0) planes[a] = {vertex, vertex + h};   // a wall at the vertex
+            if (trial % 32 == 31 && a == 1) planes[a] = {vertex - h, vertex};   // a wall above it
+        }
+        expectBlockMatchesBoxes(c, r, planes, "bed block", trial);
+    }
+}
+
+TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxForSmallAndLargeBlocks) {
+    // Several planes per axis cut the sphere (cells smaller than the sphere), boxes entirely inside
+    // the ball, boxes beyond it, and blocks wider than sphereBlockMaxBoxes (box-by-box fallback).
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 600; ++trial) {
+        const double r = (0.2 + u(rng)) * 1e-3;
+        const Point3 c{u(rng) * 1e-2, u(rng) * 1e-2, u(rng) * 1e-2};
+        std::vector<double> planes[3];
+        for (int a = 0; a < 3; ++a) {
+            const int boxes = 1 + static_cast<int>(u(rng) * (trial % 3 == 0 ? 6 : 4));
+            const double h = (0.15 + 2 * u(rng)) * r;
+            double x = c[a] - r * (0.2 + 1.2 * u(rng));
+            for (int b = 0; b <= boxes; ++b, x += h) planes[a].push_back(x);
+        }
+        expectBlockMatchesBoxes(c, r, planes, "random block", trial);
     }
 }
 

@@ -1,0 +1,291 @@
+// ligfoam-bench-exchange: micro benchmarks of the coupling core's particle <-> cell exchange on
+// the full bed of case 1 (69,611 spheres of 1.14 mm on the 45 x 60 x 3 grid of 3.333 mm cells),
+// the parts the coupled solver runs once per CFD step. Each benchmark's time is per CFD step
+// (all particles) unless its name says otherwise.
+//
+//   BM_Weights<PerBoxQuery>   the weights with one exact sphere-box volume per overlapped cell
+//                             (the mesh query as it was before the shared-corner block kernel)
+//   BM_Weights<GridMeshQuery> the weights as the solver computes them now
+//   BM_DragReference          Beetstra with the three pow() calls of the textbook form
+//   BM_ParticleFluidForces    beta_i and -V_p grad p from interpolated fields (the solver's path)
+//   BM_WeightsReused          the same into the previous step's ExchangeWeights (no allocation)
+//   BM_ExchangeStep<false>    everything the solver does per CFD step with the core (weights,
+//                             alpha_s, Us, forces, K/S, u and grad p at the particles)
+//   BM_ExchangeStep<true>     the same with the weights' storage reused
+//
+// Positions: uniform random in the lower 0.06 m of the bed (about the packed bed's height) plus,
+// as in a packed bed, a tenth touching the front and rear walls; velocities random.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "coupling/ParticleCellExchange.hpp"
+
+namespace lc = ligfoam::coupling;
+
+namespace {
+
+const lc::CartesianGrid bedGrid({0, 0, 0}, {0.15, 0.2, 0.01}, {45, 60, 3});
+constexpr double particleDiameter = 1.14e-3;
+constexpr std::size_t bedParticles = 69611;
+
+lc::ParticleBatch bedParticlesBatch() {
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    lc::ParticleBatch b;
+    b.resize(bedParticles);
+    const double r = 0.5 * particleDiameter;
+    const double top[3] = {0.15, 0.06, 0.01};
+    for (std::size_t i = 0; i < bedParticles; ++i) {
+        b.id[i] = static_cast<std::int64_t>(i + 1);
+        b.diameter[i] = particleDiameter;
+        for (int a = 0; a < 3; ++a) {
+            b.position[3 * i + a] = r + (top[a] - 2 * r) * u(rng);
+            b.velocity[3 * i + a] = 0.2 * (u(rng) - 0.5);
+        }
+        if (i % 10 == 0) b.position[3 * i + 2] = u(rng) < 0.5 ? r - 1e-6 : 0.01 - r + 1e-6;
+    }
+    return b;
+}
+
+const lc::ParticleBatch& bed() {
+    static const lc::ParticleBatch b = bedParticlesBatch();
+    return b;
+}
+
+// The mesh query before the block kernel: one sphereBoxVolume per cell of the bounding range.
+class PerBoxQuery final : public lc::MeshQuery {
+public:
+    explicit PerBoxQuery(lc::CartesianGrid g) : grid_(std::move(g)) {}
+    std::int64_t localCellCount() const override { return grid_.cellCount(); }
+    double cellVolume(std::int64_t) const override { return grid_.cellVolume(); }
+    lc::AxisAlignedBox domain() const override { return {grid_.lower(), grid_.upper()}; }
+    void sphereOverlaps(const lc::Point3& c, double r, std::vector<lc::CellOverlap>& out) const override {
+        const lc::IndexRange range =
+            grid_.cellsOverlapping({c[0] - r, c[1] - r, c[2] - r}, {c[0] + r, c[1] + r, c[2] + r});
+        for (std::int64_t k = range.lower[2]; k <= range.upper[2]; ++k)
+            for (std::int64_t j = range.lower[1]; j <= range.upper[1]; ++j)
+                for (std::int64_t i = range.lower[0]; i <= range.upper[0]; ++i) {
+                    const double v = lc::sphereBoxVolume(c, r, grid_.cellBox(i, j, k));
+                    if (v > 0.0) out.push_back({grid_.linearIndex(i, j, k), v});
+                }
+    }
+
+private:
+    lc::CartesianGrid grid_;
+};
+
+template <class Query>
+void BM_Weights(benchmark::State& state) {
+    const Query mesh(bedGrid);
+    const auto& particles = bed();
+    std::size_t entries = 0;
+    for (auto _ : state) {
+        lc::ExchangeWeights w = lc::computeExchangeWeights(mesh, particles);
+        entries = w.cell.size();
+        benchmark::DoNotOptimize(w.weight.data());
+    }
+    state.counters["cells_per_particle"] = static_cast<double>(entries) / static_cast<double>(particles.size());
+    state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(particles.size()),
+                                                           benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);
+}
+BENCHMARK_TEMPLATE(BM_Weights, PerBoxQuery)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Weights, lc::GridMeshQuery)->Unit(benchmark::kMillisecond);
+
+// The same into weights kept from the previous step (no allocation, no first-touch page faults).
+void BM_WeightsReused(benchmark::State& state) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto& particles = bed();
+    lc::ExchangeWeights w;
+    for (auto _ : state) {
+        lc::computeExchangeWeights(mesh, particles, w);
+        benchmark::DoNotOptimize(w.weight.data());
+    }
+    state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(particles.size()),
+                                                           benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WeightsReused)->Unit(benchmark::kMillisecond);
+
+// Spheres of one kind only: centred on a face (1 plane cut), an edge (2) or a corner (3) of the grid.
+template <class Query>
+void BM_OverlapsOfKind(benchmark::State& state) {
+    const int planes = static_cast<int>(state.range(0));
+    const Query mesh(bedGrid);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    std::vector<lc::Point3> centres(4096);
+    const auto& h = bedGrid.spacing();
+    for (auto& c : centres) {
+        for (int a = 0; a < 3; ++a) {
+            const double node = h[a];  // the first interior grid plane of the axis
+            c[a] = a < planes ? node + u(rng) * 0.5 * particleDiameter : node + 0.5 * h[a];
+        }
+    }
+    std::vector<lc::CellOverlap> out;
+    for (auto _ : state) {
+        for (const auto& c : centres) {
+            out.clear();
+            mesh.sphereOverlaps(c, 0.5 * particleDiameter, out);
+            benchmark::DoNotOptimize(out.data());
+        }
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * centres.size()));
+}
+BENCHMARK_TEMPLATE(BM_OverlapsOfKind, PerBoxQuery)->DenseRange(1, 3);
+BENCHMARK_TEMPLATE(BM_OverlapsOfKind, lc::GridMeshQuery)->DenseRange(1, 3);
+
+struct Fields {
+    std::vector<double> alpha, gasVelocity, gradP;  // per cell
+    std::vector<double> phi, u, gp;                  // at the particles
+    lc::ExchangeWeights w;
+};
+
+const Fields& fields() {
+    static const Fields fields = [] {
+        Fields f;
+        const lc::GridMeshQuery mesh(bedGrid);
+        f.w = lc::computeExchangeWeights(mesh, bed());
+        lc::accumulateSolidsFraction(f.w, bed(), mesh, f.alpha);
+        const std::size_t cells = f.alpha.size();
+        std::mt19937_64 rng(3);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        f.gasVelocity.resize(3 * cells);
+        f.gradP.resize(3 * cells);
+        for (std::size_t c = 0; c < cells; ++c) {
+            f.gasVelocity[3 * c] = 0.2 * (u(rng) - 0.5);
+            f.gasVelocity[3 * c + 1] = 0.5 + 2.0 * u(rng);
+            f.gasVelocity[3 * c + 2] = 0.05 * (u(rng) - 0.5);
+            for (int k = 0; k < 3; ++k) f.gradP[3 * c + k] = k == 1 ? -1.5e4 * u(rng) : 100 * (u(rng) - 0.5);
+        }
+        lc::interpolateToParticles(f.w, f.alpha, 1, f.phi);
+        lc::interpolateToParticles(f.w, f.gasVelocity, 3, f.u);
+        lc::interpolateToParticles(f.w, f.gradP, 3, f.gp);
+        return f;
+    }();
+    return fields;
+}
+
+// The textbook form (three pow() calls), as BeetstraDrag.cpp had it: the reference for the cost.
+double beetstraReference(double phi, double re) {
+    const double eps = 1.0 - phi;
+    const double eps2 = eps * eps;
+    const double viscous = 10.0 * phi / eps2 + eps2 * (1.0 + 1.5 * std::sqrt(phi));
+    if (re == 0.0) return viscous;
+    const double numerator = 1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(re, -0.343);
+    const double denominator = 1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -0.5 * (1.0 + 4.0 * phi));
+    return viscous + 0.413 * re / (24.0 * eps2) * numerator / denominator;
+}
+
+void BM_DragReference(benchmark::State& state) {
+    const auto& f = fields();
+    const auto& p = bed();
+    const lc::DragSettings s;
+    std::vector<double> beta(p.size());
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double* u = &f.u[3 * i];
+            const double* v = &p.velocity[3 * i];
+            const double slip = std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) +
+                                          (u[2] - v[2]) * (u[2] - v[2]));
+            const double phi = std::clamp(f.phi[i], 0.0, s.maxSolidsFraction);
+            const double eps = 1.0 - phi;
+            const double re = eps * s.gas.density * slip * p.diameter[i] / s.gas.dynamicViscosity;
+            beta[i] = 3.0 * M_PI * s.gas.dynamicViscosity * p.diameter[i] * eps * beetstraReference(phi, re);
+        }
+        benchmark::DoNotOptimize(beta.data());
+    }
+}
+BENCHMARK(BM_DragReference)->Unit(benchmark::kMillisecond);
+
+void BM_ParticleFluidForces(benchmark::State& state) {
+    const auto& f = fields();
+    lc::ParticleFluidForces out;
+    const lc::DragSettings s;
+    for (auto _ : state) {
+        lc::particleFluidForcesFromInterpolated(bed(), f.phi, f.u, f.gp, s, out);
+        benchmark::DoNotOptimize(out.dragCoefficient.data());
+    }
+}
+BENCHMARK(BM_ParticleFluidForces)->Unit(benchmark::kMillisecond);
+
+void BM_SolidsFraction(benchmark::State& state) {
+    const auto& f = fields();
+    const lc::GridMeshQuery mesh(bedGrid);
+    std::vector<double> alpha;
+    for (auto _ : state) {
+        lc::accumulateSolidsFraction(f.w, bed(), mesh, alpha);
+        benchmark::DoNotOptimize(alpha.data());
+    }
+}
+BENCHMARK(BM_SolidsFraction)->Unit(benchmark::kMillisecond);
+
+void BM_ParticleVelocity(benchmark::State& state) {
+    const auto& f = fields();
+    const lc::GridMeshQuery mesh(bedGrid);
+    std::vector<double> us;
+    for (auto _ : state) {
+        lc::accumulateParticleVelocity(f.w, bed(), mesh, us);
+        benchmark::DoNotOptimize(us.data());
+    }
+}
+BENCHMARK(BM_ParticleVelocity)->Unit(benchmark::kMillisecond);
+
+void BM_InterpolateVector(benchmark::State& state) {
+    const auto& f = fields();
+    std::vector<double> u;
+    for (auto _ : state) {
+        lc::interpolateToParticles(f.w, f.gasVelocity, 3, u);
+        benchmark::DoNotOptimize(u.data());
+    }
+}
+BENCHMARK(BM_InterpolateVector)->Unit(benchmark::kMillisecond);
+
+void BM_GasMomentum(benchmark::State& state) {
+    const auto& f = fields();
+    const lc::GridMeshQuery mesh(bedGrid);
+    lc::ParticleFluidForces forces;
+    lc::particleFluidForcesFromInterpolated(bed(), f.phi, f.u, f.gp, lc::DragSettings{}, forces);
+    lc::GasMomentumExchange gas;
+    for (auto _ : state) {
+        lc::accumulateGasMomentumExchange(f.w, bed(), forces, mesh, gas);
+        benchmark::DoNotOptimize(gas.implicitCoefficient.data());
+    }
+}
+BENCHMARK(BM_GasMomentum)->Unit(benchmark::kMillisecond);
+
+// The core's share of one CFD step, in the solver's order (particleCoupling.C); <true>: with the
+// weights computed into the previous step's storage.
+template <bool reuse>
+void BM_ExchangeStep(benchmark::State& state) {
+    const auto& f = fields();
+    const auto& p = bed();
+    const lc::GridMeshQuery mesh(bedGrid);
+    const lc::DragSettings s;
+    lc::ExchangeWeights w;
+    std::vector<double> alpha, us, gp;
+    lc::ParticleFluidForces forces;
+    lc::GasMomentumExchange gas;
+    for (auto _ : state) {
+        if (reuse) {
+            lc::computeExchangeWeights(mesh, p, w);
+        } else {
+            w = lc::computeExchangeWeights(mesh, p);
+        }
+        lc::accumulateSolidsFraction(w, p, mesh, alpha);
+        lc::accumulateParticleVelocity(w, p, mesh, us);
+        lc::computeParticleFluidForces(w, p, alpha, f.gasVelocity, f.gradP, s, forces);
+        lc::accumulateGasMomentumExchange(w, p, forces, mesh, gas);
+        lc::interpolateToParticles(w, f.gasVelocity, 3, forces.fluidVelocity);
+        lc::interpolateToParticles(w, f.gradP, 3, gp);
+        benchmark::DoNotOptimize(gp.data());
+    }
+}
+BENCHMARK_TEMPLATE(BM_ExchangeStep, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ExchangeStep, true)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
