@@ -10,14 +10,15 @@ add_executable(ligfoamCoupledFoam
   ${_src}/ligfoamCoupledFoam.C
   ${_src}/cartesianMeshQuery.C
   ${_src}/couplingPropertiesReader.C
+  ${_src}/coupledCheckpoint.C
   ${_src}/particleCoupling.C)
 set_source_files_properties(
   ${_src}/ligfoamCoupledFoam.C ${_src}/cartesianMeshQuery.C
-  ${_src}/couplingPropertiesReader.C ${_src}/particleCoupling.C
+  ${_src}/couplingPropertiesReader.C ${_src}/coupledCheckpoint.C ${_src}/particleCoupling.C
   PROPERTIES LANGUAGE CXX)
 target_include_directories(ligfoamCoupledFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
 openfoam_target(ligfoamCoupledFoam
   INCLUDES src/finiteVolume src/meshTools
   LIBS finiteVolume meshTools)
 target_link_libraries(ligfoamCoupledFoam PRIVATE
-  ligfoam::coupling ligfoam::dem ligfoam::dem_output MPI::MPI_CXX fmt::fmt ligfoam::warnings)
+  ligfoam::coupling ligfoam::dem ligfoam::dem_output MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json ligfoam::warnings)

@@ -40,6 +40,9 @@ struct CouplingSettings {
     // over-packed by the spread of overlapping spheres. 1 - drag.maxSolidsFraction by default,
     // so the drag law and the gas see the same bound.
     double minVoidFraction = 0.3;
+    // The run stops if the gas (interstitial) Courant number exceeds it: PISO without outer
+    // corrections loses accuracy and then stability above 1. The bed at dt = 1e-4 s stays near 0.1.
+    double maxCourant = 1.0;
 };
 
 // A scalar key of couplingProperties: its range (inclusive unless open), unit and meaning.
@@ -68,6 +71,8 @@ inline const std::vector<ScalarKey>& couplingScalarKeys() {
          &CouplingSettings::minVoidFraction, nullptr, nullptr},
         {"snapshotRate", 0.0, 1e6, false, false, "Hz", "particle snapshots per simulated second (0: none)",
          &CouplingSettings::snapshotRate, nullptr, nullptr},
+        {"maxCourant", 0.0, 1e3, true, false, "-", "the run stops if the gas Courant number exceeds it",
+         &CouplingSettings::maxCourant, nullptr, nullptr},
     };
     return keys;
 }

@@ -25,6 +25,7 @@ Usage
         dragModel           | Beetstra                        | no  | Beetstra
         maxSolidsFraction   | clip of alpha_s in the drag law | no  | 0.7
         minVoidFraction     | lower bound of eps in the gas   | no  | 0.3
+        maxCourant          | the run stops above this gas Courant number | no | 1
         dem                 | DEM parameters (sub-dictionary) | no  | Table 1
     \endtable
 

@@ -27,8 +27,16 @@ Description
     Parallel: decomposePar the case (simple, n (P 1 1) for the bed: LIGGGHTS
     splits along x too), then mpirun -np P ligfoamCoupledFoam -parallel.
 
+    Checkpoints (coupledCheckpoint.H) at every field write; -resume continues
+    from the last complete one, e.g. after the run was killed.
+
+    Guards: a non-finite gas velocity or pressure, a non-finite particle
+    position or velocity, a Courant number above couplingProperties maxCourant,
+    or a lost particle stops the run with the step and the place, before
+    anything of that step is written.
+
 Usage
-    ligfoamCoupledFoam [-case dir] [-parallel]
+    ligfoamCoupledFoam [-case dir] [-parallel] [-resume]
 
     Log lines per step (parsed by tests):
         particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>
@@ -46,6 +54,7 @@ Usage
 
 #include <chrono>
 
+#include "coupledCheckpoint.H"
 #include "particleCoupling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -58,12 +67,31 @@ int main(int argc, char *argv[])
         " Beetstra drag"
     );
     argList::noFunctionObjects();
+    argList::addBoolOption
+    (
+        "resume",
+        "continue from the last complete checkpoint (checkpoint/latest.json;"
+        " one is taken at every field write)"
+    );
 
     #include "setRootCase.H"
     // LIGGGHTS needs MPI also in a serial run (OpenFOAM starts it only with
     // -parallel); OpenFOAM then finalises it at exit.
     UPstream::initNull();
-    #include "createTime.H"
+
+    Info<< "Create time\n" << endl;
+    resumableTime runTime(Time::controlDictName, args);
+    std::unique_ptr<coupledCheckpoint> resume;
+    if (args.found("resume"))
+    {
+        resume = std::make_unique<coupledCheckpoint>
+        (
+            readLatestCheckpoint(runTime)
+        );
+        runTime.resumeAt(*resume);
+        Info<< "Resuming from the checkpoint at t = " << resume->timeName
+            << nl << endl;
+    }
     #include "createMesh.H"
 
     pimpleControl pimple(mesh);
@@ -95,7 +123,15 @@ int main(int argc, char *argv[])
 
         #include "advanceParticles.H"
 
+        // Before anything of this step is written: a bad step never
+        // replaces the last checkpoint.
+        #include "checkGasFields.H"
+
         runTime.write();
+        if (runTime.writeTime())
+        {
+            particles.writeCheckpoint();
+        }
         runTime.printExecutionTime(Info);
     }
 

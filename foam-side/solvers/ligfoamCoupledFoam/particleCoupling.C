@@ -1,6 +1,7 @@
 #include "particleCoupling.H"
 
 #include "cartesianMeshQuery.H"
+#include "OSspecific.H"
 #include "Time.H"
 #include "IOmanip.H"
 #include "boundBox.H"
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "coupling/SphereBoxVolume.hpp"
@@ -95,13 +97,31 @@ Foam::fileName Foam::particleCoupling::inCase(const fileName& file) const
 
 void Foam::particleCoupling::openDem()
 {
-    // LIGGGHTS writes its log on its rank 0 only
-    const fileName log(inCase("log.liggghts"));
+    // LIGGGHTS writes its log on its rank 0 only; a resumed run keeps the
+    // first run's log.
+    const fileName log
+    (
+        inCase
+        (
+            resume_ ? "log.liggghts.resume-" + resume_->timeName : "log.liggghts"
+        )
+    );
     const std::string where(inCase("constant/couplingProperties"));
     const lc::CouplingSettings& s = input_.settings;
     try
     {
-        if (s.particleSource == lc::ParticleSource::restart)
+        if (resume_)
+        {
+            const fileName restart
+            (
+                checkpointDirectory(mesh_.time())/resume_->demRestart
+            );
+            dem_ = ld::DemSession::restartedBed
+            (
+                comm_, input_.dem, where, std::string(restart), std::string(log)
+            );
+        }
+        else if (s.particleSource == lc::ParticleSource::restart)
         {
             const fileName restart(inCase(s.restartFile));
             dem_ = ld::DemSession::restartedBed
@@ -190,7 +210,10 @@ void Foam::particleCoupling::openForcesDump()
         return;
     }
     const fileName file(inCase(name + "." + Foam::name(Pstream::myProcNo())));
-    forcesDump_ = std::make_unique<std::ofstream>(file);
+    forcesDump_ = std::make_unique<std::ofstream>
+    (
+        file, resume_ ? std::ios::app : std::ios::trunc
+    );
     if (!*forcesDump_)
     {
         FatalErrorInFunction
@@ -208,8 +231,7 @@ void Foam::particleCoupling::dumpForces()
         return;
     }
     const double t =
-        mesh_.time().startTime().value()
-      + double(demStepsDone_)*schedule_.demTimeStep;
+        particleTime();
     std::string out;
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {
@@ -230,6 +252,101 @@ void Foam::particleCoupling::dumpForces()
 }
 
 
+void Foam::particleCoupling::checkParticlesFinite
+(
+    const lc::ParticleBatch& batch
+) const
+{
+    std::int64_t badId = -1;
+    for (std::size_t i = 0; i < batch.size() && badId < 0; ++i)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            if
+            (
+                !std::isfinite(batch.position[3*i + d])
+             || !std::isfinite(batch.velocity[3*i + d])
+            )
+            {
+                badId = batch.id[i];
+            }
+        }
+    }
+    long long first = badId >= 0 ? badId : std::numeric_limits<long long>::max();
+    MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_LONG_LONG, MPI_MIN, comm_);
+    if (first != std::numeric_limits<long long>::max())
+    {
+        FatalErrorInFunction
+            << "t = " << particleTime() << " s (DEM step " << label(dem_->step())
+            << "): particle " << label(first) << " has a non-finite position"
+            << " or velocity (NaN or Inf). Nothing of this step was written;"
+            << " the last checkpoint (checkpoint/latest.json) is intact"
+            << exit(FatalError);
+    }
+}
+
+
+double Foam::particleCoupling::particleTime() const
+{
+    // From the absolute step count: a resumed run gives the same times
+    return double(demStepsAtStart_ + demStepsDone_)*schedule_.demTimeStep;
+}
+
+
+void Foam::particleCoupling::writeCheckpoint()
+{
+    const Time& runTime = mesh_.time();
+    const fileName dir(checkpointDirectory(runTime));
+    if (Pstream::master() && !isDir(dir) && !mkDir(dir))
+    {
+        FatalErrorInFunction
+            << "cannot create the checkpoint directory " << dir
+            << exit(FatalError);
+    }
+    {
+        lc::ParticleBatch now;
+        dem_->readLocalParticles(now);
+        checkParticlesFinite(now);
+    }
+    MPI_Barrier(comm_);
+    const std::string restart("dem-" + runTime.timeName() + ".restart");
+    dem_->writeRestart(std::string(dir/restart));  // collective, atomic
+    // Every rank has closed its fields of this time (runTime.write() came
+    // first) and the restart is complete: now the manifest may name them.
+    MPI_Barrier(comm_);
+    if (Pstream::master())
+    {
+        coupledCheckpoint c;
+        c.time = runTime.value();
+        c.timeName = runTime.timeName();
+        c.timeIndex = runTime.timeIndex();
+        c.demRestart = restart;
+        c.snapshotFrames = snapshots_ ? snapshots_->frameCount() : 0;
+        c.nProcs = Pstream::nProcs();
+        writeLatestCheckpoint(runTime, c);
+        restarts_.push_back(restart);
+        while (restarts_.size() > 2)
+        {
+            rm(dir/restarts_.front());
+            restarts_.pop_front();
+        }
+    }
+    // The resumed run starts LIGGGHTS afresh: a set-up (neighbour lists, the
+    // spatial sort of the atoms, which orders the sums over a cell's
+    // particles, forces) right after reading the restart, and another with the
+    // fluid forces in place before its first DEM step. The uninterrupted run
+    // does the same here and at its next DEM step, so both continue bitwise
+    // alike.
+    if (!input_.settings.frozenParticles)
+    {
+        dem_->run(0, true);
+    }
+    demSetupDone_ = false;
+    Info<< "Coupling: checkpoint at t = " << runTime.timeName() << " ("
+        << restart << ")" << nl;
+}
+
+
 void Foam::particleCoupling::writeSnapshot()
 {
     if (!snapshots_)
@@ -240,8 +357,7 @@ void Foam::particleCoupling::writeSnapshot()
     lc::ParticleBatch batch;
     dem_->readLocalParticles(batch);
     const double time =
-        mesh_.time().startTime().value()
-      + double(demStepsDone_)*schedule_.demTimeStep;
+        particleTime();
     snapshots_->writeFrame(time, dem_->step(), batch);
     outputSeconds_ += secondsSince(start);
 }
@@ -270,15 +386,19 @@ Foam::particleCoupling::particleCoupling
 (
     const fvMesh& mesh,
     const couplingInput& input,
-    const scalar cfdTimeStep
+    const scalar cfdTimeStep,
+    const coupledCheckpoint* resume
 )
 :
     mesh_(mesh),
     input_(input),
+    resume_(resume ? std::make_unique<coupledCheckpoint>(*resume) : nullptr),
     schedule_(makeSchedule(cfdTimeStep, input.dem.timeStep)),
     comm_(MPI_COMM_NULL),
     query_(cartesianMeshQuery(mesh)),
     demStepsPerSnapshot_(0),
+    startTime_(mesh.time().value()),
+    demStepsAtStart_(std::llround(startTime_/schedule_.demTimeStep)),
     demStepsDone_(0),
     demSetupDone_(false),
     exchangeSeconds_(0),
@@ -288,6 +408,10 @@ Foam::particleCoupling::particleCoupling
 {
     checkDomain();
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+    if (resume_)
+    {
+        restarts_.push_back(resume_->demRestart);
+    }
 
     const lc::CouplingSettings& s = input_.settings;
     if (s.snapshotRate > 0)
@@ -347,15 +471,26 @@ Foam::particleCoupling::particleCoupling
         );
         try
         {
-            snapshots_ = std::make_unique<ld::SnapshotWriter>
-            (
-                comm_, std::string(file), caseJson,
-                std::array<double, 3>
-                {
-                    input_.dem.box.width, input_.dem.box.height,
-                    input_.dem.box.thickness
-                }
-            );
+            if (resume_)
+            {
+                snapshots_ = std::make_unique<ld::SnapshotWriter>
+                (
+                    comm_, std::string(file),
+                    ld::SnapshotWriter::Resume{resume_->snapshotFrames}
+                );
+            }
+            else
+            {
+                snapshots_ = std::make_unique<ld::SnapshotWriter>
+                (
+                    comm_, std::string(file), caseJson,
+                    std::array<double, 3>
+                    {
+                        input_.dem.box.width, input_.dem.box.height,
+                        input_.dem.box.thickness
+                    }
+                );
+            }
         }
         catch (const std::exception& e)
         {
@@ -364,8 +499,18 @@ Foam::particleCoupling::particleCoupling
                 << exit(FatalError);
         }
         Info<< "Coupling: particle snapshots every "
-            << label(demStepsPerSnapshot_) << " DEM steps to " << file << nl;
-        writeSnapshot();
+            << label(demStepsPerSnapshot_) << " DEM steps to " << file;
+        if (resume_)
+        {
+            // The frame at the checkpoint time, if one is due, was written
+            // before the checkpoint.
+            Info<< ", continued after frame " << resume_->snapshotFrames << nl;
+        }
+        else
+        {
+            Info<< nl;
+            writeSnapshot();
+        }
     }
 }
 
@@ -404,6 +549,7 @@ Foam::label Foam::particleCoupling::updateGasSources
     const lc::CouplingSettings& s = input_.settings;
 
     dem_->readLocalParticles(particles_);
+    checkParticlesFinite(particles_);
     if (s.frozenParticles)
     {
         std::fill(particles_.velocity.begin(), particles_.velocity.end(), 0.0);
@@ -501,8 +647,7 @@ Foam::label Foam::particleCoupling::updateGasSources
     sumOverRanks(comm_, sums, 7);
     const double n = std::max(sums[0], 1.0);
     Info<< setprecision(12) << "particles t = "
-        << mesh_.time().startTime().value()
-         + double(demStepsDone_)*schedule_.demTimeStep
+        << particleTime()
         << " meanVelocity (" << sums[1]/n << ' ' << sums[2]/n << ' '
         << sums[3]/n << ") meanPosition (" << sums[4]/n << ' ' << sums[5]/n
         << ' ' << sums[6]/n << ") boundedCells " << nBounded
@@ -629,7 +774,13 @@ void Foam::particleCoupling::advanceParticles
         demStepsDone_ += schedule_.demStepsPerCfdStep;
         demSeconds_ += secondsSince(start);
     }
-    if (demStepsPerSnapshot_ > 0 && demStepsDone_ % demStepsPerSnapshot_ == 0)
+    // On the absolute DEM step count since t = 0, so a resumed run keeps the
+    // schedule of the uninterrupted one.
+    if
+    (
+        demStepsPerSnapshot_ > 0
+     && (demStepsAtStart_ + demStepsDone_) % demStepsPerSnapshot_ == 0
+    )
     {
         writeSnapshot();
     }

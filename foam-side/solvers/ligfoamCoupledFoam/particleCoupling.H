@@ -46,6 +46,7 @@ SourceFiles
 #include <mpi.h>
 
 #include <chrono>
+#include <deque>
 #include <fstream>
 #include <memory>
 
@@ -53,6 +54,7 @@ SourceFiles
 #include "coupling/DistributedExchange.hpp"
 #include "coupling/MeshQuery.hpp"
 #include "coupling/ParticleCellExchange.hpp"
+#include "coupledCheckpoint.H"
 #include "couplingPropertiesReader.H"
 
 namespace ligfoam
@@ -73,6 +75,8 @@ class particleCoupling
 
         const fvMesh& mesh_;
         const couplingInput input_;
+        //- The checkpoint this run resumes from, or null
+        const std::unique_ptr<const coupledCheckpoint> resume_;
         const ::ligfoam::coupling::CouplingSchedule schedule_;
         MPI_Comm comm_;
         ::ligfoam::coupling::GridMeshQuery query_;
@@ -83,7 +87,14 @@ class particleCoupling
         //- Diagnostic per-particle forces (particleForcesFile), or null
         std::unique_ptr<std::ofstream> forcesDump_;
         std::int64_t demStepsPerSnapshot_;
+        //- Simulated time at which this run starts [s]
+        const double startTime_;
+        //- DEM steps from t = 0 to startTime_ (the snapshot schedule)
+        const std::int64_t demStepsAtStart_;
+        //- DEM steps done by this run
         std::int64_t demStepsDone_;
+        //- DEM restarts of the checkpoints kept (master)
+        std::deque<std::string> restarts_;
         bool demSetupDone_;
 
         ::ligfoam::coupling::ParticleBatch particles_;
@@ -108,19 +119,29 @@ class particleCoupling
         void openForcesDump();
         void dumpForces();
         void writeSnapshot();
+        //- FatalError naming the first particle with a non-finite position
+        //  or velocity (collective)
+        void checkParticlesFinite
+        (
+            const ::ligfoam::coupling::ParticleBatch& batch
+        ) const;
+        //- Simulated time of the particles [s]
+        double particleTime() const;
         std::vector<double> cellVectors(const volVectorField& f) const;
 
 public:
 
     // Constructors
 
-        //- Opens LIGGGHTS with the particles of `input`; `cfdTimeStep` [s]
-        //  must be a whole number of DEM steps.
+        //- Opens LIGGGHTS with the particles of `input` (or of the
+        //  checkpoint `resume`, if not null); `cfdTimeStep` [s] must be a
+        //  whole number of DEM steps.
         particleCoupling
         (
             const fvMesh& mesh,
             const couplingInput& input,
-            const scalar cfdTimeStep
+            const scalar cfdTimeStep,
+            const coupledCheckpoint* resume
         );
 
         ~particleCoupling();
@@ -146,6 +167,10 @@ public:
             const volVectorField& U,
             const volVectorField& gradP
         );
+
+        //- The particle and coupling half of a checkpoint, after the
+        //  solver wrote the fields of this time (coupledCheckpoint.H).
+        void writeCheckpoint();
 
         //- Wall-time split per CFD step, printed at the end of the run.
         void printTimings(const scalar totalSeconds) const;

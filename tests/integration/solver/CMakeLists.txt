@@ -5,7 +5,7 @@ endif()
 set(_solver_out "${LIGFOAM_TEST_OUTPUT_DIR}/solver-inputs")
 file(MAKE_DIRECTORY "${_solver_out}")
 foreach(check unknownKey unknownDemKey range demRange enum dragModel missingRestart schedule
-              snapshotRate adjustTimeStep graded boxMismatch outside mesh3d)
+              snapshotRate adjustTimeStep graded boxMismatch outside courant courantRange mesh3d)
   add_test(NAME solver.inputs.${check}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_inputs.py
             $<TARGET_FILE:ligfoamCoupledFoam> ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
@@ -25,6 +25,22 @@ foreach(check equality dynamic)
             --restart ${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled/column/packedBed/packedBed.restart
             --work ${LIGFOAM_TEST_OUTPUT_DIR}/solver-parallel/${check})
   set_tests_properties(solver.parallel.${check} PROPERTIES LABELS integration PROCESSORS 2
+    FIXTURES_REQUIRED coupledColumnBed
+    ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    TIMEOUT 300)
+endforeach()
+
+# Crash safety (issue 10): kill -9 at a random moment and -resume, on 1 and 2 ranks, against an
+# uninterrupted run (bitwise); and the resume errors.
+foreach(check kill1 kill2 noCheckpoint wrongRanks)
+  add_test(NAME solver.resume.${check}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_resume.py ${check}
+            --solver $<TARGET_FILE:ligfoamCoupledFoam>
+            --make-case ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
+            --blockmesh ${OpenFOAM_BLOCKMESH} --mpiexec ${MPIEXEC_EXECUTABLE}
+            --restart ${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled/column/packedBed/packedBed.restart
+            --work ${LIGFOAM_TEST_OUTPUT_DIR}/solver-resume/${check})
+  set_tests_properties(solver.resume.${check} PROPERTIES LABELS integration PROCESSORS 2
     FIXTURES_REQUIRED coupledColumnBed
     ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     TIMEOUT 300)

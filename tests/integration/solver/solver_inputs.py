@@ -103,6 +103,19 @@ elif check == "outside":
     d = case(check)
     edit(cp(d), "(0.01 0.1 0.01)", "(0.01 0.3 0.01)")
     expect_error(d, ["particlePositions[0] = (0.01 0.3 0.01)", "inside the DEM box"])
+elif check == "courant":
+    # The terminal preset's gas at 6 m/s gives Courant 0.03 in its 20 mm cells: above 0.01.
+    d = case(check, "terminal")
+    edit(cp(d), "gasDensity           1.2;", "gasDensity 1.2; maxCourant 0.01;")
+    expect_error(d, ["step 1 (t = 0.0001 s)", "the gas Courant number exceeds maxCourant", "> maxCourant 0.01",
+                     "Nothing of this step was written"])
+    written = sorted(t for t in os.listdir(d) if t[0].isdigit() and t != "0")
+    if written:
+        sys.exit(f"FAIL {check}: time directories {written} written after the guard stopped the run")
+elif check == "courantRange":
+    d = case(check)
+    edit(cp(d), "gasDensity           1.2;", "gasDensity 1.2; maxCourant 0;")
+    expect_error(d, ["maxCourant = 0: must be in (0, 1000]", where])
 elif check == "mesh3d":
     # 3 x 10 x 3 cells; the sphere sits on a vertical cell edge, shared by four cells: the
     # grid -> cell map and the weights must still give it exactly the hydrostatic force.

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""Crash safety of ligfoamCoupledFoam (issue 10): kill -9 at a random moment, -resume, and the
+run ends exactly where an uninterrupted one does.
+
+    solver_resume.py <check> --solver EXE --make-case PY --blockmesh EXE --mpiexec EXE
+                     --restart FILE --work DIR [--seed N]
+
+The bed: the column packed bed (2320 spheres, 0.01 x 0.01 m, 3 x 60 x 3 cells), fluidizing at
+1.24 m/s for 0.01 s (100 CFD steps), fields (binary) and a checkpoint every 0.002 s, particle
+snapshots every 0.001 s (11 frames).
+
+Checks:
+  kill1, kill2  on 1 / 2 ranks: run A uninterrupted; run B killed with SIGKILL (the whole process
+                group, mpirun included) at a random moment after its first checkpoint, then
+                resumed with -resume. Required: B's snapshot file opens, holds the frame times of
+                A each exactly once, and every frame is bitwise A's (ids, positions, velocities);
+                the final fields (U, p_rgh, voidfraction, phi) are bitwise A's. Bitwise, because
+                both runs do the same operations in the same order: the fields are binary and
+                exact, and the uninterrupted run redoes the LIGGGHTS set-up at each checkpoint
+                as the resumed one must (foam-side/.../coupledCheckpoint.H).
+  noCheckpoint  -resume in a case that never wrote a checkpoint: a clear error, nothing written.
+  wrongRanks    a checkpoint of 1 rank resumed on 2: a clear error naming both counts.
+"""
+import argparse
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+END, WRITE, SNAP = 0.01, 0.002, 1000.0
+FIELDS = ("U", "p_rgh", "voidfraction", "phi")
+
+
+def make(a, name, np_):
+    case = os.path.join(a.work, name)
+    shutil.rmtree(case, ignore_errors=True)
+    subprocess.run([sys.executable, a.make_case, "bed", case, "--restart", a.restart, "--width", "0.01",
+                    "--end-time", str(END), "--write-interval", str(WRITE), "--snapshot-rate", str(SNAP),
+                    "--binary", "--np", str(np_)], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([a.blockmesh], cwd=case, check=True, stdout=subprocess.DEVNULL)
+    if np_ > 1:
+        subprocess.run([os.path.join(os.path.dirname(a.blockmesh), "decomposePar")], cwd=case, check=True,
+                       stdout=subprocess.DEVNULL)
+    return case
+
+
+def command(a, np_, *extra):
+    if np_ == 1:
+        return [a.solver, *extra]
+    return [a.mpiexec, "--allow-run-as-root", "-np", str(np_), a.solver, "-parallel", *extra]
+
+
+def run(cmd, case, log):
+    with open(os.path.join(case, log), "w") as f:
+        return subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT).returncode
+
+
+def frames(case):
+    import h5py
+    with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
+        times = f["frames/time"][:]
+        offsets, counts = f["frames/offset"][:], f["frames/count"][:]
+        ids, x, v = f["particles/id"][:], f["particles/position"][:], f["particles/velocity"][:]
+    out = []
+    for o, c in zip(offsets, counts):
+        order = np.argsort(ids[o:o + c], kind="stable")
+        out.append((ids[o:o + c][order], x[o:o + c][order], v[o:o + c][order]))
+    return times, out
+
+
+def field_files(case, np_):
+    t = f"{END:g}"
+    dirs = [case] if np_ == 1 else [os.path.join(case, f"processor{r}") for r in range(np_)]
+    return {os.path.relpath(os.path.join(d, t, f), case): os.path.join(d, t, f) for d in dirs for f in FIELDS}
+
+
+def check_kill(a, np_):
+    rng = random.Random(a.seed)
+    ref = make(a, f"uninterrupted.np{np_}", np_)
+    start = time.time()
+    if run(command(a, np_), ref, "log.run") != 0:
+        sys.exit(f"FAIL: the uninterrupted run failed; see {ref}/log.run")
+    wall = time.time() - start
+
+    case = make(a, f"killed.np{np_}", np_)
+    manifest = os.path.join(case, "checkpoint", "latest.json")
+    with open(os.path.join(case, "log.run1"), "w") as log:
+        proc = subprocess.Popen(command(a, np_), cwd=case, stdout=log, stderr=subprocess.STDOUT,
+                                start_new_session=True)
+        while not os.path.exists(manifest) and proc.poll() is None:
+            time.sleep(0.01)
+        delay = rng.uniform(0.0, 0.6 * wall)
+        time.sleep(delay)
+        finished = proc.poll() is not None
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    if finished:
+        sys.exit(f"FAIL: test set-up: the run ended before the kill ({delay:.2f} s after its first checkpoint)")
+    at = open(manifest).read().split('"timeName": "')[1].split('"')[0]
+    print(f"killed {delay:.3f} s after the first checkpoint (seed {a.seed}); last checkpoint t = {at} s "
+          f"(uninterrupted run: {wall:.1f} s wall)")
+    if run(command(a, np_, "-resume"), case, "log.run2") != 0:
+        print(open(os.path.join(case, "log.run2")).read()[-3000:])
+        sys.exit("FAIL: the resumed run failed")
+
+    ok = True
+    t_ref, f_ref = frames(ref)
+    t_got, f_got = frames(case)
+    good = np.array_equal(t_ref, t_got) and len(np.unique(t_got)) == len(t_got)
+    ok &= good
+    print(f"{'PASS' if good else 'FAIL'} snapshot frames: {len(t_got)} at {list(np.round(t_got, 6))}, uninterrupted "
+          f"run {len(t_ref)}; each once")
+    if good:
+        same = [k for k, (r, g) in enumerate(zip(f_ref, f_got)) if all(np.array_equal(p, q) for p, q in zip(r, g))]
+        good = len(same) == len(f_ref)
+        ok &= good
+        worst = max(np.max(np.abs(r[1] - g[1])) for r, g in zip(f_ref, f_got))
+        print(f"{'PASS' if good else 'FAIL'} frames bitwise equal to the uninterrupted run: {len(same)} of "
+              f"{len(f_ref)} (largest position difference {worst:.3e} m)")
+    for rel, path in field_files(case, np_).items():
+        good = open(path, "rb").read() == open(os.path.join(ref, rel), "rb").read()
+        ok &= good
+        print(f"{'PASS' if good else 'FAIL'} {rel} bitwise equal to the uninterrupted run's")
+    return ok
+
+
+def expect_error(a, np_, case, phrases, what):
+    rc = run(command(a, np_, "-resume"), case, "log.resume")
+    text = " ".join(open(os.path.join(case, "log.resume")).read().split())
+    missing = [p for p in phrases if p not in text]
+    good = rc != 0 and not missing
+    print(f"{'PASS' if good else 'FAIL'} {what}: exit {rc}; message contains {phrases}"
+          + (f"; missing {missing}" if missing else ""))
+    return good
+
+
+def check_no_checkpoint(a):
+    case = make(a, "noCheckpoint", 1)
+    ok = expect_error(a, 1, case, ["-resume: no checkpoint", "checkpoint/latest.json", "without -resume"],
+                      "resume without a checkpoint")
+    ok &= not os.path.exists(os.path.join(case, "particles.h5"))
+    return ok
+
+
+def check_wrong_ranks(a):
+    case = make(a, "wrongRanks", 2)  # decomposed for 2, checkpoint of 1 rank
+    if run(command(a, 1), case, "log.run") != 0:
+        sys.exit("FAIL: test set-up: the serial run failed")
+    frames_before = len(frames(case)[0])
+    ok = expect_error(a, 2, case, ["written by 1 ranks, this run has 2", "resume with mpirun -np 1"],
+                      "checkpoint of 1 rank resumed on 2")
+    ok &= len(frames(case)[0]) == frames_before
+    return ok
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("check", choices=["kill1", "kill2", "noCheckpoint", "wrongRanks"])
+    for opt in ("--solver", "--make-case", "--blockmesh", "--mpiexec", "--restart", "--work"):
+        ap.add_argument(opt, required=True)
+    ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
+    a = ap.parse_args()
+    os.makedirs(a.work, exist_ok=True)
+    if not os.path.exists(a.restart):
+        sys.exit(f"FAIL: {a.restart} missing (the validation.coupled.pack fixture makes it)")
+    ok = {"kill1": lambda: check_kill(a, 1), "kill2": lambda: check_kill(a, 2),
+          "noCheckpoint": lambda: check_no_checkpoint(a), "wrongRanks": lambda: check_wrong_ranks(a)}[a.check]()
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
