@@ -4,8 +4,9 @@
   ligfoam cases                          the Table 2 cases and their derived parameters
   ligfoam check <case>                   validate a case without running; print every problem
   ligfoam pack-bed [--np N] ...          fill and settle the packed bed all cases start from
-  ligfoam run <case> [--end-time T] [--width W] [--restart FILE]
-                                         the coupled CFD-DEM run (ligfoamCoupledFoam)
+  ligfoam run <case> [--np N] [--end-time T] [--width W] [--restart FILE] [--resume]
+                                         the coupled CFD-DEM run (ligfoamCoupledFoam); --resume
+                                         continues it from its last checkpoint
   ligfoam calibrate <particles.h5> [-o DIR] [--from T]   the wall-BC fit (ligfoam-calibrate)
   ligfoam tfm <case> --wall-bc <wallCalibration|jj> [--np N] [--end-time T] [--width W]
                                          a twoPhaseEulerFoam rerun with the calibrated or the
@@ -110,11 +111,14 @@ def progress_run(cmd, cwd, log_name, end_time, label):
     start = time.time()
     last = 0.0
     sim = 0.0
+    sim0 = 0.0  # where the run starts: 0, or its checkpoint when resumed
     with open(os.path.join(cwd, log_name), "w") as log:
         proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                 env=mpi_env())
         for line in proc.stdout:
             log.write(line)
+            if line.startswith("Resuming from the checkpoint at t = "):
+                sim0 = sim = float(line.split()[-1])
             if not line.startswith("Time = "):
                 continue
             try:
@@ -122,8 +126,8 @@ def progress_run(cmd, cwd, log_name, end_time, label):
             except (IndexError, ValueError):
                 continue
             now = time.time()
-            if now - last > 10 and sim > 0:
-                ratio = (now - start) / sim
+            if now - last > 10 and sim > sim0:
+                ratio = (now - start) / (sim - sim0)
                 say(f"{label}: t = {sim:.3f} of {end_time:g} s, {ratio:.0f} wall-s per simulated s, "
                     f"ETA {ratio * max(end_time - sim, 0.0):.0f} s")
                 last = now
@@ -131,7 +135,7 @@ def progress_run(cmd, cwd, log_name, end_time, label):
     wall = time.time() - start
     if rc != 0:
         fail(f"{label}: {' '.join(cmd)} failed (exit {rc}); see {os.path.join(cwd, log_name)}")
-    say(f"{label}: {sim:g} s simulated in {wall:.0f} s wall")
+    say(f"{label}: {sim - sim0:g} s simulated (to t = {sim:g} s) in {wall:.0f} s wall")
     return wall
 
 
@@ -163,9 +167,16 @@ def pack_bed(out, np_, width, extra=()):
     return os.path.join(out, "packedBed.restart")
 
 
-def coupled_run(name, case, out, end_time, width, restart):
+def solver_command(np_, *extra):
+    if np_ == 1:
+        return [SOLVER, *extra]
+    return ["mpirun", "-np", str(np_), SOLVER, "-parallel", *extra]
+
+
+def coupled_run(name, case, out, end_time, width, restart, np_=1):
     make = [sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", out,
             "--restart", os.path.abspath(restart), "--velocity", repr(case["superficialVelocity"]), "--binary",
+            "--np", str(np_),
             "--dem", f"restitution={case['restitution']!r}",
             "--dem", f"frictionCoefficient={case['frictionCoefficient']!r}",
             "--dem", f"timeStep={case['timeStep']!r}"]
@@ -175,7 +186,30 @@ def coupled_run(name, case, out, end_time, width, restart):
         make += ["--width", repr(width)]
     run_checked(make, "making the coupled case")
     run_checked(["blockMesh"], "blockMesh", cwd=out)
-    progress_run([SOLVER], out, "log.ligfoamCoupledFoam", end_time_of(out), f"{name} CFD-DEM")
+    if np_ > 1:
+        run_checked(["decomposePar"], "decomposePar", cwd=out)
+    progress_run(solver_command(np_), out, "log.ligfoamCoupledFoam", end_time_of(out), f"{name} CFD-DEM")
+    return os.path.join(out, "particles.h5")
+
+
+def resume_run(name, out, np_):
+    """Continue the coupled run in `out` from its last complete checkpoint (ligfoamCoupledFoam
+    -resume), with the rank count it was written by. Each attempt logs to a new file."""
+    import json
+    manifest = os.path.join(out, "checkpoint", "latest.json")
+    if not os.path.isfile(manifest):
+        fail(f"{out}: no checkpoint ({manifest}); a run writes one at every field write "
+             "(writeInterval), so this one stopped before its first; start it again without --resume")
+    c = json.load(open(manifest))
+    if np_ is not None and np_ != c["nProcs"]:
+        fail(f"{out}: its checkpoint at t = {c['timeName']} s was written by {c['nProcs']} ranks; "
+             f"--np {np_} cannot continue it (leave --np out, or use --np {c['nProcs']})")
+    n = 2
+    while os.path.exists(os.path.join(out, f"log.ligfoamCoupledFoam.{n}")):
+        n += 1
+    say(f"{name}: resuming from t = {c['timeName']} s on {c['nProcs']} rank(s)")
+    progress_run(solver_command(c["nProcs"], "-resume"), out, f"log.ligfoamCoupledFoam.{n}", end_time_of(out),
+                 f"{name} CFD-DEM")
     return os.path.join(out, "particles.h5")
 
 
@@ -302,12 +336,20 @@ def default_restart(width):
 
 def cmd_run(args):
     case = case_or_fail(args.case)
+    if args.np is not None and args.np < 1:
+        fail(f"--np {args.np}: must be at least 1")
+    if args.resume:
+        out = args.out or os.path.join(RUN, args.case)
+        if not os.path.isdir(out):
+            fail(f"--resume: no run directory {out} (--out names it)")
+        resume_run(args.case, out, args.np)
+        return
     restart = args.restart or default_restart(args.width)
     if not os.path.isfile(restart):
         fail(f"no packed bed {restart}; make it with: ligfoam pack-bed"
              + (f" --width {args.width:g} --output {os.path.dirname(restart)}" if args.width else ""))
     out = fresh_dir(args.out or os.path.join(RUN, args.case))
-    coupled_run(args.case, case, out, args.end_time, args.width, restart)
+    coupled_run(args.case, case, out, args.end_time, args.width, restart, args.np or 1)
 
 
 def cmd_calibrate(args, extra):
@@ -373,6 +415,11 @@ def main():
         p.add_argument("--out", help="run directory (new)")
         if name == "pipeline":
             p.add_argument("--calibrate-from", type=float, help="start of the calibration and averaging window [s]")
+        else:
+            p.add_argument("--np", type=int, help="MPI ranks (default 1): decomposePar, then mpirun -np N "
+                           "ligfoamCoupledFoam -parallel")
+            p.add_argument("--resume", action="store_true", help="continue the run in --out (default "
+                           "run/<case>) from its last checkpoint (one per field write), e.g. after a crash")
     p = sub.add_parser("calibrate", help="the wall-BC fit of particle snapshots (further options go to "
                                          "ligfoam-calibrate, see its --help)")
     p.add_argument("snapshots")

@@ -108,6 +108,16 @@ add_test(NAME launcher.check.everyDemProblemMessages
   COMMAND ${Python3_EXECUTABLE} -c "import subprocess,sys; r=subprocess.run(sys.argv[1:],capture_output=True,text=True); e=r.stderr.splitlines(); ok=r.returncode==1 and len(e)==2 and e[0].startswith(\"broken: unknown DEM key 'kn'\") and e[1]=='broken: restitution = 1.5: must be in (0, 1] (a linear dashpot cannot give e = 0)'; print(r.stderr); sys.exit(0 if ok else 1)"
           $<TARGET_FILE:ligfoam-dem-check> --where broken restitution=1.5 kn=1)
 set_tests_properties(launcher.check.everyDemProblemMessages PROPERTIES LABELS unit)
+add_test(NAME launcher.run.resumeWithoutRunDir
+  COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam run case1 --resume --out ${_check_run}/no-such-run)
+set_tests_properties(launcher.run.resumeWithoutRunDir PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "--resume: no run directory .*/no-such-run \\(--out names it\\)")
+add_test(NAME launcher.run.resumeWithoutCheckpoint
+  COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam run case1 --resume --out ${_check_run})
+set_tests_properties(launcher.run.resumeWithoutCheckpoint PROPERTIES LABELS unit FIXTURES_REQUIRED launcherRunDir
+  PASS_REGULAR_EXPRESSION "no checkpoint .*checkpoint/latest.json.*start it again without --resume")
+add_test(NAME launcher.run.badRankCount COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam run case1 --np 0)
+set_tests_properties(launcher.run.badRankCount PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "--np 0: must be at least 1")
 
 # ---- the launcher end to end: pack a 0.01 m bed, then `ligfoam pipeline` for 0.2 s (about 1 min)
 if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
