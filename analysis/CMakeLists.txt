@@ -8,6 +8,7 @@ endif()
 add_library(ligfoam_analysis
   src/CalibrationOptions.cpp
   src/SlabGrid.cpp
+  src/BallQuarters.cpp
   src/WallSampler.cpp
   src/SlipRegression.cpp
   src/BlockBootstrap.cpp

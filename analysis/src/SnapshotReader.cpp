@@ -30,11 +30,11 @@ std::string readStringAttribute(const std::string& path, hid_t file, const char*
 
 // Opens a dataset and checks its class, rank and second dimension; returns rows.
 hid_t openDataset(const std::string& path, hid_t file, const char* name, H5T_class_t cls, int rank,
-                  hsize_t columns, hsize_t& rows) {
+                  hsize_t columns, hsize_t& rows, hid_t access = H5P_DEFAULT) {
     if (H5Lexists(file, name, H5P_DEFAULT) <= 0) {
         fail(path, fmt::format("dataset '/{}' is missing (the schema needs it)", name));
     }
-    const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(file, name, access);
     if (set < 0) fail(path, fmt::format("'/{}' is not a dataset", name));
     Handle type{H5Dget_type(set), H5Tclose};
     Handle space{H5Dget_space(set), H5Sclose};
@@ -129,9 +129,17 @@ SnapshotReader::SnapshotReader(const std::string& path) : path_(path) {
         if (time.empty()) fail(path, "no frames (the frame table /frames is empty)");
 
         hsize_t rows[4] = {0, 0, 0, 0};
-        positionSet_ = openDataset(path, file_, schema::particlePosition, H5T_FLOAT, 2, 3, rows[0]);
-        velocitySet_ = openDataset(path, file_, schema::particleVelocity, H5T_FLOAT, 2, 3, rows[1]);
-        diameterSet_ = openDataset(path, file_, schema::particleDiameter, H5T_FLOAT, 1, 1, rows[2]);
+        // No chunk cache for the particle rows: each frame is read once, front to back, so a
+        // cache only adds a copy (chunk -> cache -> buffer) and a fresh allocation per chunk (page
+        // faults); uncached, HDF5 reads the rows straight into the frame buffer. The full-bed
+        // read-only rate rises from about 5.7e7 to 7e7 particle-frames/s (bench/). Compressed
+        // chunks would be decompressed again by the frame that shares them; the writers do not
+        // compress.
+        Handle access{H5Pcreate(H5P_DATASET_ACCESS), H5Pclose};
+        H5Pset_chunk_cache(access.id, 0, 0, 1.0);
+        positionSet_ = openDataset(path, file_, schema::particlePosition, H5T_FLOAT, 2, 3, rows[0], access.id);
+        velocitySet_ = openDataset(path, file_, schema::particleVelocity, H5T_FLOAT, 2, 3, rows[1], access.id);
+        diameterSet_ = openDataset(path, file_, schema::particleDiameter, H5T_FLOAT, 1, 1, rows[2], access.id);
         Handle ids{openDataset(path, file_, schema::particleId, H5T_INTEGER, 1, 1, rows[3]), H5Dclose};
         const hsize_t shortest = std::min({rows[0], rows[1], rows[2], rows[3]});
         rows_ = static_cast<std::int64_t>(shortest);

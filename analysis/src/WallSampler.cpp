@@ -1,5 +1,6 @@
 #include "analysis/WallSampler.hpp"
 
+#include "analysis/BallQuarters.hpp"
 #include "analysis/CalibrationError.hpp"
 #include "coupling/SphereBoxVolume.hpp"
 
@@ -7,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace ligfoam::analysis {
 
@@ -21,20 +21,29 @@ int cellIndex(double coordinate, double inverseSize, int n) {
     return static_cast<int>(q);
 }
 
-// Unit-ball volume of { x <= u, y <= v, z <= w }; an argument >= 1 drops its constraint.
-double unitOrthant(double u, double v, double w) {
-    namespace ub = coupling::unit_ball;
-    constexpr double ball = 4.0 * 3.14159265358979323846 / 3.0;
-    if (w <= -1.0 || u <= -1.0 || v <= -1.0) return 0.0;
-    const bool ou = u >= 1.0, ov = v >= 1.0, ow = w >= 1.0;
-    if (ow) {
-        if (ou) return ov ? ball : ub::capVolume(-v);
-        return ov ? ub::capVolume(-u) : ub::wedgeVolume(-u, -v);
-    }
-    if (ou && ov) return ub::capVolume(-w);
-    if (ou) return ub::wedgeVolume(-v, -w);
-    if (ov) return ub::wedgeVolume(-u, -w);
-    return ub::cornerVolume(-u, -v, -w);
+// One axis of a sphere, from the cells lo and hi of its two extremes: when hi = lo + 1 it
+// straddles the face between them, and "near" is the cell on the centre's side of that face,
+// "far" the other, `distance` the face's distance from the centre in radii. When hi = lo:
+// near = far = lo and distance 1 (the far pieces are 0). `twoFaces`: hi > lo + 1.
+// Selects instead of branches: whether a sphere straddles a face is random, and a mispredicted
+// branch (about 20 cycles) costs more than this whole function.
+struct AxisSplit {
+    int nearCell;
+    int farCell;
+    double distance;
+    bool cut;
+    bool twoFaces;
+};
+
+inline AxisSplit splitAxis(double centre, double radius, double inverseRadius, double cellSize, double inverseCellSize,
+                           int n) {
+    const int lo = cellIndex(centre - radius, inverseCellSize, n);
+    const int hi = cellIndex(centre + radius, inverseCellSize, n);
+    const bool cut = hi != lo;
+    const double d = (hi * cellSize - centre) * inverseRadius;   // the face at the bottom of hi
+    const bool faceAbove = d >= 0.0;                             // then lo holds the centre
+    const double fCut = static_cast<double>(cut);                // 0 or 1: the sum is exact
+    return AxisSplit{faceAbove ? lo : hi, faceAbove ? hi : lo, fCut * std::abs(d) + (1.0 - fCut), cut, hi - lo > 1};
 }
 
 }  // namespace
@@ -48,10 +57,15 @@ WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options
       wallRegionDepth_(options.alphaRegion == WallAlphaRegion::twoWallSlabs ? 2.0 * grid.dz : grid.dz),
       count_(grid.columnCells() * grid.slabs),
       sumVy_(grid.columnCells() * grid.slabs),
-      frontVolume_(grid.columnCells()),
-      rearVolume_(grid.columnCells()),
-      columnVolume_(grid.columnCells()),
-      surfaceRow_(static_cast<std::size_t>(grid.nx)) {}
+      bandStride_(grid.columnCells() + discardSlots),
+      bandVolume_(3 * bandStride_),
+      surfaceRow_(static_cast<std::size_t>(grid.nx)) {
+    if (2.0 * wallRegionDepth_ > grid.bed.thickness * (1.0 + 1e-12)) {
+        throw CalibrationError(fmt::format("the wall regions ({} m deep each) overlap in a bed {} m thick: use at "
+                                           "least 4 slabs ({} given)",
+                                           wallRegionDepth_, grid.bed.thickness, grid.slabs));
+    }
+}
 
 double WallSampler::slabMeanVelocity(int ix, int iy, int slab) const {
     const std::size_t c = grid_.slabCell(ix, iy, slab);
@@ -60,93 +74,99 @@ double WallSampler::slabMeanVelocity(int ix, int iy, int slab) const {
 
 double WallSampler::wallSolidsFraction(Wall wall, int ix, int iy) const {
     const std::size_t c = grid_.column(ix, iy);
-    const double v = wall == Wall::front ? frontVolume_[c] : rearVolume_[c];
-    return v / (grid_.dx * grid_.dy * wallRegionDepth_);
+    return bandVolume_[(wall == Wall::front ? 0 : 2) * bandStride_ + c] / (grid_.dx * grid_.dy * wallRegionDepth_);
+}
+
+double WallSampler::columnVolume(std::size_t column) const {
+    return bandVolume_[column] + bandVolume_[bandStride_ + column] + bandVolume_[2 * bandStride_ + column];
 }
 
 double WallSampler::columnSolidsFraction(int ix, int iy) const {
-    return columnVolume_[grid_.column(ix, iy)] / (grid_.dx * grid_.dy * grid_.bed.thickness);
+    return columnVolume(grid_.column(ix, iy)) / (grid_.dx * grid_.dy * grid_.bed.thickness);
 }
 
-// Exact volumes of one sphere in the x-y cells it overlaps, for the column and the two wall
-// regions. When the sphere is cut by at most one plane per axis (d_p < cell size) and stays
-// inside the bed in x-y, the cumulative volumes F(x <= X, y <= Y, z0 <= z <= z1) at the cut
-// corners are evaluated once and the (up to four) cell pieces follow by differencing: one
-// corner and three wedges at most, instead of one box per cell. Otherwise: one box per cell.
+// Exact volumes of one sphere in the x-y cells it overlaps, per z band: front [0, D], middle
+// [D, Z - D], rear [Z - D, Z] (the column is their sum). When the sphere straddles at most one
+// face per axis (d_p < cell size) and stays inside the bed in x-y, its <= 4 cell pieces come
+// from the ball's quarters (BallQuarters.hpp): two caps, plus a wedge when both faces are cut.
+// A sphere that straddles none of the planes 0, D, Z - D, Z (three quarters of a bed) lies in
+// one band and costs four additions; one that straddles a plane needs the quarters beyond it
+// (a cap, plus a wedge per cut face, plus a corner when both are cut). Otherwise (spheres at
+// the side walls, bottom or top): one box per cell and band.
 void WallSampler::addVolume(const double* c, double radius) {
-    using coupling::AxisAlignedBox;
-    constexpr double inf = std::numeric_limits<double>::infinity();
+    namespace bq = ball_quarters;
+    using bq::Quarters;
     const BedSize& bed = grid_.bed;
+    const double inverseRadius = 1.0 / radius;
+    const AxisSplit x = splitAxis(c[0], radius, inverseRadius, grid_.dx, inverseDx_, grid_.nx);
+    const AxisSplit y = splitAxis(c[1], radius, inverseRadius, grid_.dy, inverseDy_, grid_.ny);
+    const bool inside = (c[0] - radius >= 0.0) & (c[0] + radius <= bed.width) & (c[1] - radius >= 0.0)
+                        & (c[1] + radius <= bed.height);
+    if (!inside || x.twoFaces || y.twoFaces) {
+        addVolumeByBoxes(c, radius);
+        return;
+    }
+    const double r3 = radius * radius * radius;
+    const Quarters whole = bq::wholeQuarters(x.distance, y.distance, x.cut && y.cut) * r3;
+    // The far pieces of an uncut axis are 0 and go to discard slots past the grid: added to the
+    // near cell they would chain read-modify-writes of one address (store-to-load forwarding),
+    // and branching on the cut pattern mispredicts as often.
+    const std::size_t discard = grid_.columnCells();
+    const std::size_t nearNear = grid_.column(x.nearCell, y.nearCell);
+    const std::size_t farNear = x.cut ? grid_.column(x.farCell, y.nearCell) : discard;
+    const std::size_t nearFar = y.cut ? grid_.column(x.nearCell, y.farCell) : discard + 1;
+    const std::size_t farFar = x.cut && y.cut ? grid_.column(x.farCell, y.farCell) : discard + 2;
+    auto add = [&](int band, const Quarters& q) {
+        double* target = bandVolume_.data() + static_cast<std::size_t>(band) * bandStride_;
+        target[nearNear] += q.nearNear;
+        target[farNear] += q.farNear;
+        target[nearFar] += q.nearFar;
+        target[farFar] += q.farFar;
+    };
+    const double zLow = c[2] - radius, zHigh = c[2] + radius;
     const double thickness = bed.thickness;
+    const double frontTop = wallRegionDepth_, rearBottom = thickness - wallRegionDepth_;
+    // Bitwise | and &: no short-circuit branches.
+    const bool straddles = (zLow < 0.0) | (zHigh > thickness) | ((zLow < frontTop) & (zHigh > frontTop))
+                           | ((zLow < rearBottom) & (zHigh > rearBottom));
+    if (!straddles) {
+        add(static_cast<int>(zLow >= frontTop) + static_cast<int>(zLow >= rearBottom), whole);
+        return;
+    }
+    // The pieces with z <= plane: all, none, or those beyond the plane (or the rest) when the
+    // sphere straddles it.
+    auto below = [&](double plane) {
+        if (zHigh <= plane) return whole;
+        if (zLow >= plane) return Quarters{};
+        const double w = std::abs(plane - c[2]) * inverseRadius;
+        const Quarters beyond = bq::beyondQuarters(x.distance, y.distance, w, x.cut, y.cut) * r3;
+        return plane >= c[2] ? whole - beyond : beyond;
+    };
+    const Quarters atBottom = below(0.0), atFront = below(frontTop), atRear = below(rearBottom), atTop = below(thickness);
+    add(0, atFront - atBottom);
+    add(1, atRear - atFront);
+    add(2, atTop - atRear);
+}
+
+// The general case: each overlapped cell's band boxes on their own.
+void WallSampler::addVolumeByBoxes(const double* c, double radius) {
+    using coupling::AxisAlignedBox;
     const int ix0 = cellIndex(c[0] - radius, inverseDx_, grid_.nx);
     const int ix1 = cellIndex(c[0] + radius, inverseDx_, grid_.nx);
     const int iy0 = cellIndex(c[1] - radius, inverseDy_, grid_.ny);
     const int iy1 = cellIndex(c[1] + radius, inverseDy_, grid_.ny);
-    const bool front = c[2] - radius < wallRegionDepth_;
-    const bool rear = c[2] + radius > thickness - wallRegionDepth_;
+    const double thickness = grid_.bed.thickness;
+    const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
     const coupling::Point3 centre{c[0], c[1], c[2]};
-    const bool shared = ix1 - ix0 <= 1 && iy1 - iy0 <= 1 && c[0] - radius >= 0.0 && c[0] + radius <= bed.width
-                        && c[1] - radius >= 0.0 && c[1] + radius <= bed.height;
-    if (shared) {
-        const double cutX[2] = {ix1 > ix0 ? ix1 * grid_.dx : inf, inf};
-        const double cutY[2] = {iy1 > iy0 ? iy1 * grid_.dy : inf, inf};
-        const int nxCut = ix1 > ix0 ? 2 : 1;   // corner values needed per axis
-        const int nyCut = iy1 > iy0 ? 2 : 1;
-        const int xFirst = 2 - nxCut, yFirst = 2 - nyCut;   // skip the cut entry when there is none
-        // unit-ball coordinates of the cut planes (>= 1: no constraint)
-        const double inverseRadius = 1.0 / radius;
-        const double u[2] = {nxCut == 2 ? (cutX[0] - c[0]) * inverseRadius : 1.0, 1.0};
-        const double v[2] = {nyCut == 2 ? (cutY[0] - c[1]) * inverseRadius : 1.0, 1.0};
-        const double r3 = radius * radius * radius;
-        // the z-free values, shared by every region that holds the sphere's whole z extent
-        double free[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
-        for (int i = xFirst; i < 2; ++i) {
-            for (int j = yFirst; j < 2; ++j) free[i][j] = r3 * unitOrthant(u[i], v[j], 1.0);
-        }
-        auto addRegion = [&](std::vector<double>& target, double z0, double z1) {
-            const double w1 = (z1 - c[2]) * inverseRadius;
-            const double w0 = (z0 - c[2]) * inverseRadius;
-            double cum[2][2] = {{0.0, 0.0}, {0.0, 0.0}};   // cum[i][j]: x <= cutX[i], y <= cutY[j]
-            const bool wholeZ = w1 >= 1.0 && w0 <= -1.0;
-            for (int i = xFirst; i < 2; ++i) {
-                for (int j = yFirst; j < 2; ++j) {
-                    cum[i][j] = wholeZ ? free[i][j]
-                                       : r3 * (unitOrthant(u[i], v[j], w1) - unitOrthant(u[i], v[j], w0));
-                }
-            }
-            if (nxCut == 2 && nyCut == 2) {
-                target[grid_.column(ix0, iy0)] += cum[0][0];
-                target[grid_.column(ix1, iy0)] += cum[1][0] - cum[0][0];
-                target[grid_.column(ix0, iy1)] += cum[0][1] - cum[0][0];
-                target[grid_.column(ix1, iy1)] += cum[1][1] - cum[1][0] - cum[0][1] + cum[0][0];
-            } else if (nxCut == 2) {
-                target[grid_.column(ix0, iy0)] += cum[0][1];
-                target[grid_.column(ix1, iy0)] += cum[1][1] - cum[0][1];
-            } else if (nyCut == 2) {
-                target[grid_.column(ix0, iy0)] += cum[1][0];
-                target[grid_.column(ix0, iy1)] += cum[1][1] - cum[1][0];
-            } else {
-                target[grid_.column(ix0, iy0)] += cum[1][1];
-            }
-        };
-        addRegion(columnVolume_, 0.0, thickness);
-        if (front) addRegion(frontVolume_, 0.0, wallRegionDepth_);
-        if (rear) addRegion(rearVolume_, thickness - wallRegionDepth_, thickness);
-        return;
-    }
     for (int iy = iy0; iy <= iy1; ++iy) {
         for (int ix = ix0; ix <= ix1; ++ix) {
             const std::size_t col = grid_.column(ix, iy);
             const double x0 = ix * grid_.dx, x1 = (ix + 1) * grid_.dx;
             const double y0 = iy * grid_.dy, y1 = (iy + 1) * grid_.dy;
-            columnVolume_[col] += coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, thickness}});
-            if (front) {
-                frontVolume_[col] +=
-                    coupling::sphereBoxVolume(centre, radius, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, wallRegionDepth_}});
-            }
-            if (rear) {
-                rearVolume_[col] += coupling::sphereBoxVolume(
-                    centre, radius, AxisAlignedBox{{x0, y0, thickness - wallRegionDepth_}, {x1, y1, thickness}});
+            for (int band = 0; band < 3; ++band) {
+                if (!(c[2] - radius < planes[band + 1] && c[2] + radius > planes[band])) continue;
+                bandVolume_[static_cast<std::size_t>(band) * bandStride_ + col] += coupling::sphereBoxVolume(
+                    centre, radius, AxisAlignedBox{{x0, y0, planes[band]}, {x1, y1, planes[band + 1]}});
             }
         }
     }
@@ -174,7 +194,7 @@ void WallSampler::collectSamples() {
     for (int ix = 0; ix < grid_.nx; ++ix) {
         int surface = -1;
         for (int iy = grid_.ny - 1; iy >= 0; --iy) {
-            if (columnVolume_[grid_.column(ix, iy)] >= options_.surfaceSolidsFraction * columnCellVolume) {
+            if (columnVolume(grid_.column(ix, iy)) >= options_.surfaceSolidsFraction * columnCellVolume) {
                 surface = iy;
                 break;
             }
@@ -207,7 +227,7 @@ void WallSampler::collectSamples() {
                 const double v1 = sumVy_[grid_.slabCell(ix, iy, s1)] / n1;
                 const double v2 = sumVy_[grid_.slabCell(ix, iy, s2)] / n2;
                 const std::size_t col = grid_.column(ix, iy);
-                const double volume = wall == Wall::front ? frontVolume_[col] : rearVolume_[col];
+                const double volume = bandVolume_[(wall == Wall::front ? 0 : 2) * bandStride_ + col];
                 samples_.push_back(WallSample{volume / wallCellVolume, 1.5 * v1 - 0.5 * v2, (v2 - v1) / grid_.dz, ix, iy,
                                               wall});
                 ++exclusions_.accepted;
@@ -219,9 +239,7 @@ void WallSampler::collectSamples() {
 const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView& frame) {
     std::fill(count_.begin(), count_.end(), 0);
     std::fill(sumVy_.begin(), sumVy_.end(), 0.0);
-    std::fill(frontVolume_.begin(), frontVolume_.end(), 0.0);
-    std::fill(rearVolume_.begin(), rearVolume_.end(), 0.0);
-    std::fill(columnVolume_.begin(), columnVolume_.end(), 0.0);
+    std::fill(bandVolume_.begin(), bandVolume_.end(), 0.0);
     for (std::size_t i = 0; i < frame.count; ++i) {
         const double* x = frame.position + 3 * i;
         const double dp = frame.diameter[i];

@@ -69,6 +69,8 @@ public:
 private:
     void binParticle(const double* x, const double* v, double diameter);
     void addVolume(const double* centre, double radius);
+    void addVolumeByBoxes(const double* centre, double radius);
+    double columnVolume(std::size_t column) const;   // [m^3], the three bands' sum
     void collectSamples();
 
     SlabGrid grid_;
@@ -77,7 +79,11 @@ private:
     double wallRegionDepth_;   // 2 Delta or Delta
     std::vector<int> count_;
     std::vector<double> sumVy_;
-    std::vector<double> frontVolume_, rearVolume_, columnVolume_;
+    // Sphere volume per x-y cell and z band (front [0, D], middle, rear [Z - D, Z]), band after
+    // band, each followed by discard slots for addVolume's empty pieces.
+    static constexpr std::size_t discardSlots = 3;
+    std::size_t bandStride_;
+    std::vector<double> bandVolume_;
     std::vector<int> surfaceRow_;
     std::vector<WallSample> samples_;
     ExclusionCounts exclusions_;

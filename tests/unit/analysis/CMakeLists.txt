@@ -3,6 +3,7 @@ add_executable(ligfoam_analysis_tests
   SyntheticBed.cpp
   CalibrationRecoveryTest.cpp
   WallSamplerTest.cpp
+  BallQuartersTest.cpp
   SnapshotReaderTest.cpp
   SlipRegressionTest.cpp
   CalibrationOutputTest.cpp)

@@ -1,0 +1,171 @@
+// The calibration's alpha_s kernel (BallQuarters) against coupling's exact sphere-box volumes,
+// and WallSampler's per-cell volumes against brute-force boxes for spheres placed on the cases
+// the kernel distinguishes: cell faces, edges and corners in x-y, the z planes of the wall
+// regions, the front and rear walls, the side walls.
+#include "analysis/BallQuarters.hpp"
+#include "analysis/CalibrationError.hpp"
+#include "analysis/WallSampler.hpp"
+
+#include "coupling/SphereBoxVolume.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+
+using namespace ligfoam::analysis;
+namespace bq = ligfoam::analysis::ball_quarters;
+namespace ub = ligfoam::coupling::unit_ball;
+using ligfoam::coupling::AxisAlignedBox;
+using ligfoam::coupling::Point3;
+using ligfoam::coupling::sphereBoxVolume;
+
+// Unit-ball volumes are O(1); the closed forms carry a few 1e-16 of round-off, and the inline
+// arctangent adds at most a few ulps per term.
+constexpr double unitTol = 2e-15;
+
+TEST(BallQuarters, arctangentMatchesLongDoubleInTheFirstQuadrant) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+        double y = u(rng), x = u(rng);
+        if (i % 5 == 1) y *= 1e-9;   // near the axes
+        if (i % 5 == 2) x *= 1e-9;
+        if (i % 5 == 3) x = y * (1.0 + 1e-12 * u(rng));   // near the diagonal, both sides
+        if (i % 7 == 0) y = x * 0.41421356237309504880;   // at the reduction boundary
+        const long double exact = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+        const double got = bq::atan2FirstQuadrant(y, x);
+        worst = std::max(worst, static_cast<double>(std::fabs((got - exact) / exact)));
+    }
+    EXPECT_LT(worst, 4e-16);
+    EXPECT_EQ(bq::atan2FirstQuadrant(0.0, 0.0), 0.0);
+    EXPECT_EQ(bq::atan2FirstQuadrant(0.0, 1.0), 0.0);
+    EXPECT_NEAR(bq::atan2FirstQuadrant(1.0, 0.0), 0.5 * bq::pi, 1e-16);
+    EXPECT_NEAR(bq::atan2FirstQuadrant(2.0, 2.0), 0.25 * bq::pi, 1e-16);
+}
+
+TEST(BallQuarters, capWedgeCornerEqualCouplingClosedForms) {
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 20000; ++i) {
+        double a = u(rng), b = u(rng), c = u(rng);
+        if (i % 4 == 1) a = 0.0;                        // plane through the centre
+        if (i % 4 == 2) b = 1.0 - 1e-9 * u(rng);        // plane grazing the ball
+        if (i % 8 == 3) c = std::sqrt(std::max(0.0, 1.0 - a * a - b * b)) * (1.0 - 1e-7);   // corner on the sphere
+        ASSERT_NEAR(bq::cap(a), ub::capVolume(a), unitTol) << a;
+        ASSERT_NEAR(bq::wedge(a, b), ub::wedgeVolume(a, b), unitTol) << a << " " << b;
+        ASSERT_NEAR(bq::corner(a, b, c), ub::cornerVolume(a, b, c), unitTol) << a << " " << b << " " << c;
+    }
+    EXPECT_EQ(bq::cap(1.0), 0.0);
+    EXPECT_EQ(bq::wedge(1.0, 0.0), 0.0);
+    EXPECT_EQ(bq::wedge(0.8, 0.6), 0.0);   // the planes meet on the sphere
+    EXPECT_EQ(bq::corner(0.0, 1.0, 0.0), 0.0);
+}
+
+// The quarters against orthant values of coupling (x <= u side etc. by symmetry).
+TEST(BallQuarters, quartersAreTheBallsPiecesBetweenThePlanes) {
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 5000; ++i) {
+        const double a = i % 3 == 0 ? 1.0 : u(rng), b = i % 5 == 0 ? 1.0 : u(rng), c = u(rng);
+        const bool cutX = a < 1.0, cutY = b < 1.0;
+        const bq::Quarters w = bq::wholeQuarters(a, b, cutX && cutY);
+        EXPECT_NEAR(w.nearNear + w.farNear + w.nearFar + w.farFar, bq::ballVolume, unitTol);
+        // far = {x >= a}, near = {x <= a} = {-x >= -a}
+        EXPECT_NEAR(w.farFar, ub::wedgeVolume(a, b), unitTol);
+        EXPECT_NEAR(w.nearFar, ub::wedgeVolume(-a, b), unitTol);
+        EXPECT_NEAR(w.farNear, ub::wedgeVolume(a, -b), unitTol);
+        EXPECT_NEAR(w.nearNear, ub::wedgeVolume(-a, -b), unitTol);
+        const bq::Quarters z = bq::beyondQuarters(a, b, c, cutX, cutY);
+        EXPECT_NEAR(z.farFar, ub::cornerVolume(a, b, c), unitTol);
+        EXPECT_NEAR(z.nearFar, ub::cornerVolume(-a, b, c), unitTol);
+        EXPECT_NEAR(z.farNear, ub::cornerVolume(a, -b, c), unitTol);
+        EXPECT_NEAR(z.nearNear, ub::cornerVolume(-a, -b, c), unitTol);
+    }
+}
+
+// WallSampler's volumes for one sphere against sphereBoxVolume of every cell and band box.
+constexpr double dp = 1.14e-3, r = 0.5 * dp;
+const BedSize bed{0.05, 0.10, 0.01};
+
+void expectCellVolumesOfOneSphere(double cx, double cy, double cz, const CalibrationOptions& options = {}) {
+    const SlabGrid g = SlabGrid::fromBed(bed, options.nominalCellSize, options.slabCount);
+    WallSampler sampler(g, options);
+    const double x[3] = {cx, cy, cz}, v[3] = {0.0, 0.0, 0.0}, dia[1] = {dp};
+    sampler.sampleFrame(ParticleFrameView{x, v, dia, 1});
+    const double depth = options.alphaRegion == WallAlphaRegion::twoWallSlabs ? 2 * g.dz : g.dz;
+    const Point3 c{cx, cy, cz};
+    const double vp = bq::ballVolume * r * r * r;
+    for (int iy = 0; iy < g.ny; ++iy) {
+        for (int ix = 0; ix < g.nx; ++ix) {
+            const double x0 = ix * g.dx, x1 = (ix + 1) * g.dx, y0 = iy * g.dy, y1 = (iy + 1) * g.dy;
+            const double column = sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, bed.thickness}});
+            const double front = sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, depth}});
+            const double rear = sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, bed.thickness - depth}, {x1, y1, bed.thickness}});
+            const double area = g.dx * g.dy;
+            // 1e-12 of the particle volume: closed forms and the differences between pieces
+            EXPECT_NEAR(sampler.columnSolidsFraction(ix, iy) * area * bed.thickness, column, 1e-12 * vp)
+                << "column " << ix << " " << iy << " sphere at " << cx << " " << cy << " " << cz;
+            EXPECT_NEAR(sampler.wallSolidsFraction(Wall::front, ix, iy) * area * depth, front, 1e-12 * vp)
+                << "front " << ix << " " << iy << " sphere at " << cx << " " << cy << " " << cz;
+            EXPECT_NEAR(sampler.wallSolidsFraction(Wall::rear, ix, iy) * area * depth, rear, 1e-12 * vp)
+                << "rear " << ix << " " << iy << " sphere at " << cx << " " << cy << " " << cz;
+        }
+    }
+}
+
+TEST(WallSamplerKernel, spheresOnCellFacesEdgesAndCorners) {
+    const SlabGrid g = SlabGrid::fromBed(bed, CalibrationOptions{}.nominalCellSize, 6);
+    const double fx = 5 * g.dx, fy = 7 * g.dy;   // an interior cell corner
+    const double zs[] = {0.005, 2 * g.dz + 0.1 * r, 2 * g.dz - 0.2 * r, 2 * g.dz - 0.7 * r, 4 * g.dz, 4 * g.dz + 0.99 * r, g.dz};
+    const double offsets[] = {0.0, 0.3 * r, -0.3 * r, 0.999 * r, -0.999 * r, 1.0 * r, 0.5 * g.dx};
+    for (double z : zs) {
+        for (double ox : offsets) {
+            for (double oy : offsets) expectCellVolumesOfOneSphere(fx + ox, fy + oy, z);
+        }
+    }
+}
+
+TEST(WallSamplerKernel, spheresThroughTheFrontAndRearWalls) {
+    const SlabGrid g = SlabGrid::fromBed(bed, CalibrationOptions{}.nominalCellSize, 6);
+    const double fx = 5 * g.dx + 0.2 * r, fy = 7 * g.dy - 0.4 * r;   // straddling an x and a y face
+    for (double z : {r * (1.0 - 1e-6), 0.3 * r, 0.0, -0.5 * r, bed.thickness - 0.9 * r, bed.thickness + 0.2 * r}) {
+        expectCellVolumesOfOneSphere(fx, fy, z);
+        expectCellVolumesOfOneSphere(fx + 0.5 * g.dx, fy + 0.5 * g.dy, z);
+    }
+}
+
+TEST(WallSamplerKernel, spheresAtTheSideWallsTopAndBottom) {
+    for (double z : {0.005, 2 * (bed.thickness / 6) + 0.2 * r}) {
+        expectCellVolumesOfOneSphere(0.3 * r, 0.02, z);
+        expectCellVolumesOfOneSphere(bed.width - 0.2 * r, 0.02, z);
+        expectCellVolumesOfOneSphere(0.02, 0.1 * r, z);
+        expectCellVolumesOfOneSphere(0.02, bed.height - 0.6 * r, z);
+        expectCellVolumesOfOneSphere(-0.1 * r, -0.1 * r, z);   // centre outside the bed
+    }
+}
+
+TEST(WallSamplerKernel, wallSlabOnlyRegionAndFourSlabs) {
+    CalibrationOptions one;
+    one.alphaRegion = WallAlphaRegion::wallSlabOnly;
+    CalibrationOptions four;
+    four.slabCount = 4;   // front and rear regions meet at mid-thickness
+    for (const CalibrationOptions& o : {one, four}) {
+        const SlabGrid g = SlabGrid::fromBed(bed, o.nominalCellSize, o.slabCount);
+        for (double z : {g.dz, g.dz + 0.4 * r, 0.005, 0.005 - 0.3 * r, bed.thickness - g.dz}) {
+            expectCellVolumesOfOneSphere(5 * g.dx + 0.1 * r, 7 * g.dy + 0.2 * r, z, o);
+        }
+    }
+}
+
+TEST(WallSamplerKernel, overlappingWallRegionsAreRejected) {
+    CalibrationOptions o;
+    const SlabGrid g = SlabGrid::fromBed(bed, o.nominalCellSize, 2);   // two slabs: each wall region is the bed
+    EXPECT_THROW(WallSampler(g, o), CalibrationError);
+}
+
+}  // namespace
