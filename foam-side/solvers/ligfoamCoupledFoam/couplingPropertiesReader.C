@@ -16,8 +16,53 @@ using namespace Foam;
 namespace lc = ligfoam::coupling;
 namespace ld = ligfoam::dem;
 
+// Every problem of the file, reported together at the end (a user fixes them
+// in one go, not one run per mistake).
+class problemList
+{
+    std::vector<std::string> items_;
+
+public:
+
+    //- Appends one problem; `write` streams its text.
+    template<class Writer>
+    void add(const Writer& write)
+    {
+        OStringStream os;
+        write(os);
+        items_.push_back(os.str());
+    }
+
+    void add(const std::string& text)
+    {
+        items_.push_back(text);
+    }
+
+    //- FatalIOError listing every problem, if any.
+    void raise(const dictionary& dict) const
+    {
+        if (items_.empty())
+        {
+            return;
+        }
+        FatalIOErrorInFunction(dict)
+            << dict.name() << ": " << label(items_.size()) << " problem"
+            << (items_.size() > 1 ? "s" : "") << ':';
+        for (const std::string& item : items_)
+        {
+            FatalIOError << nl << "    " << item.c_str();
+        }
+        FatalIOError << exit(FatalIOError);
+    }
+};
+
 // Every key of `dict` must be one of `known`.
-void checkKeys(const dictionary& dict, const std::vector<std::string>& known)
+void checkKeys
+(
+    const dictionary& dict,
+    const std::vector<std::string>& known,
+    problemList& problems
+)
 {
     for (const word& key : dict.toc())
     {
@@ -36,11 +81,12 @@ void checkKeys(const dictionary& dict, const std::vector<std::string>& known)
         {
             allowed << ' ' << k.c_str();
         }
-        FatalIOErrorInFunction(dict)
-            << "unknown key '" << key << "' in " << dict.name() << nl
-            << (hint.empty() ? std::string() : "    did you mean '" + hint + "'?\n").c_str()
-            << "    allowed keys:" << allowed.str().c_str()
-            << exit(FatalIOError);
+        problems.add([&](Ostream& os)
+        {
+            os  << "unknown key '" << key << "' in " << dict.name()
+                << (hint.empty() ? std::string() : "; did you mean '" + hint + "'?").c_str()
+                << " (allowed keys:" << allowed.str().c_str() << ')';
+        });
     }
 }
 
@@ -49,7 +95,12 @@ scalar readKey(const dictionary& dict, const word& key, const scalar deflt)
     return dict.found(key) ? dict.get<scalar>(key) : deflt;
 }
 
-void readDemParameters(const dictionary& dict, ld::DemParameters& p)
+void readDemParameters
+(
+    const dictionary& dict,
+    ld::DemParameters& p,
+    problemList& problems
+)
 {
     checkKeys
     (
@@ -59,12 +110,13 @@ void readDemParameters(const dictionary& dict, ld::DemParameters& p)
             "normalStiffness", "tangentialStiffness", "restitution",
             "frictionCoefficient", "gravity", "timeStep",
             "minStepsPerCollision", "stepsPerDampingRatio", "randomSeed"
-        }
+        },
+        problems
     );
     if (dict.found("box"))
     {
         const dictionary& box = dict.subDict("box");
-        checkKeys(box, {"width", "height", "thickness"});
+        checkKeys(box, {"width", "height", "thickness"}, problems);
         p.box.width = readKey(box, "width", p.box.width);
         p.box.height = readKey(box, "height", p.box.height);
         p.box.thickness = readKey(box, "thickness", p.box.thickness);
@@ -92,10 +144,11 @@ void readDemParameters(const dictionary& dict, ld::DemParameters& p)
         const label seed = dict.get<label>("randomSeed");
         if (seed <= 10000)
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": randomSeed = " << seed
-                << ": must be a prime > 10000 (LIGGGHTS)"
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": randomSeed = " << seed
+                    << ": must be a prime > 10000 (LIGGGHTS)";
+            });
         }
         p.randomSeed = std::uint32_t(seed);
     }
@@ -113,6 +166,7 @@ Foam::couplingInput Foam::readCouplingProperties
 {
     couplingInput in;
     lc::CouplingSettings& s = in.settings;
+    problemList problems;
 
     std::vector<std::string> known
     {
@@ -124,7 +178,7 @@ Foam::couplingInput Foam::readCouplingProperties
     {
         known.push_back(key.name);
     }
-    checkKeys(dict, known);
+    checkKeys(dict, known, problems);
 
     // Enumerations
     const word source = dict.lookupOrDefault<word>("particleSource", "restart");
@@ -139,20 +193,22 @@ Foam::couplingInput Foam::readCouplingProperties
     }
     if (!sourceKnown)
     {
-        FatalIOErrorInFunction(dict)
-            << dict.name() << ": particleSource = " << source
-            << ": must be one of: restart list"
-            << exit(FatalIOError);
+        problems.add([&](Ostream& os)
+        {
+            os  << dict.name() << ": particleSource = " << source
+                << ": must be one of: restart list";
+        });
     }
     const word dragModel = dict.lookupOrDefault<word>("dragModel", "Beetstra");
     if (dragModel != "Beetstra")
     {
         const std::string hint = lc::closestMatch(dragModel, {"Beetstra"});
-        FatalIOErrorInFunction(dict)
-            << dict.name() << ": dragModel = " << dragModel
-            << ": must be one of: Beetstra"
-            << (hint.empty() ? "" : " (did you mean 'Beetstra'?)")
-            << exit(FatalIOError);
+        problems.add([&](Ostream& os)
+        {
+            os  << dict.name() << ": dragModel = " << dragModel
+                << ": must be one of: Beetstra"
+                << (hint.empty() ? "" : " (did you mean 'Beetstra'?)");
+        });
     }
 
     // Scalars with their ranges (the table of the core)
@@ -162,11 +218,12 @@ Foam::couplingInput Foam::readCouplingProperties
         value = readKey(dict, word(key.name), value);
         if (!lc::inRange(key, value))
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": " << key.name << " = " << value
-                << ": must be in " << lc::rangeText(key).c_str() << ' '
-                << key.unit << " (" << key.meaning << ')'
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": " << key.name << " = " << value
+                    << ": must be in " << lc::rangeText(key).c_str() << ' '
+                    << key.unit << " (" << key.meaning << ')';
+            });
         }
     }
 
@@ -182,43 +239,56 @@ Foam::couplingInput Foam::readCouplingProperties
     {
         if (!dict.found("restartFile"))
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": particleSource restart needs restartFile"
-                << " (the packedBed.restart of ligfoam-pack-bed, relative to"
-                << " the case directory or absolute)"
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": particleSource restart needs restartFile"
+                    << " (the packedBed.restart of ligfoam-pack-bed, relative to"
+                    << " the case directory or absolute)";
+            });
         }
-        s.restartFile = dict.get<fileName>("restartFile");
+        else
+        {
+            s.restartFile = dict.get<fileName>("restartFile");
+        }
         if (dict.found("particlePositions"))
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": particlePositions is only read with"
-                << " particleSource list (it is restart here)"
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": particlePositions is only read with"
+                    << " particleSource list (it is restart here)";
+            });
         }
     }
     else
     {
         if (!dict.found("particlePositions"))
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": particleSource list needs"
-                << " particlePositions ((x y z) ...) [m]"
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": particleSource list needs"
+                    << " particlePositions ((x y z) ...) [m]";
+            });
         }
         if (dict.found("restartFile"))
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": restartFile is only read with"
-                << " particleSource restart (it is list here)"
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": restartFile is only read with"
+                    << " particleSource restart (it is list here)";
+            });
         }
-        const vectorList positions(dict.get<vectorList>("particlePositions"));
-        if (positions.empty())
+        const vectorList positions
+        (
+            dict.found("particlePositions")
+          ? dict.get<vectorList>("particlePositions")
+          : vectorList()
+        );
+        if (positions.empty() && dict.found("particlePositions"))
         {
-            FatalIOErrorInFunction(dict)
-                << dict.name() << ": particlePositions is empty"
-                << exit(FatalIOError);
+            problems.add([&](Ostream& os)
+            {
+                os  << dict.name() << ": particlePositions is empty";
+            });
         }
         for (const vector& x : positions)
         {
@@ -229,7 +299,7 @@ Foam::couplingInput Foam::readCouplingProperties
 
     if (dict.found("dem"))
     {
-        readDemParameters(dict.subDict("dem"), in.dem);
+        readDemParameters(dict.subDict("dem"), in.dem, problems);
     }
     if
     (
@@ -237,24 +307,22 @@ Foam::couplingInput Foam::readCouplingProperties
      && in.dem.particleCount != label(s.particlePositions.size())
     )
     {
-        FatalIOErrorInFunction(dict)
-            << dict.name() << ": dem.particleCount = " << in.dem.particleCount
-            << " but particlePositions holds " << s.particlePositions.size()
-            << " positions (leave particleCount out to take their number)"
-            << exit(FatalIOError);
+        problems.add([&](Ostream& os)
+        {
+            os  << dict.name() << ": dem.particleCount = " << in.dem.particleCount
+                << " but particlePositions holds " << s.particlePositions.size()
+                << " positions (leave particleCount out to take their number)";
+        });
     }
 
     // Checked here, before LIGGGHTS ever sees them.
-    const std::vector<std::string> problems =
-        ld::checkDemParameters(in.dem, std::string(dict.name()) + "/dem");
-    if (!problems.empty())
+    for
+    (
+        const std::string& p
+      : ld::checkDemParameters(in.dem, std::string(dict.name()) + "/dem")
+    )
     {
-        FatalIOErrorInFunction(dict) << "DEM parameters rejected:";
-        for (const std::string& p : problems)
-        {
-            FatalIOError << nl << "    " << p.c_str();
-        }
-        FatalIOError << exit(FatalIOError);
+        problems.add("DEM parameters rejected: " + p);
     }
     const double r = 0.5*in.dem.particleDiameter;
     for (std::size_t i = 0; i < s.particlePositions.size(); ++i)
@@ -266,16 +334,19 @@ Foam::couplingInput Foam::readCouplingProperties
         {
             if (!(x[d] - r >= 0 && x[d] + r <= upper[d]))
             {
-                FatalIOErrorInFunction(dict)
-                    << dict.name() << ": particlePositions[" << label(i)
-                    << "] = (" << x[0] << ' ' << x[1] << ' ' << x[2]
-                    << "): the sphere of radius " << r << " m must lie inside"
-                    << " the DEM box (0 0 0) (" << upper[0] << ' ' << upper[1]
-                    << ' ' << upper[2] << ')'
-                    << exit(FatalIOError);
+                problems.add([&](Ostream& os)
+                {
+                    os  << dict.name() << ": particlePositions[" << label(i)
+                        << "] = (" << x[0] << ' ' << x[1] << ' ' << x[2]
+                        << "): the sphere of radius " << r << " m must lie inside"
+                        << " the DEM box (0 0 0) (" << upper[0] << ' ' << upper[1]
+                        << ' ' << upper[2] << ')';
+                });
+                break;  // one problem per particle
             }
         }
     }
+    problems.raise(dict);
     return in;
 }
 

@@ -7,8 +7,9 @@ Description
     (coupling::CouplingSettings and dem::DemParameters, which hold every
     default). Every key is range-checked; an unknown key is an error with a
     "did you mean" hint; the DEM parameters are checked with
-    dem::checkDemParameters before LIGGGHTS starts. Errors are FatalIOError:
-    they name the file, the key, the value given and what is allowed.
+    dem::checkDemParameters before LIGGGHTS starts. Every problem of the file
+    is reported in one FatalIOError: each names the file, the key, the value
+    given and what is allowed.
 
 Usage
     \table

@@ -103,6 +103,14 @@ elif check == "outside":
     d = case(check)
     edit(cp(d), "(0.01 0.1 0.01)", "(0.01 0.3 0.01)")
     expect_error(d, ["particlePositions[0] = (0.01 0.3 0.01)", "inside the DEM box"])
+elif check == "everyProblem":
+    # Three mistakes in one file: one run reports all three.
+    d = case(check)
+    edit(cp(d), "snapshotRate", "snapshotRat")
+    edit(cp(d), "gasDensity           1.2;", "gasDensity 1.2; minVoidFraction 1.5;")
+    edit(cp(d), "particleDensity", "restitution 1.5; particleDensity")
+    expect_error(d, ["3 problems", "unknown key 'snapshotRat'", "minVoidFraction = 1.5: must be in [0.05, 1)",
+                     "restitution = 1.5"])
 elif check == "courant":
     # The terminal preset's gas at 6 m/s gives Courant 0.03 in its 20 mm cells: above 0.01.
     d = case(check, "terminal")
