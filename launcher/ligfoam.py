@@ -173,7 +173,8 @@ def solver_command(np_, *extra):
     return ["mpirun", "-np", str(np_), SOLVER, "-parallel", *extra]
 
 
-def coupled_run(name, case, out, end_time, width, restart, np_=1):
+def make_coupled_case(case, out, end_time, width, restart, np_=1):
+    """The coupled case of a Table 2 row in `out`, meshed (and decomposed for np_ > 1)."""
     make = [sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", out,
             "--restart", os.path.abspath(restart), "--velocity", repr(case["superficialVelocity"]), "--binary",
             "--np", str(np_),
@@ -188,6 +189,10 @@ def coupled_run(name, case, out, end_time, width, restart, np_=1):
     run_checked(["blockMesh"], "blockMesh", cwd=out)
     if np_ > 1:
         run_checked(["decomposePar"], "decomposePar", cwd=out)
+
+
+def coupled_run(name, case, out, end_time, width, restart, np_=1):
+    make_coupled_case(case, out, end_time, width, restart, np_)
     progress_run(solver_command(np_), out, "log.ligfoamCoupledFoam", end_time_of(out), f"{name} CFD-DEM")
     return os.path.join(out, "particles.h5")
 
@@ -318,11 +323,37 @@ def cmd_check(args):
     if not os.path.isfile(restart):
         problems.append(f"no packed bed {restart}: make it with ligfoam pack-bed"
                         + (f" --width {args.width:g}" if args.width else ""))
+    elif not problems:
+        problems += solver_check(case, args.width, restart)
     for p in problems:
         print(p, file=sys.stderr)
     if problems:
         sys.exit(1)
     print(f"ligfoam check {args.case}: no problems")
+
+
+def solver_check(case, width, restart):
+    """The case as `ligfoam run` would write it, read and checked by the solver itself
+    (ligfoamCoupledFoam -check-only: dictionaries, fields, mesh, steps) in a scratch directory."""
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="ligfoam-check-") as tmp:
+        out = os.path.join(tmp, "case")
+        make_coupled_case(case, out, None, width, restart)
+        r = subprocess.run([SOLVER, "-check-only"], cwd=out, env=mpi_env(), capture_output=True, text=True)
+    if r.returncode == 0:
+        return []
+    # OpenFOAM's FatalError text: the lines between "FOAM FATAL" and "From" / "FOAM exiting"
+    text = r.stdout + r.stderr
+    lines, inside = [], False
+    for line in text.splitlines():
+        if "FOAM FATAL" in line:
+            inside = True
+            continue
+        if inside and (line.strip().startswith("From ") or "FOAM exiting" in line):
+            break
+        if inside and line.strip():
+            lines.append("ligfoamCoupledFoam -check-only: " + line.strip())
+    return lines or [f"ligfoamCoupledFoam -check-only failed (exit {r.returncode}):\n{text[-2000:]}"]
 
 
 def cmd_pack_bed(args, extra):
@@ -395,7 +426,8 @@ def main():
     sub = ap.add_subparsers(dest="command", required=True)
     sub.add_parser("cases", help="list the Table 2 cases with derived parameters")
     p = sub.add_parser("check", help="validate a case without running (DEM parameters, DEM/CFD/snapshot "
-                                     "steps, the packed bed); print every problem")
+                                     "steps, the packed bed, then the generated case read by the solver "
+                                     "with -check-only); print every problem")
     p.add_argument("case")
     p.add_argument("--width", type=float, help="bed width [m] of the run to check (default 0.15)")
     p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "

@@ -153,6 +153,14 @@ scalar pRefValue = 0.0;
 setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p_rgh.name());
 
+if (args.found("check-only"))
+{
+    checkCoupledCase(mesh, couplingIn, runTime.deltaTValue(), bool(resume));
+    Info<< "ligfoamCoupledFoam -check-only: no problems (couplingProperties,"
+        << " fields, mesh, time steps, restart file)\n" << endl;
+    return 0;
+}
+
 Info<< "Starting LIGGGHTS\n" << endl;
 particleCoupling particles
 (

@@ -36,7 +36,7 @@ Description
     anything of that step is written.
 
 Usage
-    ligfoamCoupledFoam [-case dir] [-parallel] [-resume]
+    ligfoamCoupledFoam [-case dir] [-parallel] [-resume] [-check-only]
 
     Log lines per step (parsed by tests):
         particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>
@@ -54,6 +54,7 @@ Usage
 
 #include <chrono>
 
+#include "coupledCaseChecks.H"
 #include "coupledCheckpoint.H"
 #include "particleCoupling.H"
 
@@ -72,6 +73,13 @@ int main(int argc, char *argv[])
         "resume",
         "continue from the last complete checkpoint (checkpoint/latest.json;"
         " one is taken at every field write)"
+    );
+
+    argList::addBoolOption
+    (
+        "check-only",
+        "read and check the case (couplingProperties, fields, mesh, time"
+        " steps, restart file) and stop before LIGGGHTS starts"
     );
 
     #include "setRootCase.H"

@@ -1,6 +1,7 @@
 #include "particleCoupling.H"
 
 #include "cartesianMeshQuery.H"
+#include "coupledCaseChecks.H"
 #include "OSspecific.H"
 #include "Time.H"
 #include "IOmanip.H"
@@ -31,22 +32,6 @@ double secondsSince(const Clock::time_point& start)
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-lc::CouplingSchedule makeSchedule(const Foam::scalar cfd, const double dem)
-{
-    try
-    {
-        return lc::makeCouplingSchedule(cfd, dem);
-    }
-    catch (const std::invalid_argument& e)
-    {
-        FatalErrorInFunction
-            << "system/controlDict deltaT and constant/couplingProperties"
-            << " dem.timeStep: " << e.what()
-            << Foam::exit(Foam::FatalError);
-    }
-    return {};
-}
-
 void sumOverRanks(MPI_Comm comm, double* values, int n)
 {
     MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, comm);
@@ -57,41 +42,9 @@ void sumOverRanks(MPI_Comm comm, double* values, int n)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::particleCoupling::checkDomain() const
-{
-    const lc::AxisAlignedBox domain = query_.domain();
-    const ld::BedBox& box = input_.dem.box;
-    const double upper[3] = {box.width, box.height, box.thickness};
-    for (int d = 0; d < 3; ++d)
-    {
-        const double tol = 1e-9*upper[d];
-        if
-        (
-            std::abs(domain.lower[d]) > tol
-         || std::abs(domain.upper[d] - upper[d]) > tol
-        )
-        {
-            FatalErrorInFunction
-                << "the mesh spans (" << domain.lower[0] << ' '
-                << domain.lower[1] << ' ' << domain.lower[2] << ") ("
-                << domain.upper[0] << ' ' << domain.upper[1] << ' '
-                << domain.upper[2] << ") m but the DEM box of"
-                << " constant/couplingProperties dem.box is (0 0 0) ("
-                << upper[0] << ' ' << upper[1] << ' ' << upper[2]
-                << ") m; they must coincide (the DEM walls are the mesh"
-                << " boundary)"
-                << exit(FatalError);
-        }
-    }
-}
-
-
 Foam::fileName Foam::particleCoupling::inCase(const fileName& file) const
 {
-    fileName f(file);
-    f.expand();
-    // globalPath: the case, also when this rank runs in processorN
-    return f.isAbsolute() ? f : mesh_.time().globalPath()/f;
+    return inCaseDirectory(mesh_.time(), file);
 }
 
 
@@ -393,7 +346,7 @@ Foam::particleCoupling::particleCoupling
     mesh_(mesh),
     input_(input),
     resume_(resume ? std::make_unique<coupledCheckpoint>(*resume) : nullptr),
-    schedule_(makeSchedule(cfdTimeStep, input.dem.timeStep)),
+    schedule_(checkedSchedule(cfdTimeStep, input.dem.timeStep)),
     comm_(MPI_COMM_NULL),
     query_(cartesianMeshQuery(mesh)),
     demStepsPerSnapshot_(0),
@@ -406,39 +359,15 @@ Foam::particleCoupling::particleCoupling
     outputSeconds_(0),
     steps_(0)
 {
-    checkDomain();
+    checkCoupledCase(mesh, input, cfdTimeStep, bool(resume_));
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
     if (resume_)
     {
         restarts_.push_back(resume_->demRestart);
     }
 
+    demStepsPerSnapshot_ = checkedSnapshotSteps(input_.settings, schedule_);
     const lc::CouplingSettings& s = input_.settings;
-    if (s.snapshotRate > 0)
-    {
-        try
-        {
-            demStepsPerSnapshot_ =
-                ld::stepsBetweenSnapshots(s.snapshotRate, schedule_.demTimeStep);
-        }
-        catch (const std::invalid_argument& e)
-        {
-            FatalErrorInFunction
-                << "constant/couplingProperties snapshotRate: " << e.what()
-                << exit(FatalError);
-        }
-        if (demStepsPerSnapshot_ % schedule_.demStepsPerCfdStep != 0)
-        {
-            FatalErrorInFunction
-                << "constant/couplingProperties snapshotRate = "
-                << s.snapshotRate << " Hz is every " << demStepsPerSnapshot_
-                << " DEM steps, not a whole number of CFD steps of "
-                << schedule_.demStepsPerCfdStep << " DEM steps (deltaT "
-                << schedule_.cfdTimeStep << " s); choose a rate whose period"
-                << " is a multiple of deltaT"
-                << exit(FatalError);
-        }
-    }
 
     openDem();
     if (Pstream::parRun())

@@ -110,7 +110,6 @@ class particleCoupling
 
     // Private Member Functions
 
-        void checkDomain() const;
         //- `file` relative to the case directory (not processorN) unless
         //  absolute, with environment variables expanded.
         fileName inCase(const fileName& file) const;

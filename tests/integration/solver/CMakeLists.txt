@@ -5,7 +5,7 @@ endif()
 set(_solver_out "${LIGFOAM_TEST_OUTPUT_DIR}/solver-inputs")
 file(MAKE_DIRECTORY "${_solver_out}")
 foreach(check unknownKey unknownDemKey range demRange enum dragModel missingRestart schedule
-              snapshotRate adjustTimeStep graded boxMismatch outside everyProblem courant courantRange mesh3d)
+              snapshotRate adjustTimeStep graded boxMismatch outside everyProblem checkOnly courant courantRange mesh3d)
   add_test(NAME solver.inputs.${check}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_inputs.py
             $<TARGET_FILE:ligfoamCoupledFoam> ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py

@@ -111,6 +111,22 @@ elif check == "everyProblem":
     edit(cp(d), "particleDensity", "restitution 1.5; particleDensity")
     expect_error(d, ["3 problems", "unknown key 'snapshotRat'", "minVoidFraction = 1.5: must be in [0.05, 1)",
                      "restitution = 1.5"])
+elif check == "checkOnly":
+    # -check-only reads and checks everything LIGGGHTS does not need, starts nothing, writes nothing.
+    d = case(check)
+    subprocess.run([blockmesh], cwd=d, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    r = subprocess.run([solver, "-check-only"], cwd=d, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    started = [f for f in os.listdir(d) if f.startswith("log.liggghts") or f.endswith(".h5")]
+    if r.returncode != 0 or "-check-only: no problems" not in r.stdout or started:
+        print(r.stdout[-3000:])
+        sys.exit(f"FAIL {check}: valid case: exit {r.returncode}, wrote {started}")
+    edit(os.path.join(d, "system", "controlDict"), "deltaT          0.0001;", "deltaT 1.1e-5;")
+    r = subprocess.run([solver, "-check-only"], cwd=d, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    text = " ".join(r.stdout.split())
+    if r.returncode == 0 or "whole number" not in text:
+        print(r.stdout[-3000:])
+        sys.exit(f"FAIL {check}: broken deltaT: exit {r.returncode}")
+    print(f"PASS {check}: a valid case passes without starting LIGGGHTS; a deltaT of 1.1e-5 s is rejected")
 elif check == "courant":
     # The terminal preset's gas at 6 m/s gives Courant 0.03 in its 20 mm cells: above 0.01.
     d = case(check, "terminal")

@@ -1,0 +1,69 @@
+/*---------------------------------------------------------------------------*\
+Function
+    Foam::checkCoupledCase and the checks it is made of
+
+Description
+    The checks of a coupled case that need no LIGGGHTS: the mesh is a uniform
+    Cartesian grid coinciding with the DEM box, deltaT is a whole number of
+    DEM steps, the snapshot period a whole number of CFD steps, and the
+    packed-bed restart exists. Each is a FatalError naming the files, the
+    values given and what is allowed. The solver runs them all before
+    LIGGGHTS starts; ligfoamCoupledFoam -check-only runs only them.
+
+SourceFiles
+    coupledCaseChecks.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef coupledCaseChecks_H
+#define coupledCaseChecks_H
+
+#include "fvMesh.H"
+
+#include <cstdint>
+
+#include "coupling/CouplingSchedule.hpp"
+#include "coupling/MeshQuery.hpp"
+#include "couplingPropertiesReader.H"
+
+namespace Foam
+{
+
+//- `file` relative to the case directory (not processorN) unless absolute,
+//  with environment variables expanded.
+fileName inCaseDirectory(const Time& runTime, const fileName& file);
+
+//- The mesh's bounding box must be the DEM box (0 0 0) (W H Z).
+void checkMeshIsDemBox
+(
+    const ::ligfoam::coupling::GridMeshQuery& mesh,
+    const ::ligfoam::dem::BedBox& box
+);
+
+//- DEM steps per CFD step; deltaT must be a whole number of DEM steps.
+::ligfoam::coupling::CouplingSchedule checkedSchedule
+(
+    const scalar cfdTimeStep,
+    const double demTimeStep
+);
+
+//- DEM steps between snapshots (0: none); the period must be a whole number
+//  of CFD steps.
+std::int64_t checkedSnapshotSteps
+(
+    const ::ligfoam::coupling::CouplingSettings& settings,
+    const ::ligfoam::coupling::CouplingSchedule& schedule
+);
+
+//- All of the above, and the restart file (unless resuming from a checkpoint,
+//  which names its own).
+void checkCoupledCase
+(
+    const fvMesh& mesh,
+    const couplingInput& input,
+    const scalar cfdTimeStep,
+    const bool resuming
+);
+
+} // End namespace Foam
+
+#endif
