@@ -336,6 +336,10 @@ def solver_check(case, width, restart):
     """The case as `ligfoam run` would write it, read and checked by the solver itself
     (ligfoamCoupledFoam -check-only: dictionaries, fields, mesh, steps) in a scratch directory."""
     import tempfile
+    if not os.path.isfile(SOLVER):
+        say(f"{SOLVER} is not built (a build without OpenFOAM or LIGGGHTS): the case's dictionaries "
+            "are not checked")
+        return []
     with tempfile.TemporaryDirectory(prefix="ligfoam-check-") as tmp:
         out = os.path.join(tmp, "case")
         make_coupled_case(case, out, None, width, restart)
