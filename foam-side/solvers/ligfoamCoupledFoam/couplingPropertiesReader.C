@@ -4,7 +4,11 @@
 #include "Switch.H"
 #include "vectorList.H"
 
+#include "dem/DemParameterTable.hpp"
+
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -95,6 +99,9 @@ scalar readKey(const dictionary& dict, const word& key, const scalar deflt)
     return dict.found(key) ? dict.get<scalar>(key) : deflt;
 }
 
+// The dem sub-dictionary through the one DEM key table (dem-side's
+// DemParameterTable: names, unknown-key hints, whole-number and range
+// checks), with the box's three lengths in their own sub-dictionary.
 void readDemParameters
 (
     const dictionary& dict,
@@ -102,55 +109,55 @@ void readDemParameters
     problemList& problems
 )
 {
-    checkKeys
-    (
-        dict,
+    const std::vector<std::string> boxKeys{"width", "height", "thickness"};
+    std::vector<std::pair<std::string, double>> values;
+    for (const word& key : dict.toc())
+    {
+        const bool isBoxLength =
+            std::find(boxKeys.begin(), boxKeys.end(), key) != boxKeys.end();
+        if (key == "box")
         {
-            "box", "particleCount", "particleDiameter", "particleDensity",
-            "normalStiffness", "tangentialStiffness", "restitution",
-            "frictionCoefficient", "gravity", "timeStep",
-            "minStepsPerCollision", "stepsPerDampingRatio", "randomSeed"
-        },
-        problems
-    );
-    if (dict.found("box"))
-    {
-        const dictionary& box = dict.subDict("box");
-        checkKeys(box, {"width", "height", "thickness"}, problems);
-        p.box.width = readKey(box, "width", p.box.width);
-        p.box.height = readKey(box, "height", p.box.height);
-        p.box.thickness = readKey(box, "thickness", p.box.thickness);
-    }
-    if (dict.found("particleCount"))
-    {
-        p.particleCount = dict.get<label>("particleCount");
-    }
-    p.particleDiameter = readKey(dict, "particleDiameter", p.particleDiameter);
-    p.particleDensity = readKey(dict, "particleDensity", p.particleDensity);
-    p.normalStiffness = readKey(dict, "normalStiffness", p.normalStiffness);
-    p.tangentialStiffness =
-        readKey(dict, "tangentialStiffness", p.tangentialStiffness);
-    p.restitution = readKey(dict, "restitution", p.restitution);
-    p.frictionCoefficient =
-        readKey(dict, "frictionCoefficient", p.frictionCoefficient);
-    p.gravity = readKey(dict, "gravity", p.gravity);
-    p.timeStep = readKey(dict, "timeStep", p.timeStep);
-    p.minStepsPerCollision =
-        readKey(dict, "minStepsPerCollision", p.minStepsPerCollision);
-    p.stepsPerDampingRatio =
-        readKey(dict, "stepsPerDampingRatio", p.stepsPerDampingRatio);
-    if (dict.found("randomSeed"))
-    {
-        const label seed = dict.get<label>("randomSeed");
-        if (seed <= 10000)
-        {
-            problems.add([&](Ostream& os)
+            if (!dict.isDict("box"))
             {
-                os  << dict.name() << ": randomSeed = " << seed
-                    << ": must be a prime > 10000 (LIGGGHTS)";
-            });
+                problems.add
+                (
+                    std::string(dict.name()) + ": box must be a sub-dictionary"
+                    " { width W; height H; thickness Z; } [m]"
+                );
+                continue;
+            }
+            const dictionary& box = dict.subDict("box");
+            checkKeys(box, boxKeys, problems);
+            for (const std::string& length : boxKeys)
+            {
+                if (box.found(length))
+                {
+                    values.emplace_back(length, box.get<scalar>(length));
+                }
+            }
         }
-        p.randomSeed = std::uint32_t(seed);
+        else if (isBoxLength)
+        {
+            problems.add
+            (
+                std::string(dict.name()) + ": " + key + " belongs in the box"
+                " sub-dictionary: box { width W; height H; thickness Z; }"
+            );
+        }
+        else
+        {
+            values.emplace_back(key, dict.get<scalar>(key));
+        }
+    }
+    // Unknown keys (with a hint), whole-number counts and seeds, then every
+    // range check of the result (checkDemParameters).
+    for
+    (
+        const std::string& problem
+      : ld::applyDemParameters(values, std::string(dict.name()), p)
+    )
+    {
+        problems.add("DEM parameters rejected: " + problem);
     }
 }
 
@@ -297,10 +304,13 @@ Foam::couplingInput Foam::readCouplingProperties
         in.dem.particleCount = label(positions.size());
     }
 
-    if (dict.found("dem"))
-    {
-        readDemParameters(dict.subDict("dem"), in.dem, problems);
-    }
+    // Checked here (also without a dem sub-dictionary: the defaults against
+    // the particle source), before LIGGGHTS ever sees them.
+    readDemParameters
+    (
+        dict.found("dem") ? dict.subDict("dem") : dictionary(dict, dictionary()),
+        in.dem, problems
+    );
     if
     (
         s.particleSource == lc::ParticleSource::list
@@ -315,15 +325,6 @@ Foam::couplingInput Foam::readCouplingProperties
         });
     }
 
-    // Checked here, before LIGGGHTS ever sees them.
-    for
-    (
-        const std::string& p
-      : ld::checkDemParameters(in.dem, std::string(dict.name()) + "/dem")
-    )
-    {
-        problems.add("DEM parameters rejected: " + p);
-    }
     const double r = 0.5*in.dem.particleDiameter;
     for (std::size_t i = 0; i < s.particlePositions.size(); ++i)
     {

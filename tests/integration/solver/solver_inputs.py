@@ -57,7 +57,7 @@ if check == "unknownKey":
 elif check == "unknownDemKey":
     d = case(check)
     edit(cp(d), "particleDensity", "particleDensty")
-    expect_error(d, ["unknown key 'particleDensty'", "did you mean 'particleDensity'?", "dem"])
+    expect_error(d, ["unknown DEM key 'particleDensty'", "did you mean 'particleDensity'?", "dem"])
 elif check == "range":
     d = case(check)
     edit(cp(d), "gasDensity           1.2;", "gasDensity 1.2; minVoidFraction 1.5;")
