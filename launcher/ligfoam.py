@@ -12,10 +12,10 @@
                                          a twoPhaseEulerFoam rerun with the calibrated or the
                                          Johnson & Jackson front/rear-wall BC, sampled at 50 Hz
   ligfoam compare --dem F --tfm-new F --tfm-jj F [-o DIR] [...]   figures 4-6 and the report
-  ligfoam pipeline <case> [--end-time T] [--width W] [--from T]
+  ligfoam pipeline <case> [--np N] [--end-time T] [--width W] [--calibrate-from T]
                                          run, calibrate, both TFM reruns, compare
   ligfoam demo                           the pipeline on a reduced bed (0.03 m wide, 13,922
-                                         spheres, 0.5 s of case 1)
+                                         spheres, 0.5 s of case 1; the coupled run on 2 ranks)
 
 Runs go to run/ (LIGFOAM_RUN_DIR overrides it); nothing tracked is ever edited, and an existing
 run directory is never overwritten. Every subcommand has --help.
@@ -41,7 +41,7 @@ U_MF = 0.62  # m/s, Table 1
 FULL_BED_PARTICLES = 69611
 FULL_BED_WIDTH = 0.15
 # The demo: case 1 on a bed 1/5 as wide (same thickness, particles and packing), 0.5 s.
-DEMO = {"case": "case1", "width": 0.03, "endTime": 0.5, "calibrateFrom": 0.2}
+DEMO = {"case": "case1", "width": 0.03, "endTime": 0.5, "calibrateFrom": 0.2, "np": 2}
 CASE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
@@ -288,10 +288,10 @@ def compare(dem, tfm_new, tfm_jj, out, windows=None, extra=()):
     return os.path.join(out, "report.md")
 
 
-def pipeline(name, case, top, end_time, width, restart, calibrate_from):
+def pipeline(name, case, top, end_time, width, restart, calibrate_from, np_=1):
     os.makedirs(top, exist_ok=True)
     t0 = time.time()
-    snapshots = coupled_run(name, case, fresh_dir(os.path.join(top, "coupled")), end_time, width, restart)
+    snapshots = coupled_run(name, case, fresh_dir(os.path.join(top, "coupled")), end_time, width, restart, np_)
     wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")), case["restitution"], calibrate_from)
     fields = tfm_runs(name, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
                              (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time, width)
@@ -408,7 +408,7 @@ def cmd_pipeline(args):
     if not os.path.isfile(restart):
         fail(f"no packed bed {restart}; make it with ligfoam pack-bed")
     pipeline(args.case, case, fresh_dir(args.out or os.path.join(RUN, f"{args.case}-pipeline")),
-             args.end_time, args.width, restart, args.calibrate_from)
+             args.end_time, args.width, restart, args.calibrate_from, args.np or 1)
 
 
 def cmd_demo(args):
@@ -421,7 +421,7 @@ def cmd_demo(args):
     else:
         pack_bed(os.path.dirname(restart), 2, DEMO["width"])
     report = pipeline(DEMO["case"], case_or_fail(DEMO["case"]), top, DEMO["endTime"], DEMO["width"], restart,
-                      DEMO["calibrateFrom"])
+                      DEMO["calibrateFrom"], DEMO["np"])
     say(f"demo done in {time.time() - t0:.0f} s; open {report} (figures beside it)")
 
 
@@ -444,16 +444,16 @@ def main():
     for name, text in (("run", "the coupled CFD-DEM run of a case"),
                        ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
         p = sub.add_parser(name, help=text)
-        p.add_argument("case")
+        p.add_argument("case", help="a Table 2 case (ligfoam cases lists them)")
         p.add_argument("--end-time", type=float, help="simulated time [s] (default: the template's)")
         p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
         p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
         p.add_argument("--out", help="run directory (new)")
+        p.add_argument("--np", type=int, help="MPI ranks of the coupled run (default 1): decomposePar, then "
+                       "mpirun -np N ligfoamCoupledFoam -parallel")
         if name == "pipeline":
             p.add_argument("--calibrate-from", type=float, help="start of the calibration and averaging window [s]")
         else:
-            p.add_argument("--np", type=int, help="MPI ranks (default 1): decomposePar, then mpirun -np N "
-                           "ligfoamCoupledFoam -parallel")
             p.add_argument("--resume", action="store_true", help="continue the run in --out (default "
                            "run/<case>) from its last checkpoint (one per field write), e.g. after a crash")
     p = sub.add_parser("calibrate", help="the wall-BC fit of particle snapshots (further options go to "

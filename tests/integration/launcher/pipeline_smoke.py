@@ -40,7 +40,8 @@ def main():
     if os.path.exists(os.path.join(work, "packedBed-w0.01.partial")):
         errors.append("the .partial folder of the packing is still there")
 
-    run("pipeline", "case1", "--width", "0.01", "--end-time", "0.2", "--calibrate-from", "0.05")
+    # the coupled run on 2 ranks, as in the demo
+    run("pipeline", "case1", "--np", "2", "--width", "0.01", "--end-time", "0.2", "--calibrate-from", "0.05")
     top = os.path.join(work, "case1-pipeline")
     with h5py.File(os.path.join(top, "coupled", "particles.h5"), "r") as f:
         times, counts = f["frames/time"][:], f["frames/count"][:]
