@@ -4,6 +4,7 @@
 
 #include <array>
 #include <numeric>
+#include <utility>
 #include <stdexcept>
 
 namespace ligfoam::coupling {
@@ -111,7 +112,10 @@ void DistributedExchange::route(const ParticleBatch& particles) {
     doublesSent_ = 0;
     const std::size_t n = particles.size();
     sendCounts_.assign(cfdRanks_.size(), 0);
-    std::vector<std::vector<std::size_t>> perNeighbour(cfdRanks_.size());
+    // (neighbour, particle) of every copy, in particle order; grouped by neighbour below
+    std::vector<std::pair<int, std::size_t>>& outgoing = copyScratch_;
+    outgoing.clear();
+    outgoing.reserve(n + n / 8);
     for (std::size_t i = 0; i < n; ++i) {
         const double r = 0.5 * particles.diameter[i];
         const double* x = &particles.position[3 * i];
@@ -125,7 +129,8 @@ void DistributedExchange::route(const ParticleBatch& particles) {
         bool sent = false;
         for (std::size_t m = 0; m < cfdRanks_.size(); ++m) {
             if (intersects(bounds, cfdBoxes_[m])) {
-                perNeighbour[m].push_back(i);
+                outgoing.emplace_back(static_cast<int>(m), i);
+                ++sendCounts_[m];
                 sent = true;
             }
         }
@@ -134,21 +139,26 @@ void DistributedExchange::route(const ParticleBatch& particles) {
                                                  "CFD subdomain", particles.id[i], x[0], x[1], x[2]));
         }
     }
-    sendIndex_.clear();
-    std::vector<double> records;
-    for (std::size_t m = 0; m < cfdRanks_.size(); ++m) {
-        sendCounts_[m] = static_cast<int>(perNeighbour[m].size());
-        for (std::size_t i : perNeighbour[m]) {
-            sendIndex_.push_back(i);
-            records.push_back(static_cast<double>(particles.id[i]));  // exact below 2^53
-            for (int k = 0; k < 3; ++k) records.push_back(particles.position[3 * i + k]);
-            for (int k = 0; k < 3; ++k) records.push_back(particles.velocity[3 * i + k]);
-            records.push_back(particles.diameter[i]);
+    // Counting sort by neighbour (stable: particle order within a neighbour, as before).
+    std::vector<std::size_t> next(cfdRanks_.size(), 0);
+    for (std::size_t m = 1; m < cfdRanks_.size(); ++m) next[m] = next[m - 1] + sendCounts_[m - 1];
+    sendIndex_.resize(outgoing.size());
+    for (const auto& [m, i] : outgoing) sendIndex_[next[static_cast<std::size_t>(m)]++] = i;
+    std::vector<double>& records = recordScratch_;
+    records.resize(particleRecord * sendIndex_.size());
+    for (std::size_t c = 0; c < sendIndex_.size(); ++c) {
+        const std::size_t i = sendIndex_[c];
+        double* rec = &records[particleRecord * c];
+        rec[0] = static_cast<double>(particles.id[i]);  // exact below 2^53
+        for (std::size_t k = 0; k < 3; ++k) {
+            rec[1 + k] = particles.position[3 * i + k];
+            rec[4 + k] = particles.velocity[3 * i + k];
         }
+        rec[7] = particles.diameter[i];
     }
     recvCounts_.assign(ownerRanks_.size(), 0);
     MPI_Neighbor_alltoall(sendCounts_.data(), 1, MPI_INT, recvCounts_.data(), 1, MPI_INT, toCfd_);
-    std::vector<double> received;
+    std::vector<double>& received = receivedScratch_;
     forward(records, particleRecord, received);
     const std::size_t copies = received.size() / particleRecord;
     routed_.resize(copies);
@@ -161,7 +171,7 @@ void DistributedExchange::route(const ParticleBatch& particles) {
         }
         routed_.diameter[c] = rec[7];
     }
-    weights_ = computeExchangeWeights(mesh_, routed_);
+    computeExchangeWeights(mesh_, routed_, weights_);  // reuses the storage of the last step
 }
 
 void DistributedExchange::interpolateToOwners(const std::vector<double>& cellField, int components,

@@ -15,6 +15,7 @@
 // over ranks is counted exactly once in full.
 #include <mpi.h>
 
+#include <utility>
 #include <vector>
 
 #include "coupling/MeshQuery.hpp"
@@ -74,6 +75,9 @@ private:
     // routing of the last step
     std::vector<int> sendCounts_, recvCounts_;          // copies per neighbour (toCfd_ order)
     std::vector<std::size_t> sendIndex_;                // local particle of each copy sent, grouped by neighbour
+    // buffers kept from step to step (no allocation and first-touch faults per step)
+    std::vector<std::pair<int, std::size_t>> copyScratch_;
+    std::vector<double> recordScratch_, receivedScratch_;
     AxisAlignedBox demReach_{};
     double reach_ = 0.0;
     const ParticleBatch* owner_ = nullptr;

@@ -497,7 +497,7 @@ Foam::label Foam::particleCoupling::updateGasSources
         }
         else
         {
-            weights_ = lc::computeExchangeWeights(query_, particles_);
+            lc::computeExchangeWeights(query_, particles_, weights_);
         }
     }
     catch (const std::exception& e)
