@@ -1,6 +1,7 @@
 #include "analysis/WallSampler.hpp"
 
 #include "analysis/BallQuarters.hpp"
+#include "analysis/BallQuartersBatch.hpp"
 #include "analysis/CalibrationError.hpp"
 #include "coupling/SphereBoxVolume.hpp"
 
@@ -58,7 +59,9 @@ WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options
       count_(grid.columnCells() * grid.slabs),
       sumVy_(grid.columnCells() * grid.slabs),
       bandStride_(grid.columnCells() + discardSlots),
-      bandVolume_(3 * bandStride_),
+      bandVolume_(4 * bandStride_),
+      wedgeJobs_(1),
+      cornerJobs_(1),
       surfaceRow_(static_cast<std::size_t>(grid.nx)) {
     if (2.0 * wallRegionDepth_ > grid.bed.thickness * (1.0 + 1e-12)) {
         throw CalibrationError(fmt::format("the wall regions ({} m deep each) overlap in a bed {} m thick: use at "
@@ -89,13 +92,15 @@ double WallSampler::columnSolidsFraction(int ix, int iy) const {
 // [D, Z - D], rear [Z - D, Z] (the column is their sum). When the sphere straddles at most one
 // face per axis (d_p < cell size) and stays inside the bed in x-y, its <= 4 cell pieces come
 // from the ball's quarters (BallQuarters.hpp): two caps, plus a wedge when both faces are cut.
-// A sphere that straddles none of the planes 0, D, Z - D, Z (three quarters of a bed) lies in
-// one band and costs four additions; one that straddles a plane needs the quarters beyond it
-// (a cap, plus a wedge per cut face, plus a corner when both are cut). Otherwise (spheres at
-// the side walls, bottom or top): one box per cell and band.
+// The whole ball's quarters go to the band of the centre; for each plane 0, D, Z - D, Z that
+// the sphere straddles, the quarters beyond the plane (a cap, a wedge per cut face, a corner
+// when both are cut) move from the centre's side to the other (the band past 0 or Z is the
+// discard band): three caps and, per straddled plane, eight additions. The caps are added at
+// once; wedges and corners are queued without branches and evaluated a block at a time,
+// vectorised across spheres (flushJobs). Otherwise (spheres at the side walls, bottom or top):
+// one box per cell and band.
 void WallSampler::addVolume(const double* c, double radius) {
     namespace bq = ball_quarters;
-    using bq::Quarters;
     const BedSize& bed = grid_.bed;
     const double inverseRadius = 1.0 / radius;
     const AxisSplit x = splitAxis(c[0], radius, inverseRadius, grid_.dx, inverseDx_, grid_.nx);
@@ -106,46 +111,129 @@ void WallSampler::addVolume(const double* c, double radius) {
         addVolumeByBoxes(c, radius);
         return;
     }
+    // room for this sphere's jobs: a whole wedge, and per plane two wedges and a corner
+    if (wedgeJobs_[0].n + 9 > wedgeBlock || cornerJobs_[0].n + 4 > cornerBlock) flushJobs();
     const double r3 = radius * radius * radius;
-    const Quarters whole = bq::wholeQuarters(x.distance, y.distance, x.cut && y.cut) * r3;
+    const double ka = bq::cap(x.distance), kb = bq::cap(y.distance);
     // The far pieces of an uncut axis are 0 and go to discard slots past the grid: added to the
     // near cell they would chain read-modify-writes of one address (store-to-load forwarding),
     // and branching on the cut pattern mispredicts as often.
-    const std::size_t discard = grid_.columnCells();
-    const std::size_t nearNear = grid_.column(x.nearCell, y.nearCell);
-    const std::size_t farNear = x.cut ? grid_.column(x.farCell, y.nearCell) : discard;
-    const std::size_t nearFar = y.cut ? grid_.column(x.nearCell, y.farCell) : discard + 1;
-    const std::size_t farFar = x.cut && y.cut ? grid_.column(x.farCell, y.farCell) : discard + 2;
-    auto add = [&](int band, const Quarters& q) {
-        double* target = bandVolume_.data() + static_cast<std::size_t>(band) * bandStride_;
-        target[nearNear] += q.nearNear;
-        target[farNear] += q.farNear;
-        target[nearFar] += q.nearFar;
-        target[farFar] += q.farFar;
-    };
-    const double zLow = c[2] - radius, zHigh = c[2] + radius;
+    const auto discard = static_cast<std::uint32_t>(grid_.columnCells());
+    const bool bothCut = x.cut & y.cut;
+    const std::uint32_t columns[4] = {
+        static_cast<std::uint32_t>(grid_.column(x.nearCell, y.nearCell)),
+        x.cut ? static_cast<std::uint32_t>(grid_.column(x.farCell, y.nearCell)) : discard,
+        y.cut ? static_cast<std::uint32_t>(grid_.column(x.nearCell, y.farCell)) : discard + 1,
+        bothCut ? static_cast<std::uint32_t>(grid_.column(x.farCell, y.farCell)) : discard + 2};
+    const double zc = c[2], zLow = zc - radius, zHigh = zc + radius;
     const double thickness = bed.thickness;
     const double frontTop = wallRegionDepth_, rearBottom = thickness - wallRegionDepth_;
+    // the centre's band: planes strictly below it, minus one; -1 (below 0) and 3 (above Z) discard
+    const int below = static_cast<int>(0.0 < zc) + static_cast<int>(frontTop < zc) + static_cast<int>(rearBottom < zc)
+                      + static_cast<int>(thickness < zc);
+    const auto centreBand = static_cast<std::uint32_t>(((below + 3) & 3) * bandStride_);
+    double* volume = bandVolume_.data();
+    volume[centreBand + columns[0]] += (bq::ballVolume - ka - kb) * r3;
+    volume[centreBand + columns[1]] += ka * r3;
+    volume[centreBand + columns[2]] += kb * r3;
+    WedgeJobs& w = wedgeJobs_[0];
+    w.a[w.n] = x.distance;
+    w.b[w.n] = y.distance;
+    w.scale[w.n] = r3;
+    for (int k = 0; k < 4; ++k) w.target[w.n][k] = centreBand + columns[k];
+    w.n += static_cast<std::size_t>(bothCut);
     // Bitwise | and &: no short-circuit branches.
-    const bool straddles = (zLow < 0.0) | (zHigh > thickness) | ((zLow < frontTop) & (zHigh > frontTop))
-                           | ((zLow < rearBottom) & (zHigh > rearBottom));
-    if (!straddles) {
-        add(static_cast<int>(zLow >= frontTop) + static_cast<int>(zLow >= rearBottom), whole);
+    const bool s0 = (zLow < 0.0) & (zHigh > 0.0), s1 = (zLow < frontTop) & (zHigh > frontTop);
+    const bool s2 = (zLow < rearBottom) & (zHigh > rearBottom), s3 = (zLow < thickness) & (zHigh > thickness);
+    const int straddled = static_cast<int>(s0) + static_cast<int>(s1) + static_cast<int>(s2) + static_cast<int>(s3);
+    if (straddled > 1) {   // planes closer than a diameter (thin wall regions) or a sphere through a wall
+        const bool s[4] = {s0, s1, s2, s3};
+        for (int k = 0; k < 4; ++k) {
+            if (s[k]) addBeyond(k, true, zc, inverseRadius, r3, x.distance, y.distance, x.cut, y.cut, columns);
+        }
         return;
     }
-    // The pieces with z <= plane: all, none, or those beyond the plane (or the rest) when the
-    // sphere straddles it.
-    auto below = [&](double plane) {
-        if (zHigh <= plane) return whole;
-        if (zLow >= plane) return Quarters{};
-        const double w = std::abs(plane - c[2]) * inverseRadius;
-        const Quarters beyond = bq::beyondQuarters(x.distance, y.distance, w, x.cut, y.cut) * r3;
-        return plane >= c[2] ? whole - beyond : beyond;
-    };
-    const Quarters atBottom = below(0.0), atFront = below(frontTop), atRear = below(rearBottom), atTop = below(thickness);
-    add(0, atFront - atBottom);
-    add(1, atRear - atFront);
-    add(2, atTop - atRear);
+    // at most one plane: that one, or (straddled = 0) a no-op on the discard band
+    const int plane = static_cast<int>(s1) + 2 * static_cast<int>(s2) + 3 * static_cast<int>(s3);
+    addBeyond(plane, straddled == 1, zc, inverseRadius, r3, x.distance, y.distance, x.cut, y.cut, columns);
+}
+
+// The quarters beyond plane k (0, D, Z - D, Z) of a sphere that straddles it, moved from the
+// band on the centre's side to the other; `active` false: every piece goes to the discard band
+// and no job is counted. Branch-free.
+void WallSampler::addBeyond(int plane, bool active, double zCentre, double inverseRadius, double r3, double xDistance,
+                            double yDistance, bool cutX, bool cutY, const std::uint32_t* columns) {
+    const double thickness = grid_.bed.thickness;
+    const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
+    const double p = planes[plane];
+    const bool centreBelow = p >= zCentre;   // as the band of the centre: a plane through it counts above
+    const int to = ((centreBelow ? plane : plane - 1) + 4) & 3;
+    const int from = ((centreBelow ? plane - 1 : plane) + 4) & 3;
+    const auto target = static_cast<std::uint32_t>((active ? to : discardBand) * bandStride_);
+    const auto source = static_cast<std::uint32_t>((active ? from : discardBand) * bandStride_);
+    const double distance = std::min(1.0, std::abs(p - zCentre) * inverseRadius);
+    double* volume = bandVolume_.data();
+    const double kc = ball_quarters::cap(distance) * r3;
+    volume[target + columns[0]] += kc;
+    volume[source + columns[0]] -= kc;
+    WedgeJobs& w = wedgeJobs_[0];
+    // the x face's wedge: + on the target's far-near and the source's near-near, - on the others
+    w.a[w.n] = xDistance;
+    w.b[w.n] = distance;
+    w.scale[w.n] = r3;
+    w.target[w.n][0] = target + columns[1];
+    w.target[w.n][1] = target + columns[0];
+    w.target[w.n][2] = source + columns[1];
+    w.target[w.n][3] = source + columns[0];
+    w.n += static_cast<std::size_t>(active & cutX);
+    w.a[w.n] = yDistance;
+    w.b[w.n] = distance;
+    w.scale[w.n] = r3;
+    w.target[w.n][0] = target + columns[2];
+    w.target[w.n][1] = target + columns[0];
+    w.target[w.n][2] = source + columns[2];
+    w.target[w.n][3] = source + columns[0];
+    w.n += static_cast<std::size_t>(active & cutY);
+    CornerJobs& q = cornerJobs_[0];
+    q.a[q.n] = xDistance;
+    q.b[q.n] = yDistance;
+    q.c[q.n] = distance;
+    q.scale[q.n] = r3;
+    for (int k = 0; k < 4; ++k) {
+        q.target[q.n][k] = target + columns[k];
+        q.target[q.n][4 + k] = source + columns[k];
+    }
+    q.n += static_cast<std::size_t>(active & cutX & cutY);
+}
+
+void WallSampler::flushJobs() {
+    double* volume = bandVolume_.data();
+    WedgeJobs& w = wedgeJobs_[0];
+    ball_quarters::wedgeBatch(w.a, w.b, w.scale, w.value, w.n);
+    for (std::size_t i = 0; i < w.n; ++i) {
+        const double v = w.value[i];
+        const std::uint32_t* t = w.target[i];
+        volume[t[0]] += v;
+        volume[t[1]] -= v;
+        volume[t[2]] -= v;
+        volume[t[3]] += v;
+    }
+    w.n = 0;
+    CornerJobs& q = cornerJobs_[0];
+    ball_quarters::cornerBatch(q.a, q.b, q.c, q.scale, q.value, q.n);
+    for (std::size_t i = 0; i < q.n; ++i) {
+        const double v = q.value[i];
+        const std::uint32_t* t = q.target[i];
+        volume[t[0]] += v;
+        volume[t[1]] -= v;
+        volume[t[2]] -= v;
+        volume[t[3]] += v;
+        volume[t[4]] -= v;
+        volume[t[5]] += v;
+        volume[t[6]] += v;
+        volume[t[7]] -= v;
+    }
+    q.n = 0;
 }
 
 // The general case: each overlapped cell's band boxes on their own.
@@ -240,6 +328,8 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
     std::fill(count_.begin(), count_.end(), 0);
     std::fill(sumVy_.begin(), sumVy_.end(), 0.0);
     std::fill(bandVolume_.begin(), bandVolume_.end(), 0.0);
+    wedgeJobs_[0].n = 0;   // a frame that threw may have left jobs
+    cornerJobs_[0].n = 0;
     for (std::size_t i = 0; i < frame.count; ++i) {
         const double* x = frame.position + 3 * i;
         const double dp = frame.diameter[i];
@@ -252,6 +342,7 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
         }
         binParticle(x, frame.velocity + 3 * i, dp);
     }
+    flushJobs();
     collectSamples();
     return samples_;
 }

@@ -14,6 +14,7 @@
 #include "analysis/SlabGrid.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace ligfoam::analysis {
@@ -70,6 +71,9 @@ private:
     void binParticle(const double* x, const double* v, double diameter);
     void addVolume(const double* centre, double radius);
     void addVolumeByBoxes(const double* centre, double radius);
+    void addBeyond(int plane, bool active, double zCentre, double inverseRadius, double r3, double xDistance,
+                   double yDistance, bool cutX, bool cutY, const std::uint32_t* columns);
+    void flushJobs();
     double columnVolume(std::size_t column) const;   // [m^3], the three bands' sum
     void collectSamples();
 
@@ -80,10 +84,31 @@ private:
     std::vector<int> count_;
     std::vector<double> sumVy_;
     // Sphere volume per x-y cell and z band (front [0, D], middle, rear [Z - D, Z]), band after
-    // band, each followed by discard slots for addVolume's empty pieces.
+    // band, each followed by discard slots for addVolume's empty pieces; a fourth band after
+    // them takes the pieces outside the bed (z < 0, z > Z) and the zeros of spheres that
+    // straddle no plane.
     static constexpr std::size_t discardSlots = 3;
+    static constexpr int discardBand = 3;
     std::size_t bandStride_;
     std::vector<double> bandVolume_;
+    // Wedges and corners waiting for the batched kernel (BallQuartersBatch.hpp): each value,
+    // times its scale, is added to targets 0 and 3 and subtracted from 1 and 2 (a wedge), or
+    // added to 0, 3, 5, 6 and subtracted from 1, 2, 4, 7 (a corner). Indices into bandVolume_.
+    // Filled without branches (the slot is written, the count moves by 0 or 1); evaluated when
+    // a block is full and at the end of the frame.
+    static constexpr std::size_t wedgeBlock = 512, cornerBlock = 128;
+    struct WedgeJobs {
+        double a[wedgeBlock], b[wedgeBlock], scale[wedgeBlock], value[wedgeBlock];
+        std::uint32_t target[wedgeBlock][4];
+        std::size_t n = 0;
+    };
+    struct CornerJobs {
+        double a[cornerBlock], b[cornerBlock], c[cornerBlock], scale[cornerBlock], value[cornerBlock];
+        std::uint32_t target[cornerBlock][8];
+        std::size_t n = 0;
+    };
+    std::vector<WedgeJobs> wedgeJobs_;     // one element (kept off the object for its size)
+    std::vector<CornerJobs> cornerJobs_;   // one element
     std::vector<int> surfaceRow_;
     std::vector<WallSample> samples_;
     ExclusionCounts exclusions_;
