@@ -153,9 +153,11 @@ void WallSampler::addVolume(const double* c, double radius) {
         }
         return;
     }
-    // at most one plane: that one, or (straddled = 0) a no-op on the discard band
+    // A branch, taken by the quarter of the spheres that straddle a plane: it mispredicts about
+    // as often, and saves the others addBeyond's two dozen stores.
+    if (straddled == 0) return;
     const int plane = static_cast<int>(s1) + 2 * static_cast<int>(s2) + 3 * static_cast<int>(s3);
-    addBeyond(plane, straddled == 1, zc, inverseRadius, r3, x.distance, y.distance, x.cut, y.cut, columns);
+    addBeyond(plane, true, zc, inverseRadius, r3, x.distance, y.distance, x.cut, y.cut, columns);
 }
 
 // The quarters beyond plane k (0, D, Z - D, Z) of a sphere that straddles it, moved from the

@@ -3,6 +3,7 @@
 // the kernel distinguishes: cell faces, edges and corners in x-y, the z planes of the wall
 // regions, the front and rear walls, the side walls.
 #include "analysis/BallQuarters.hpp"
+#include "analysis/BallQuartersBatch.hpp"
 #include "analysis/CalibrationError.hpp"
 #include "analysis/WallSampler.hpp"
 
@@ -10,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -64,6 +67,50 @@ TEST(BallQuarters, capWedgeCornerEqualCouplingClosedForms) {
     EXPECT_EQ(bq::wedge(1.0, 0.0), 0.0);
     EXPECT_EQ(bq::wedge(0.8, 0.6), 0.0);   // the planes meet on the sphere
     EXPECT_EQ(bq::corner(0.0, 1.0, 0.0), 0.0);
+}
+
+// The batched kernel (every instruction-set variant this CPU has, and the dispatched one) gives
+// the scalar kernel's wedges and corners bit for bit, for any count (vector tails), distances
+// of 0 and 1 and planes meeting on the sphere.
+TEST(BallQuartersBatch, everyVariantEqualsTheScalarKernelBitForBit) {
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> u(0.0, 1.0), s(0.1, 2.0);
+    const std::size_t n = 1237;
+    std::vector<double> a(n), b(n), c(n), scale(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        a[i] = i % 7 == 0 ? 1.0 : (i % 11 == 0 ? 0.0 : u(rng));
+        b[i] = i % 13 == 0 ? 1.0 : (i % 17 == 0 ? 0.0 : u(rng));
+        c[i] = i % 19 == 0 ? 0.0 : u(rng);
+        if (i % 23 == 0) b[i] = std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));   // on the sphere
+        scale[i] = s(rng);
+    }
+    std::vector<bq::BatchIsa> isas;
+    for (bq::BatchIsa isa : {bq::BatchIsa::baseline, bq::BatchIsa::avx2, bq::BatchIsa::avx512}) {
+        if (bq::batchIsaAvailable(isa)) isas.push_back(isa);
+    }
+    std::printf("batched kernel: %zu variant(s) on this CPU, dispatched: %d\n", isas.size(),
+                static_cast<int>(bq::selectedBatchIsa()));
+    for (bq::BatchIsa isa : isas) {
+        for (std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{3}, std::size_t{9}, std::size_t{17}, n}) {
+            std::vector<double> w(n + 1, -7.0), q(n + 1, -7.0);
+            bq::wedgeBatch(isa, a.data(), b.data(), scale.data(), w.data(), count);
+            bq::cornerBatch(isa, a.data(), b.data(), c.data(), scale.data(), q.data(), count);
+            for (std::size_t i = 0; i < count; ++i) {
+                ASSERT_EQ(w[i], scale[i] * bq::wedge(a[i], b[i])) << static_cast<int>(isa) << " " << a[i] << " " << b[i];
+                ASSERT_EQ(q[i], scale[i] * bq::corner(a[i], b[i], c[i]))
+                    << static_cast<int>(isa) << " " << a[i] << " " << b[i] << " " << c[i];
+            }
+            EXPECT_EQ(w[count], -7.0);   // nothing written past the count
+            EXPECT_EQ(q[count], -7.0);
+        }
+    }
+    std::vector<double> w(n), q(n);
+    bq::wedgeBatch(a.data(), b.data(), scale.data(), w.data(), n);
+    bq::cornerBatch(a.data(), b.data(), c.data(), scale.data(), q.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_NEAR(w[i] / scale[i], ub::wedgeVolume(a[i], b[i]), unitTol);
+        ASSERT_NEAR(q[i] / scale[i], ub::cornerVolume(a[i], b[i], c[i]), unitTol);
+    }
 }
 
 // The quarters against orthant values of coupling (x <= u side etc. by symmetry).
@@ -158,6 +205,46 @@ TEST(WallSamplerKernel, wallSlabOnlyRegionAndFourSlabs) {
         const SlabGrid g = SlabGrid::fromBed(bed, o.nominalCellSize, o.slabCount);
         for (double z : {g.dz, g.dz + 0.4 * r, 0.005, 0.005 - 0.3 * r, bed.thickness - g.dz}) {
             expectCellVolumesOfOneSphere(5 * g.dx + 0.1 * r, 7 * g.dy + 0.2 * r, z, o);
+        }
+    }
+}
+
+// A dense frame (the queued wedges and corners are evaluated in several blocks) with wall
+// regions thinner than a diameter, so spheres straddle two planes, and spheres through the
+// walls: every cell and band against brute-force boxes summed over the spheres.
+TEST(WallSamplerKernel, denseFrameWithPlanesCloserThanADiameter) {
+    CalibrationOptions o;
+    o.alphaRegion = WallAlphaRegion::wallSlabOnly;
+    o.slabCount = 12;   // Delta = 0.83 mm < d_p
+    const SlabGrid g = SlabGrid::fromBed(bed, o.nominalCellSize, o.slabCount);
+    ASSERT_LT(g.dz, dp);
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> ux(r, bed.width - r), uy(r, bed.height - r), uz(-0.5 * r, bed.thickness + 0.5 * r);
+    const int n = 2500;
+    std::vector<double> x(3 * n), v(3 * n, 0.0), dia(n, dp);
+    for (int i = 0; i < n; ++i) {
+        x[3 * i] = ux(rng);
+        x[3 * i + 1] = uy(rng);
+        x[3 * i + 2] = uz(rng);
+    }
+    WallSampler sampler(g, o);
+    sampler.sampleFrame(ParticleFrameView{x.data(), v.data(), dia.data(), static_cast<std::size_t>(n)});
+    const double vp = bq::ballVolume * r * r * r;
+    for (int iy = 0; iy < g.ny; ++iy) {
+        for (int ix = 0; ix < g.nx; ++ix) {
+            const double x0 = ix * g.dx, x1 = (ix + 1) * g.dx, y0 = iy * g.dy, y1 = (iy + 1) * g.dy;
+            double column = 0.0, front = 0.0, rear = 0.0;
+            for (int i = 0; i < n; ++i) {
+                const Point3 c{x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+                if (std::abs(c[0] - 0.5 * (x0 + x1)) > 0.5 * g.dx + r || std::abs(c[1] - 0.5 * (y0 + y1)) > 0.5 * g.dy + r) continue;
+                column += sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, bed.thickness}});
+                front += sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, 0.0}, {x1, y1, g.dz}});
+                rear += sphereBoxVolume(c, r, AxisAlignedBox{{x0, y0, bed.thickness - g.dz}, {x1, y1, bed.thickness}});
+            }
+            const double area = g.dx * g.dy;
+            EXPECT_NEAR(sampler.columnSolidsFraction(ix, iy) * area * bed.thickness, column, 1e-12 * vp) << ix << " " << iy;
+            EXPECT_NEAR(sampler.wallSolidsFraction(Wall::front, ix, iy) * area * g.dz, front, 1e-12 * vp) << ix << " " << iy;
+            EXPECT_NEAR(sampler.wallSolidsFraction(Wall::rear, ix, iy) * area * g.dz, rear, 1e-12 * vp) << ix << " " << iy;
         }
     }
 }
