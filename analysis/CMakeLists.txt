@@ -11,6 +11,7 @@ add_library(ligfoam_analysis
   src/BallQuarters.cpp
   src/BallQuartersBatch.cpp
   src/WallSampler.cpp
+  src/WallSamplerBlock.cpp
   src/SlipRegression.cpp
   src/BlockBootstrap.cpp
   src/JohnsonJackson.cpp
@@ -26,9 +27,9 @@ add_library(ligfoam_analysis
   src/CompareAnalysis.cpp
   src/CompareOutput.cpp)
 add_library(ligfoam::analysis ALIAS ligfoam_analysis)
-# The batched wedge/corner kernel: sqrt as an instruction and selects (vectorised; errno and FP flags
+# The batched wedge/corner kernel and the per-block sphere set-up of WallSampler: sqrt as an instruction and selects (vectorised; errno and FP flags
 # are never read) and no floating-point contraction, so its SSE2, AVX2 and AVX-512 variants (runtime dispatch) agree bit for bit.
-set_source_files_properties(src/BallQuartersBatch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(src/BallQuartersBatch.cpp src/WallSamplerBlock.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ligfoam_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_analysis
   PUBLIC ligfoam::coupling nlohmann_json::nlohmann_json

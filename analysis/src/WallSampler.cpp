@@ -3,6 +3,7 @@
 #include "analysis/BallQuarters.hpp"
 #include "analysis/BallQuartersBatch.hpp"
 #include "analysis/CalibrationError.hpp"
+#include "WallSamplerBlock.hpp"
 #include "coupling/SphereBoxVolume.hpp"
 
 #include <fmt/format.h>
@@ -17,34 +18,10 @@ namespace {
 // Cell of a coordinate, clamped to [0, n - 1]. Truncation instead of std::floor (a libm call on
 // baseline x86-64) gives the same cell after the clamp: it differs only for negative quotients,
 // which clamp to 0 either way. Quotients are bounded first so the cast is always defined.
+// std::max/min rather than std::clamp: they compile to maxsd/minsd, clamp to two branches.
 int cellIndex(double coordinate, double inverseSize, int n) {
-    const double q = std::clamp(coordinate * inverseSize, 0.0, static_cast<double>(n - 1));
+    const double q = std::min(std::max(coordinate * inverseSize, 0.0), static_cast<double>(n - 1));
     return static_cast<int>(q);
-}
-
-// One axis of a sphere, from the cells lo and hi of its two extremes: when hi = lo + 1 it
-// straddles the face between them, and "near" is the cell on the centre's side of that face,
-// "far" the other, `distance` the face's distance from the centre in radii. When hi = lo:
-// near = far = lo and distance 1 (the far pieces are 0). `twoFaces`: hi > lo + 1.
-// Selects instead of branches: whether a sphere straddles a face is random, and a mispredicted
-// branch (about 20 cycles) costs more than this whole function.
-struct AxisSplit {
-    int nearCell;
-    int farCell;
-    double distance;
-    bool cut;
-    bool twoFaces;
-};
-
-inline AxisSplit splitAxis(double centre, double radius, double inverseRadius, double cellSize, double inverseCellSize,
-                           int n) {
-    const int lo = cellIndex(centre - radius, inverseCellSize, n);
-    const int hi = cellIndex(centre + radius, inverseCellSize, n);
-    const bool cut = hi != lo;
-    const double d = (hi * cellSize - centre) * inverseRadius;   // the face at the bottom of hi
-    const bool faceAbove = d >= 0.0;                             // then lo holds the centre
-    const double fCut = static_cast<double>(cut);                // 0 or 1: the sum is exact
-    return AxisSplit{faceAbove ? lo : hi, faceAbove ? hi : lo, fCut * std::abs(d) + (1.0 - fCut), cut, hi - lo > 1};
 }
 
 }  // namespace
@@ -99,65 +76,41 @@ double WallSampler::columnSolidsFraction(int ix, int iy) const {
 // once; wedges and corners are queued without branches and evaluated a block at a time,
 // vectorised across spheres (flushJobs). Otherwise (spheres at the side walls, bottom or top):
 // one box per cell and band.
-void WallSampler::addVolume(const double* c, double radius) {
-    namespace bq = ball_quarters;
-    const BedSize& bed = grid_.bed;
-    const double inverseRadius = 1.0 / radius;
-    const AxisSplit x = splitAxis(c[0], radius, inverseRadius, grid_.dx, inverseDx_, grid_.nx);
-    const AxisSplit y = splitAxis(c[1], radius, inverseRadius, grid_.dy, inverseDy_, grid_.ny);
-    const bool inside = (c[0] - radius >= 0.0) & (c[0] + radius <= bed.width) & (c[1] - radius >= 0.0)
-                        & (c[1] + radius <= bed.height);
-    if (!inside || x.twoFaces || y.twoFaces) {
-        addVolumeByBoxes(c, radius);
-        return;
-    }
+void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, double zc, double radius) {
     // room for this sphere's jobs: a whole wedge, and per plane two wedges and a corner
     if (wedgeJobs_[0].n + 9 > wedgeBlock || cornerJobs_[0].n + 4 > cornerBlock) flushJobs();
-    const double r3 = radius * radius * radius;
-    const double ka = bq::cap(x.distance), kb = bq::cap(y.distance);
-    // The far pieces of an uncut axis are 0 and go to discard slots past the grid: added to the
-    // near cell they would chain read-modify-writes of one address (store-to-load forwarding),
-    // and branching on the cut pattern mispredicts as often.
-    const auto discard = static_cast<std::uint32_t>(grid_.columnCells());
-    const bool bothCut = x.cut & y.cut;
-    const std::uint32_t columns[4] = {
-        static_cast<std::uint32_t>(grid_.column(x.nearCell, y.nearCell)),
-        x.cut ? static_cast<std::uint32_t>(grid_.column(x.farCell, y.nearCell)) : discard,
-        y.cut ? static_cast<std::uint32_t>(grid_.column(x.nearCell, y.farCell)) : discard + 1,
-        bothCut ? static_cast<std::uint32_t>(grid_.column(x.farCell, y.farCell)) : discard + 2};
-    const double zc = c[2], zLow = zc - radius, zHigh = zc + radius;
-    const double thickness = bed.thickness;
-    const double frontTop = wallRegionDepth_, rearBottom = thickness - wallRegionDepth_;
-    // the centre's band: planes strictly below it, minus one; -1 (below 0) and 3 (above Z) discard
-    const int below = static_cast<int>(0.0 < zc) + static_cast<int>(frontTop < zc) + static_cast<int>(rearBottom < zc)
-                      + static_cast<int>(thickness < zc);
-    const auto centreBand = static_cast<std::uint32_t>(((below + 3) & 3) * bandStride_);
+    const std::int32_t flags = setup.flags[j];
+    const std::uint32_t columns[4] = {setup.column[0][j], setup.column[1][j], setup.column[2][j], setup.column[3][j]};
+    const std::uint32_t centreBand = setup.centreBand[j];
+    const double r3 = setup.r3[j];
     double* volume = bandVolume_.data();
-    volume[centreBand + columns[0]] += (bq::ballVolume - ka - kb) * r3;
-    volume[centreBand + columns[1]] += ka * r3;
-    volume[centreBand + columns[2]] += kb * r3;
+    volume[centreBand + columns[0]] += setup.nearNear[j];
+    volume[centreBand + columns[1]] += setup.farNear[j];
+    volume[centreBand + columns[2]] += setup.nearFar[j];
     WedgeJobs& w = wedgeJobs_[0];
-    w.a[w.n] = x.distance;
-    w.b[w.n] = y.distance;
+    w.a[w.n] = setup.xDistance[j];
+    w.b[w.n] = setup.yDistance[j];
     w.scale[w.n] = r3;
     for (int k = 0; k < 4; ++k) w.target[w.n][k] = centreBand + columns[k];
-    w.n += static_cast<std::size_t>(bothCut);
-    // Bitwise | and &: no short-circuit branches.
-    const bool s0 = (zLow < 0.0) & (zHigh > 0.0), s1 = (zLow < frontTop) & (zHigh > frontTop);
-    const bool s2 = (zLow < rearBottom) & (zHigh > rearBottom), s3 = (zLow < thickness) & (zHigh > thickness);
-    const int straddled = static_cast<int>(s0) + static_cast<int>(s1) + static_cast<int>(s2) + static_cast<int>(s3);
+    w.n += static_cast<std::size_t>((flags & detail::flagBothCut) != 0);
+    // A branch, taken by the quarter of the spheres that straddle a plane: it mispredicts about
+    // as often, and saves the others addBeyond's two dozen stores.
+    const int straddled = (flags >> detail::straddledShift) & 7;
+    if (straddled == 0) return;
+    const bool cutX = (flags & detail::flagCutX) != 0, cutY = (flags & detail::flagCutY) != 0;
+    const double inverseRadius = setup.inverseRadius[j];
     if (straddled > 1) {   // planes closer than a diameter (thin wall regions) or a sphere through a wall
-        const bool s[4] = {s0, s1, s2, s3};
+        const double thickness = grid_.bed.thickness;
+        const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
         for (int k = 0; k < 4; ++k) {
-            if (s[k]) addBeyond(k, true, zc, inverseRadius, r3, x.distance, y.distance, x.cut, y.cut, columns);
+            if (zc - radius < planes[k] && zc + radius > planes[k]) {
+                addBeyond(k, true, zc, inverseRadius, r3, setup.xDistance[j], setup.yDistance[j], cutX, cutY, columns);
+            }
         }
         return;
     }
-    // A branch, taken by the quarter of the spheres that straddle a plane: it mispredicts about
-    // as often, and saves the others addBeyond's two dozen stores.
-    if (straddled == 0) return;
-    const int plane = static_cast<int>(s1) + 2 * static_cast<int>(s2) + 3 * static_cast<int>(s3);
-    addBeyond(plane, true, zc, inverseRadius, r3, x.distance, y.distance, x.cut, y.cut, columns);
+    addBeyond((flags >> detail::planeShift) & 3, true, zc, inverseRadius, r3, setup.xDistance[j], setup.yDistance[j],
+              cutX, cutY, columns);
 }
 
 // The quarters beyond plane k (0, D, Z - D, Z) of a sphere that straddles it, moved from the
@@ -262,20 +215,6 @@ void WallSampler::addVolumeByBoxes(const double* c, double radius) {
     }
 }
 
-void WallSampler::binParticle(const double* x, const double* v, double diameter) {
-    const BedSize& bed = grid_.bed;
-    if (x[0] < 0.0 || x[0] > bed.width || x[1] < 0.0 || x[1] > bed.height || x[2] < 0.0 || x[2] > bed.thickness) {
-        ++exclusions_.particlesOutside;
-    }
-    const int ix = cellIndex(x[0], inverseDx_, grid_.nx);
-    const int iy = cellIndex(x[1], inverseDy_, grid_.ny);
-    const int slab = cellIndex(x[2], inverseDz_, grid_.slabs);
-    const std::size_t cell = grid_.slabCell(ix, iy, slab);
-    ++count_[cell];
-    sumVy_[cell] += v[1];
-    addVolume(x, 0.5 * diameter);
-}
-
 void WallSampler::collectSamples() {
     const double columnCellVolume = grid_.dx * grid_.dy * grid_.bed.thickness;
     const double wallCellVolume = grid_.dx * grid_.dy * wallRegionDepth_;
@@ -332,17 +271,48 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
     std::fill(bandVolume_.begin(), bandVolume_.end(), 0.0);
     wedgeJobs_[0].n = 0;   // a frame that threw may have left jobs
     cornerJobs_[0].n = 0;
-    for (std::size_t i = 0; i < frame.count; ++i) {
-        const double* x = frame.position + 3 * i;
-        const double dp = frame.diameter[i];
-        // one predictable branch per particle; NaN fails every comparison
-        if (!(dp > 0.0 && dp < grid_.dx && std::abs(x[0]) < 1e3 && std::abs(x[1]) < 1e3 && std::abs(x[2]) < 1e3)) {
-            throw CalibrationError(fmt::format(
-                "particle row {} of the frame: diameter {} m and position ({}, {}, {}) m; allowed: "
-                "0 < diameter < cell size {} m and finite positions",
-                i, dp, x[0], x[1], x[2], grid_.dx));
+    const detail::BlockGrid blockGrid{inverseDx_,
+                                      inverseDy_,
+                                      inverseDz_,
+                                      grid_.dx,
+                                      grid_.dy,
+                                      grid_.bed.width,
+                                      grid_.bed.height,
+                                      grid_.bed.thickness,
+                                      wallRegionDepth_,
+                                      grid_.bed.thickness - wallRegionDepth_,
+                                      grid_.nx,
+                                      grid_.ny,
+                                      grid_.slabs,
+                                      static_cast<std::uint32_t>(bandStride_),
+                                      static_cast<std::uint32_t>(grid_.columnCells())};
+    // scratch of one block of rows (about 30 kB; per thread, so that samplers may run in threads)
+    thread_local detail::SphereSetup setup;
+    for (std::size_t first = 0; first < frame.count; first += detail::setupBlock) {
+        const std::size_t n = std::min(detail::setupBlock, frame.count - first);
+        detail::setupSpheres(blockGrid, frame.position + 3 * first, frame.diameter + first, n, setup);
+        for (std::size_t j = 0; j < n; ++j) {
+            const std::size_t i = first + j;
+            const double* x = frame.position + 3 * i;
+            const double dp = frame.diameter[i];
+            // one predictable branch per particle; NaN fails every comparison
+            if (!(dp > 0.0 && dp < grid_.dx && std::abs(x[0]) < 1e3 && std::abs(x[1]) < 1e3 && std::abs(x[2]) < 1e3)) {
+                throw CalibrationError(fmt::format(
+                    "particle row {} of the frame: diameter {} m and position ({}, {}, {}) m; allowed: "
+                    "0 < diameter < cell size {} m and finite positions",
+                    i, dp, x[0], x[1], x[2], grid_.dx));
+            }
+            const std::int32_t flags = setup.flags[j];
+            exclusions_.particlesOutside += (flags & detail::flagOutside) != 0;
+            const auto cell = static_cast<std::size_t>(setup.slabCell[j]);
+            ++count_[cell];
+            sumVy_[cell] += frame.velocity[3 * i + 1];
+            if (flags & detail::flagGeneral) {
+                addVolumeByBoxes(x, 0.5 * dp);
+            } else {
+                addVolume(setup, j, x[2], 0.5 * dp);
+            }
         }
-        binParticle(x, frame.velocity + 3 * i, dp);
     }
     flushJobs();
     collectSamples();

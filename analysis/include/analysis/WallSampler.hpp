@@ -19,6 +19,10 @@
 
 namespace ligfoam::analysis {
 
+namespace detail {
+struct SphereSetup;
+}
+
 // Borrowed particle arrays of one frame: position and velocity row-major N x 3 [m], [m/s],
 // diameter N [m].
 struct ParticleFrameView {
@@ -68,8 +72,7 @@ public:
     int surfaceRow(int ix) const { return surfaceRow_[static_cast<std::size_t>(ix)]; }   // -1: none
 
 private:
-    void binParticle(const double* x, const double* v, double diameter);
-    void addVolume(const double* centre, double radius);
+    void addVolume(const detail::SphereSetup& setup, std::size_t row, double zCentre, double radius);
     void addVolumeByBoxes(const double* centre, double radius);
     void addBeyond(int plane, bool active, double zCentre, double inverseRadius, double r3, double xDistance,
                    double yDistance, bool cutX, bool cutY, const std::uint32_t* columns);
