@@ -6,6 +6,7 @@
 #include "analysis/BallQuartersBatch.hpp"
 #include "analysis/CalibrationError.hpp"
 #include "analysis/WallSampler.hpp"
+#include "WallSamplerBlock.hpp"
 
 #include "coupling/SphereBoxVolume.hpp"
 
@@ -135,6 +136,58 @@ TEST(BallQuarters, quartersAreTheBallsPiecesBetweenThePlanes) {
     }
 }
 
+// WallSampler's vectorised per-sphere set-up: every variant this CPU has gives the baseline's
+// bits, for rows on cell faces, the wall-region planes, the walls, outside the bed, a partial
+// block (vector tails), and rows WallSampler rejects (NaN, huge, zero diameter: values stay in
+// range).
+TEST(WallSamplerBlock, everyVariantEqualsTheBaseline) {
+    namespace d = ligfoam::analysis::detail;
+    const SlabGrid g = SlabGrid::fromBed(BedSize{0.05, 0.10, 0.01}, CalibrationOptions{}.nominalCellSize, 6);
+    const d::BlockGrid bg{1.0 / g.dx, 1.0 / g.dy, 1.0 / g.dz, g.dx, g.dy, g.bed.width, g.bed.height, g.bed.thickness,
+                          2 * g.dz, g.bed.thickness - 2 * g.dz, g.nx, g.ny, g.slabs,
+                          static_cast<std::uint32_t>(g.columnCells() + 3), static_cast<std::uint32_t>(g.columnCells())};
+    std::mt19937_64 rng(37);
+    std::uniform_real_distribution<double> u(-0.1, 1.1);
+    const std::size_t n = d::setupBlock - 5;
+    std::vector<double> x(3 * n), dia(n, 1.14e-3);
+    for (std::size_t i = 0; i < n; ++i) {
+        x[3 * i] = u(rng) * g.bed.width;
+        x[3 * i + 1] = u(rng) * g.bed.height;
+        x[3 * i + 2] = u(rng) * g.bed.thickness;
+        if (i % 5 == 0) x[3 * i] = (i % 15) * g.dx;            // on an x face
+        if (i % 7 == 0) x[3 * i + 2] = 2 * g.dz;               // on a wall-region plane
+        if (i % 11 == 0) x[3 * i + 2] = 0.0;                   // on the front wall
+    }
+    x[0] = std::nan("");
+    x[4] = 1e300;
+    dia[2] = 0.0;
+    d::SphereSetup reference, other;
+    d::setupSpheres(bq::BatchIsa::baseline, bg, x.data(), dia.data(), n, reference);
+    for (bq::BatchIsa isa : {bq::BatchIsa::avx2, bq::BatchIsa::avx512}) {
+        if (!bq::batchIsaAvailable(isa)) continue;
+        d::setupSpheres(isa, bg, x.data(), dia.data(), n, other);
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_EQ(other.slabCell[i], reference.slabCell[i]) << i;
+            ASSERT_EQ(other.flags[i], reference.flags[i]) << i;
+            ASSERT_EQ(other.centreBand[i], reference.centreBand[i]) << i;
+            for (int k = 0; k < 4; ++k) ASSERT_EQ(other.column[k][i], reference.column[k][i]) << i;
+            if (i < 3) continue;   // rejected rows: only the indices matter
+            ASSERT_EQ(other.xDistance[i], reference.xDistance[i]) << i;
+            ASSERT_EQ(other.yDistance[i], reference.yDistance[i]) << i;
+            ASSERT_EQ(other.r3[i], reference.r3[i]) << i;
+            ASSERT_EQ(other.inverseRadius[i], reference.inverseRadius[i]) << i;
+            ASSERT_EQ(other.nearNear[i], reference.nearNear[i]) << i;
+            ASSERT_EQ(other.farNear[i], reference.farNear[i]) << i;
+            ASSERT_EQ(other.nearFar[i], reference.nearFar[i]) << i;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {   // every index inside the slab cells and the band volumes
+        ASSERT_LT(static_cast<std::size_t>(reference.slabCell[i]), g.columnCells() * g.slabs) << i;
+        ASSERT_GE(reference.slabCell[i], 0) << i;
+        for (int k = 0; k < 4; ++k) ASSERT_LT(reference.centreBand[i] + reference.column[k][i], 4 * (g.columnCells() + 3)) << i;
+    }
+}
+
 // WallSampler's volumes for one sphere against sphereBoxVolume of every cell and band box.
 constexpr double dp = 1.14e-3, r = 0.5 * dp;
 const BedSize bed{0.05, 0.10, 0.01};
@@ -247,6 +300,39 @@ TEST(WallSamplerKernel, denseFrameWithPlanesCloserThanADiameter) {
             EXPECT_NEAR(sampler.wallSolidsFraction(Wall::rear, ix, iy) * area * g.dz, rear, 1e-12 * vp) << ix << " " << iy;
         }
     }
+}
+
+// Whole frames on each instruction-set variant give the same bits in every cell and band.
+TEST(WallSamplerKernel, everyVariantBinsAFrameToTheSameBits) {
+    const SlabGrid g = SlabGrid::fromBed(bed, CalibrationOptions{}.nominalCellSize, 6);
+    std::mt19937_64 rng(41);
+    std::uniform_real_distribution<double> ux(0.0, bed.width), uy(0.0, bed.height), uz(-0.5 * r, bed.thickness + 0.5 * r);
+    const int n = 3000;
+    std::vector<double> x(3 * n), v(3 * n, 0.0), dia(n, dp);
+    for (int i = 0; i < n; ++i) {
+        x[3 * i] = ux(rng);
+        x[3 * i + 1] = uy(rng);
+        x[3 * i + 2] = uz(rng);
+    }
+    const ParticleFrameView view{x.data(), v.data(), dia.data(), static_cast<std::size_t>(n)};
+    const bq::BatchIsa initial = bq::selectedBatchIsa();
+    ASSERT_TRUE(bq::selectBatchIsa(bq::BatchIsa::baseline));
+    WallSampler reference(g, CalibrationOptions{});
+    reference.sampleFrame(view);
+    for (bq::BatchIsa isa : {bq::BatchIsa::avx2, bq::BatchIsa::avx512}) {
+        if (!bq::selectBatchIsa(isa)) continue;
+        WallSampler other(g, CalibrationOptions{});
+        other.sampleFrame(view);
+        for (int iy = 0; iy < g.ny; ++iy) {
+            for (int ix = 0; ix < g.nx; ++ix) {
+                ASSERT_EQ(other.columnSolidsFraction(ix, iy), reference.columnSolidsFraction(ix, iy)) << ix << " " << iy;
+                ASSERT_EQ(other.wallSolidsFraction(Wall::front, ix, iy), reference.wallSolidsFraction(Wall::front, ix, iy));
+                ASSERT_EQ(other.wallSolidsFraction(Wall::rear, ix, iy), reference.wallSolidsFraction(Wall::rear, ix, iy));
+                for (int s = 0; s < g.slabs; ++s) ASSERT_EQ(other.slabParticleCount(ix, iy, s), reference.slabParticleCount(ix, iy, s));
+            }
+        }
+    }
+    bq::selectBatchIsa(initial);
 }
 
 TEST(WallSamplerKernel, overlappingWallRegionsAreRejected) {
