@@ -18,9 +18,9 @@ namespace {
 // Cell of a coordinate, clamped to [0, n - 1]. Truncation instead of std::floor (a libm call on
 // baseline x86-64) gives the same cell after the clamp: it differs only for negative quotients,
 // which clamp to 0 either way. Quotients are bounded first so the cast is always defined.
-// std::max/min rather than std::clamp: they compile to maxsd/minsd, clamp to two branches.
+// (The common path's cells are WallSamplerBlock's, the same arithmetic vectorised.)
 int cellIndex(double coordinate, double inverseSize, int n) {
-    const double q = std::min(std::max(coordinate * inverseSize, 0.0), static_cast<double>(n - 1));
+    const double q = std::clamp(coordinate * inverseSize, 0.0, static_cast<double>(n - 1));
     return static_cast<int>(q);
 }
 
@@ -69,13 +69,15 @@ double WallSampler::columnSolidsFraction(int ix, int iy) const {
 // [D, Z - D], rear [Z - D, Z] (the column is their sum). When the sphere straddles at most one
 // face per axis (d_p < cell size) and stays inside the bed in x-y, its <= 4 cell pieces come
 // from the ball's quarters (BallQuarters.hpp): two caps, plus a wedge when both faces are cut.
+// The cells, distances, caps, band and straddled planes come from the block's set-up
+// (WallSamplerBlock, vectorised across rows); this does the additions and queues the jobs.
 // The whole ball's quarters go to the band of the centre; for each plane 0, D, Z - D, Z that
 // the sphere straddles, the quarters beyond the plane (a cap, a wedge per cut face, a corner
 // when both are cut) move from the centre's side to the other (the band past 0 or Z is the
 // discard band): three caps and, per straddled plane, eight additions. The caps are added at
 // once; wedges and corners are queued without branches and evaluated a block at a time,
-// vectorised across spheres (flushJobs). Otherwise (spheres at the side walls, bottom or top):
-// one box per cell and band.
+// vectorised across spheres (flushJobs). Otherwise (spheres at the side walls, bottom or top;
+// sampleFrame's branch): addVolumeByBoxes, one box per cell and band.
 void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, double zc, double radius) {
     // room for this sphere's jobs: a whole wedge, and per plane two wedges and a corner
     if (wedgeJobs_[0].n + 9 > wedgeBlock || cornerJobs_[0].n + 4 > cornerBlock) flushJobs();
@@ -115,7 +117,8 @@ void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, dou
 
 // The quarters beyond plane k (0, D, Z - D, Z) of a sphere that straddles it, moved from the
 // band on the centre's side to the other; `active` false: every piece goes to the discard band
-// and no job is counted. Branch-free.
+// and no job is counted (the callers pass true: a branch on the straddle measured faster than
+// these stores for every sphere). Branch-free inside.
 void WallSampler::addBeyond(int plane, bool active, double zCentre, double inverseRadius, double r3, double xDistance,
                             double yDistance, bool cutX, bool cutY, const std::uint32_t* columns) {
     const double thickness = grid_.bed.thickness;
