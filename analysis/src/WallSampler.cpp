@@ -79,8 +79,7 @@ double WallSampler::columnSolidsFraction(int ix, int iy) const {
 // vectorised across spheres (flushJobs). Otherwise (spheres at the side walls, bottom or top;
 // sampleFrame's branch): addVolumeByBoxes, one box per cell and band.
 void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, double zc, double radius) {
-    // room for this sphere's jobs: a whole wedge, and per plane two wedges and a corner
-    if (wedgeJobs_[0].n + 9 > wedgeBlock || cornerJobs_[0].n + 4 > cornerBlock) flushJobs();
+    if (wedgeJobs_[0].n + 1 > wedgeBlock) flushJobs();   // addBeyond checks for its own jobs
     const std::int32_t flags = setup.flags[j];
     const std::uint32_t columns[4] = {setup.column[0][j], setup.column[1][j], setup.column[2][j], setup.column[3][j]};
     const std::uint32_t centreBand = setup.centreBand[j];
@@ -95,45 +94,55 @@ void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, dou
     w.scale[w.n] = r3;
     for (int k = 0; k < 4; ++k) w.target[w.n][k] = centreBand + columns[k];
     w.n += static_cast<std::size_t>((flags & detail::flagBothCut) != 0);
-    // A branch, taken by the quarter of the spheres that straddle a plane: it mispredicts about
-    // as often, and saves the others addBeyond's two dozen stores.
+    // A sphere that straddles one plane is queued by sampleFrame for queueBeyond (no branch);
+    // more than one (planes closer than a diameter, or a sphere through a wall) is rare.
     const int straddled = (flags >> detail::straddledShift) & 7;
-    if (straddled == 0) return;
-    const bool cutX = (flags & detail::flagCutX) != 0, cutY = (flags & detail::flagCutY) != 0;
-    const double inverseRadius = setup.inverseRadius[j];
-    if (straddled > 1) {   // planes closer than a diameter (thin wall regions) or a sphere through a wall
+    if (straddled > 1) {
+        const bool cutX = (flags & detail::flagCutX) != 0, cutY = (flags & detail::flagCutY) != 0;
         const double thickness = grid_.bed.thickness;
         const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
         for (int k = 0; k < 4; ++k) {
             if (zc - radius < planes[k] && zc + radius > planes[k]) {
-                addBeyond(k, true, zc, inverseRadius, r3, setup.xDistance[j], setup.yDistance[j], cutX, cutY, columns);
+                addBeyond(k, zc, setup.inverseRadius[j], r3, setup.xDistance[j], setup.yDistance[j], cutX, cutY,
+                          columns);
             }
         }
-        return;
     }
-    addBeyond((flags >> detail::planeShift) & 3, true, zc, inverseRadius, r3, setup.xDistance[j], setup.yDistance[j],
-              cutX, cutY, columns);
+}
+
+// The set-up's one straddled plane of row j.
+void WallSampler::addBeyondOfSetup(const detail::SphereSetup& setup, std::size_t j) {
+    if (wedgeJobs_[0].n + 2 > wedgeBlock || cornerJobs_[0].n + 1 > cornerBlock) flushJobs();
+    const std::int32_t flags = setup.flags[j];
+    const std::uint32_t columns[4] = {setup.column[0][j], setup.column[1][j], setup.column[2][j], setup.column[3][j]};
+    queueBeyond(setup.beyondTarget[j], setup.beyondSource[j], setup.beyondDistance[j], setup.beyondCap[j],
+                setup.xDistance[j], setup.yDistance[j], setup.r3[j], (flags & detail::flagCutX) != 0,
+                (flags & detail::flagCutY) != 0, columns);
 }
 
 // The quarters beyond plane k (0, D, Z - D, Z) of a sphere that straddles it, moved from the
-// band on the centre's side to the other; `active` false: every piece goes to the discard band
-// and no job is counted (the callers pass true: a branch on the straddle measured faster than
-// these stores for every sphere). Branch-free inside.
-void WallSampler::addBeyond(int plane, bool active, double zCentre, double inverseRadius, double r3, double xDistance,
+// band on the centre's side to the other (WallSamplerBlock computes the same for one plane).
+void WallSampler::addBeyond(int plane, double zCentre, double inverseRadius, double r3, double xDistance,
                             double yDistance, bool cutX, bool cutY, const std::uint32_t* columns) {
+    if (wedgeJobs_[0].n + 2 > wedgeBlock || cornerJobs_[0].n + 1 > cornerBlock) flushJobs();
     const double thickness = grid_.bed.thickness;
     const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
     const double p = planes[plane];
     const bool centreBelow = p >= zCentre;   // as the band of the centre: a plane through it counts above
     const int to = ((centreBelow ? plane : plane - 1) + 4) & 3;
     const int from = ((centreBelow ? plane - 1 : plane) + 4) & 3;
-    const auto target = static_cast<std::uint32_t>((active ? to : discardBand) * bandStride_);
-    const auto source = static_cast<std::uint32_t>((active ? from : discardBand) * bandStride_);
     const double distance = std::min(1.0, std::abs(p - zCentre) * inverseRadius);
+    queueBeyond(static_cast<std::uint32_t>(to * bandStride_), static_cast<std::uint32_t>(from * bandStride_), distance,
+                ball_quarters::cap(distance) * r3, xDistance, yDistance, r3, cutX, cutY, columns);
+}
+
+// Adds the cap beyond a plane to band offset `target` and subtracts it from `source`, and queues
+// the wedges and the corner that go with it (branch-free: slots written, counts moved by 0 or 1).
+void WallSampler::queueBeyond(std::uint32_t target, std::uint32_t source, double distance, double cap, double xDistance,
+                              double yDistance, double r3, bool cutX, bool cutY, const std::uint32_t* columns) {
     double* volume = bandVolume_.data();
-    const double kc = ball_quarters::cap(distance) * r3;
-    volume[target + columns[0]] += kc;
-    volume[source + columns[0]] -= kc;
+    volume[target + columns[0]] += cap;
+    volume[source + columns[0]] -= cap;
     WedgeJobs& w = wedgeJobs_[0];
     // the x face's wedge: + on the target's far-near and the source's near-near, - on the others
     w.a[w.n] = xDistance;
@@ -143,7 +152,7 @@ void WallSampler::addBeyond(int plane, bool active, double zCentre, double inver
     w.target[w.n][1] = target + columns[0];
     w.target[w.n][2] = source + columns[1];
     w.target[w.n][3] = source + columns[0];
-    w.n += static_cast<std::size_t>(active & cutX);
+    w.n += static_cast<std::size_t>(cutX);
     w.a[w.n] = yDistance;
     w.b[w.n] = distance;
     w.scale[w.n] = r3;
@@ -151,7 +160,7 @@ void WallSampler::addBeyond(int plane, bool active, double zCentre, double inver
     w.target[w.n][1] = target + columns[0];
     w.target[w.n][2] = source + columns[2];
     w.target[w.n][3] = source + columns[0];
-    w.n += static_cast<std::size_t>(active & cutY);
+    w.n += static_cast<std::size_t>(cutY);
     CornerJobs& q = cornerJobs_[0];
     q.a[q.n] = xDistance;
     q.b[q.n] = yDistance;
@@ -161,7 +170,7 @@ void WallSampler::addBeyond(int plane, bool active, double zCentre, double inver
         q.target[q.n][k] = target + columns[k];
         q.target[q.n][4 + k] = source + columns[k];
     }
-    q.n += static_cast<std::size_t>(active & cutX & cutY);
+    q.n += static_cast<std::size_t>(cutX & cutY);
 }
 
 void WallSampler::flushJobs() {
@@ -293,6 +302,8 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
     thread_local detail::SphereSetup setup;
     for (std::size_t first = 0; first < frame.count; first += detail::setupBlock) {
         const std::size_t n = std::min(detail::setupBlock, frame.count - first);
+        std::uint32_t straddlers[detail::setupBlock];
+        std::size_t straddlerCount = 0;
         detail::setupSpheres(blockGrid, frame.position + 3 * first, frame.diameter + first, n, setup);
         for (std::size_t j = 0; j < n; ++j) {
             const std::size_t i = first + j;
@@ -314,8 +325,12 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
                 addVolumeByBoxes(x, 0.5 * dp);
             } else {
                 addVolume(setup, j, x[2], 0.5 * dp);
+                // the quarter of the spheres that straddle one plane, listed without a branch
+                straddlers[straddlerCount] = static_cast<std::uint32_t>(j);
+                straddlerCount += static_cast<std::size_t>(((flags >> detail::straddledShift) & 7) == 1);
             }
         }
+        for (std::size_t k = 0; k < straddlerCount; ++k) addBeyondOfSetup(setup, straddlers[k]);
     }
     flushJobs();
     collectSamples();

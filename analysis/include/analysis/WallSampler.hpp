@@ -74,8 +74,11 @@ public:
 private:
     void addVolume(const detail::SphereSetup& setup, std::size_t row, double zCentre, double radius);
     void addVolumeByBoxes(const double* centre, double radius);
-    void addBeyond(int plane, bool active, double zCentre, double inverseRadius, double r3, double xDistance,
-                   double yDistance, bool cutX, bool cutY, const std::uint32_t* columns);
+    void addBeyond(int plane, double zCentre, double inverseRadius, double r3, double xDistance, double yDistance,
+                   bool cutX, bool cutY, const std::uint32_t* columns);
+    void addBeyondOfSetup(const detail::SphereSetup& setup, std::size_t row);
+    void queueBeyond(std::uint32_t target, std::uint32_t source, double distance, double cap, double xDistance,
+                     double yDistance, double r3, bool cutX, bool cutY, const std::uint32_t* columns);
     void flushJobs();
     double columnVolume(std::size_t column) const;   // [m^3], the three bands' sum
     void collectSamples();

@@ -179,12 +179,20 @@ TEST(WallSamplerBlock, everyVariantEqualsTheBaseline) {
             ASSERT_EQ(other.nearNear[i], reference.nearNear[i]) << i;
             ASSERT_EQ(other.farNear[i], reference.farNear[i]) << i;
             ASSERT_EQ(other.nearFar[i], reference.nearFar[i]) << i;
+            ASSERT_EQ(other.beyondDistance[i], reference.beyondDistance[i]) << i;
+            ASSERT_EQ(other.beyondCap[i], reference.beyondCap[i]) << i;
+            ASSERT_EQ(other.beyondTarget[i], reference.beyondTarget[i]) << i;
+            ASSERT_EQ(other.beyondSource[i], reference.beyondSource[i]) << i;
         }
     }
     for (std::size_t i = 0; i < n; ++i) {   // every index inside the slab cells and the band volumes
         ASSERT_LT(static_cast<std::size_t>(reference.slabCell[i]), g.columnCells() * g.slabs) << i;
         ASSERT_GE(reference.slabCell[i], 0) << i;
-        for (int k = 0; k < 4; ++k) ASSERT_LT(reference.centreBand[i] + reference.column[k][i], 4 * (g.columnCells() + 3)) << i;
+        for (int k = 0; k < 4; ++k) {
+            ASSERT_LT(reference.centreBand[i] + reference.column[k][i], 4 * (g.columnCells() + 3)) << i;
+            ASSERT_LT(reference.beyondTarget[i] + reference.column[k][i], 4 * (g.columnCells() + 3)) << i;
+            ASSERT_LT(reference.beyondSource[i] + reference.column[k][i], 4 * (g.columnCells() + 3)) << i;
+        }
     }
 }
 
