@@ -1,0 +1,203 @@
+#include "analysis/BallQuartersBatch.hpp"
+
+#include "analysis/BallQuarters.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <string>
+#include <cmath>
+
+// Compiled with -fno-math-errno (sqrt becomes an instruction, vectorisable) and
+// -ffp-contract=off (no fused multiply-add in the AVX-512 variant: the same roundings in every
+// variant); see analysis/CMakeLists.txt. Each lane function is BallQuarters.cpp's closed form
+// with its branches turned into selects of values that are computed for every lane and kept
+// finite (no NaN from a sqrt of a negative or a 0/0 in a lane whose result is dropped).
+
+namespace ligfoam::analysis::ball_quarters {
+
+namespace {
+
+#define LIGFOAM_LANE inline __attribute__((always_inline))
+
+LIGFOAM_LANE double atanLane(double y, double x) {
+    constexpr double aT[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
+                               -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
+                               6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
+                               -3.65315727442169155270e-02, 1.62858201153657823623e-02};
+    constexpr double tanEighthPi = 0.41421356237309504880;
+    const double fSwap = (y > x) ? 1.0 : 0.0;
+    const double lo = x < y ? x : y, hi = x < y ? y : x;
+    const double fMid = (lo > tanEighthPi * hi) ? 1.0 : 0.0;
+    const double num = lo - fMid * hi;
+    const double den = hi + fMid * lo;
+    // den = 0 only when x = y = 0: then num = 0, t = 0 and the result 0, as the scalar's early return
+    const double t = num / (den > 0.0 ? den : 1.0);
+    const double z = t * t, w = z * z;
+    const double s1 = z * (aT[0] + w * (aT[2] + w * (aT[4] + w * (aT[6] + w * (aT[8] + w * aT[10])))));
+    const double s2 = w * (aT[1] + w * (aT[3] + w * (aT[5] + w * (aT[7] + w * aT[9]))));
+    const double angle = fMid * (0.25 * pi) + (t - t * (s1 + s2));
+    return fSwap * (0.5 * pi) + (1.0 - 2.0 * fSwap) * angle;
+}
+
+LIGFOAM_LANE double cubicLane(double z) { return z - z * z * z / 3.0; }
+
+LIGFOAM_LANE double positive(double v) { return v > 0.0 ? v : 0.0; }
+
+struct Terms {
+    double G, H;
+};
+
+LIGFOAM_LANE Terms discCutLane(double a, double z) {
+    const double k2 = 1.0 - a * a;
+    const double s = std::sqrt(positive(k2 - z * z));
+    const double asinZOverK = atanLane(z, s);
+    const double g = atanLane(a, s);
+    return Terms{cubicLane(z) * g - (a / 3.0) * ((0.5 * k2 - 2.0) * asinZOverK - 0.5 * z * s)
+                     - (2.0 / 3.0) * atanLane(a * z, s),
+                 0.5 * (z * s + k2 * asinZOverK)};
+}
+
+LIGFOAM_LANE double cornerPrimitiveLane(double a, double b, double z) {
+    const Terms ta = discCutLane(a, z);
+    const Terms tb = discCutLane(b, z);
+    return 0.25 * pi * cubicLane(z) - 0.5 * (ta.G + tb.G) - 0.5 * (a * ta.H + b * tb.H) + a * b * z;
+}
+
+LIGFOAM_LANE double wedgeLane(double a, double b) {
+    // wedgePrimitiveTop(a) - wedgePrimitive(a, b) of BallQuarters.cpp
+    const double k2 = 1.0 - a * a;
+    const double k = std::sqrt(positive(k2));
+    const double halfPi = 0.5 * pi;
+    const double gTop = cubicLane(k) * halfPi - (a / 3.0) * (0.5 * k2 - 2.0) * halfPi - (2.0 / 3.0) * halfPi;
+    const double G = a > 0.0 ? gTop : 0.0;
+    const double H = 0.5 * k2 * halfPi;
+    const double top = 0.25 * pi * cubicLane(k) - 0.5 * G - 0.5 * a * H;
+    const Terms tb = discCutLane(a, b);
+    const double primitive = 0.25 * pi * cubicLane(b) - 0.5 * tb.G - 0.5 * a * tb.H;
+    const double v = positive(2.0 * (top - primitive));
+    return a * a + b * b >= 1.0 ? 0.0 : v;
+}
+
+LIGFOAM_LANE double cornerLane(double a, double b, double c) {
+    const double r2 = a * a + b * b;
+    const double zm = std::sqrt(positive(1.0 - r2));
+    const double v = positive(cornerPrimitiveLane(a, b, zm) - cornerPrimitiveLane(a, b, c));
+    return r2 + c * c >= 1.0 ? 0.0 : v;
+}
+
+#define LIGFOAM_WEDGE_LOOP                                                        \
+    for (std::size_t i = 0; i < n; ++i) out[i] = scale[i] * wedgeLane(a[i], b[i]);
+#define LIGFOAM_CORNER_LOOP                                                       \
+    for (std::size_t i = 0; i < n; ++i) out[i] = scale[i] * cornerLane(a[i], b[i], c[i]);
+
+void wedgeBaseline(const double* __restrict a, const double* __restrict b, const double* __restrict scale,
+                   double* __restrict out, std::size_t n) {
+    LIGFOAM_WEDGE_LOOP
+}
+void cornerBaseline(const double* __restrict a, const double* __restrict b, const double* __restrict c,
+                    const double* __restrict scale, double* __restrict out, std::size_t n) {
+    LIGFOAM_CORNER_LOOP
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define LIGFOAM_BATCH_X86 1
+__attribute__((target("avx2"))) void wedgeAvx2(const double* __restrict a, const double* __restrict b,
+                                               const double* __restrict scale, double* __restrict out, std::size_t n) {
+    LIGFOAM_WEDGE_LOOP
+}
+__attribute__((target("avx2"))) void cornerAvx2(const double* __restrict a, const double* __restrict b,
+                                                const double* __restrict c, const double* __restrict scale,
+                                                double* __restrict out, std::size_t n) {
+    LIGFOAM_CORNER_LOOP
+}
+__attribute__((target("avx512f"))) void wedgeAvx512(const double* __restrict a, const double* __restrict b,
+                                                    const double* __restrict scale, double* __restrict out,
+                                                    std::size_t n) {
+    LIGFOAM_WEDGE_LOOP
+}
+__attribute__((target("avx512f"))) void cornerAvx512(const double* __restrict a, const double* __restrict b,
+                                                     const double* __restrict c, const double* __restrict scale,
+                                                     double* __restrict out, std::size_t n) {
+    LIGFOAM_CORNER_LOOP
+}
+#endif
+
+BatchIsa detect() {
+#ifdef LIGFOAM_BATCH_X86
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) return BatchIsa::avx512;
+    if (__builtin_cpu_supports("avx2")) return BatchIsa::avx2;
+#endif
+    return BatchIsa::baseline;
+}
+
+BatchIsa detectedIsa() {
+    static const BatchIsa isa = detect();
+    return isa;
+}
+
+// The CPU's widest, or a narrower one named by LIGFOAM_BATCH_ISA (baseline, avx2; for timing
+// the variants, e.g. bench/calibration_throughput.cpp).
+BatchIsa initialIsa() {
+    const BatchIsa widest = detectedIsa();
+    const char* name = std::getenv("LIGFOAM_BATCH_ISA");
+    if (name == nullptr) return widest;
+    const std::string n(name);
+    if (n == "baseline") return BatchIsa::baseline;
+    if (n == "avx2" && widest != BatchIsa::baseline) return BatchIsa::avx2;
+    return widest;
+}
+
+std::atomic<int>& chosenIsa() {
+    static std::atomic<int> isa{static_cast<int>(initialIsa())};
+    return isa;
+}
+
+}  // namespace
+
+BatchIsa selectedBatchIsa() { return static_cast<BatchIsa>(chosenIsa().load(std::memory_order_relaxed)); }
+
+bool batchIsaAvailable(BatchIsa isa) {
+    switch (isa) {
+        case BatchIsa::baseline: return true;
+        case BatchIsa::avx2: return detectedIsa() != BatchIsa::baseline;
+        case BatchIsa::avx512: return detectedIsa() == BatchIsa::avx512;
+    }
+    return false;
+}
+
+bool selectBatchIsa(BatchIsa isa) {
+    if (!batchIsaAvailable(isa)) return false;
+    chosenIsa().store(static_cast<int>(isa), std::memory_order_relaxed);
+    return true;
+}
+
+void wedgeBatch(BatchIsa isa, const double* a, const double* b, const double* scale, double* out, std::size_t n) {
+#ifdef LIGFOAM_BATCH_X86
+    if (isa == BatchIsa::avx512) return wedgeAvx512(a, b, scale, out, n);
+    if (isa == BatchIsa::avx2) return wedgeAvx2(a, b, scale, out, n);
+#endif
+    (void)isa;
+    wedgeBaseline(a, b, scale, out, n);
+}
+
+void cornerBatch(BatchIsa isa, const double* a, const double* b, const double* c, const double* scale, double* out,
+                 std::size_t n) {
+#ifdef LIGFOAM_BATCH_X86
+    if (isa == BatchIsa::avx512) return cornerAvx512(a, b, c, scale, out, n);
+    if (isa == BatchIsa::avx2) return cornerAvx2(a, b, c, scale, out, n);
+#endif
+    (void)isa;
+    cornerBaseline(a, b, c, scale, out, n);
+}
+
+void wedgeBatch(const double* a, const double* b, const double* scale, double* out, std::size_t n) {
+    wedgeBatch(selectedBatchIsa(), a, b, scale, out, n);
+}
+
+void cornerBatch(const double* a, const double* b, const double* c, const double* scale, double* out, std::size_t n) {
+    cornerBatch(selectedBatchIsa(), a, b, c, scale, out, n);
+}
+
+}  // namespace ligfoam::analysis::ball_quarters
