@@ -7,12 +7,21 @@
     bed restart) for N CFD steps of 1e-4 s, i.e. 25 N DEM steps of 4e-6 s; the solver's own
     `timing per CFD step [ms]` line gives total, cfd (gas), dem, exchange and output;
 (b) LIGGGHTS alone (bench/dem ligfoam-bench-dem, the same DemParameters of case 1 and the same
-    restart) for the same 25 N DEM steps, on one rank as the coupled solver.
+    restart) for the same 25 N DEM steps, on one rank as the coupled solver: half of them right
+    before the coupled run and half right after (each from the restart), so that a change of the
+    machine's load during the run shows as a difference of the two halves (printed) instead of
+    silently biasing the ratio.
 
 Prints both side by side per CFD step and the ratio coupled / LIGGGHTS alone (issue 4's target:
 <= 1.05). Both runs exclude their start-up (reading the restart, LIGGGHTS setup). The default
 N = 200 is one snapshot and one field write at 50 Hz (as a production run); about 3 min on this
 machine. Scratch cases go to a temporary directory (removed unless --keep).
+
+LIGGGHTS alone advances the packed bed at rest; in the coupled run the bed starts to fluidize, and
+a loosening bed has fewer contacts: its DEM step gets cheaper (the script prints the coupled DEM
+step cost of the first and last quarter of the run from LIGGGHTS' own loop times). The ratio to
+LIGGGHTS alone therefore flatters the coupling; the second ratio printed, total / the coupled
+run's own DEM time, is the coupling's overhead on the DEM it actually drives.
 """
 import argparse
 import os
@@ -61,6 +70,15 @@ def solver_iterations(log):
     return its
 
 
+def dem_step_trend(case):
+    """Mean ms per DEM step of the first and the last quarter of the coupled run's LIGGGHTS chunks."""
+    chunks = [float(m.group(1)) / int(m.group(2)) for m in
+              re.finditer(r"Loop time of (\S+) on \d+ procs for (\d+) steps", open(os.path.join(case, "log.liggghts")).read())
+              if int(m.group(2)) > 0]
+    q = max(len(chunks) // 4, 1)
+    return 1e3 * sum(chunks[:q]) / q, 1e3 * sum(chunks[-q:]) / q
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=200, help="CFD steps of 1e-4 s (default 200)")
@@ -83,6 +101,15 @@ def main():
 
     work = tempfile.mkdtemp(prefix="ligfoam-coupled-vs-dem-")
     try:
+        def dem_alone(steps, tag):
+            out = run(["mpirun", "-np", "1", dem_bench, "--restart", os.path.abspath(a.restart),
+                       "--work", os.path.join(work, "dem-" + tag), "--steps", str(steps), "--snapshots", "1"],
+                      work, os.path.join(work, f"log.dem-{tag}")).strip().splitlines()[-1]
+            return dict(zip(out.split()[0::2], out.split()[1::2]))
+
+        # (b, first half) LIGGGHTS alone, same restart, one rank
+        first_half = dem_alone(dem_steps // 2, "before")
+
         # (a) the coupled run: the case exactly as `ligfoam run case1` makes it (binary fields)
         case = os.path.join(work, "case1")
         run([sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", case,
@@ -101,14 +128,14 @@ def main():
         if steps != a.steps:
             sys.exit(f"coupled_vs_dem: the solver ran {steps} CFD steps, expected {a.steps}")
         its = solver_iterations(log)
+        dem_first, dem_last = dem_step_trend(case)
 
-        # (b) LIGGGHTS alone, same restart, same DEM steps, one rank
-        line = run(["mpirun", "-np", "1", dem_bench, "--restart", os.path.abspath(a.restart),
-                    "--work", os.path.join(work, "dem"), "--steps", str(dem_steps), "--snapshots", "1"],
-                   work, os.path.join(work, "log.dem")).strip().splitlines()[-1]
-        f = dict(zip(line.split()[0::2], line.split()[1::2]))
-        dem_alone = float(f["step_ms"]) * dem_per_cfd
-        snapshot_alone = float(f["snapshot_ms"])
+        # (b, second half)
+        f = dem_alone(dem_steps - dem_steps // 2, "after")
+        step_before, step_after = float(first_half["step_ms"]), float(f["step_ms"])
+        dem_step = 0.5 * (step_before + step_after)
+        dem_alone = dem_step * dem_per_cfd
+        snapshot_alone = 0.5 * (float(first_half["snapshot_ms"]) + float(f["snapshot_ms"]))
 
         print(f"full bed, case 1: {f['particles']} particles, {a.steps} CFD steps of {CFD_DT:g} s = "
               f"{dem_steps} DEM steps of {dem_dt:g} s (coupled wall {coupled_wall:.0f} s incl. start-up)")
@@ -120,8 +147,14 @@ def main():
         print(f"{'  output':<22}{output:>10.2f}{'-':>16}")
         print(f"gas linear solver iterations per CFD step: U {its['U'] / steps:.1f} (3 components), "
               f"p_rgh {its['p_rgh'] / steps:.1f}; one HDF5 snapshot alone {snapshot_alone:.1f} ms")
+        print(f"DEM step: LIGGGHTS alone (packed bed at rest) {dem_step:.2f} ms ({step_before:.2f} before the coupled "
+              f"run, {step_after:.2f} after: {100 * abs(step_after - step_before) / dem_step:.0f} % apart = the load "
+              f"changed by about that); coupled (bed fluidizing) {dem_first:.2f} ms in the first quarter of the run, "
+              f"{dem_last:.2f} ms in the last")
         print(f"ratio coupled / LIGGGHTS alone: {total / dem_alone:.3f}  (dem part {dem / dem_alone:.3f}, "
               f"coupling overhead (cfd + exchange + output) {(cfd + exchange + output) / dem_alone:.3f}; target <= 1.05)")
+        print(f"ratio coupled / its own DEM time: {total / dem:.3f}  (overhead {cfd + exchange + output:.2f} ms per "
+              f"CFD step on {dem:.2f} ms of DEM)")
     finally:
         if a.keep:
             print(f"scratch kept in {work}")

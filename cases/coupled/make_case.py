@@ -208,7 +208,10 @@ snGradSchemes   { default corrected; }
     foam_file(f"{out}/system/fvSolution", pr, "dictionary", "fvSolution", """
 solvers
 {
-    p_rgh      { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }
+    // GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
+    // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost)
+    p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
+                 tolerance 1e-10; relTol 0; }
     p_rghFinal { $p_rgh; }
     U          { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0; }
     UFinal     { $U; }

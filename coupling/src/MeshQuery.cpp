@@ -64,7 +64,13 @@ void GridMeshQuery::sphereOverlaps(const Point3& c, double r, std::vector<CellOv
                 const std::int64_t cell = localCell_.empty() ? linear : localCell_[linear];
                 if (cell < 0) continue;
                 const double v = volumes[i + boxes[0] * (j + boxes[1] * k)];
-                if (v > 0.0) out.push_back({cell, v});
+                if (v > 0.0) {
+                    // member by member: a braced temporary is copied with one 16-byte load of
+                    // two 8-byte stores (a store-forwarding stall on x86)
+                    CellOverlap& o = out.emplace_back();
+                    o.cell = cell;
+                    o.volume = v;
+                }
             }
         }
     }
