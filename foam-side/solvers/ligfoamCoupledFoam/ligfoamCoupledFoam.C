@@ -129,11 +129,11 @@ int main(int argc, char *argv[])
             }
         }
 
-        #include "advanceParticles.H"
-
-        // Before anything of this step is written: a bad step never
-        // replaces the last checkpoint.
+        // Before LIGGGHTS sees the new gas fields, and before anything of
+        // this step is written: a bad step never replaces the last checkpoint.
         #include "checkGasFields.H"
+
+        #include "advanceParticles.H"
 
         runTime.write();
         if (runTime.writeTime())

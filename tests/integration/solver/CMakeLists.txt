@@ -32,7 +32,7 @@ endforeach()
 
 # Crash safety (issue 10): kill -9 at a random moment and -resume, on 1 and 2 ranks, against an
 # uninterrupted run (bitwise); and the resume errors.
-foreach(check kill1 kill2 noCheckpoint wrongRanks)
+foreach(check kill1 kill2 noCheckpoint wrongRanks nanGas)
   add_test(NAME solver.resume.${check}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_resume.py ${check}
             --solver $<TARGET_FILE:ligfoamCoupledFoam>

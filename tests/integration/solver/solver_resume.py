@@ -20,12 +20,17 @@ Checks:
                 as the resumed one must (foam-side/.../coupledCheckpoint.H).
   noCheckpoint  -resume in a case that never wrote a checkpoint: a clear error, nothing written.
   wrongRanks    a checkpoint of 1 rank resumed on 2: a clear error naming both counts.
+  nanGas        a NaN planted in the checkpoint's gas velocity (binary U): the resumed run stops
+                in its first step (OpenFOAM's floating-point trap, or without it its linear
+                solver) before LIGGGHTS sees the gas and before anything is written; the
+                checkpoint manifest stays as it was.
 """
 import argparse
 import os
 import random
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -55,9 +60,10 @@ def command(a, np_, *extra):
     return [a.mpiexec, "--allow-run-as-root", "-np", str(np_), a.solver, "-parallel", *extra]
 
 
-def run(cmd, case, log):
+def run(cmd, case, log, env=None):
     with open(os.path.join(case, log), "w") as f:
-        return subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT).returncode
+        return subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT,
+                              env=dict(os.environ, **(env or {}))).returncode
 
 
 def frames(case):
@@ -129,8 +135,8 @@ def check_kill(a, np_):
     return ok
 
 
-def expect_error(a, np_, case, phrases, what):
-    rc = run(command(a, np_, "-resume"), case, "log.resume")
+def expect_error(a, np_, case, phrases, what, env=None):
+    rc = run(command(a, np_, "-resume"), case, "log.resume", env)
     text = " ".join(open(os.path.join(case, "log.resume")).read().split())
     missing = [p for p in phrases if p not in text]
     good = rc != 0 and not missing
@@ -158,9 +164,42 @@ def check_wrong_ranks(a):
     return ok
 
 
+def check_nan(a):
+    case = make(a, "nanGas", 1)
+    if run(command(a, 1), case, "log.run") != 0:
+        sys.exit("FAIL: test set-up: the run failed")
+    t = f"{END:g}"
+    manifest = os.path.join(case, "checkpoint", "latest.json")
+    before = open(manifest).read()
+    # continue past the checkpoint at END
+    control = os.path.join(case, "system", "controlDict")
+    text = open(control).read()
+    open(control, "w").write(text.replace(f"endTime         {END:.9g};", f"endTime         {END + 0.002:.9g};"))
+    u = os.path.join(case, t, "U")
+    data = bytearray(open(u, "rb").read())
+    marker = b"internalField   nonuniform List<vector> "
+    at = data.find(marker)
+    if at < 0:
+        sys.exit(f"FAIL: test set-up: {u} has no nonuniform internal field")
+    start = data.find(b"(", at) + 1
+    data[start + 8 * 7:start + 8 * 8] = struct.pack("<d", float("nan"))  # cell 2, y
+    open(u, "wb").write(bytes(data))
+    # OpenFOAM traps floating-point exceptions by default (FOAM_SIGFPE): the first operation on
+    # the NaN stops the run with a stack trace. Without trapping, OpenFOAM's linear solver stops
+    # on the NaN residual. Either way the step is named and nothing is written; the solver's own
+    # guard (checkGasFields.H) is the last line behind these.
+    ok = expect_error(a, 1, case, ["Time = 0.0101", "sigFpe"], "NaN in the gas, floating-point exceptions trapped")
+    ok &= expect_error(a, 1, case, ["Time = 0.0101", "'nan'"], "NaN in the gas, FOAM_SIGFPE=false",
+                       {"FOAM_SIGFPE": "false"})
+    later = [d for d in os.listdir(case) if d[0].isdigit() and float(d) > END]
+    good = open(manifest).read() == before and not later
+    print(f"{'PASS' if good else 'FAIL'} the checkpoint manifest is unchanged and no later time was written {later}")
+    return ok and good
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["kill1", "kill2", "noCheckpoint", "wrongRanks"])
+    ap.add_argument("check", choices=["kill1", "kill2", "noCheckpoint", "wrongRanks", "nanGas"])
     for opt in ("--solver", "--make-case", "--blockmesh", "--mpiexec", "--restart", "--work"):
         ap.add_argument(opt, required=True)
     ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
@@ -169,7 +208,8 @@ def main():
     if not os.path.exists(a.restart):
         sys.exit(f"FAIL: {a.restart} missing (the validation.coupled.pack fixture makes it)")
     ok = {"kill1": lambda: check_kill(a, 1), "kill2": lambda: check_kill(a, 2),
-          "noCheckpoint": lambda: check_no_checkpoint(a), "wrongRanks": lambda: check_wrong_ranks(a)}[a.check]()
+          "noCheckpoint": lambda: check_no_checkpoint(a), "wrongRanks": lambda: check_wrong_ranks(a),
+          "nanGas": lambda: check_nan(a)}[a.check]()
     sys.exit(0 if ok else 1)
 
 
