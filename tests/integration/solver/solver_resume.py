@@ -85,31 +85,53 @@ def field_files(case, np_):
     return {os.path.relpath(os.path.join(d, t, f), case): os.path.join(d, t, f) for d in dirs for f in FIELDS}
 
 
+def run_watched(cmd, case, log, kill_after=None):
+    """Run `cmd`; return (seconds from its first checkpoint to its end, whether it was killed).
+    With kill_after, SIGKILL its whole process group (mpirun included) that many seconds after
+    its first checkpoint, unless it has ended by then."""
+    manifest = os.path.join(case, "checkpoint", "latest.json")
+    with open(os.path.join(case, log), "w") as f:
+        proc = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
+        while not os.path.exists(manifest) and proc.poll() is None:
+            time.sleep(0.005)
+        first = time.time()
+        killed = False
+        if kill_after is not None:
+            while proc.poll() is None and time.time() - first < kill_after:
+                time.sleep(0.005)
+            if proc.poll() is None:
+                try:
+                    os.killpg(proc.pid, signal.SIGKILL)
+                    killed = True
+                except ProcessLookupError:  # ended in between
+                    pass
+        rc = proc.wait()
+    if not killed and rc != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} failed ({rc}); see {os.path.join(case, log)}")
+    return time.time() - first, killed
+
+
 def check_kill(a, np_):
     rng = random.Random(a.seed)
     ref = make(a, f"uninterrupted.np{np_}", np_)
-    start = time.time()
-    if run(command(a, np_), ref, "log.run") != 0:
-        sys.exit(f"FAIL: the uninterrupted run failed; see {ref}/log.run")
-    wall = time.time() - start
+    span, _ = run_watched(command(a, np_), ref, "log.run")
 
-    case = make(a, f"killed.np{np_}", np_)
+    # A random moment between the first checkpoint and the end (the last 10 % left out, so the
+    # kill lands before the run ends); a new attempt if the run still ended first.
+    for attempt in range(3):
+        case = make(a, f"killed.np{np_}", np_)
+        delay = rng.uniform(0.0, 0.9 * span)
+        _, killed = run_watched(command(a, np_), case, "log.run1", kill_after=delay)
+        if killed:
+            break
+        print(f"attempt {attempt + 1}: the run ended before the kill {delay:.3f} s after its first checkpoint")
+    else:
+        sys.exit("FAIL: test set-up: three runs ended before their kill")
     manifest = os.path.join(case, "checkpoint", "latest.json")
-    with open(os.path.join(case, "log.run1"), "w") as log:
-        proc = subprocess.Popen(command(a, np_), cwd=case, stdout=log, stderr=subprocess.STDOUT,
-                                start_new_session=True)
-        while not os.path.exists(manifest) and proc.poll() is None:
-            time.sleep(0.01)
-        delay = rng.uniform(0.0, 0.6 * wall)
-        time.sleep(delay)
-        finished = proc.poll() is not None
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-    if finished:
-        sys.exit(f"FAIL: test set-up: the run ended before the kill ({delay:.2f} s after its first checkpoint)")
+    wall = span
     at = open(manifest).read().split('"timeName": "')[1].split('"')[0]
     print(f"killed {delay:.3f} s after the first checkpoint (seed {a.seed}); last checkpoint t = {at} s "
-          f"(uninterrupted run: {wall:.1f} s wall)")
+          f"(uninterrupted run: {wall:.2f} s from its first checkpoint to its end)")
     if run(command(a, np_, "-resume"), case, "log.run2") != 0:
         print(open(os.path.join(case, "log.run2")).read()[-3000:])
         sys.exit("FAIL: the resumed run failed")
