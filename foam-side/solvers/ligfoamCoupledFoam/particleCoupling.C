@@ -309,9 +309,7 @@ void Foam::particleCoupling::writeSnapshot()
     const Clock::time_point start = Clock::now();
     lc::ParticleBatch batch;
     dem_->readLocalParticles(batch);
-    const double time =
-        particleTime();
-    snapshots_->writeFrame(time, dem_->step(), batch);
+    snapshots_->writeFrame(particleTime(), dem_->step(), batch);
     outputSeconds_ += secondsSince(start);
 }
 
