@@ -14,34 +14,27 @@ foreach(check unknownKey unknownDemKey range demRange enum dragModel missingRest
     ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" TIMEOUT 120)
 endforeach()
 
-# Under mpirun (issue 5): 1 vs 2 ranks with matched and mismatched decompositions, and a dynamic
-# 2-rank run. They use the column packed bed of the coupled validation (fixture coupledColumnBed).
-foreach(check equality dynamic)
-  add_test(NAME solver.parallel.${check}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_parallel.py ${check}
-            --solver $<TARGET_FILE:ligfoamCoupledFoam>
-            --make-case ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
-            --blockmesh ${OpenFOAM_BLOCKMESH} --mpiexec ${MPIEXEC_EXECUTABLE}
-            --restart ${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled/column/packedBed/packedBed.restart
-            --work ${LIGFOAM_TEST_OUTPUT_DIR}/solver-parallel/${check})
-  set_tests_properties(solver.parallel.${check} PROPERTIES LABELS integration PROCESSORS 2
-    FIXTURES_REQUIRED coupledColumnBed
-    ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    TIMEOUT 300)
-endforeach()
+# Coupled runs on the column packed bed of the coupled validation (fixture coupledColumnBed), one
+# test per check of solver_<group>.py, up to 2 ranks each.
+function(ligfoam_column_bed_tests group)
+  foreach(check IN LISTS ARGN)
+    add_test(NAME solver.${group}.${check}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_${group}.py ${check}
+              --solver $<TARGET_FILE:ligfoamCoupledFoam>
+              --make-case ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
+              --blockmesh ${OpenFOAM_BLOCKMESH} --mpiexec ${MPIEXEC_EXECUTABLE}
+              --restart ${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled/column/packedBed/packedBed.restart
+              --work ${LIGFOAM_TEST_OUTPUT_DIR}/solver-${group}/${check})
+    set_tests_properties(solver.${group}.${check} PROPERTIES LABELS integration PROCESSORS 2
+      FIXTURES_REQUIRED coupledColumnBed
+      ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+      TIMEOUT 300)
+  endforeach()
+endfunction()
 
+# Under mpirun (issue 5): 1 vs 2 ranks with matched and mismatched decompositions, and a dynamic
+# 2-rank run.
+ligfoam_column_bed_tests(parallel equality dynamic)
 # Crash safety (issue 10): kill -9 at a random moment and -resume, on 1 and 2 ranks, against an
-# uninterrupted run (bitwise); and the resume errors.
-foreach(check kill1 kill2 noCheckpoint wrongRanks nanGas)
-  add_test(NAME solver.resume.${check}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_resume.py ${check}
-            --solver $<TARGET_FILE:ligfoamCoupledFoam>
-            --make-case ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
-            --blockmesh ${OpenFOAM_BLOCKMESH} --mpiexec ${MPIEXEC_EXECUTABLE}
-            --restart ${LIGFOAM_TEST_OUTPUT_DIR}/validation-coupled/column/packedBed/packedBed.restart
-            --work ${LIGFOAM_TEST_OUTPUT_DIR}/solver-resume/${check})
-  set_tests_properties(solver.resume.${check} PROPERTIES LABELS integration PROCESSORS 2
-    FIXTURES_REQUIRED coupledColumnBed
-    ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    TIMEOUT 300)
-endforeach()
+# uninterrupted run (bitwise); the resume errors; a NaN in a checkpoint.
+ligfoam_column_bed_tests(resume kill1 kill2 noCheckpoint wrongRanks nanGas)
