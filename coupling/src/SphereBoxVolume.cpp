@@ -1,5 +1,7 @@
 #include "coupling/SphereBoxVolume.hpp"
 
+#include "coupling/UnitBallPrimitives.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -26,70 +28,21 @@ namespace ligfoam::coupling {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using unit_ball_primitives::pi;
 constexpr double unitBallVolume = 4.0 * pi / 3.0;
 
 double clampUnit(double t) { return std::clamp(t, -1.0, 1.0); }
 
-double cubicP(double z) { return z - z * z * z / 3.0; }
+using unit_ball_primitives::cubicP;
 
-struct DiscCutTerms {
-    double g;   // atan2(a, s)
-    double G;   // int (1 - z^2) g dz
-    double H;   // int s dz
-};
-
-// Primitives in z for the cut line at offset a >= 0 (k^2 = 1 - a^2).
-DiscCutTerms discCutTerms(double a, double z) {
-    const double k2 = 1.0 - a * a;
-    const double s = std::sqrt(std::max(0.0, k2 - z * z));
-    const double asinZOverK = std::atan2(z, s);
-    const double g = std::atan2(a, s);
-    DiscCutTerms t{};
-    t.g = g;
-    t.G = cubicP(z) * g - (a / 3.0) * ((0.5 * k2 - 2.0) * asinZOverK - 0.5 * z * s)
-          - (2.0 / 3.0) * std::atan2(a * z, s);
-    t.H = 0.5 * (z * s + k2 * asinZOverK);
-    return t;
-}
-
-double cornerPrimitive(double a, double b, double z) {
-    const DiscCutTerms ta = discCutTerms(a, z);
-    const DiscCutTerms tb = discCutTerms(b, z);
-    return 0.25 * pi * cubicP(z) - 0.5 * (ta.G + tb.G) - 0.5 * (a * ta.H + b * tb.H) + a * b * z;
-}
-
-double wedgePrimitive(double b, double z) {
-    const DiscCutTerms tb = discCutTerms(b, z);
-    return 0.25 * pi * cubicP(z) - 0.5 * tb.G - 0.5 * b * tb.H;
-}
-
-// wedgePrimitive(b, z) at the top z = k = sqrt(1 - b^2), where s = 0 and the arctangents are
-// pi/2 (b > 0) or 0 (b = 0): no transcendental function needed.
-double wedgePrimitiveTop(double b) {
-    const double k2 = 1.0 - b * b;
-    const double k = std::sqrt(k2);
-    const double halfPi = 0.5 * pi;
-    const double G = b > 0.0 ? cubicP(k) * halfPi - (b / 3.0) * (0.5 * k2 - 2.0) * halfPi - (2.0 / 3.0) * halfPi : 0.0;
-    const double H = 0.5 * k2 * halfPi;
-    return 0.25 * pi * cubicP(k) - 0.5 * G - 0.5 * b * H;
-}
+// a type of its own (not a function pointer), so the compiler inlines it into the primitives
+constexpr auto stdAtan2 = [](double y, double x) { return std::atan2(y, x); };
 
 double cornerPositive(double a, double b, double c) {
-    const double r2 = a * a + b * b;
-    if (r2 + c * c >= 1.0) {
-        return 0.0;
-    }
-    const double zm = std::sqrt(1.0 - r2);
-    return std::max(0.0, cornerPrimitive(a, b, zm) - cornerPrimitive(a, b, c));
+    return unit_ball_primitives::cornerPositive(a, b, c, stdAtan2);
 }
 
-double wedgePositive(double b, double c) {
-    if (b * b + c * c >= 1.0) {
-        return 0.0;
-    }
-    return std::max(0.0, 2.0 * (wedgePrimitiveTop(b) - wedgePrimitive(b, c)));
-}
+double wedgePositive(double b, double c) { return unit_ball_primitives::wedgePositive(b, c, stdAtan2); }
 
 // One axis of a box in unit-ball coordinates: up to two inclusion-exclusion terms.
 struct AxisTerms {
