@@ -183,8 +183,7 @@ void Foam::particleCoupling::dumpForces()
     {
         return;
     }
-    const double t =
-        particleTime();
+    const double t = particleTime();
     std::string out;
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {
@@ -232,8 +231,9 @@ void Foam::particleCoupling::checkParticlesFinite
         FatalErrorInFunction
             << "t = " << particleTime() << " s (DEM step " << label(dem_->step())
             << "): particle " << label(first) << " has a non-finite position"
-            << " or velocity (NaN or Inf). Nothing of this step was written;"
-            << " the last checkpoint (checkpoint/latest.json) is intact"
+            << " or velocity (NaN or Inf). The last checkpoint"
+            << " (checkpoint/latest.json) is intact; nothing written after it"
+            << " is part of it"
             << exit(FatalError);
     }
 }
