@@ -48,6 +48,22 @@ double totalParticleVolume(const lc::ParticleBatch& b) {
     for (double di : b.diameter) v += lc::sphereVolume(0.5 * di);
     return v;
 }
+// alpha_s of the particles and random cell fields: gas velocity in [-1, 1] m/s, pressure
+// gradient in [-1e4, 1e4] Pa/m.
+struct CellFields {
+    std::vector<double> alpha, gasVelocity, gradP;
+};
+CellFields cellFields(const lc::ExchangeWeights& w, const lc::ParticleBatch& particles, const lc::MeshQuery& mesh,
+                      unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const auto cells = static_cast<std::size_t>(mesh.localCellCount());
+    CellFields f{{}, std::vector<double>(3 * cells), std::vector<double>(3 * cells)};
+    lc::accumulateSolidsFraction(w, particles, mesh, f.alpha);
+    for (auto& x : f.gasVelocity) x = u(rng);
+    for (auto& x : f.gradP) x = 1e4 * u(rng);
+    return f;
+}
 }  // namespace
 
 TEST(ParticleCellExchange, SolidsVolumeIsConservedToRoundOff) {
@@ -73,13 +89,8 @@ TEST(ParticleCellExchange, DragMomentumIsConservedToRoundOff) {
     const lc::GridMeshQuery mesh(bedGrid);
     const auto particles = randomParticles(5000, 7);
     const auto w = lc::computeExchangeWeights(mesh, particles);
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
     const auto cells = static_cast<std::size_t>(bedGrid.cellCount());
-    std::vector<double> alpha, gasVelocity(3 * cells), gradP(3 * cells);
-    lc::accumulateSolidsFraction(w, particles, mesh, alpha);
-    for (auto& x : gasVelocity) x = u(rng);
-    for (auto& x : gradP) x = 1e4 * u(rng);
+    const auto [alpha, gasVelocity, gradP] = cellFields(w, particles, mesh, 11);
     lc::ParticleFluidForces forces;
     lc::computeParticleFluidForces(w, particles, alpha, gasVelocity, gradP, lc::DragSettings{}, forces);
     lc::GasMomentumExchange gas;
@@ -242,13 +253,7 @@ TEST(ParticleCellExchange, ReusedWeightsAndFusedForcesMatchTheSeparateSteps) {
 
     // computeParticleFluidForces (one fused pass) = interpolateToParticles three times and
     // particleFluidForcesFromInterpolated: the same sums in the same order, so identical.
-    std::mt19937_64 rng(37);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const auto cells = static_cast<std::size_t>(bedGrid.cellCount());
-    std::vector<double> alpha, gasVelocity(3 * cells), gradP(3 * cells);
-    lc::accumulateSolidsFraction(w, particles, mesh, alpha);
-    for (auto& x : gasVelocity) x = u(rng);
-    for (auto& x : gradP) x = 1e4 * u(rng);
+    const auto [alpha, gasVelocity, gradP] = cellFields(w, particles, mesh, 37);
     lc::ParticleFluidForces fused, separate;
     lc::computeParticleFluidForces(w, particles, alpha, gasVelocity, gradP, lc::DragSettings{}, fused);
     std::vector<double> phi, gasAt, gradPAt;
