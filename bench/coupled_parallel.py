@@ -19,6 +19,8 @@ import subprocess
 import sys
 import tempfile
 
+from coupled_vs_dem import env  # mpirun as root, WM_PROJECT_DIR (bench/ is on sys.path)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TIMING = re.compile(r"timing per CFD step \[ms\] over (\d+) steps: total (\S+) cfd (\S+) dem (\S+) "
                     r"exchange (\S+) output (\S+)")
@@ -58,7 +60,7 @@ def main():
     a = ap.parse_args()
     if not os.path.exists(a.restart):
         sys.exit(f"{a.restart} missing: pack the full bed first (build/bin/ligfoam pack-bed)")
-    os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    os.environ.update(env())
     a.work = a.work or tempfile.mkdtemp(prefix="ligfoam-bench-parallel-")
     load = os.getloadavg()[0]
     t1 = bench(a, 1)
