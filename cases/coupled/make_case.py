@@ -201,18 +201,25 @@ divSchemes
     div(phi,U)      Gauss limitedLinearV 1;   // second order, bounded (the paper: second order)
     div(((voidfraction*nu)*dev2(T(grad(U))))) Gauss linear;
 }
-laplacianSchemes { default Gauss linear corrected; }
+// orthogonal: the solver accepts only uniform Cartesian meshes (cartesianMeshQuery), on which the
+// non-orthogonal correction is zero; "corrected" would compute it (a full gradient) every time
+laplacianSchemes { default Gauss linear orthogonal; }
 interpolationSchemes { default linear; }
-snGradSchemes   { default corrected; }
+snGradSchemes   { default orthogonal; }
 """)
     foam_file(f"{out}/system/fvSolution", pr, "dictionary", "fvSolution", """
 solvers
 {
     // GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
-    // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost)
+    // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost).
+    // The first PISO corrector only to relTol 1e-3: the second starts from a residual of 1e-3
+    // whatever the first reached, and it, solved to 1e-10, sets the fluxes and the pressure
+    // force. 28 -> 19 V-cycles per step. (relTol 1e-2 gave 17, but its remainder, different on
+    // 1 and 2 ranks, moved the 2-rank run 2e-4 away from the serial one in 10 steps:
+    // solver.parallel.dynamic allows 1e-6; 1e-3 gives 1e-7.)
     p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
-                 tolerance 1e-10; relTol 0; }
-    p_rghFinal { $p_rgh; }
+                 tolerance 1e-10; relTol 0.001; }
+    p_rghFinal { $p_rgh; relTol 0; }
     U          { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0; }
     UFinal     { $U; }
 }

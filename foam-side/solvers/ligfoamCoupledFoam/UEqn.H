@@ -19,6 +19,6 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-      - voidfraction*fvc::reconstruct(fvc::snGrad(p_rgh)*mesh.magSf())
+      - voidfraction*meshReconstruct(fvc::snGrad(p_rgh)*mesh.magSf())
     );
 }

@@ -1,6 +1,6 @@
 // New gas fields -> forces on the particles; the DEM advances one CFD step.
 p = rhoGas*(p_rgh + gh);
-gradP = rhoGas*(fvc::reconstruct(fvc::snGrad(p_rgh)*mesh.magSf()) + g);
+gradP = rhoGas*(meshReconstruct(fvc::snGrad(p_rgh)*mesh.magSf()) + g);
 particles.advanceParticles(U, gradP);
 if (inletPatch >= 0 && outletPatch >= 0)
 {

@@ -136,6 +136,9 @@ volScalarField alphaParticles
     1.0 - voidfraction
 );
 
+// fvc::reconstruct with the mesh's geometry tensor built once
+const staticMeshReconstruct meshReconstruct(mesh);
+
 // The full pressure gradient [Pa/m] the particles see, from the face
 // gradients that drive the fluxes.
 volVectorField gradP
@@ -145,7 +148,7 @@ volVectorField gradP
         "gradP", runTime.timeName(), mesh,
         IOobject::NO_READ, IOobject::NO_WRITE
     ),
-    rhoGas*(fvc::reconstruct(fvc::snGrad(p_rgh)*mesh.magSf()) + g)
+    rhoGas*(meshReconstruct(fvc::snGrad(p_rgh)*mesh.magSf()) + g)
 );
 
 label pRefCell = 0;

@@ -57,6 +57,7 @@ Usage
 #include "coupledCaseChecks.H"
 #include "coupledCheckpoint.H"
 #include "particleCoupling.H"
+#include "staticMeshReconstruct.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -66,5 +66,5 @@ while (pimple.correctNonOrthogonal())
 // cell velocities that violate continuity there (in a 1D fixed bed U = U_s/eps
 // exactly; the momentum form was 35 % low in the top bed cell). The
 // particles' drag uses this U.
-U = fvc::reconstruct(phi)/voidfraction;
+U = meshReconstruct(phi)/voidfraction;
 U.correctBoundaryConditions();

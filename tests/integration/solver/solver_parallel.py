@@ -20,8 +20,10 @@ Checks:
   dynamic   a 10-step fluidizing run on 2 ranks: every particle present once in every snapshot
             frame, the momentum budget (sum of particle drag + sum of gas sources) zero to 1e-12
             of the drag magnitudes every step, and the mean particle velocity of the serial run
-            reproduced (to 1e-6 of its magnitude: the gas solves converge to 1e-10, and 250 DEM
-            steps do not amplify round-off to that level).
+            reproduced (to 1e-6 of its magnitude: the final pressure solve of each step
+            converges to 1e-10, the first PISO corrector's to 1e-3 relative, whose
+            decomposition-dependent remainder reaches the second corrector through U: about 1e-7
+            after 10 steps; 250 DEM steps do not amplify that to 1e-6).
 """
 import argparse
 import os
