@@ -40,7 +40,8 @@ void GridMeshQuery::sphereOverlaps(const Point3& c, double r, std::vector<CellOv
         return;
     }
     // The block of cells the sphere's bounding box touches, in one call: the cells share their
-    // faces' orthant values (the same volumes as cellBox + sphereBoxVolume, bit for bit).
+    // faces' orthant values (the same volumes as cellBox + sphereBoxVolume: bit for bit from
+    // sphereBlockVolumes, to a few 1e-16 of the sphere volume from sphereSplitVolumes).
     constexpr int maxPlanes = sphereBlockMaxBoxes + 1;
     double planeStore[3][maxPlanes];
     const double* planes[3] = {planeStore[0], planeStore[1], planeStore[2]};
@@ -56,7 +57,10 @@ void GridMeshQuery::sphereOverlaps(const Point3& c, double r, std::vector<CellOv
         planeStore[a][boxes[a]] = last.upper[a];
     }
     double volumes[sphereBlockMaxBoxes * sphereBlockMaxBoxes * sphereBlockMaxBoxes];
-    sphereBlockVolumes(c, r, planes, boxes, volumes);
+    // a sphere narrower than the cells: caps, wedges and a corner at its (at most 3) cut planes
+    if (!sphereSplitVolumes(c, r, planes, boxes, volumes)) {
+        sphereBlockVolumes(c, r, planes, boxes, volumes);
+    }
     for (int k = 0; k < boxes[2]; ++k) {
         for (int j = 0; j < boxes[1]; ++j) {
             for (int i = 0; i < boxes[0]; ++i) {

@@ -186,6 +186,78 @@ double sphereBoxVolume(const Point3& centre, double radius, const AxisAlignedBox
     return std::max(0.0, sum) * r3;
 }
 
+bool sphereSplitVolumes(const Point3& centre, double radius, const double* const planes[3], const int boxes[3],
+                        double* volumes) {
+    assert(radius > 0.0 && "sphere radius must be positive");
+    // Per axis: the distance d of the one cut plane from the centre in radii (1: no cut), and the
+    // side of each box: 0 = the centre's side of the cut, 1 = the far side, -1 = no part of the
+    // sphere (beyond a domain wall, or a box the sphere does not reach).
+    double d[3];
+    int side[3][2];
+    for (int a = 0; a < 3; ++a) {
+        const int n = boxes[a];
+        if (n < 1 || n > 2) return false;
+        const double lo = (planes[a][0] - centre[a]) / radius;
+        const double hi = (planes[a][n] - centre[a]) / radius;
+        if (!(hi > lo)) return false;
+        const bool cutLo = lo > -1.0, cutHi = hi < 1.0;
+        if (n == 2) {
+            const double mid = (planes[a][1] - centre[a]) / radius;
+            if (cutLo || cutHi || !(mid > lo) || !(mid < hi)) return false;   // two cuts (or a degenerate box)
+            d[a] = std::min(std::abs(mid), 1.0);
+            // mid >= 0: the centre lies in the lower box (on the plane, either box is "near": d = 0)
+            side[a][0] = mid >= 0.0 ? 0 : 1;
+            side[a][1] = mid >= 0.0 ? 1 : 0;
+        } else if (cutLo && cutHi) {
+            return false;
+        } else if (cutLo) {   // a wall below the centre (lo <= 0) or above it
+            if (!(lo < 1.0)) return false;
+            d[a] = std::abs(lo);
+            side[a][0] = lo <= 0.0 ? 0 : 1;
+        } else if (cutHi) {
+            if (!(hi > -1.0)) return false;
+            d[a] = std::abs(hi);
+            side[a][0] = hi >= 0.0 ? 0 : 1;
+        } else {
+            d[a] = 1.0;
+            side[a][0] = 0;
+        }
+    }
+    // Volumes beyond the cuts, by inclusion-exclusion over the set of far sides: V(S) for S the
+    // axes whose far side a piece lies on, each cut at offset d >= 0 (a distance 1 gives 0).
+    const bool cut[3] = {d[0] < 1.0, d[1] < 1.0, d[2] < 1.0};
+    auto cap = [](double t) {
+        const double u = 1.0 - t;
+        return pi / 3.0 * u * u * (2.0 + t);
+    };
+    const double cap0 = cut[0] ? cap(d[0]) : 0.0, cap1 = cut[1] ? cap(d[1]) : 0.0, cap2 = cut[2] ? cap(d[2]) : 0.0;
+    const double w01 = cut[0] && cut[1] ? wedgePositive(d[0], d[1]) : 0.0;
+    const double w02 = cut[0] && cut[2] ? wedgePositive(d[0], d[2]) : 0.0;
+    const double w12 = cut[1] && cut[2] ? wedgePositive(d[1], d[2]) : 0.0;
+    const double k012 = cut[0] && cut[1] && cut[2] ? cornerPositive(d[0], d[1], d[2]) : 0.0;
+    // piece[fx + 2 fy + 4 fz], f = 1 on the far side of that axis' cut
+    double piece[8];
+    piece[7] = k012;
+    piece[3] = w01 - k012;
+    piece[5] = w02 - k012;
+    piece[6] = w12 - k012;
+    piece[1] = cap0 - w01 - w02 + k012;
+    piece[2] = cap1 - w01 - w12 + k012;
+    piece[4] = cap2 - w02 - w12 + k012;
+    piece[0] = unitBallVolume - cap0 - cap1 - cap2 + w01 + w02 + w12 - k012;
+    const double r3 = radius * radius * radius;
+    for (int k = 0; k < boxes[2]; ++k) {
+        for (int j = 0; j < boxes[1]; ++j) {
+            for (int i = 0; i < boxes[0]; ++i) {
+                const int sx = side[0][i], sy = side[1][j], sz = side[2][k];
+                volumes[i + boxes[0] * (j + boxes[1] * k)] =
+                    (sx < 0 || sy < 0 || sz < 0) ? 0.0 : std::max(0.0, piece[sx + 2 * sy + 4 * sz]) * r3;
+            }
+        }
+    }
+    return true;
+}
+
 void sphereBlockVolumes(const Point3& centre, double radius, const double* const planes[3], const int boxes[3],
                         double* volumes) {
     assert(radius > 0.0 && "sphere radius must be positive");

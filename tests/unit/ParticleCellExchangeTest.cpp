@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <map>
 #include <random>
 
 namespace lc = ligfoam::coupling;
@@ -206,12 +207,19 @@ void expectSameOverlaps(const lc::GridMeshQuery& mesh, const std::vector<std::in
         fast.clear();
         mesh.sphereOverlaps(c, r, fast);
         const auto reference = overlapsBoxByBox(mesh.grid(), localCell, c, r);
-        ASSERT_EQ(fast.size(), reference.size()) << "particle " << particles.id[i];
-        for (std::size_t e = 0; e < fast.size(); ++e) {
-            ASSERT_EQ(fast[e].cell, reference[e].cell) << "particle " << particles.id[i];
-            // bit for bit under the project's flags; 1e-15 V_p leaves room for FMA contraction
-            ASSERT_NEAR(fast[e].volume, reference[e].volume, 1e-15 * lc::sphereVolume(r))
-                << "particle " << particles.id[i] << " cell " << fast[e].cell;
+        // Cell by cell, a cell missing from one list counting as volume 0: the split kernel's
+        // sums may round a sliver of a few 1e-17 V_p that the reference keeps to 0 (dropped).
+        std::map<std::int64_t, std::pair<double, double>> volumes;   // cell -> (fast, reference)
+        for (const auto& o : fast) {
+            ASSERT_TRUE(volumes.emplace(o.cell, std::make_pair(o.volume, 0.0)).second)
+                << "particle " << particles.id[i] << ": cell " << o.cell << " listed twice";
+        }
+        for (const auto& o : reference) volumes[o.cell].second = o.volume;
+        for (const auto& [cell, v] : volumes) {
+            // the same closed forms summed differently (sphereSplitVolumes) or bit for bit
+            // (sphereBlockVolumes): a few 1e-16 V_p either way
+            ASSERT_NEAR(v.first, v.second, 1e-15 * lc::sphereVolume(r))
+                << "particle " << particles.id[i] << " cell " << cell;
         }
     }
 }

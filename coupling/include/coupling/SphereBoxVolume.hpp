@@ -55,6 +55,16 @@ constexpr int sphereBlockMaxBoxes = 4;
 void sphereBlockVolumes(const Point3& centre, double radius, const double* const planes[3], const int boxes[3],
                         double* volumes);
 
+// The fast case of sphereBlockVolumes: a block of at most 2 boxes per axis in which at most one
+// plane per axis cuts the sphere (a sphere narrower than the cells: one cell face, or a domain
+// wall, per axis). The sphere's pieces on either side of the (up to three) cut planes are sums of
+// one cap per cut, one wedge per pair of cuts and one corner if all three cut, all at
+// non-negative offsets (no sign recursion), instead of the eight signed orthant values per box.
+// Returns false, leaving `volumes` untouched, for any other block. Each volume agrees with
+// sphereBoxVolume of its box to a few 1e-16 of the sphere volume (not bit for bit: other sums).
+bool sphereSplitVolumes(const Point3& centre, double radius, const double* const planes[3], const int boxes[3],
+                        double* volumes);
+
 // The same in units of the radius, for a unit ball at the origin: the building blocks above,
 // exposed for tests and for kernels that share corner values between neighbouring boxes.
 namespace unit_ball {

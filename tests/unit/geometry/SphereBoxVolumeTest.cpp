@@ -246,6 +246,55 @@ TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxOnFacesEdgesCornersAndWalls) {
     }
 }
 
+// The split kernel (at most one cut per axis) against sphereBoxVolume of each box alone: other
+// sums of the same closed forms, so equal to a few 1e-16 of the sphere volume (not bit for bit).
+TEST(SphereBoxVolume, splitKernelMatchesBoxByBoxForSpheresNarrowerThanCells) {
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double h = 3.333e-3, r = 0.57e-3;
+    for (int trial = 0; trial < 4000; ++trial) {
+        const int cut = trial % 4;                  // planes within reach of the centre
+        const bool exact = trial % 8 >= 4;          // centre exactly on them
+        Point3 c{};
+        std::vector<double> planes[3];
+        for (int a = 0; a < 3; ++a) {
+            const double vertex = 0.01 + h;
+            const double off = a < cut ? (exact ? 0.0 : (2 * u(rng) - 1) * 0.99 * r) : (0.2 + 0.6 * u(rng)) * h;
+            c[a] = vertex + off;
+            planes[a] = {vertex - h, vertex, vertex + h};
+            if (a < cut && trial % 16 == 15) planes[a] = {vertex, vertex + h};   // a wall at the vertex
+            if (a < cut && trial % 32 == 31) planes[a] = {vertex - h, vertex};   // a wall above it
+        }
+        if (trial % 64 == 63) c[0] = planes[0][0] - 0.5 * r;   // centre outside, beyond a wall
+        const double* p[3] = {planes[0].data(), planes[1].data(), planes[2].data()};
+        const int n[3] = {static_cast<int>(planes[0].size()) - 1, static_cast<int>(planes[1].size()) - 1,
+                          static_cast<int>(planes[2].size()) - 1};
+        double volumes[8];
+        ASSERT_TRUE(ligfoam::coupling::sphereSplitVolumes(c, r, p, n, volumes)) << "trial " << trial;
+        for (int k = 0; k < n[2]; ++k) {
+            for (int j = 0; j < n[1]; ++j) {
+                for (int i = 0; i < n[0]; ++i) {
+                    const AxisAlignedBox box{{p[0][i], p[1][j], p[2][k]}, {p[0][i + 1], p[1][j + 1], p[2][k + 1]}};
+                    ASSERT_NEAR(volumes[i + n[0] * (j + n[1] * k)], sphereBoxVolume(c, r, box), 1e-15 * sphereVolume(r))
+                        << "trial " << trial << " box " << i << ' ' << j << ' ' << k;
+                }
+            }
+        }
+    }
+    // Two planes of one axis inside the sphere (cells narrower than it, or a wall and a face):
+    // not the split kernel's case, the caller falls back to sphereBlockVolumes.
+    const Point3 c{0.01, 0.01, 0.01};
+    double volumes[8];
+    const std::vector<double> narrow{0.0098, 0.0099, 0.0102}, wide{0.0, 0.005, 0.02};
+    const double* p[3] = {narrow.data(), wide.data(), wide.data()};
+    const int n[3] = {2, 2, 2};
+    EXPECT_FALSE(ligfoam::coupling::sphereSplitVolumes(c, r, p, n, volumes));
+    const std::vector<double> wallAndFace{0.0097, 0.0101};
+    const double* q[3] = {wallAndFace.data(), wide.data(), wide.data()};
+    const int m[3] = {1, 2, 2};
+    EXPECT_FALSE(ligfoam::coupling::sphereSplitVolumes(c, r, q, m, volumes));
+}
+
 TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxForSmallAndLargeBlocks) {
     // Several planes per axis cut the sphere (cells smaller than the sphere), boxes entirely inside
     // the ball, boxes beyond it, and blocks wider than sphereBlockMaxBoxes (box-by-box fallback).
