@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "dem/DemSession.hpp"
 #include "dem/SnapshotWriter.hpp"
@@ -20,10 +21,14 @@ int main(int argc, char** argv) {
     std::filesystem::path restart = "run/packedBed/packedBed.restart", work = "run/bench-dem";
     long steps = 500;
     int snapshots = 5;
+    bool fluidForces = false;
     app.add_option("--restart", restart, "packed bed restart")->capture_default_str();
     app.add_option("--work", work, "scratch directory")->capture_default_str();
     app.add_option("--steps", steps, "timed DEM steps")->capture_default_str();
     app.add_option("--snapshots", snapshots, "timed snapshots")->capture_default_str();
+    app.add_flag("--fluid-forces", fluidForces,
+                 "step with the coupled solver's fluid-force fixes in place (zero forces): their own "
+                 "cost per DEM step, which LIGGGHTS alone does not have");
     CLI11_PARSE(app, argc, argv);
     int code = 0;
     try {
@@ -31,6 +36,12 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(work);
         auto dem = ligfoam::dem::DemSession::restartedBed(MPI_COMM_WORLD, p, "bench", restart,
                                                           work / fmt::format("log.np{}", size));
+        if (fluidForces) {
+            dem->enableFluidForces();
+            const std::size_t n = dem->localParticleCount();
+            dem->setFluidForces(std::vector<double>(3 * n, 0.0), std::vector<double>(n, 0.0),
+                                std::vector<double>(3 * n, 0.0));
+        }
         dem->run(10, true);  // setup outside the timing
         MPI_Barrier(MPI_COMM_WORLD);
         double t0 = MPI_Wtime();
