@@ -38,6 +38,9 @@ Description
 Usage
     ligfoamCoupledFoam [-case dir] [-parallel] [-resume] [-check-only]
 
+    Closing line (parsed by bench/): timing per CFD step [ms] ... total cfd
+    dem exchange output (particle snapshots) writes (fields, checkpoints).
+
     Log lines per step (parsed by tests):
         particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>
         momentumBudget particles (..) gas (..) sumOfMagnitudes <N>
@@ -136,11 +139,19 @@ int main(int argc, char *argv[])
 
         #include "advanceParticles.H"
 
+        const auto writeStart = std::chrono::steady_clock::now();
         runTime.write();
         if (runTime.writeTime())
         {
             particles.writeCheckpoint();
         }
+        particles.addWriteSeconds
+        (
+            std::chrono::duration<double>
+            (
+                std::chrono::steady_clock::now() - writeStart
+            ).count()
+        );
         runTime.printExecutionTime(Info);
     }
 

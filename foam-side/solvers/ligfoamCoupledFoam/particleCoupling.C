@@ -355,6 +355,7 @@ Foam::particleCoupling::particleCoupling
     exchangeSeconds_(0),
     demSeconds_(0),
     outputSeconds_(0),
+    writeSeconds_(0),
     steps_(0)
 {
     checkCoupledCase(mesh, input, cfdTimeStep, bool(resume_));
@@ -721,12 +722,14 @@ void Foam::particleCoupling::printTimings
 {
     const scalar steps = max(scalar(steps_), scalar(1));
     const scalar cfd =
-        totalSeconds - exchangeSeconds_ - demSeconds_ - outputSeconds_;
+        totalSeconds - exchangeSeconds_ - demSeconds_ - outputSeconds_
+      - writeSeconds_;
     Info<< "timing per CFD step [ms] over " << steps_ << " steps: total "
         << 1e3*totalSeconds/steps << " cfd " << 1e3*cfd/steps
         << " dem " << 1e3*demSeconds_/steps << " exchange "
         << 1e3*exchangeSeconds_/steps << " output "
-        << 1e3*outputSeconds_/steps << nl;
+        << 1e3*outputSeconds_/steps << " writes "
+        << 1e3*writeSeconds_/steps << nl;
 }
 
 // ************************************************************************* //

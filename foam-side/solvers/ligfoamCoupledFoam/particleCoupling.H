@@ -103,8 +103,9 @@ class particleCoupling
         ::ligfoam::coupling::GasMomentumExchange gas_;
         std::vector<double> cellSolidsFraction_;
 
-        // Wall time [s] per phase, summed over the run
-        double exchangeSeconds_, demSeconds_, outputSeconds_;
+        // Wall time [s] per phase, summed over the run: output = particle
+        // snapshots, writes = field writes and checkpoints
+        double exchangeSeconds_, demSeconds_, outputSeconds_, writeSeconds_;
         label steps_;
 
 
@@ -170,6 +171,10 @@ public:
         //- The particle and coupling half of a checkpoint, after the
         //  solver wrote the fields of this time (coupledCheckpoint.H).
         void writeCheckpoint();
+
+        //- Counts `seconds` of field writing and checkpointing (the solver
+        //  times runTime.write() and writeCheckpoint() together).
+        void addWriteSeconds(const double seconds) { writeSeconds_ += seconds; }
 
         //- Wall-time split per CFD step, printed at the end of the run.
         void printTimings(const scalar totalSeconds) const;
