@@ -149,7 +149,10 @@ void DemSession::readLocalParticles(coupling::ParticleBatch& batch) const {
 
 void DemSession::enableFluidForces() {
     if (impl_->fluidForces) return;
-    command("fix cfdCoupling all couple/cfd couple_every 1 mpi");
+    // couple_every 0: the coupled solver writes the fluid forces into the fixes' per-atom
+    // properties itself (setFluidForces); with 1, couple/cfd's end_of_step logged "CFD Coupling
+    // established" twice per DEM step (and its MPI data exchange does nothing in any case).
+    command("fix cfdCoupling all couple/cfd couple_every 0 mpi");
     command("fix cfdForce all couple/cfd/force/implicit");
     impl_->fluidForces = true;
 }
