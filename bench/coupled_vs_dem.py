@@ -1,39 +1,47 @@
 #!/usr/bin/python3
-"""Coupled CFD-DEM wall time versus LIGGGHTS alone, same particles and DEM steps, in one run.
+"""Coupled CFD-DEM wall time versus LIGGGHTS alone for the same particles and DEM steps, in one run.
 
-    bench/coupled_vs_dem.py [--steps N] [--build DIR] [--restart FILE] [--keep]
+    bench/coupled_vs_dem.py [--steps N] [--segments K] [--build DIR] [--restart FILE] [--keep]
 
 (a) ligfoamCoupledFoam on case 1 of the full bed (cases/coupled/make_case.py bed, from the packed
-    bed restart) for N CFD steps of 1e-4 s, i.e. 25 N DEM steps of 4e-6 s; the solver's own
-    `timing per CFD step [ms]` line gives total, cfd (gas), dem, exchange and output;
-(b) LIGGGHTS alone (bench/dem ligfoam-bench-dem, the same DemParameters of case 1 and the same
-    restart) for the same 25 N DEM steps, on one rank as the coupled solver: half of them right
-    before the coupled run and half right after (each from the restart), so that a change of the
-    machine's load during the run shows as a difference of the two halves (printed) instead of
-    silently biasing the ratio.
+    bed restart) for N CFD steps of 1e-4 s, i.e. 25 N DEM steps of 4e-6 s, in K segments, after
+    an untimed one of the same length that turns the gas on: each is `-resume`d from the checkpoint
+    the previous one ended with (a resumed run is bitwise the uninterrupted one: tests
+    solver.resume.*). The solver's `timing per CFD step` lines give total, cfd (gas), dem,
+    exchange, output (snapshots) and writes (fields + checkpoints), summed over the segments.
+(b) LIGGGHTS alone (bench/dem ligfoam-bench-dem: the same DemParameters of case 1, one rank as the
+    coupled solver) from the same particle states: from each segment's starting checkpoint, one
+    segment's DEM steps, with the fluid forces that checkpoint holds (the coupled run's last
+    ones) frozen in place (couple/cfd/force/implicit). So LIGGGHTS alone steps the same particles
+    moving as they did in the coupled run; only the gas and the exchange are missing. (From the
+    same states without the fluid forces the bed falls slack and its DEM step is 20-30 % cheaper:
+    the DEM cost depends on how the bed moves, not on the coupling code. An earlier version of
+    this script stepped the packed bed at rest and so credited that to the coupling.)
+(c) LIGGGHTS alone on the packed bed at rest, without fluid forces, right before and right after
+    the coupled run: the two figures differ by about the change of the machine's load (printed).
 
-Prints both side by side per CFD step and the ratio coupled / LIGGGHTS alone (issue 4's target:
-<= 1.05). Both runs exclude their start-up (reading the restart, LIGGGHTS setup). The default
-N = 200 is one snapshot and one field write at 50 Hz (as a production run); about 3 min on this
-machine. Scratch cases go to a temporary directory (removed unless --keep).
-
-LIGGGHTS alone advances the packed bed at rest; in the coupled run the bed starts to fluidize, and
-a loosening bed has fewer contacts: its DEM step gets cheaper (the script prints the coupled DEM
-step cost of the first and last quarter of the run from LIGGGHTS' own loop times). The ratio to
-LIGGGHTS alone therefore flatters the coupling; the second ratio printed, total / the coupled
-run's own DEM time, is the coupling's overhead on the DEM it actually drives.
+Prints per CFD step: the coupled split, LIGGGHTS alone, and the ratio coupled / LIGGGHTS alone
+(issue 4's target: <= 1.05). Writes: the run has one checkpoint per segment (K per N steps); the
+production template writes every 0.02 s (200 steps), so the ratio is also printed with the
+measured cost of one write spread over 200 steps instead. Start-up (reading restarts, LIGGGHTS
+set-up) is outside every timing. Default N = 200, K = 4: about 6 min on this machine. Scratch
+goes to a temporary directory (removed unless --keep).
 """
 import argparse
+import json
 import os
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CFD_DT = 1e-4
+PRODUCTION_STEPS_PER_WRITE = 200   # the bed template's writeInterval 0.02 s
+TIMING = re.compile(r"timing per CFD step \[ms\] over (\d+) steps: total (\S+) cfd (\S+) dem (\S+) "
+                    r"exchange (\S+) output (\S+) writes (\S+)")
+PARTS = ("total", "cfd", "dem", "exchange", "output", "writes")
 
 
 def env():
@@ -63,29 +71,48 @@ def dem_time_step():
 
 
 def solver_iterations(log):
-    """Mean linear-solver iterations per CFD step for U (3 components) and p_rgh."""
+    """Linear-solver iterations summed over the log for U (3 components) and p_rgh."""
     its = {"U": 0, "p_rgh": 0}
     for m in re.finditer(r"Solving for (Ux|Uy|Uz|p_rgh), .*No Iterations (\d+)", log):
         its["p_rgh" if m.group(1) == "p_rgh" else "U"] += int(m.group(2))
     return its
 
 
-def dem_step_trend(case):
-    """Mean ms per DEM step of the first and the last quarter of the coupled run's LIGGGHTS chunks."""
-    chunks = [float(m.group(1)) / int(m.group(2)) for m in
-              re.finditer(r"Loop time of (\S+) on \d+ procs for (\d+) steps", open(os.path.join(case, "log.liggghts")).read())
-              if int(m.group(2)) > 0]
-    q = max(len(chunks) // 4, 1)
-    return 1e3 * sum(chunks[:q]) / q, 1e3 * sum(chunks[-q:]) / q
+def dem_step_ms(liggghts_log):
+    """ms per DEM step of each of the coupled run's LIGGGHTS chunks (LIGGGHTS' own loop times)."""
+    return [1e3 * float(m.group(1)) / int(m.group(2)) for m in
+            re.finditer(r"Loop time of (\S+) on \d+ procs for (\d+) steps", open(liggghts_log).read())
+            if int(m.group(2)) > 0]
+
+
+def set_end_time(case, end_time):
+    path = os.path.join(case, "system", "controlDict")
+    text, n = re.subn(r"(?m)^endTime\s+\S+;", f"endTime         {end_time!r};", open(path).read())
+    if n != 1:
+        sys.exit(f"coupled_vs_dem: no endTime entry in {path}")
+    open(path, "w").write(text)
+
+
+def checkpoint_copy(case, time, destination):
+    """Copies the coupled run's DEM restart of the checkpoint at `time` (it keeps only two)."""
+    latest = json.load(open(os.path.join(case, "checkpoint", "latest.json")))
+    if abs(latest["time"] - time) > 1e-9:
+        sys.exit(f"coupled_vs_dem: the last checkpoint is at t = {latest['time']}, expected {time}")
+    shutil.copyfile(os.path.join(case, "checkpoint", latest["demRestart"]), destination)
+    return destination
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=200, help="CFD steps of 1e-4 s (default 200)")
+    ap.add_argument("--segments", type=int, default=4,
+                    help="coupled segments = particle states LIGGGHTS alone starts from (default 4)")
     ap.add_argument("--build", default=os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(ROOT, "build")))
     ap.add_argument("--restart", default=os.path.join(ROOT, "run", "packedBed", "packedBed.restart"))
     ap.add_argument("--keep", action="store_true", help="keep the scratch directory")
     a = ap.parse_args()
+    if a.segments < 1 or a.steps % a.segments:
+        sys.exit(f"coupled_vs_dem: --steps {a.steps} is not a whole number of --segments {a.segments}")
 
     a.build = os.path.abspath(a.build)
     solver = os.path.join(a.build, "foam-side", "solvers", "ligfoamCoupledFoam")
@@ -97,64 +124,88 @@ def main():
         sys.exit(f"coupled_vs_dem: {a.restart} missing (ligfoam pack-bed makes it)")
     dem_dt = dem_time_step()
     dem_per_cfd = round(CFD_DT / dem_dt)
-    dem_steps = a.steps * dem_per_cfd
+    segment_steps = a.steps // a.segments
+    segment_time = segment_steps * CFD_DT
 
     work = tempfile.mkdtemp(prefix="ligfoam-coupled-vs-dem-")
     try:
-        def dem_alone(steps, tag):
-            out = run(["mpirun", "-np", "1", dem_bench, "--restart", os.path.abspath(a.restart),
-                       "--work", os.path.join(work, "dem-" + tag), "--steps", str(steps), "--snapshots", "1"],
-                      work, os.path.join(work, f"log.dem-{tag}")).strip().splitlines()[-1]
-            return dict(zip(out.split()[0::2], out.split()[1::2]))
+        def dem_alone(restart, tag, forces):
+            """ms per DEM step of LIGGGHTS alone from `restart` over one segment's DEM steps, with
+            the restart's fluid forces frozen (forces) or without fluid forces."""
+            cmd = ["mpirun", "-np", "1", dem_bench, "--restart", restart, "--work", os.path.join(work, "dem-" + tag),
+                   "--steps", str(segment_steps * dem_per_cfd), "--snapshots", "1"]
+            out = run(cmd + (["--fluid-forces", "--restart-forces"] if forces else []), work,
+                      os.path.join(work, f"log.dem-{tag}")).strip().splitlines()[-1]
+            return float(dict(zip(out.split()[0::2], out.split()[1::2]))["step_ms"])
 
-        # (b, first half) LIGGGHTS alone, same restart, one rank
-        first_half = dem_alone(dem_steps // 2, "before")
+        # (c) LIGGGHTS alone, packed bed at rest, before the coupled run (load drift reference)
+        before = dem_alone(os.path.abspath(a.restart), "rest-before", forces=False)
 
         # (a) the coupled run: the case exactly as `ligfoam run case1` makes it (binary fields)
         case = os.path.join(work, "case1")
         run([sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", case,
-             "--restart", os.path.abspath(a.restart), "--binary", "--end-time", repr(a.steps * CFD_DT),
-             "--dem", f"timeStep={dem_dt!r}"], work, os.path.join(work, "make_case.log"))
+             "--restart", os.path.abspath(a.restart), "--binary", "--end-time", repr(segment_time),
+             "--write-interval", repr(segment_time), "--dem", f"timeStep={dem_dt!r}"],
+            work, os.path.join(work, "make_case.log"))
         run(["blockMesh"], case, os.path.join(case, "log.blockMesh"))
-        t0 = time.time()
-        log = run([solver], case, os.path.join(case, "log.ligfoamCoupledFoam"))
-        coupled_wall = time.time() - t0
-        m = re.search(r"timing per CFD step \[ms\] over (\d+) steps: total (\S+) cfd (\S+) dem (\S+) "
-                      r"exchange (\S+) output (\S+)", log)
-        if not m:
-            sys.exit(f"coupled_vs_dem: no timing line in {case}/log.ligfoamCoupledFoam")
-        steps = int(m.group(1))
-        total, cfd, dem, exchange, output = (float(m.group(i)) for i in range(2, 7))
-        if steps != a.steps:
-            sys.exit(f"coupled_vs_dem: the solver ran {steps} CFD steps, expected {a.steps}")
-        its = solver_iterations(log)
-        dem_first, dem_last = dem_step_trend(case)
+        # an untimed first segment: the gas on, the particles moving, with fluid forces
+        run([solver], case, os.path.join(case, "log.ligfoamCoupledFoam.start"))
+        states = [checkpoint_copy(case, segment_time, os.path.join(work, "state-0.restart"))]
+        sums = dict.fromkeys(PARTS, 0.0)        # ms summed over the CFD steps
+        its = {"U": 0, "p_rgh": 0}
+        coupled_dem_step = []                   # per segment, from LIGGGHTS' loop times
+        for k in range(a.segments):
+            end = (k + 2) * segment_time
+            set_end_time(case, end)
+            log = run([solver, "-resume"], case, os.path.join(case, f"log.ligfoamCoupledFoam.{k}"))
+            m = TIMING.search(log)
+            if not m:
+                sys.exit(f"coupled_vs_dem: no timing line in {case}/log.ligfoamCoupledFoam.{k}")
+            if int(m.group(1)) != segment_steps:
+                sys.exit(f"coupled_vs_dem: segment {k} ran {m.group(1)} CFD steps, expected {segment_steps}")
+            for name, value in zip(PARTS, m.groups()[1:]):
+                sums[name] += float(value) * segment_steps
+            for key, n in solver_iterations(log).items():
+                its[key] += n
+            liggghts_log = max((f for f in os.listdir(case) if f.startswith("log.liggghts.resume-")),
+                               key=lambda f: os.path.getmtime(os.path.join(case, f)))
+            chunks = dem_step_ms(os.path.join(case, liggghts_log))
+            coupled_dem_step.append(sum(chunks) / max(len(chunks), 1))
+            states.append(checkpoint_copy(case, end, os.path.join(work, f"state-{k + 1}.restart")))
+        coupled = {name: sums[name] / a.steps for name in PARTS}
 
-        # (b, second half)
-        f = dem_alone(dem_steps - dem_steps // 2, "after")
-        step_before, step_after = float(first_half["step_ms"]), float(f["step_ms"])
-        dem_step = 0.5 * (step_before + step_after)
-        dem_alone = dem_step * dem_per_cfd
-        snapshot_alone = 0.5 * (float(first_half["snapshot_ms"]) + float(f["snapshot_ms"]))
+        # (b) LIGGGHTS alone from the same states, their fluid forces frozen; (c) after
+        alone = [dem_alone(states[k], f"segment{k}", forces=True) for k in range(a.segments)]
+        after = dem_alone(os.path.abspath(a.restart), "rest-after", forces=False)
+        alone_cfd = dem_per_cfd * sum(alone) / a.segments          # ms per CFD step
 
-        print(f"full bed, case 1: {f['particles']} particles, {a.steps} CFD steps of {CFD_DT:g} s = "
-              f"{dem_steps} DEM steps of {dem_dt:g} s (coupled wall {coupled_wall:.0f} s incl. start-up)")
-        print(f"{'ms per CFD step':<22}{'coupled':>10}{'LIGGGHTS alone':>16}")
-        print(f"{'total':<22}{total:>10.2f}{dem_alone:>16.2f}")
-        print(f"{'  dem':<22}{dem:>10.2f}{dem_alone:>16.2f}")
-        print(f"{'  cfd (gas)':<22}{cfd:>10.2f}{'-':>16}")
-        print(f"{'  exchange':<22}{exchange:>10.2f}{'-':>16}")
-        print(f"{'  output':<22}{output:>10.2f}{'-':>16}")
-        print(f"gas linear solver iterations per CFD step: U {its['U'] / steps:.1f} (3 components), "
-              f"p_rgh {its['p_rgh'] / steps:.1f}; one HDF5 snapshot alone {snapshot_alone:.1f} ms")
-        print(f"DEM step: LIGGGHTS alone (packed bed at rest) {dem_step:.2f} ms ({step_before:.2f} before the coupled "
-              f"run, {step_after:.2f} after: {100 * abs(step_after - step_before) / dem_step:.0f} % apart = the load "
-              f"changed by about that); coupled (bed fluidizing) {dem_first:.2f} ms in the first quarter of the run, "
-              f"{dem_last:.2f} ms in the last")
-        print(f"ratio coupled / LIGGGHTS alone: {total / dem_alone:.3f}  (dem part {dem / dem_alone:.3f}, "
-              f"coupling overhead (cfd + exchange + output) {(cfd + exchange + output) / dem_alone:.3f}; target <= 1.05)")
-        print(f"ratio coupled / its own DEM time: {total / dem:.3f}  (overhead {cfd + exchange + output:.2f} ms per "
-              f"CFD step on {dem:.2f} ms of DEM)")
+        writes_per_run = coupled["writes"] * a.steps / a.segments   # ms per write (one per segment)
+        production = coupled["total"] - coupled["writes"] + writes_per_run / PRODUCTION_STEPS_PER_WRITE
+        overhead = coupled["cfd"] + coupled["exchange"] + coupled["output"]
+
+        print(f"full bed, case 1: {a.steps} CFD steps of {CFD_DT:g} s = {a.steps * dem_per_cfd} DEM steps of "
+              f"{dem_dt:g} s in {a.segments} segments; LIGGGHTS alone from the same {a.segments} particle states "
+              f"with their fluid forces frozen")
+        print(f"{'ms per CFD step':<34}{'coupled':>10}{'LIGGGHTS alone':>16}")
+        print(f"{'total':<34}{coupled['total']:>10.2f}{alone_cfd:>16.2f}")
+        print(f"{'  dem':<34}{coupled['dem']:>10.2f}{alone_cfd:>16.2f}")
+        for name, label in (("cfd", "cfd (gas)"), ("exchange", "exchange"), ("output", "output (snapshots)")):
+            print(f"{'  ' + label:<34}{coupled[name]:>10.2f}{'-':>16}")
+        print(f"{'  writes (' + str(a.segments) + ' checkpoints)':<34}{coupled['writes']:>10.2f}{'-':>16}")
+        print(f"{'total, 1 write per 200 steps':<34}{production:>10.2f}{alone_cfd:>16.2f}")
+        print("ms per DEM step by segment, coupled (LIGGGHTS' loop times) / alone: " + ", ".join(
+            f"{c:.2f} / {s:.2f}" for c, s in zip(coupled_dem_step, alone)))
+        print(f"LIGGGHTS alone, packed bed at rest, no fluid forces: {before:.2f} ms per DEM step before the "
+              f"coupled run, {after:.2f} after ({100 * abs(after - before) / before:.0f} % apart: the load changed "
+              f"by about that)")
+        print(f"gas linear solver iterations per CFD step: U {its['U'] / a.steps:.1f} (3 components), "
+              f"p_rgh {its['p_rgh'] / a.steps:.1f}; one write (fields + checkpoint) {writes_per_run:.0f} ms")
+        print(f"ratio coupled / LIGGGHTS alone: {production / alone_cfd:.3f} with 1 write per 200 steps "
+              f"({coupled['total'] / alone_cfd:.3f} as run); target <= 1.05")
+        print(f"  of which gas + exchange + snapshots {overhead / alone_cfd:+.3f}, "
+              f"the coupled run's dem vs LIGGGHTS alone {(coupled['dem'] - alone_cfd) / alone_cfd:+.3f}")
+        print(f"ratio coupled / its own DEM time: {production / coupled['dem']:.3f}  "
+              f"(overhead {overhead:.2f} ms per CFD step on {coupled['dem']:.2f} ms of DEM)")
     finally:
         if a.keep:
             print(f"scratch kept in {work}")

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <vector>
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
     std::filesystem::path restart = "run/packedBed/packedBed.restart", work = "run/bench-dem";
     long steps = 500;
     int snapshots = 5;
-    bool fluidForces = false;
+    long chunk = 0;
+    bool fluidForces = false, restartForces = false;
     app.add_option("--restart", restart, "packed bed restart")->capture_default_str();
     app.add_option("--work", work, "scratch directory")->capture_default_str();
     app.add_option("--steps", steps, "timed DEM steps")->capture_default_str();
@@ -29,6 +31,11 @@ int main(int argc, char** argv) {
     app.add_flag("--fluid-forces", fluidForces,
                  "step with the coupled solver's fluid-force fixes in place (zero forces): their own "
                  "cost per DEM step, which LIGGGHTS alone does not have");
+    app.add_flag("--restart-forces", restartForces,
+                 "with --fluid-forces: keep the fluid forces a coupled checkpoint's restart holds (the "
+                 "coupled run's last ones, frozen) instead of zero, so the bed moves as it did there");
+    app.add_option("--chunk", chunk, "run the timed steps in runs of this many DEM steps, as the coupled "
+                   "solver does once per CFD step (0: one run)")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     int code = 0;
     try {
@@ -39,13 +46,19 @@ int main(int argc, char** argv) {
         if (fluidForces) {
             dem->enableFluidForces();
             const std::size_t n = dem->localParticleCount();
-            dem->setFluidForces(std::vector<double>(3 * n, 0.0), std::vector<double>(n, 0.0),
-                                std::vector<double>(3 * n, 0.0));
+            if (!restartForces) {
+                dem->setFluidForces(std::vector<double>(3 * n, 0.0), std::vector<double>(n, 0.0),
+                                    std::vector<double>(3 * n, 0.0));
+            }
         }
         dem->run(10, true);  // setup outside the timing
         MPI_Barrier(MPI_COMM_WORLD);
         double t0 = MPI_Wtime();
-        dem->run(steps, false);
+        if (chunk > 0) {
+            for (long done = 0; done < steps; done += chunk) dem->run(std::min(chunk, steps - done), false);
+        } else {
+            dem->run(steps, false);
+        }
         MPI_Barrier(MPI_COMM_WORLD);
         const double perStep = (MPI_Wtime() - t0) / static_cast<double>(steps);
 
