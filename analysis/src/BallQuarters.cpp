@@ -15,10 +15,7 @@
 
 namespace ligfoam::analysis::ball_quarters {
 
-namespace {
-// a type of its own (not a function pointer), so the compiler inlines it into the primitives
-constexpr auto firstQuadrantAtan2 = [](double y, double x) { return atan2FirstQuadrant(y, x); };
-}  // namespace
+using coupling::unit_ball_primitives::firstQuadrantAtan2;
 
 double wedge(double a, double b) {
     return coupling::unit_ball_primitives::wedgePositive(a, b, firstQuadrantAtan2);

@@ -5,18 +5,24 @@
 //
 //   BM_Weights<PerBoxQuery>   the weights with one exact sphere-box volume per overlapped cell
 //                             (the mesh query as it was before the shared-corner block kernel)
+//   BM_Weights<BlockKernelQuery> the block and split kernels on cellsOverlapping's block, the
+//                             in-domain volume by sphereBoxVolume (the query before the narrow path)
 //   BM_Weights<GridMeshQuery> the weights as the solver computes them now
 //   BM_DragReference          Beetstra with the three pow() calls of the textbook form
 //   BM_ParticleFluidForces    beta_i and -V_p grad p from interpolated fields (the solver's path)
-//   BM_WeightsReused          the same into the previous step's ExchangeWeights (no allocation)
-//   BM_ExchangeStep<false>    everything the solver does per CFD step with the core (weights,
-//                             alpha_s, Us, forces, K/S, u and grad p at the particles)
-//   BM_ExchangeStep<true>     the same with the weights' storage reused
+//   BM_WeightsReused<...>     the same into the previous step's ExchangeWeights (the solver's way)
+//   BM_SolidsFraction, BM_ParticleVelocity, BM_SolidsFractionAndVelocity: alpha_s and Us in two
+//                             passes and in one
+//   BM_ExchangeStep<true>     everything the serial solver does per CFD step with the core
+//                             (weights, alpha_s and Us, forces, K/S, u and grad p at the particles)
+//   BM_ExchangeStep<false>    the same with the block-kernel query and two passes (before)
 //
 // Positions: uniform random in the lower 0.06 m of the bed (about the packed bed's height) plus,
 // as in a packed bed, a tenth touching the front and rear walls; velocities random.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -76,6 +82,58 @@ private:
     lc::CartesianGrid grid_;
 };
 
+// The mesh query before the narrow-sphere path (GridMeshQuery as of 875b087): cellsOverlapping,
+// the block's planes from cellBox, sphereSplitVolumes (std::atan2) or sphereBlockVolumes, and
+// the in-domain volume by sphereBoxVolume (the default sphereOverlapsInDomain); through it,
+// computeExchangeWeights takes its generic path (overlaps vector, one division per entry).
+class BlockKernelQuery final : public lc::MeshQuery {
+public:
+    explicit BlockKernelQuery(lc::CartesianGrid g) : grid_(std::move(g)) {}
+    std::int64_t localCellCount() const override { return grid_.cellCount(); }
+    double cellVolume(std::int64_t) const override { return grid_.cellVolume(); }
+    lc::AxisAlignedBox domain() const override { return {grid_.lower(), grid_.upper()}; }
+    void sphereOverlaps(const lc::Point3& c, double r, std::vector<lc::CellOverlap>& out) const override {
+        // cellsOverlapping with std::floor, as it was
+        std::array<std::int64_t, 3> lower{}, upper{};
+        int boxes[3];
+        for (int a = 0; a < 3; ++a) {
+            const auto first = static_cast<std::int64_t>(std::floor((c[a] - r - grid_.lower()[a]) / grid_.spacing()[a]));
+            const auto last = static_cast<std::int64_t>(std::floor((c[a] + r - grid_.lower()[a]) / grid_.spacing()[a]));
+            lower[a] = std::max<std::int64_t>(0, first);
+            upper[a] = std::min<std::int64_t>(grid_.cells()[a] - 1, last);
+            boxes[a] = static_cast<int>(upper[a] - lower[a] + 1);
+            if (boxes[a] < 1) return;
+            if (boxes[a] > lc::sphereBlockMaxBoxes) return;   // not in this benchmark
+        }
+        double planeStore[3][lc::sphereBlockMaxBoxes + 1];
+        const double* planes[3] = {planeStore[0], planeStore[1], planeStore[2]};
+        const lc::AxisAlignedBox first = grid_.cellBox(lower[0], lower[1], lower[2]);
+        const lc::AxisAlignedBox last = grid_.cellBox(upper[0], upper[1], upper[2]);
+        for (int a = 0; a < 3; ++a) {
+            planeStore[a][0] = first.lower[a];
+            for (int p = 1; p < boxes[a]; ++p) {
+                planeStore[a][p] = grid_.lower()[a] + grid_.spacing()[a] * static_cast<double>(lower[a] + p);
+            }
+            planeStore[a][boxes[a]] = last.upper[a];
+        }
+        double volumes[lc::sphereBlockMaxBoxes * lc::sphereBlockMaxBoxes * lc::sphereBlockMaxBoxes];
+        if (!lc::sphereSplitVolumes(c, r, planes, boxes, volumes)) lc::sphereBlockVolumes(c, r, planes, boxes, volumes);
+        for (int k = 0; k < boxes[2]; ++k)
+            for (int j = 0; j < boxes[1]; ++j)
+                for (int i = 0; i < boxes[0]; ++i) {
+                    const double v = volumes[i + boxes[0] * (j + boxes[1] * k)];
+                    if (v > 0.0) {
+                        lc::CellOverlap& o = out.emplace_back();
+                        o.cell = grid_.linearIndex(lower[0] + i, lower[1] + j, lower[2] + k);
+                        o.volume = v;
+                    }
+                }
+    }
+
+private:
+    lc::CartesianGrid grid_;
+};
+
 template <class Query>
 void BM_Weights(benchmark::State& state) {
     const Query mesh(bedGrid);
@@ -92,11 +150,13 @@ void BM_Weights(benchmark::State& state) {
                                                                benchmark::Counter::kInvert);
 }
 BENCHMARK_TEMPLATE(BM_Weights, PerBoxQuery)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Weights, BlockKernelQuery)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_Weights, lc::GridMeshQuery)->Unit(benchmark::kMillisecond);
 
 // The same into weights kept from the previous step (no allocation, no first-touch page faults).
+template <class Query>
 void BM_WeightsReused(benchmark::State& state) {
-    const lc::GridMeshQuery mesh(bedGrid);
+    const Query mesh(bedGrid);
     const auto& particles = bed();
     lc::ExchangeWeights w;
     for (auto _ : state) {
@@ -107,7 +167,8 @@ void BM_WeightsReused(benchmark::State& state) {
                                                            benchmark::Counter::kIsIterationInvariantRate |
                                                                benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_WeightsReused)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_WeightsReused, BlockKernelQuery)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_WeightsReused, lc::GridMeshQuery)->Unit(benchmark::kMillisecond);
 
 // Spheres of one kind only: centred on a face (1 plane cut), an edge (2) or a corner (3) of the grid.
 template <class Query>
@@ -135,6 +196,7 @@ void BM_OverlapsOfKind(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * centres.size()));
 }
 BENCHMARK_TEMPLATE(BM_OverlapsOfKind, PerBoxQuery)->DenseRange(1, 3);
+BENCHMARK_TEMPLATE(BM_OverlapsOfKind, BlockKernelQuery)->DenseRange(1, 3);
 BENCHMARK_TEMPLATE(BM_OverlapsOfKind, lc::GridMeshQuery)->DenseRange(1, 3);
 
 struct Fields {
@@ -233,6 +295,18 @@ void BM_ParticleVelocity(benchmark::State& state) {
 }
 BENCHMARK(BM_ParticleVelocity)->Unit(benchmark::kMillisecond);
 
+// Both in one pass (the solver's call).
+void BM_SolidsFractionAndVelocity(benchmark::State& state) {
+    const auto& f = fields();
+    const lc::GridMeshQuery mesh(bedGrid);
+    std::vector<double> alpha, us;
+    for (auto _ : state) {
+        lc::accumulateSolidsFractionAndVelocity(f.w, bed(), mesh, alpha, us);
+        benchmark::DoNotOptimize(us.data());
+    }
+}
+BENCHMARK(BM_SolidsFractionAndVelocity)->Unit(benchmark::kMillisecond);
+
 void BM_InterpolateVector(benchmark::State& state) {
     const auto& f = fields();
     std::vector<double> u;
@@ -256,31 +330,40 @@ void BM_GasMomentum(benchmark::State& state) {
 }
 BENCHMARK(BM_GasMomentum)->Unit(benchmark::kMillisecond);
 
-// The core's share of one CFD step, in the solver's order (particleCoupling.C); <true>: with the
-// weights computed into the previous step's storage.
-template <bool reuse>
+// The core's share of one CFD step of the serial solver (particleCoupling.C: weights into the
+// previous step's storage, alpha_s and Us, forces, K/S; after the gas step u and grad p at the
+// particles as one 6-component interpolation). <true>: as the solver does it now; <false>: the
+// reference of before (the block-kernel query, alpha_s and Us in two passes).
+template <bool current>
 void BM_ExchangeStep(benchmark::State& state) {
     const auto& f = fields();
     const auto& p = bed();
     const lc::GridMeshQuery mesh(bedGrid);
+    const BlockKernelQuery reference(bedGrid);
+    const lc::MeshQuery& query = current ? static_cast<const lc::MeshQuery&>(mesh) : reference;
     const lc::DragSettings s;
     lc::ExchangeWeights w;
-    std::vector<double> alpha, us, gp;
+    std::vector<double> alpha, us, atParticles;
+    std::vector<double> records(6 * f.alpha.size());
+    for (std::size_t c = 0; c < f.alpha.size(); ++c)
+        for (int k = 0; k < 3; ++k) {
+            records[6 * c + k] = f.gasVelocity[3 * c + k];
+            records[6 * c + 3 + k] = f.gradP[3 * c + k];
+        }
     lc::ParticleFluidForces forces;
     lc::GasMomentumExchange gas;
     for (auto _ : state) {
-        if (reuse) {
-            lc::computeExchangeWeights(mesh, p, w);
+        lc::computeExchangeWeights(query, p, w);
+        if (current) {
+            lc::accumulateSolidsFractionAndVelocity(w, p, mesh, alpha, us);
         } else {
-            w = lc::computeExchangeWeights(mesh, p);
+            lc::accumulateSolidsFraction(w, p, mesh, alpha);
+            lc::accumulateParticleVelocity(w, p, mesh, us);
         }
-        lc::accumulateSolidsFraction(w, p, mesh, alpha);
-        lc::accumulateParticleVelocity(w, p, mesh, us);
         lc::computeParticleFluidForces(w, p, alpha, f.gasVelocity, f.gradP, s, forces);
         lc::accumulateGasMomentumExchange(w, p, forces, mesh, gas);
-        lc::interpolateToParticles(w, f.gasVelocity, 3, forces.fluidVelocity);
-        lc::interpolateToParticles(w, f.gradP, 3, gp);
-        benchmark::DoNotOptimize(gp.data());
+        lc::interpolateToParticles(w, records, 6, atParticles);
+        benchmark::DoNotOptimize(atParticles.data());
     }
 }
 BENCHMARK_TEMPLATE(BM_ExchangeStep, false)->Unit(benchmark::kMillisecond);

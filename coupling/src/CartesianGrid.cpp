@@ -44,8 +44,8 @@ Point3 CartesianGrid::cellCentre(std::int64_t linear) const {
 IndexRange CartesianGrid::cellsOverlapping(const Point3& lo, const Point3& hi) const {
     IndexRange r{};
     for (int a = 0; a < 3; ++a) {
-        const auto first = static_cast<std::int64_t>(std::floor((lo[a] - lower_[a]) / spacing_[a]));
-        const auto last = static_cast<std::int64_t>(std::floor((hi[a] - lower_[a]) / spacing_[a]));
+        const std::int64_t first = floorIndex((lo[a] - lower_[a]) / spacing_[a]);
+        const std::int64_t last = floorIndex((hi[a] - lower_[a]) / spacing_[a]);
         r.lower[a] = std::max<std::int64_t>(0, first);
         r.upper[a] = std::min<std::int64_t>(cells_[a] - 1, last);
     }

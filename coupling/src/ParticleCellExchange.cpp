@@ -24,34 +24,51 @@ ExchangeWeights computeExchangeWeights(const MeshQuery& mesh, const ParticleBatc
 
 void computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& w) {
     const std::size_t n = particles.size();
-    w.first.clear();
-    w.cell.clear();
-    w.weight.clear();
-    w.first.reserve(n + 1);
-    // a sphere narrower than a cell overlaps at most 8; 3 per particle is the bed's typical 2.2
-    // with room (the vectors grow if needed)
-    w.cell.reserve(3 * n);
-    w.weight.reserve(3 * n);
-    const AxisAlignedBox domain = mesh.domain();
+    w.first.resize(n + 1);
+    // The entries are written from 0 over whatever cell/weight hold (the previous step's storage:
+    // no zero fill), grown when the next sphere's slots would not fit, and cut to size at the end.
+    // Growth: 3 per particle is the bed's typical 2.2 with room, plus a sphere's 8 slots.
+    constexpr std::size_t slots = GridMeshQuery::narrowMaxOverlaps;
+    std::size_t e = 0;
+    auto room = [&](std::size_t needed) {
+        if (e + needed > w.cell.size()) {
+            const std::size_t size = std::max(e + needed, std::max(3 * n + slots, 2 * w.cell.size()));
+            w.cell.resize(size);
+            w.weight.resize(size);
+        }
+    };
+    auto outside = [&](std::size_t i) {
+        return std::invalid_argument("particle " + std::to_string(particles.id[i]) + " lies outside the fluid domain");
+    };
+    // the solver's mesh: a narrow sphere (the usual case) straight into the weights, the count of
+    // its 8 slots kept (no loop over a count that varies at random)
+    const auto* grid = dynamic_cast<const GridMeshQuery*>(&mesh);
     std::vector<CellOverlap> overlaps;
-    overlaps.reserve(8);
-    w.first.push_back(0);
+    w.first[0] = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const Point3 c{particles.position[3 * i], particles.position[3 * i + 1], particles.position[3 * i + 2]};
         const double r = 0.5 * particles.diameter[i];
-        const double inside = sphereBoxVolume(c, r, domain);
-        if (!(inside > 0.0)) {
-            throw std::invalid_argument("particle " + std::to_string(particles.id[i]) +
-                                        " lies outside the fluid domain");
+        room(slots);
+        double inside = 0.0;
+        const int count = grid != nullptr ? grid->narrowSphereWeights(c, r, &w.cell[e], &w.weight[e], inside) : -1;
+        if (count >= 0) {
+            if (!(inside > 0.0)) throw outside(i);
+            e += static_cast<std::size_t>(count);
+        } else {
+            overlaps.clear();
+            inside = mesh.sphereOverlapsInDomain(c, r, overlaps);
+            if (!(inside > 0.0)) throw outside(i);
+            room(overlaps.size());
+            for (const CellOverlap& o : overlaps) {
+                w.cell[e] = o.cell;
+                w.weight[e] = o.volume / inside;
+                ++e;
+            }
         }
-        overlaps.clear();
-        mesh.sphereOverlaps(c, r, overlaps);
-        for (const CellOverlap& o : overlaps) {
-            w.cell.push_back(o.cell);
-            w.weight.push_back(o.volume / inside);
-        }
-        w.first.push_back(w.cell.size());
+        w.first[i + 1] = e;
     }
+    w.cell.resize(e);
+    w.weight.resize(e);
 }
 
 void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
@@ -87,6 +104,33 @@ void accumulateParticleVelocity(const ExchangeWeights& w, const ParticleBatch& p
         if (solidsVolume[c] > 0.0) {
             for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] /= solidsVolume[c];
         }
+    }
+}
+
+void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const ParticleBatch& particles,
+                                         const MeshQuery& mesh, std::vector<double>& solidsFraction,
+                                         std::vector<double>& particleVelocity) {
+    // solidsFraction holds the solids volume Σ w V_p until the end: the sum both separate
+    // functions form, in their order, so both results are theirs bit for bit.
+    const auto cells = static_cast<std::size_t>(mesh.localCellCount());
+    solidsFraction.assign(cells, 0.0);
+    particleVelocity.assign(3 * cells, 0.0);
+    for (std::size_t i = 0; i < w.particleCount(); ++i) {
+        const double volume = sphereVolume(0.5 * particles.diameter[i]);
+        const double* v = &particles.velocity[3 * i];
+        for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
+            const auto c = static_cast<std::size_t>(w.cell[e]);
+            const double share = w.weight[e] * volume;
+            solidsFraction[c] += share;
+            for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] += share * v[k];
+        }
+    }
+    for (std::size_t c = 0; c < cells; ++c) {
+        const double solidsVolume = solidsFraction[c];
+        if (solidsVolume > 0.0) {
+            for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] /= solidsVolume;
+        }
+        solidsFraction[c] = solidsVolume / mesh.cellVolume(static_cast<std::int64_t>(c));
     }
 }
 

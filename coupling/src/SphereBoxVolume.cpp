@@ -29,14 +29,10 @@ namespace ligfoam::coupling {
 namespace {
 
 using unit_ball_primitives::pi;
-constexpr double unitBallVolume = 4.0 * pi / 3.0;
+using unit_ball_primitives::stdAtan2;
+using unit_ball_primitives::unitBallVolume;
 
 double clampUnit(double t) { return std::clamp(t, -1.0, 1.0); }
-
-using unit_ball_primitives::cubicP;
-
-// a type of its own (not a function pointer), so the compiler inlines it into the primitives
-constexpr auto stdAtan2 = [](double y, double x) { return std::atan2(y, x); };
 
 double cornerPositive(double a, double b, double c) {
     return unit_ball_primitives::cornerPositive(a, b, c, stdAtan2);
@@ -124,8 +120,6 @@ double cornerVolume(double a, double b, double c) {
 }
 
 }  // namespace unit_ball
-
-double sphereVolume(double radius) { return unitBallVolume * radius * radius * radius; }
 
 double sphereOrthantVolume(const Point3& centre, double radius, const Point3& corner) {
     assert(radius > 0.0 && "sphere radius must be positive");
@@ -223,28 +217,10 @@ bool sphereSplitVolumes(const Point3& centre, double radius, const double* const
             side[a][0] = 0;
         }
     }
-    // Volumes beyond the cuts, by inclusion-exclusion over the set of far sides: V(S) for S the
-    // axes whose far side a piece lies on, each cut at offset d >= 0 (a distance 1 gives 0).
-    const bool cut[3] = {d[0] < 1.0, d[1] < 1.0, d[2] < 1.0};
-    auto cap = [](double t) {
-        const double u = 1.0 - t;
-        return pi / 3.0 * u * u * (2.0 + t);
-    };
-    const double cap0 = cut[0] ? cap(d[0]) : 0.0, cap1 = cut[1] ? cap(d[1]) : 0.0, cap2 = cut[2] ? cap(d[2]) : 0.0;
-    const double w01 = cut[0] && cut[1] ? wedgePositive(d[0], d[1]) : 0.0;
-    const double w02 = cut[0] && cut[2] ? wedgePositive(d[0], d[2]) : 0.0;
-    const double w12 = cut[1] && cut[2] ? wedgePositive(d[1], d[2]) : 0.0;
-    const double k012 = cut[0] && cut[1] && cut[2] ? cornerPositive(d[0], d[1], d[2]) : 0.0;
-    // piece[fx + 2 fy + 4 fz], f = 1 on the far side of that axis' cut
+    // The pieces beyond the cuts (piece[fx + 2 fy + 4 fz], f = 1 on the far side of that axis'
+    // cut), each cut at offset d >= 0 (a distance 1 gives 0).
     double piece[8];
-    piece[7] = k012;
-    piece[3] = w01 - k012;
-    piece[5] = w02 - k012;
-    piece[6] = w12 - k012;
-    piece[1] = cap0 - w01 - w02 + k012;
-    piece[2] = cap1 - w01 - w12 + k012;
-    piece[4] = cap2 - w02 - w12 + k012;
-    piece[0] = unitBallVolume - cap0 - cap1 - cap2 + w01 + w02 + w12 - k012;
+    unit_ball_primitives::splitPieces(d, piece, stdAtan2);
     const double r3 = radius * radius * radius;
     for (int k = 0; k < boxes[2]; ++k) {
         for (int j = 0; j < boxes[1]; ++j) {

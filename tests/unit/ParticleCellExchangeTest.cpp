@@ -272,4 +272,12 @@ TEST(ParticleCellExchange, ReusedWeightsAndFusedForcesMatchTheSeparateSteps) {
     EXPECT_EQ(fused.dragCoefficient, separate.dragCoefficient);
     EXPECT_EQ(fused.fluidVelocity, separate.fluidVelocity);
     EXPECT_EQ(fused.pressureForce, separate.pressureForce);
+
+    // accumulateSolidsFractionAndVelocity (one pass) = the two separate passes: the same sums in
+    // the same order, so identical.
+    std::vector<double> alphaFused, usFused, usSeparate;
+    lc::accumulateSolidsFractionAndVelocity(w, particles, mesh, alphaFused, usFused);
+    lc::accumulateParticleVelocity(w, particles, mesh, usSeparate);
+    EXPECT_EQ(alphaFused, alpha);
+    EXPECT_EQ(usFused, usSeparate);
 }

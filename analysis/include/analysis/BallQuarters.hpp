@@ -19,38 +19,16 @@
 // 48). The unit tests check every function against coupling::unit_ball and sphereBoxVolume.
 #include <algorithm>
 
+#include "coupling/UnitBallPrimitives.hpp"
+
 namespace ligfoam::analysis::ball_quarters {
 
 inline constexpr double pi = 3.14159265358979323846;
 inline constexpr double ballVolume = 4.0 * pi / 3.0;
 
-// atan2(y, x) for y, x >= 0 (0 when both are 0), relative error below 4e-16 (unit test against
-// long-double atan2). Branch-free selects: the calibration's arguments fall on either side of
-// the reductions at random, and a mispredicted branch costs as much as the polynomial.
-// Reductions: t = min/max in [0, 1] (atan2 = pi/2 - atan(t) when y > x), then t > tan(pi/8) is
-// moved to |t'| <= tan(pi/8) by atan(t) = pi/4 + atan((t - 1)/(t + 1)), written as one division
-// of the operands. On |t'| < 7/16 the odd polynomial is fdlibm's (s_atan.c, error < 1 ulp).
-inline double atan2FirstQuadrant(double y, double x) {
-    constexpr double aT[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
-                               -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
-                               6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
-                               -3.65315727442169155270e-02, 1.62858201153657823623e-02};
-    constexpr double tanEighthPi = 0.41421356237309504880;
-    // f* are 0 or 1: each product below is exact, so the sums equal the selected operand.
-    const double fSwap = static_cast<double>(y > x);
-    const double lo = std::min(x, y), hi = std::max(x, y);
-    const double fMid = static_cast<double>(lo > tanEighthPi * hi);
-    const double num = lo - fMid * hi;
-    const double den = hi + fMid * lo;
-    if (!(den > 0.0)) return 0.0;
-    const double t = num / den;
-    const double z = t * t, w = z * z;
-    // even and odd coefficients as two independent chains (fdlibm's split)
-    const double s1 = z * (aT[0] + w * (aT[2] + w * (aT[4] + w * (aT[6] + w * (aT[8] + w * aT[10])))));
-    const double s2 = w * (aT[1] + w * (aT[3] + w * (aT[5] + w * (aT[7] + w * aT[9]))));
-    const double angle = fMid * (0.25 * pi) + (t - t * (s1 + s2));
-    return fSwap * (0.5 * pi) + (1.0 - 2.0 * fSwap) * angle;
-}
+// atan2(y, x) for y, x >= 0, relative error below 4e-16: the one copy in
+// coupling/UnitBallPrimitives.hpp (the coupling core's fast path uses it too).
+using coupling::unit_ball_primitives::atan2FirstQuadrant;
 
 // { x >= a } for a in [0, 1] (0 at a = 1).
 inline double cap(double a) {

@@ -9,6 +9,13 @@
 
 namespace ligfoam::coupling {
 
+// floor(x) as a cell index, for finite x within the index range: std::floor is a libm call on
+// the x86-64 baseline (no SSE4.1 roundsd), and the exchange floors six coordinates per particle.
+inline std::int64_t floorIndex(double x) {
+    const auto truncated = static_cast<std::int64_t>(x);   // towards zero
+    return truncated - static_cast<std::int64_t>(x < static_cast<double>(truncated));
+}
+
 struct IndexRange {
     std::array<std::int64_t, 3> lower;  // first cell index per axis (inclusive)
     std::array<std::int64_t, 3> upper;  // last cell index per axis (inclusive); empty if upper < lower

@@ -25,6 +25,11 @@ public:
     virtual AxisAlignedBox domain() const = 0;
     // Appends to `out` every local cell the sphere overlaps, with the exact overlap volume.
     virtual void sphereOverlaps(const Point3& centre, double radius, std::vector<CellOverlap>& out) const = 0;
+    // sphereOverlaps, returning V(sphere ∩ domain()) [m^3], the exchange weights' denominator
+    // (the same on every rank). This default: sphereBoxVolume with domain(). A mesh that cuts the
+    // sphere at the domain walls anyway may return the sum of its pieces inside instead (equal to
+    // a few 1e-16 of the sphere volume).
+    virtual double sphereOverlapsInDomain(const Point3& centre, double radius, std::vector<CellOverlap>& out) const;
 };
 
 // A CartesianGrid whose cells are local cells localCell[linearIndex] (-1: not on this rank).
@@ -36,10 +41,26 @@ public:
     double cellVolume(std::int64_t) const override { return grid_.cellVolume(); }
     AxisAlignedBox domain() const override { return {grid_.lower(), grid_.upper()}; }
     void sphereOverlaps(const Point3& centre, double radius, std::vector<CellOverlap>& out) const override;
+    // A sphere narrower than the cells (at most one cut plane per axis: the usual case) by the
+    // split kernel directly on the grid, its in-domain volume from the same pieces; any other
+    // sphere by the block kernel and sphereBoxVolume.
+    double sphereOverlapsInDomain(const Point3& centre, double radius, std::vector<CellOverlap>& out) const override;
+    // The hot path of computeExchangeWeights for a narrow sphere: writes all narrowMaxOverlaps
+    // slots of cell[] and weight[] (the first `count` are the overlaps, weight = volume /
+    // inDomain to an ulp) and returns count; -1 (nothing written) for a sphere that needs
+    // sphereOverlapsInDomain. If inDomain is not > 0 the sphere lies outside the domain and the
+    // weights are meaningless.
+    static constexpr int narrowMaxOverlaps = 8;
+    int narrowSphereWeights(const Point3& centre, double radius, std::int64_t* cell, double* weight,
+                            double& inDomain) const;
     const CartesianGrid& grid() const { return grid_; }
 
 private:
+    // cellsOverlapping, then sphereSplitVolumes or sphereBlockVolumes (or box by box) on the block
+    void blockOverlaps(const Point3& centre, double radius, std::vector<CellOverlap>& out) const;
+
     CartesianGrid grid_;
+    Point3 inverseSpacing_;   // 1 / spacing per axis [1/m]
     std::vector<std::int64_t> localCell_;
     std::int64_t localCount_;
 };

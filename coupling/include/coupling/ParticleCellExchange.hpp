@@ -40,6 +40,12 @@ void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& par
 void accumulateParticleVelocity(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
                                 std::vector<double>& particleVelocity);
 
+// Both of the above in one pass over the weights (the solver's call), each bit for bit as the
+// separate function gives it.
+void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const ParticleBatch& particles,
+                                         const MeshQuery& mesh, std::vector<double>& solidsFraction,
+                                         std::vector<double>& particleVelocity);
+
 // q(x_i) = Σ_c w_ic q_c for a cell field with `components` values per cell.
 void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>& cellField, int components,
                             std::vector<double>& particleField);

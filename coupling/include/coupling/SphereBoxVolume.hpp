@@ -19,6 +19,8 @@
 // only for boxes much smaller than R^3 that the sphere surface cuts.
 #include <array>
 
+#include "coupling/UnitBallPrimitives.hpp"
+
 namespace ligfoam::coupling {
 
 using Point3 = std::array<double, 3>;
@@ -30,8 +32,8 @@ struct AxisAlignedBox {
 };
 
 // radius > 0 everywhere (asserted).
-// 4/3 pi R^3 [m^3].
-double sphereVolume(double radius);
+// 4/3 pi R^3 [m^3]; inline: the exchange's loops call it once per particle.
+inline double sphereVolume(double radius) { return unit_ball_primitives::unitBallVolume * radius * radius * radius; }
 
 // Volume [m^3] of { |p - centre| <= radius, p <= corner componentwise }. A corner component of
 // +infinity (or anything >= centre + radius) drops that constraint; -infinity gives 0.

@@ -504,14 +504,11 @@ Foam::label Foam::particleCoupling::updateGasSources
         FatalErrorInFunction
             << "particle exchange: " << e.what() << exit(FatalError);
     }
-    lc::accumulateSolidsFraction
-    (
-        *cellWeights, *cellParticles, query_, cellSolidsFraction_
-    );
     std::vector<double> particleVelocity;
-    lc::accumulateParticleVelocity
+    lc::accumulateSolidsFractionAndVelocity
     (
-        *cellWeights, *cellParticles, query_, particleVelocity
+        *cellWeights, *cellParticles, query_, cellSolidsFraction_,
+        particleVelocity
     );
     if (exchange_)
     {
