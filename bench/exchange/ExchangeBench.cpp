@@ -15,7 +15,7 @@
 //                             passes and in one
 //   BM_ExchangeStep<true>     everything the serial solver does per CFD step with the core
 //                             (weights, alpha_s and Us, forces, K/S, u and grad p at the particles)
-//   BM_ExchangeStep<false>    the same with the block-kernel query and two passes (before)
+//   BM_ExchangeStep<false>    the same with the block-kernel query and separate passes (before)
 //
 // Positions: uniform random in the lower 0.06 m of the bed (about the packed bed's height) plus,
 // as in a packed bed, a tenth touching the front and rear walls; velocities random.
@@ -333,7 +333,7 @@ BENCHMARK(BM_GasMomentum)->Unit(benchmark::kMillisecond);
 // The core's share of one CFD step of the serial solver (particleCoupling.C: weights into the
 // previous step's storage, alpha_s and Us, forces, K/S; after the gas step u and grad p at the
 // particles as one 6-component interpolation). <true>: as the solver does it now; <false>: the
-// reference of before (the block-kernel query, alpha_s and Us in two passes).
+// reference of before (the block-kernel query, alpha_s and Us in two passes, forces and K/S in two).
 template <bool current>
 void BM_ExchangeStep(benchmark::State& state) {
     const auto& f = fields();
@@ -360,8 +360,12 @@ void BM_ExchangeStep(benchmark::State& state) {
             lc::accumulateSolidsFraction(w, p, mesh, alpha);
             lc::accumulateParticleVelocity(w, p, mesh, us);
         }
-        lc::computeParticleFluidForces(w, p, alpha, f.gasVelocity, f.gradP, s, forces);
-        lc::accumulateGasMomentumExchange(w, p, forces, mesh, gas);
+        if (current) {
+            lc::computeParticleFluidForcesAndGasMomentum(w, p, alpha, f.gasVelocity, f.gradP, s, mesh, forces, gas);
+        } else {
+            lc::computeParticleFluidForces(w, p, alpha, f.gasVelocity, f.gradP, s, forces);
+            lc::accumulateGasMomentumExchange(w, p, forces, mesh, gas);
+        }
         lc::interpolateToParticles(w, records, 6, atParticles);
         benchmark::DoNotOptimize(atParticles.data());
     }

@@ -164,11 +164,13 @@ inline void particleForces(const ParticleBatch& particles, std::size_t i, double
 }
 }  // namespace
 
-void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& particles,
-                                const std::vector<double>& cellSolidsFraction,
-                                const std::vector<double>& cellGasVelocity,
-                                const std::vector<double>& cellPressureGradient, const DragSettings& settings,
-                                ParticleFluidForces& out) {
+namespace {
+// The fused force pass; with `gas`, K_c and S_c are accumulated in the same pass, right after
+// beta_i (the sums of accumulateGasMomentumExchange, in its order: bit for bit).
+void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const std::vector<double>& cellSolidsFraction,
+               const std::vector<double>& cellGasVelocity, const std::vector<double>& cellPressureGradient,
+               const DragSettings& settings, ParticleFluidForces& out, const MeshQuery* mesh,
+               GasMomentumExchange* gas) {
     const std::size_t cells = cellSolidsFraction.size();
     checkSize(cellGasVelocity, 3 * cells, "gas velocity");
     checkSize(cellPressureGradient, 3 * cells, "pressure gradient");
@@ -176,6 +178,11 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
     if (w.particleCount() != n) {
         throw std::invalid_argument("exchange weights of " + std::to_string(w.particleCount()) +
                                     " particles for " + std::to_string(n) + " particles");
+    }
+    if (gas != nullptr) {
+        const auto localCells = static_cast<std::size_t>(mesh->localCellCount());
+        gas->implicitCoefficient.assign(localCells, 0.0);
+        gas->explicitSource.assign(3 * localCells, 0.0);
     }
     // One pass: alpha_s, u and grad p at each particle (the sums of interpolateToParticles, in
     // the same order), then its forces; no per-particle field is allocated but the outputs.
@@ -197,7 +204,44 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
             }
         }
         particleForces(particles, i, phi, u, gradP, settings, out);
+        if (gas != nullptr) {
+            const double beta = out.dragCoefficient[i];
+            for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
+                const auto c = static_cast<std::size_t>(w.cell[e]);
+                gas->implicitCoefficient[c] += w.weight[e] * beta;
+                for (int k = 0; k < 3; ++k) {
+                    gas->explicitSource[3 * c + k] += w.weight[e] * beta * particles.velocity[3 * i + k];
+                }
+            }
+        }
     }
+}
+
+void divideByCellVolumes(const MeshQuery& mesh, GasMomentumExchange& out) {
+    for (std::size_t c = 0; c < out.implicitCoefficient.size(); ++c) {
+        const double v = mesh.cellVolume(static_cast<std::int64_t>(c));
+        out.implicitCoefficient[c] /= v;
+        for (int k = 0; k < 3; ++k) out.explicitSource[3 * c + k] /= v;
+    }
+}
+}  // namespace
+
+void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& particles,
+                                const std::vector<double>& cellSolidsFraction,
+                                const std::vector<double>& cellGasVelocity,
+                                const std::vector<double>& cellPressureGradient, const DragSettings& settings,
+                                ParticleFluidForces& out) {
+    forcePass(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, out, nullptr, nullptr);
+}
+
+void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
+                                              const std::vector<double>& cellSolidsFraction,
+                                              const std::vector<double>& cellGasVelocity,
+                                              const std::vector<double>& cellPressureGradient,
+                                              const DragSettings& settings, const MeshQuery& mesh,
+                                              ParticleFluidForces& forces, GasMomentumExchange& gas) {
+    forcePass(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, forces, &mesh, &gas);
+    divideByCellVolumes(mesh, gas);
 }
 
 void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& phi,

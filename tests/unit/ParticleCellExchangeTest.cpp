@@ -280,4 +280,16 @@ TEST(ParticleCellExchange, ReusedWeightsAndFusedForcesMatchTheSeparateSteps) {
     lc::accumulateParticleVelocity(w, particles, mesh, usSeparate);
     EXPECT_EQ(alphaFused, alpha);
     EXPECT_EQ(usFused, usSeparate);
+
+    // computeParticleFluidForcesAndGasMomentum (one pass) = the forces, then K and S separately
+    lc::ParticleFluidForces forcesFused;
+    lc::GasMomentumExchange gasFused, gasSeparate;
+    lc::computeParticleFluidForcesAndGasMomentum(w, particles, alpha, gasVelocity, gradP, lc::DragSettings{}, mesh,
+                                                 forcesFused, gasFused);
+    lc::accumulateGasMomentumExchange(w, particles, fused, mesh, gasSeparate);
+    EXPECT_EQ(forcesFused.dragCoefficient, fused.dragCoefficient);
+    EXPECT_EQ(forcesFused.fluidVelocity, fused.fluidVelocity);
+    EXPECT_EQ(forcesFused.pressureForce, fused.pressureForce);
+    EXPECT_EQ(gasFused.implicitCoefficient, gasSeparate.implicitCoefficient);
+    EXPECT_EQ(gasFused.explicitSource, gasSeparate.explicitSource);
 }

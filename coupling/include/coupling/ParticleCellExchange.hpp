@@ -87,4 +87,13 @@ void accumulateGasMomentumExchange(const ExchangeWeights& w, const ParticleBatch
                                    const ParticleFluidForces& forces, const MeshQuery& mesh,
                                    GasMomentumExchange& out);
 
+// computeParticleFluidForces and accumulateGasMomentumExchange in one pass over the weights (the
+// serial solver's call), each result bit for bit as the separate functions give it.
+void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
+                                              const std::vector<double>& cellSolidsFraction,
+                                              const std::vector<double>& cellGasVelocity,
+                                              const std::vector<double>& cellPressureGradient,
+                                              const DragSettings& settings, const MeshQuery& mesh,
+                                              ParticleFluidForces& forces, GasMomentumExchange& gas);
+
 }  // namespace ligfoam::coupling

@@ -520,14 +520,10 @@ Foam::label Foam::particleCoupling::updateGasSources
     }
     else
     {
-        lc::computeParticleFluidForces
+        lc::computeParticleFluidForcesAndGasMomentum
         (
             weights_, particles_, cellSolidsFraction_, cellVectors(U),
-            cellVectors(gradP), s.drag, forces_
-        );
-        lc::accumulateGasMomentumExchange
-        (
-            weights_, particles_, forces_, query_, gas_
+            cellVectors(gradP), s.drag, query_, forces_, gas_
         );
     }
     dumpForces();
