@@ -115,6 +115,10 @@ int GridMeshQuery::narrowSphereWeights(const Point3& c, double r, std::int64_t* 
     const std::int64_t base = grid_.linearIndex(ax[0].firstCell, ax[1].firstCell, ax[2].firstCell);
     double inside = 0.0;
     int count = 0;
+    // The compaction writes slots 0 .. count only; the rest still hold the caller's last values
+    // (garbage in reused storage) and are scaled below with the kept ones: zero them first (an
+    // overflow there stopped a 2-rank run under OpenFOAM's FPE trap).
+    std::fill(weight, weight + narrowMaxOverlaps, 0.0);
     for (int k = 0; k < 2; ++k) {
         for (int j = 0; j < 2; ++j) {
             for (int i = 0; i < 2; ++i) {
@@ -131,8 +135,9 @@ int GridMeshQuery::narrowSphereWeights(const Point3& c, double r, std::int64_t* 
     // no wall cut: the whole sphere, exactly sphereBoxVolume's value for a contained sphere
     const double candidates[2] = {unit_ball_primitives::unitBallVolume * r3, inside};
     inDomain = candidates[static_cast<int>(ax[0].wall | ax[1].wall | ax[2].wall)];
-    // one division; the products differ from volume / inDomain by an ulp at most
-    const double perVolume = 1.0 / inDomain;
+    // one division; the products differ from volume / inDomain by an ulp at most. A sphere with
+    // nothing inside the domain (inDomain 0: the caller reports it) must not divide by zero.
+    const double perVolume = 1.0 / (inDomain > 0.0 ? inDomain : 1.0);
     for (int n = 0; n < narrowMaxOverlaps; ++n) weight[n] *= perVolume;
     return count;
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <numeric>
 #include <map>
@@ -224,6 +225,33 @@ void expectSameOverlaps(const lc::GridMeshQuery& mesh, const std::vector<std::in
     }
 }
 }  // namespace
+
+TEST(ParticleCellExchange, WeightsIntoReusedStorageHoldingGarbageEqualFreshOnesUnderFpeTraps) {
+    // The solver reuses last step's weight storage; whatever it holds must not reach the new
+    // weights, nor raise a floating-point exception under OpenFOAM's trap (FOAM_SIGFPE traps
+    // overflow, division by zero and invalid operations; a stale 4e300 once overflowed there).
+    // On the whole grid and on a rank's half (cells of the other rank -1 in the map).
+    const auto particles = randomParticles(5000, 31);
+    const auto cells = bedGrid.cellCount();
+    std::vector<std::int64_t> left(cells, -1);
+    std::int64_t nl = 0;
+    for (std::int64_t c = 0; c < cells; ++c) {
+        if (bedGrid.cellIndices(c)[0] < 22) left[c] = nl++;
+    }
+    for (const auto& mesh : {lc::GridMeshQuery(bedGrid), lc::GridMeshQuery(bedGrid, left)}) {
+        const lc::ExchangeWeights fresh = lc::computeExchangeWeights(mesh, particles);
+        lc::ExchangeWeights reused;
+        reused.first.assign(particles.size() + 1, 12345);
+        reused.cell.assign(10 * particles.size(), -7);
+        reused.weight.assign(10 * particles.size(), 4.0e300);
+        feenableexcept(FE_OVERFLOW | FE_DIVBYZERO | FE_INVALID);
+        lc::computeExchangeWeights(mesh, particles, reused);
+        fedisableexcept(FE_OVERFLOW | FE_DIVBYZERO | FE_INVALID);
+        EXPECT_EQ(reused.first, fresh.first);
+        EXPECT_EQ(reused.cell, fresh.cell);
+        EXPECT_EQ(reused.weight, fresh.weight);
+    }
+}
 
 TEST(ParticleCellExchange, BlockOverlapsMatchCellByCellVolumesOnFacesEdgesCornersAndWalls) {
     // randomParticles: a third centred exactly on a cell face, edge or corner, a tenth overlapping
