@@ -17,14 +17,15 @@
     same states without the fluid forces the bed falls slack and its DEM step is 20-30 % cheaper:
     the DEM cost depends on how the bed moves, not on the coupling code. An earlier version of
     this script stepped the packed bed at rest and so credited that to the coupling.)
-(c) LIGGGHTS alone on the packed bed at rest, without fluid forces, right before and right after
-    the coupled run: the two figures differ by about the change of the machine's load (printed).
+    Each segment's LIGGGHTS alone runs right before and right after it: the two differ by about
+    the change of the machine's load (printed; on this VM up to 40 % within minutes).
 
 Prints per CFD step: the coupled split, LIGGGHTS alone, and the ratio coupled / LIGGGHTS alone
-(issue 4's target: <= 1.05). Writes: the run has one checkpoint per segment (K per N steps); the
+(issue 4's target: <= 1.05), over the run and per segment (median and range: the spread is the
+machine's noise). Writes: the run has one checkpoint per segment (K per N steps); the
 production template writes every 0.02 s (200 steps), so the ratio is also printed with the
 measured cost of one write spread over 200 steps instead. Start-up (reading restarts, LIGGGHTS
-set-up) is outside every timing. Default N = 200, K = 4: about 6 min on this machine. Scratch
+set-up) is outside every timing. Default N = 200, K = 8: about 8 min on this machine. Scratch
 goes to a temporary directory (removed unless --keep).
 """
 import argparse
@@ -32,6 +33,7 @@ import json
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -78,13 +80,6 @@ def solver_iterations(log):
     return its
 
 
-def dem_step_ms(liggghts_log):
-    """ms per DEM step of each of the coupled run's LIGGGHTS chunks (LIGGGHTS' own loop times)."""
-    return [1e3 * float(m.group(1)) / int(m.group(2)) for m in
-            re.finditer(r"Loop time of (\S+) on \d+ procs for (\d+) steps", open(liggghts_log).read())
-            if int(m.group(2)) > 0]
-
-
 def set_end_time(case, end_time):
     path = os.path.join(case, "system", "controlDict")
     text, n = re.subn(r"(?m)^endTime\s+\S+;", f"endTime         {end_time!r};", open(path).read())
@@ -105,8 +100,8 @@ def checkpoint_copy(case, time, destination):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=200, help="CFD steps of 1e-4 s (default 200)")
-    ap.add_argument("--segments", type=int, default=4,
-                    help="coupled segments = particle states LIGGGHTS alone starts from (default 4)")
+    ap.add_argument("--segments", type=int, default=8,
+                    help="coupled segments = particle states LIGGGHTS alone starts from (default 8)")
     ap.add_argument("--build", default=os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(ROOT, "build")))
     ap.add_argument("--restart", default=os.path.join(ROOT, "run", "packedBed", "packedBed.restart"))
     ap.add_argument("--keep", action="store_true", help="keep the scratch directory")
@@ -129,17 +124,14 @@ def main():
 
     work = tempfile.mkdtemp(prefix="ligfoam-coupled-vs-dem-")
     try:
-        def dem_alone(restart, tag, forces):
+        def dem_alone(restart, tag):
             """ms per DEM step of LIGGGHTS alone from `restart` over one segment's DEM steps, with
-            the restart's fluid forces frozen (forces) or without fluid forces."""
+            the restart's fluid forces frozen."""
             cmd = ["mpirun", "-np", "1", dem_bench, "--restart", restart, "--work", os.path.join(work, "dem-" + tag),
-                   "--steps", str(segment_steps * dem_per_cfd), "--snapshots", "1"]
-            out = run(cmd + (["--fluid-forces", "--restart-forces"] if forces else []), work,
-                      os.path.join(work, f"log.dem-{tag}")).strip().splitlines()[-1]
+                   "--steps", str(segment_steps * dem_per_cfd), "--snapshots", "1", "--fluid-forces",
+                   "--restart-forces"]
+            out = run(cmd, work, os.path.join(work, f"log.dem-{tag}")).strip().splitlines()[-1]
             return float(dict(zip(out.split()[0::2], out.split()[1::2]))["step_ms"])
-
-        # (c) LIGGGHTS alone, packed bed at rest, before the coupled run (load drift reference)
-        before = dem_alone(os.path.abspath(a.restart), "rest-before", forces=False)
 
         # (a) the coupled run: the case exactly as `ligfoam run case1` makes it (binary fields)
         case = os.path.join(work, "case1")
@@ -150,61 +142,64 @@ def main():
         run(["blockMesh"], case, os.path.join(case, "log.blockMesh"))
         # an untimed first segment: the gas on, the particles moving, with fluid forces
         run([solver], case, os.path.join(case, "log.ligfoamCoupledFoam.start"))
-        states = [checkpoint_copy(case, segment_time, os.path.join(work, "state-0.restart"))]
-        sums = dict.fromkeys(PARTS, 0.0)        # ms summed over the CFD steps
+        state = checkpoint_copy(case, segment_time, os.path.join(work, "state-0.restart"))
+        segments = []   # per segment: the coupled split, LIGGGHTS alone before and after [ms per CFD step]
         its = {"U": 0, "p_rgh": 0}
-        coupled_dem_step = []                   # per segment, from LIGGGHTS' loop times
         for k in range(a.segments):
+            # (b) right before and right after the coupled segment, from its starting state: a change
+            # of the machine's load shows as a difference of the two
+            before = dem_per_cfd * dem_alone(state, f"segment{k}-before")
             end = (k + 2) * segment_time
             set_end_time(case, end)
             log = run([solver, "-resume"], case, os.path.join(case, f"log.ligfoamCoupledFoam.{k}"))
+            after = dem_per_cfd * dem_alone(state, f"segment{k}-after")
             m = TIMING.search(log)
             if not m:
                 sys.exit(f"coupled_vs_dem: no timing line in {case}/log.ligfoamCoupledFoam.{k}")
             if int(m.group(1)) != segment_steps:
                 sys.exit(f"coupled_vs_dem: segment {k} ran {m.group(1)} CFD steps, expected {segment_steps}")
-            for name, value in zip(PARTS, m.groups()[1:]):
-                sums[name] += float(value) * segment_steps
+            coupled = dict(zip(PARTS, (float(v) for v in m.groups()[1:])))
             for key, n in solver_iterations(log).items():
                 its[key] += n
-            liggghts_log = max((f for f in os.listdir(case) if f.startswith("log.liggghts.resume-")),
-                               key=lambda f: os.path.getmtime(os.path.join(case, f)))
-            chunks = dem_step_ms(os.path.join(case, liggghts_log))
-            coupled_dem_step.append(sum(chunks) / max(len(chunks), 1))
-            states.append(checkpoint_copy(case, end, os.path.join(work, f"state-{k + 1}.restart")))
-        coupled = {name: sums[name] / a.steps for name in PARTS}
+            segments.append((coupled, before, after))
+            state = checkpoint_copy(case, end, os.path.join(work, f"state-{k + 1}.restart"))
 
-        # (b) LIGGGHTS alone from the same states, their fluid forces frozen; (c) after
-        alone = [dem_alone(states[k], f"segment{k}", forces=True) for k in range(a.segments)]
-        after = dem_alone(os.path.abspath(a.restart), "rest-after", forces=False)
-        alone_cfd = dem_per_cfd * sum(alone) / a.segments          # ms per CFD step
+        def mean(values):
+            values = list(values)
+            return sum(values) / len(values)
 
-        writes_per_run = coupled["writes"] * a.steps / a.segments   # ms per write (one per segment)
-        production = coupled["total"] - coupled["writes"] + writes_per_run / PRODUCTION_STEPS_PER_WRITE
+        coupled = {name: mean(c[name] for c, _, _ in segments) for name in PARTS}
+        alone = mean(0.5 * (b + f) for _, b, f in segments)
+        writes_per_write = coupled["writes"] * segment_steps        # ms per write (one per segment)
+
+        def production(c):
+            """Total with one write per 200 steps (the template's) instead of one per segment."""
+            return c["total"] - c["writes"] + writes_per_write / PRODUCTION_STEPS_PER_WRITE
+
         overhead = coupled["cfd"] + coupled["exchange"] + coupled["output"]
+        ratios = [production(c) / (0.5 * (b + f)) for c, b, f in segments]
 
         print(f"full bed, case 1: {a.steps} CFD steps of {CFD_DT:g} s = {a.steps * dem_per_cfd} DEM steps of "
-              f"{dem_dt:g} s in {a.segments} segments; LIGGGHTS alone from the same {a.segments} particle states "
-              f"with their fluid forces frozen")
+              f"{dem_dt:g} s in {a.segments} segments; LIGGGHTS alone from each segment's particle state with "
+              f"its fluid forces frozen, right before and right after the segment")
         print(f"{'ms per CFD step':<34}{'coupled':>10}{'LIGGGHTS alone':>16}")
-        print(f"{'total':<34}{coupled['total']:>10.2f}{alone_cfd:>16.2f}")
-        print(f"{'  dem':<34}{coupled['dem']:>10.2f}{alone_cfd:>16.2f}")
+        print(f"{'total':<34}{coupled['total']:>10.2f}{alone:>16.2f}")
+        print(f"{'  dem':<34}{coupled['dem']:>10.2f}{alone:>16.2f}")
         for name, label in (("cfd", "cfd (gas)"), ("exchange", "exchange"), ("output", "output (snapshots)")):
             print(f"{'  ' + label:<34}{coupled[name]:>10.2f}{'-':>16}")
         print(f"{'  writes (' + str(a.segments) + ' checkpoints)':<34}{coupled['writes']:>10.2f}{'-':>16}")
-        print(f"{'total, 1 write per 200 steps':<34}{production:>10.2f}{alone_cfd:>16.2f}")
-        print("ms per DEM step by segment, coupled (LIGGGHTS' loop times) / alone: " + ", ".join(
-            f"{c:.2f} / {s:.2f}" for c, s in zip(coupled_dem_step, alone)))
-        print(f"LIGGGHTS alone, packed bed at rest, no fluid forces: {before:.2f} ms per DEM step before the "
-              f"coupled run, {after:.2f} after ({100 * abs(after - before) / before:.0f} % apart: the load changed "
-              f"by about that)")
+        print(f"{'total, 1 write per 200 steps':<34}{production(coupled):>10.2f}{alone:>16.2f}")
+        for k, (c, b, f) in enumerate(segments):
+            print(f"segment {k}: coupled {production(c):.1f} (dem {c['dem']:.1f}), LIGGGHTS alone {b:.1f} before / "
+                  f"{f:.1f} after ({100 * abs(f - b) / b:.0f} % apart), ratio {ratios[k]:.3f}")
         print(f"gas linear solver iterations per CFD step: U {its['U'] / a.steps:.1f} (3 components), "
-              f"p_rgh {its['p_rgh'] / a.steps:.1f}; one write (fields + checkpoint) {writes_per_run:.0f} ms")
-        print(f"ratio coupled / LIGGGHTS alone: {production / alone_cfd:.3f} with 1 write per 200 steps "
-              f"({coupled['total'] / alone_cfd:.3f} as run); target <= 1.05")
-        print(f"  of which gas + exchange + snapshots {overhead / alone_cfd:+.3f}, "
-              f"the coupled run's dem vs LIGGGHTS alone {(coupled['dem'] - alone_cfd) / alone_cfd:+.3f}")
-        print(f"ratio coupled / its own DEM time: {production / coupled['dem']:.3f}  "
+              f"p_rgh {its['p_rgh'] / a.steps:.1f}; one write (fields + checkpoint) {writes_per_write:.0f} ms")
+        print(f"ratio coupled / LIGGGHTS alone: {production(coupled) / alone:.3f} with 1 write per 200 steps "
+              f"({coupled['total'] / alone:.3f} as run); per segment median {statistics.median(ratios):.3f}, "
+              f"range {min(ratios):.3f} .. {max(ratios):.3f}; target <= 1.05")
+        print(f"  of which gas + exchange + snapshots {overhead / alone:+.3f}, "
+              f"the coupled run's dem vs LIGGGHTS alone {(coupled['dem'] - alone) / alone:+.3f}")
+        print(f"ratio coupled / its own DEM time: {production(coupled) / coupled['dem']:.3f}  "
               f"(overhead {overhead:.2f} ms per CFD step on {coupled['dem']:.2f} ms of DEM)")
     finally:
         if a.keep:

@@ -39,7 +39,8 @@ Usage
     ligfoamCoupledFoam [-case dir] [-parallel] [-resume] [-check-only]
 
     Closing line (parsed by bench/): timing per CFD step [ms] ... total cfd
-    dem exchange output (particle snapshots) writes (fields, checkpoints).
+    dem exchange output (particle snapshots) writes (fields, checkpoints, the
+    LIGGGHTS set-ups they and the start entail).
 
     Log lines per step (parsed by tests):
         particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>

@@ -681,8 +681,14 @@ void Foam::particleCoupling::advanceParticles
             {
                 // A setup with the fluid forces in place: the first half
                 // step of the first run then has them (a "pre no" run starts
-                // from the forces of the previous setup or step).
+                // from the forces of the previous setup or step). Needed at
+                // the start and after every checkpoint: counted with the
+                // writes, not as DEM stepping.
+                const Clock::time_point setup = Clock::now();
                 dem_->run(0, true);
+                const double seconds = secondsSince(setup);
+                writeSeconds_ += seconds;
+                demSeconds_ -= seconds;
             }
             dem_->run(schedule_.demStepsPerCfdStep, false);
         }

@@ -104,7 +104,8 @@ class particleCoupling
         std::vector<double> cellSolidsFraction_;
 
         // Wall time [s] per phase, summed over the run: output = particle
-        // snapshots, writes = field writes and checkpoints
+        // snapshots, writes = field writes and checkpoints with the LIGGGHTS
+        // set-up each checkpoint (and the start) entails
         double exchangeSeconds_, demSeconds_, outputSeconds_, writeSeconds_;
         label steps_;
 
