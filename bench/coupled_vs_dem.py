@@ -13,10 +13,14 @@
     coupled solver) from the same particle states: from each segment's starting checkpoint, one
     segment's DEM steps, with the fluid forces that checkpoint holds (the coupled run's last
     ones) frozen in place (couple/cfd/force/implicit). So LIGGGHTS alone steps the same particles
-    moving as they did in the coupled run; only the gas and the exchange are missing. (From the
-    same states without the fluid forces the bed falls slack and its DEM step is 20-30 % cheaper:
-    the DEM cost depends on how the bed moves, not on the coupling code. An earlier version of
-    this script stepped the packed bed at rest and so credited that to the coupling.)
+    moving about as they did in the coupled run; only the gas and the exchange are missing. (From
+    the same state without the fluid forces the bed falls slack and its DEM step is 23-32 %
+    cheaper: the DEM cost depends on how the bed moves. An earlier version of this script stepped
+    the packed bed at rest and so credited that to the coupling. The frozen forces are not an
+    exact replay either: in quiet fluidized segments LIGGGHTS alone was 9-10 % slower than the
+    coupled run's own DEM. The ratio to the coupled run's own DEM time, both timed in one process
+    and interleaved every CFD step, is the figure that resolves a few per cent on a noisy
+    machine; docs/coupled-solver.md, Cost.)
     Each segment's LIGGGHTS alone runs right before and right after it: the two differ by about
     the change of the machine's load (printed; on this VM up to 40 % within minutes).
 
