@@ -222,27 +222,39 @@ void expectBlockMatchesBoxes(const Point3& c, double r, const std::vector<double
     }
 }
 
-TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxOnFacesEdgesCornersAndWalls) {
-    // A sphere of the bed in a 2 x 2 x 2 block of 3.333 mm cells around one grid vertex: its centre
-    // on or near 0, 1, 2 or 3 of the vertex's planes (face, edge, corner), exactly on them, and
-    // blocks cut by a wall (the block ends where the domain does, inside the sphere).
-    std::mt19937_64 rng(17);
+// A sphere of the bed (radius bedRadius) in a 2 x 2 x 2 block of 3.333 mm cells around one grid
+// vertex: its centre on or near 0, 1, 2 or 3 of the vertex's planes (face, edge, corner), exactly
+// on them, and blocks cut by a wall (the block ends where the domain does, inside the sphere).
+// wallsOnlyWhereCut: a wall only on an axis whose vertex plane the sphere reaches (else a wall
+// above the vertex may leave the sphere entirely outside the block).
+constexpr double bedCell = 3.333e-3, bedRadius = 0.57e-3;
+struct BedBlock {
+    Point3 centre{};
+    std::vector<double> planes[3];
+};
+BedBlock bedBlock(int trial, std::mt19937_64& rng, bool wallsOnlyWhereCut) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double h = 3.333e-3, r = 0.57e-3;
+    const double h = bedCell, r = bedRadius;
+    const int cut = trial % 4;                  // planes within reach of the centre
+    const bool exact = trial % 8 >= 4;          // centre exactly on them
+    BedBlock b;
+    for (int a = 0; a < 3; ++a) {
+        const double vertex = 0.01 + h;         // a grid plane
+        const double off = a < cut ? (exact ? 0.0 : (2 * u(rng) - 1) * 0.99 * r) : (0.2 + 0.6 * u(rng)) * h;
+        b.centre[a] = vertex + off;
+        b.planes[a] = {vertex - h, vertex, vertex + h};
+        const bool wallAllowed = !wallsOnlyWhereCut || a < cut;
+        if (wallAllowed && trial % 16 == 15 && a == 0) b.planes[a] = {vertex, vertex + h};   // a wall at the vertex
+        if (wallAllowed && trial % 32 == 31 && a == 1) b.planes[a] = {vertex - h, vertex};   // a wall above it
+    }
+    return b;
+}
+
+TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxOnFacesEdgesCornersAndWalls) {
+    std::mt19937_64 rng(17);
     for (int trial = 0; trial < 4000; ++trial) {
-        const int cut = trial % 4;                  // planes within reach of the centre
-        const bool exact = trial % 8 >= 4;          // centre exactly on them
-        Point3 c{};
-        std::vector<double> planes[3];
-        for (int a = 0; a < 3; ++a) {
-            const double vertex = 0.01 + h;         // a grid plane
-            const double off = a < cut ? (exact ? 0.0 : (2 * u(rng) - 1) * 0.99 * r) : (0.2 + 0.6 * u(rng)) * h;
-            c[a] = vertex + off;
-            planes[a] = {vertex - h, vertex, vertex + h};
-            if (trial % 16 == 15 && a == 0) planes[a] = {vertex, vertex + h};   // a wall at the vertex
-            if (trial % 32 == 31 && a == 1) planes[a] = {vertex - h, vertex};   // a wall above it
-        }
-        expectBlockMatchesBoxes(c, r, planes, "bed block", trial);
+        const BedBlock b = bedBlock(trial, rng, false);
+        expectBlockMatchesBoxes(b.centre, bedRadius, b.planes, "bed block", trial);
     }
 }
 
@@ -250,21 +262,11 @@ TEST(SphereBoxVolume, blockKernelMatchesBoxByBoxOnFacesEdgesCornersAndWalls) {
 // sums of the same closed forms, so equal to a few 1e-16 of the sphere volume (not bit for bit).
 TEST(SphereBoxVolume, splitKernelMatchesBoxByBoxForSpheresNarrowerThanCells) {
     std::mt19937_64 rng(29);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double h = 3.333e-3, r = 0.57e-3;
+    const double r = bedRadius;
     for (int trial = 0; trial < 4000; ++trial) {
-        const int cut = trial % 4;                  // planes within reach of the centre
-        const bool exact = trial % 8 >= 4;          // centre exactly on them
-        Point3 c{};
-        std::vector<double> planes[3];
-        for (int a = 0; a < 3; ++a) {
-            const double vertex = 0.01 + h;
-            const double off = a < cut ? (exact ? 0.0 : (2 * u(rng) - 1) * 0.99 * r) : (0.2 + 0.6 * u(rng)) * h;
-            c[a] = vertex + off;
-            planes[a] = {vertex - h, vertex, vertex + h};
-            if (a < cut && trial % 16 == 15) planes[a] = {vertex, vertex + h};   // a wall at the vertex
-            if (a < cut && trial % 32 == 31) planes[a] = {vertex - h, vertex};   // a wall above it
-        }
+        BedBlock b = bedBlock(trial, rng, true);
+        Point3& c = b.centre;
+        std::vector<double>* planes = b.planes;
         if (trial % 64 == 63) c[0] = planes[0][0] - 0.5 * r;   // centre outside, beyond a wall
         const double* p[3] = {planes[0].data(), planes[1].data(), planes[2].data()};
         const int n[3] = {static_cast<int>(planes[0].size()) - 1, static_cast<int>(planes[1].size()) - 1,
