@@ -45,9 +45,10 @@ public:
     // split kernel directly on the grid, its in-domain volume from the same pieces; any other
     // sphere by the block kernel and sphereBoxVolume.
     double sphereOverlapsInDomain(const Point3& centre, double radius, std::vector<CellOverlap>& out) const override;
-    // The hot path of computeExchangeWeights for a narrow sphere: writes all narrowMaxOverlaps
-    // slots of cell[] and weight[] (the first `count` are the overlaps, weight = volume /
-    // inDomain to an ulp) and returns count; -1 (nothing written) for a sphere that needs
+    // The hot path of computeExchangeWeights for a narrow sphere: the caller provides
+    // narrowMaxOverlaps slots of cell[] and weight[], the first `count` receive the overlaps
+    // (weight = volume / inDomain to an ulp), later ones may be overwritten (weight[] with 0);
+    // returns count; -1 (nothing written) for a sphere that needs
     // sphereOverlapsInDomain. If inDomain is not > 0 the sphere lies outside the domain and the
     // weights are meaningless.
     static constexpr int narrowMaxOverlaps = 8;
