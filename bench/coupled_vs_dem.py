@@ -17,8 +17,8 @@
     the same state without the fluid forces the bed falls slack and its DEM step is 23-32 %
     cheaper: the DEM cost depends on how the bed moves. An earlier version of this script stepped
     the packed bed at rest and so credited that to the coupling. The frozen forces are not an
-    exact replay either: in quiet fluidized segments LIGGGHTS alone was 9-10 % slower than the
-    coupled run's own DEM. The ratio to the coupled run's own DEM time, both timed in one process
+    exact replay either: in segments where its runs before and after agreed within 4 %, LIGGGHTS
+    alone was between 18 % faster and 32 % slower than the coupled run's own DEM. The ratio to the coupled run's own DEM time, both timed in one process
     and interleaved every CFD step, is the figure that resolves a few per cent on a noisy
     machine; docs/coupled-solver.md, Cost.)
     Each segment's LIGGGHTS alone runs right before and right after it: the two differ by about
