@@ -22,7 +22,7 @@
     and interleaved every CFD step, is the figure that resolves a few per cent on a noisy
     machine; docs/coupled-solver.md, Cost.)
     Each segment's LIGGGHTS alone runs right before and right after it: the two differ by about
-    the change of the machine's load (printed; on this VM up to 40 % within minutes).
+    the change of the machine's load (printed; on this VM up to 46 % within minutes).
 
 Prints per CFD step: the coupled split, LIGGGHTS alone, and the ratio coupled / LIGGGHTS alone
 (issue 4's target: <= 1.05), over the run and per segment (median and range: the spread is the
