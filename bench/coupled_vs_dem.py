@@ -8,7 +8,7 @@
     an untimed one of the same length that turns the gas on: each is `-resume`d from the checkpoint
     the previous one ended with (a resumed run is bitwise the uninterrupted one: tests
     solver.resume.*). The solver's `timing per CFD step` lines give total, cfd (gas), dem,
-    exchange, output (snapshots) and writes (fields + checkpoints), summed over the segments.
+    exchange, output (snapshots), writes (fields) and checkpoints, summed over the segments.
 (b) LIGGGHTS alone (bench/dem ligfoam-bench-dem: the same DemParameters of case 1, one rank as the
     coupled solver) from the same particle states: from each segment's starting checkpoint, one
     segment's DEM steps, with the fluid forces that checkpoint holds (the coupled run's last
@@ -26,9 +26,10 @@
 
 Prints per CFD step: the coupled split, LIGGGHTS alone, and the ratio coupled / LIGGGHTS alone
 (issue 4's target: <= 1.05), over the run and per segment (median and range: the spread is the
-machine's noise). Writes: the run has one checkpoint per segment (K per N steps); the
-production template writes every 0.02 s (200 steps), so the ratio is also printed with the
-measured cost of one write spread over 200 steps instead. Start-up (reading restarts, LIGGGHTS
+machine's noise). Writes: the run has one field write and one checkpoint per segment (K per N
+steps); the production template (make_case.py's bed preset) writes fields every 0.02 s (200
+steps) and takes a checkpoint every 0.1 s (1000 steps), so the ratio is printed with the measured
+cost of one write and of one checkpoint spread over those instead. Start-up (reading restarts, LIGGGHTS
 set-up) is outside every timing. Default N = 200, K = 8: about 8 min on this machine. Scratch
 goes to a temporary directory (removed unless --keep).
 """
@@ -44,10 +45,13 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CFD_DT = 1e-4
-PRODUCTION_STEPS_PER_WRITE = 200   # the bed template's writeInterval 0.02 s
+sys.path.insert(0, os.path.join(ROOT, "cases", "coupled"))
+from make_case import PRESETS  # noqa: E402  (the bed template's write and checkpoint intervals)
+PRODUCTION_STEPS_PER_WRITE = round(PRESETS["bed"]["writeInterval"] / CFD_DT)
+PRODUCTION_STEPS_PER_CHECKPOINT = round(PRESETS["bed"]["checkpointInterval"] / CFD_DT)
 TIMING = re.compile(r"timing per CFD step \[ms\] over (\d+) steps: total (\S+) cfd (\S+) dem (\S+) "
-                    r"exchange (\S+) output (\S+) writes (\S+)")
-PARTS = ("total", "cfd", "dem", "exchange", "output", "writes")
+                    r"exchange (\S+) output (\S+) writes (\S+) checkpoints (\S+)")
+PARTS = ("total", "cfd", "dem", "exchange", "output", "writes", "checkpoints")
 
 
 def env():
@@ -141,7 +145,8 @@ def main():
         case = os.path.join(work, "case1")
         run([sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", case,
              "--restart", os.path.abspath(a.restart), "--binary", "--end-time", repr(segment_time),
-             "--write-interval", repr(segment_time), "--dem", f"timeStep={dem_dt!r}"],
+             "--write-interval", repr(segment_time), "--checkpoint-interval", repr(segment_time),
+             "--dem", f"timeStep={dem_dt!r}"],
             work, os.path.join(work, "make_case.log"))
         run(["blockMesh"], case, os.path.join(case, "log.blockMesh"))
         # an untimed first segment: the gas on, the particles moving, with fluid forces
@@ -174,11 +179,14 @@ def main():
 
         coupled = {name: mean(c[name] for c, _, _ in segments) for name in PARTS}
         alone = mean(0.5 * (b + f) for _, b, f in segments)
-        writes_per_write = coupled["writes"] * segment_steps        # ms per write (one per segment)
+        per_write = coupled["writes"] * segment_steps             # ms per field write (one per segment)
+        per_checkpoint = coupled["checkpoints"] * segment_steps   # ms per checkpoint (one per segment)
 
         def production(c):
-            """Total with one write per 200 steps (the template's) instead of one per segment."""
-            return c["total"] - c["writes"] + writes_per_write / PRODUCTION_STEPS_PER_WRITE
+            """Total with the template's field writes and checkpoints instead of one of each per
+            segment."""
+            return (c["total"] - c["writes"] - c["checkpoints"] + per_write / PRODUCTION_STEPS_PER_WRITE
+                    + per_checkpoint / PRODUCTION_STEPS_PER_CHECKPOINT)
 
         overhead = coupled["cfd"] + coupled["exchange"] + coupled["output"]
         ratios = [production(c) / (0.5 * (b + f)) for c, b, f in segments]
@@ -191,15 +199,19 @@ def main():
         print(f"{'  dem':<34}{coupled['dem']:>10.2f}{alone:>16.2f}")
         for name, label in (("cfd", "cfd (gas)"), ("exchange", "exchange"), ("output", "output (snapshots)")):
             print(f"{'  ' + label:<34}{coupled[name]:>10.2f}{'-':>16}")
-        print(f"{'  writes (' + str(a.segments) + ' checkpoints)':<34}{coupled['writes']:>10.2f}{'-':>16}")
-        print(f"{'total, 1 write per 200 steps':<34}{production(coupled):>10.2f}{alone:>16.2f}")
+        print(f"{'  writes (' + str(a.segments) + ' field writes)':<34}{coupled['writes']:>10.2f}{'-':>16}")
+        print(f"{'  checkpoints (' + str(a.segments) + ')':<34}{coupled['checkpoints']:>10.2f}{'-':>16}")
+        production_label = (f"total, template's writes/{PRODUCTION_STEPS_PER_WRITE}, "
+                            f"checkpoints/{PRODUCTION_STEPS_PER_CHECKPOINT}")
+        print(f"{production_label:<34}{production(coupled):>10.2f}{alone:>16.2f}")
         for k, (c, b, f) in enumerate(segments):
             print(f"segment {k}: coupled {production(c):.1f} (dem {c['dem']:.1f}), LIGGGHTS alone {b:.1f} before / "
                   f"{f:.1f} after ({100 * abs(f - b) / b:.0f} % apart), ratio {ratios[k]:.3f}")
         print(f"gas linear solver iterations per CFD step: U {its['U'] / a.steps:.1f} (3 components), "
-              f"p_rgh {its['p_rgh'] / a.steps:.1f}; one write (fields + checkpoint) {writes_per_write:.0f} ms")
-        print(f"ratio coupled / LIGGGHTS alone: {production(coupled) / alone:.3f} with 1 write per 200 steps "
-              f"({coupled['total'] / alone:.3f} as run); per segment median {statistics.median(ratios):.3f}, "
+              f"p_rgh {its['p_rgh'] / a.steps:.1f}; one field write {per_write:.0f} ms, one checkpoint "
+              f"{per_checkpoint:.0f} ms")
+        print(f"ratio coupled / LIGGGHTS alone: {production(coupled) / alone:.3f} with the template's writes and "
+              f"checkpoints ({coupled['total'] / alone:.3f} as run); per segment median {statistics.median(ratios):.3f}, "
               f"range {min(ratios):.3f} .. {max(ratios):.3f}; target <= 1.05")
         print(f"  of which gas + exchange + snapshots {overhead / alone:+.3f}, "
               f"the coupled run's dem vs LIGGGHTS alone {(coupled['dem'] - alone) / alone:+.3f}")

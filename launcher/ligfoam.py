@@ -203,8 +203,9 @@ def resume_run(name, out, np_):
     import json
     manifest = os.path.join(out, "checkpoint", "latest.json")
     if not os.path.isfile(manifest):
-        fail(f"{out}: no checkpoint ({manifest}); a run writes one at every field write "
-             "(writeInterval), so this one stopped before its first; start it again without --resume")
+        fail(f"{out}: no checkpoint ({manifest}); a run takes one at field writes (one per "
+             "checkpointInterval of constant/couplingProperties: 0.1 s in the bed template), so this one "
+             "stopped before its first; start it again without --resume")
     c = json.load(open(manifest))
     if np_ is not None and np_ != c["nProcs"]:
         fail(f"{out}: its checkpoint at t = {c['timeName']} s was written by {c['nProcs']} ranks; "
@@ -455,7 +456,7 @@ def main():
             p.add_argument("--calibrate-from", type=float, help="start of the calibration and averaging window [s]")
         else:
             p.add_argument("--resume", action="store_true", help="continue the run in --out (default "
-                           "run/<case>) from its last checkpoint (one per field write), e.g. after a crash")
+                           "run/<case>) from its last checkpoint (one per 0.1 s in the bed template), e.g. after a crash")
     p = sub.add_parser("calibrate", help="the wall-BC fit of particle snapshots (further options go to "
                                          "ligfoam-calibrate, see its --help)")
     p.add_argument("snapshots")

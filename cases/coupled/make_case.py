@@ -50,6 +50,9 @@ PRESETS = {
     # size (W H Z) [m], cells, walls, inlet superficial velocity [m/s], deltaT, endTime, write
     "bed": dict(size=(0.15, 0.2, 0.01), cells=(45, 60, 3), walls="noSlip", velocity=1.24,
                 deltaT=1e-4, endTime=1.0, writeInterval=0.02, frozen=False, snapshotRate=50,
+                # a checkpoint (about 0.4 s of wall time on the full bed) per 5 field writes:
+                # a killed run loses at most about 7 min (1000 CFD steps)
+                checkpointInterval=0.1,
                 # Table 2, case 1 (the DemParameters defaults, written out for the reader)
                 dem={"restitution": 0.9, "frictionCoefficient": 0.57735026918962573}),
     "fixedBed": dict(size=(0.01, 0.2, 0.01), cells=(1, 60, 1), walls="slip", velocity=0.3,
@@ -89,6 +92,8 @@ def main():
     ap.add_argument("--dem", action="append", default=[], metavar="KEY=VALUE",
                     help="a DEM parameter of the case (repeatable), e.g. restitution=0.5 timeStep=1e-6")
     ap.add_argument("--write-interval", type=float, help="OpenFOAM field output interval [s]")
+    ap.add_argument("--checkpoint-interval", type=float,
+                    help="simulated time between checkpoints [s], at field writes (0: every write)")
     ap.add_argument("--frozen", action="store_true", help="particles held fixed (no DEM advance)")
     ap.add_argument("--np", type=int, default=1,
                     help="ranks: writes system/decomposeParDict (simple; run decomposePar, then "
@@ -116,6 +121,8 @@ def main():
         p["snapshotRate"] = a.snapshot_rate
     if a.write_interval is not None:
         p["writeInterval"] = a.write_interval
+    if a.checkpoint_interval is not None:
+        p["checkpointInterval"] = a.checkpoint_interval
     if a.frozen:
         p["frozen"] = True
     if a.np < 1:
@@ -285,6 +292,8 @@ boundaryField
         cp["restartFile"] = f'"{restart}"'
     cp["frozenParticles"] = "true" if p["frozen"] else "false"
     cp["snapshotRate"] = f"{p['snapshotRate']:.9g}"
+    if "checkpointInterval" in p:
+        cp["checkpointInterval"] = f"{p['checkpointInterval']:.9g}"
     if a.particle_forces:
         cp["particleForcesFile"] = f'"{a.particle_forces}"'
     cp["gasDensity"] = "1.2"

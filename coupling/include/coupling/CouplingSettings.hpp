@@ -43,6 +43,12 @@ struct CouplingSettings {
     // The run stops if the gas (interstitial) Courant number exceeds it: PISO without outer
     // corrections loses accuracy and then stability above 1. The bed at dt = 1e-4 s stays near 0.1.
     double maxCourant = 1.0;
+    // Simulated time between checkpoints [s], taken at field writes (the checkpoint's gas is the
+    // time directory): at the first write at or past each multiple of it since t = 0, and at the
+    // last step. 0: at every field write. A checkpoint of the full bed costs about 0.4 s (the
+    // DEM restart and the LIGGGHTS set-ups that keep a resumed run bitwise), a field write a few
+    // ms: the bed template takes one per 0.1 s (docs/coupled-solver.md, Checkpoints).
+    double checkpointInterval = 0.0;
 };
 
 // A scalar key of couplingProperties: its range (inclusive unless open), unit and meaning.
@@ -73,6 +79,9 @@ inline const std::vector<ScalarKey>& couplingScalarKeys() {
          &CouplingSettings::snapshotRate, nullptr, nullptr},
         {"maxCourant", 0.0, 1e3, true, false, "-", "the run stops if the gas Courant number exceeds it",
          &CouplingSettings::maxCourant, nullptr, nullptr},
+        {"checkpointInterval", 0.0, unbounded, false, true, "s",
+         "simulated time between checkpoints, taken at field writes (0: every write)",
+         &CouplingSettings::checkpointInterval, nullptr, nullptr},
     };
     return keys;
 }

@@ -27,6 +27,7 @@ Usage
         maxSolidsFraction   | clip of alpha_s in the drag law | no  | 0.7
         minVoidFraction     | lower bound of eps in the gas   | no  | 0.3
         maxCourant          | the run stops above this gas Courant number | no | 1
+        checkpointInterval  | simulated time between checkpoints [s], taken at field writes; 0: every write | no | 0
         dem                 | DEM parameters (sub-dictionary) | no  | Table 1
     \endtable
 

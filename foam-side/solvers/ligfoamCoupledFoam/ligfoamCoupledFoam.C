@@ -27,8 +27,9 @@ Description
     Parallel: decomposePar the case (simple, n (P 1 1) for the bed: LIGGGHTS
     splits along x too), then mpirun -np P ligfoamCoupledFoam -parallel.
 
-    Checkpoints (coupledCheckpoint.H) at every field write; -resume continues
-    from the last complete one, e.g. after the run was killed.
+    Checkpoints (coupledCheckpoint.H) at field writes (every one, or one per
+    couplingProperties checkpointInterval); -resume continues from the last
+    complete one, e.g. after the run was killed.
 
     Guards: a non-finite gas velocity or pressure, a non-finite particle
     position or velocity, a Courant number above couplingProperties maxCourant,
@@ -39,8 +40,8 @@ Usage
     ligfoamCoupledFoam [-case dir] [-parallel] [-resume] [-check-only]
 
     Closing line (parsed by bench/): timing per CFD step [ms] ... total cfd
-    dem exchange output (particle snapshots) writes (fields, checkpoints, the
-    LIGGGHTS set-ups they and the start entail).
+    dem exchange output (particle snapshots) writes (fields) checkpoints (DEM
+    restarts, manifests, the LIGGGHTS set-ups they and the start entail).
 
     Log lines per step (parsed by tests):
         particles t = <s> meanVelocity (..) meanPosition (..) boundedCells <n>
@@ -142,10 +143,6 @@ int main(int argc, char *argv[])
 
         const auto writeStart = std::chrono::steady_clock::now();
         runTime.write();
-        if (runTime.writeTime())
-        {
-            particles.writeCheckpoint();
-        }
         particles.addWriteSeconds
         (
             std::chrono::duration<double>
@@ -153,6 +150,10 @@ int main(int argc, char *argv[])
                 std::chrono::steady_clock::now() - writeStart
             ).count()
         );
+        if (runTime.writeTime() && particles.checkpointDue())
+        {
+            particles.writeCheckpoint();
+        }
         runTime.printExecutionTime(Info);
     }
 

@@ -246,9 +246,29 @@ double Foam::particleCoupling::particleTime() const
 }
 
 
-void Foam::particleCoupling::writeCheckpoint()
+bool Foam::particleCoupling::checkpointDue() const
 {
     const Time& runTime = mesh_.time();
+    const double interval = input_.settings.checkpointInterval;
+    // Half a step of margin against the round-off of the accumulated time
+    const double halfStep = 0.5*runTime.deltaTValue();
+    const double t = runTime.value();
+    const bool last = t > runTime.endTime().value() - halfStep;
+    if (interval <= 0 || last)
+    {
+        return true;
+    }
+    return
+        std::floor((t + halfStep)/interval)
+      > std::floor((lastCheckpointTime_ + halfStep)/interval);
+}
+
+
+void Foam::particleCoupling::writeCheckpoint()
+{
+    const Clock::time_point start = Clock::now();
+    const Time& runTime = mesh_.time();
+    lastCheckpointTime_ = runTime.value();
     const fileName dir(checkpointDirectory(runTime));
     if (Pstream::master() && !isDir(dir) && !mkDir(dir))
     {
@@ -297,6 +317,7 @@ void Foam::particleCoupling::writeCheckpoint()
     demSetupDone_ = false;
     Info<< "Coupling: checkpoint at t = " << runTime.timeName() << " ("
         << restart << ")" << nl;
+    checkpointSeconds_ += secondsSince(start);
 }
 
 
@@ -352,10 +373,12 @@ Foam::particleCoupling::particleCoupling
     demStepsAtStart_(std::llround(startTime_/schedule_.demTimeStep)),
     demStepsDone_(0),
     demSetupDone_(false),
+    lastCheckpointTime_(startTime_),
     exchangeSeconds_(0),
     demSeconds_(0),
     outputSeconds_(0),
     writeSeconds_(0),
+    checkpointSeconds_(0),
     steps_(0)
 {
     checkCoupledCase(mesh, input, cfdTimeStep, bool(resume_));
@@ -683,11 +706,11 @@ void Foam::particleCoupling::advanceParticles
                 // step of the first run then has them (a "pre no" run starts
                 // from the forces of the previous setup or step). Needed at
                 // the start and after every checkpoint: counted with the
-                // writes, not as DEM stepping.
+                // checkpoints, not as DEM stepping.
                 const Clock::time_point setup = Clock::now();
                 dem_->run(0, true);
                 const double seconds = secondsSince(setup);
-                writeSeconds_ += seconds;
+                checkpointSeconds_ += seconds;
                 demSeconds_ -= seconds;
             }
             dem_->run(schedule_.demStepsPerCfdStep, false);
@@ -722,13 +745,14 @@ void Foam::particleCoupling::printTimings
     const scalar steps = max(scalar(steps_), scalar(1));
     const scalar cfd =
         totalSeconds - exchangeSeconds_ - demSeconds_ - outputSeconds_
-      - writeSeconds_;
+      - writeSeconds_ - checkpointSeconds_;
     Info<< "timing per CFD step [ms] over " << steps_ << " steps: total "
         << 1e3*totalSeconds/steps << " cfd " << 1e3*cfd/steps
         << " dem " << 1e3*demSeconds_/steps << " exchange "
         << 1e3*exchangeSeconds_/steps << " output "
         << 1e3*outputSeconds_/steps << " writes "
-        << 1e3*writeSeconds_/steps << nl;
+        << 1e3*writeSeconds_/steps << " checkpoints "
+        << 1e3*checkpointSeconds_/steps << nl;
 }
 
 // ************************************************************************* //

@@ -103,10 +103,16 @@ class particleCoupling
         ::ligfoam::coupling::GasMomentumExchange gas_;
         std::vector<double> cellSolidsFraction_;
 
+        //- Time [s] of the last checkpoint, or of the start (fresh or
+        //  resumed): the next is due at a write past the next multiple of
+        //  checkpointInterval
+        double lastCheckpointTime_;
+
         // Wall time [s] per phase, summed over the run: output = particle
-        // snapshots, writes = field writes and checkpoints with the LIGGGHTS
-        // set-up each checkpoint (and the start) entails
-        double exchangeSeconds_, demSeconds_, outputSeconds_, writeSeconds_;
+        // snapshots, writes = field writes, checkpoints = checkpoints with the
+        // LIGGGHTS set-ups each checkpoint (and the start) entails
+        double exchangeSeconds_, demSeconds_, outputSeconds_, writeSeconds_,
+            checkpointSeconds_;
         label steps_;
 
 
@@ -169,12 +175,18 @@ public:
             const volVectorField& gradP
         );
 
+        //- Whether this time's field write takes a checkpoint: every write
+        //  (checkpointInterval 0), the first write at or past the next
+        //  multiple of checkpointInterval (on t from 0, so a resumed run
+        //  keeps the schedule), and the last step's write.
+        bool checkpointDue() const;
+
         //- The particle and coupling half of a checkpoint, after the
         //  solver wrote the fields of this time (coupledCheckpoint.H).
         void writeCheckpoint();
 
-        //- Counts `seconds` of field writing and checkpointing (the solver
-        //  times runTime.write() and writeCheckpoint() together).
+        //- Counts `seconds` of field writing (the solver times
+        //  runTime.write()).
         void addWriteSeconds(const double seconds) { writeSeconds_ += seconds; }
 
         //- Wall-time split per CFD step, printed at the end of the run.

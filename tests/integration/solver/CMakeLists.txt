@@ -5,7 +5,7 @@ endif()
 set(_solver_out "${LIGFOAM_TEST_OUTPUT_DIR}/solver-inputs")
 file(MAKE_DIRECTORY "${_solver_out}")
 foreach(check unknownKey unknownDemKey range demRange enum dragModel missingRestart schedule
-              snapshotRate adjustTimeStep graded boxMismatch outside everyProblem checkOnly courant courantRange mesh3d)
+              snapshotRate adjustTimeStep graded boxMismatch outside everyProblem checkOnly courant courantRange checkpointRange mesh3d)
   add_test(NAME solver.inputs.${check}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/solver_inputs.py
             $<TARGET_FILE:ligfoamCoupledFoam> ${PROJECT_SOURCE_DIR}/cases/coupled/make_case.py
@@ -36,5 +36,6 @@ endfunction()
 # 2-rank run.
 ligfoam_column_bed_tests(parallel equality dynamic)
 # Crash safety (issue 10): kill -9 at a random moment and -resume, on 1 and 2 ranks, against an
-# uninterrupted run (bitwise); the resume errors; a NaN in a checkpoint.
-ligfoam_column_bed_tests(resume kill1 kill2 noCheckpoint wrongRanks nanGas)
+# uninterrupted run (bitwise), also with a checkpoint every second write; the resume errors; a NaN
+# in a checkpoint.
+ligfoam_column_bed_tests(resume kill1 kill2 killSparse noCheckpoint wrongRanks nanGas)

@@ -140,6 +140,10 @@ elif check == "courantRange":
     d = case(check)
     edit(cp(d), "gasDensity           1.2;", "gasDensity 1.2; maxCourant 0;")
     expect_error(d, ["maxCourant = 0: must be in (0, 1000]", where])
+elif check == "checkpointRange":
+    d = case(check)
+    edit(cp(d), "gasDensity           1.2;", "gasDensity 1.2; checkpointInterval -0.1;")
+    expect_error(d, ["checkpointInterval = -0.1: must be in [0, inf)", where])
 elif check == "mesh3d":
     # 3 x 10 x 3 cells; the sphere sits on a vertical cell edge, shared by four cells: the
     # grid -> cell map and the weights must still give it exactly the hydrostatic force.

@@ -10,7 +10,7 @@ The bed: the column packed bed (2320 spheres, 0.01 x 0.01 m, 3 x 60 x 3 cells), 
 snapshots every 0.001 s (11 frames).
 
 Checks:
-  kill1, kill2  on 1 / 2 ranks: run A uninterrupted; run B killed with SIGKILL (the whole process
+  kill1, kill2  on 1 / 2 ranks, a checkpoint at every field write: run A uninterrupted; run B killed with SIGKILL (the whole process
                 group, mpirun included) at a random moment after its first checkpoint, then
                 resumed with -resume. Required: B's snapshot file opens, holds the frame times of
                 A each exactly once, and every frame is bitwise A's (ids, positions, velocities);
@@ -18,6 +18,10 @@ Checks:
                 both runs do the same operations in the same order: the fields are binary and
                 exact, and the uninterrupted run redoes the LIGGGHTS set-up at each checkpoint
                 as the resumed one must (foam-side/.../coupledCheckpoint.H).
+  killSparse    kill1 with a checkpoint every second field write (checkpointInterval 0.004 s):
+                A's checkpoints are exactly at 0.004, 0.008 and the end 0.01, B's last one before
+                the kill at one of these, and B resumed is bitwise A as above (the field writes
+                between checkpoints do not touch LIGGGHTS).
   noCheckpoint  -resume in a case that never wrote a checkpoint: a clear error, nothing written.
   wrongRanks    a checkpoint of 1 rank resumed on 2: a clear error naming both counts.
   nanGas        a NaN planted in the checkpoint's gas velocity (binary U): the resumed run stops
@@ -38,15 +42,17 @@ import time
 import numpy as np
 
 END, WRITE, SNAP = 0.01, 0.002, 1000.0
+SPARSE = 0.004  # killSparse's checkpointInterval: every second write
 FIELDS = ("U", "p_rgh", "voidfraction", "phi")
 
 
-def make(a, name, np_):
+def make(a, name, np_, checkpoint_interval=0.0):
     case = os.path.join(a.work, name)
     shutil.rmtree(case, ignore_errors=True)
     subprocess.run([sys.executable, a.make_case, "bed", case, "--restart", a.restart, "--width", "0.01",
                     "--end-time", str(END), "--write-interval", str(WRITE), "--snapshot-rate", str(SNAP),
-                    "--binary", "--np", str(np_)], check=True, stdout=subprocess.DEVNULL)
+                    "--checkpoint-interval", str(checkpoint_interval), "--binary", "--np", str(np_)],
+                   check=True, stdout=subprocess.DEVNULL)
     subprocess.run([a.blockmesh], cwd=case, check=True, stdout=subprocess.DEVNULL)
     if np_ > 1:
         subprocess.run([os.path.join(os.path.dirname(a.blockmesh), "decomposePar")], cwd=case, check=True,
@@ -111,15 +117,28 @@ def run_watched(cmd, case, log, kill_after=None):
     return time.time() - first, killed
 
 
-def check_kill(a, np_):
+def checkpoint_times(case, log):
+    return [float(line.split()[5]) for line in open(os.path.join(case, log))
+            if line.startswith("Coupling: checkpoint at t = ")]
+
+
+def check_kill(a, np_, checkpoint_interval=0.0):
     rng = random.Random(a.seed)
-    ref = make(a, f"uninterrupted.np{np_}", np_)
+    ref = make(a, f"uninterrupted.np{np_}", np_, checkpoint_interval)
     span, _ = run_watched(command(a, np_), ref, "log.run")
+    ok = True
+    if checkpoint_interval > 0:
+        expected = [0.004, 0.008, END]
+        got = checkpoint_times(ref, "log.run")
+        good = np.allclose(got, expected, rtol=0, atol=1e-9) if len(got) == len(expected) else False
+        ok &= good
+        print(f"{'PASS' if good else 'FAIL'} checkpoints of the uninterrupted run at {got}, expected {expected} "
+              f"(checkpointInterval {checkpoint_interval}, writes every {WRITE})")
 
     # A random moment between the first checkpoint and the end (the last 10 % left out, so the
     # kill lands before the run ends); a new attempt if the run still ended first.
     for attempt in range(3):
-        case = make(a, f"killed.np{np_}", np_)
+        case = make(a, f"killed.np{np_}", np_, checkpoint_interval)
         delay = rng.uniform(0.0, 0.9 * span)
         _, killed = run_watched(command(a, np_), case, "log.run1", kill_after=delay)
         if killed:
@@ -132,11 +151,14 @@ def check_kill(a, np_):
     at = open(manifest).read().split('"timeName": "')[1].split('"')[0]
     print(f"killed {delay:.3f} s after the first checkpoint (seed {a.seed}); last checkpoint t = {at} s "
           f"(uninterrupted run: {wall:.2f} s from its first checkpoint to its end)")
+    if checkpoint_interval > 0:
+        good = any(abs(float(at) - t) < 1e-9 for t in (0.004, 0.008, END))
+        ok &= good
+        print(f"{'PASS' if good else 'FAIL'} the killed run's last checkpoint t = {at} is one of the schedule's")
     if run(command(a, np_, "-resume"), case, "log.run2") != 0:
         print(open(os.path.join(case, "log.run2")).read()[-3000:])
         sys.exit("FAIL: the resumed run failed")
 
-    ok = True
     t_ref, f_ref = frames(ref)
     t_got, f_got = frames(case)
     good = np.array_equal(t_ref, t_got) and len(np.unique(t_got)) == len(t_got)
@@ -221,7 +243,7 @@ def check_nan(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["kill1", "kill2", "noCheckpoint", "wrongRanks", "nanGas"])
+    ap.add_argument("check", choices=["kill1", "kill2", "killSparse", "noCheckpoint", "wrongRanks", "nanGas"])
     for opt in ("--solver", "--make-case", "--blockmesh", "--mpiexec", "--restart", "--work"):
         ap.add_argument(opt, required=True)
     ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
@@ -230,6 +252,7 @@ def main():
     if not os.path.exists(a.restart):
         sys.exit(f"FAIL: {a.restart} missing (the validation.coupled.pack fixture makes it)")
     ok = {"kill1": lambda: check_kill(a, 1), "kill2": lambda: check_kill(a, 2),
+          "killSparse": lambda: check_kill(a, 1, SPARSE),
           "noCheckpoint": lambda: check_no_checkpoint(a), "wrongRanks": lambda: check_wrong_ranks(a),
           "nanGas": lambda: check_nan(a)}[a.check]()
     sys.exit(0 if ok else 1)
