@@ -9,6 +9,8 @@
 //                             in-domain volume by sphereBoxVolume (the query before the narrow path)
 //   BM_Weights<GridMeshQuery> the weights as the solver computes them now
 //   BM_DragReference          Beetstra with the three pow() calls of the textbook form
+//   BM_DragScalar, BM_DragBatch  beta of every particle from given alpha_s and slip: the scalar
+//                             function per particle, and the vectorised batch the solver uses
 //   BM_ParticleFluidForces    beta_i and -V_p grad p from interpolated fields (the solver's path)
 //   BM_WeightsReused<...>     the same into the previous step's ExchangeWeights (the solver's way)
 //   BM_SolidsFraction, BM_ParticleVelocity, BM_SolidsFractionAndVelocity: alpha_s and Us in two
@@ -261,6 +263,57 @@ void BM_DragReference(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_DragReference)->Unit(benchmark::kMillisecond);
+
+// beta of every particle of the bed from its alpha_s and slip (computed once): the scalar
+// beetstraParticleDragCoefficient per particle (the force passes' path before) against the
+// vectorised batch they use now, on the same inputs.
+struct DragInputs {
+    std::vector<double> solids, slip;
+};
+const DragInputs& dragInputs() {
+    static const DragInputs in = [] {
+        const auto& f = fields();
+        const auto& p = bed();
+        const lc::DragSettings s;
+        DragInputs d;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double* u = &f.u[3 * i];
+            const double* v = &p.velocity[3 * i];
+            d.slip.push_back(std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) +
+                                       (u[2] - v[2]) * (u[2] - v[2])));
+            d.solids.push_back(std::clamp(f.phi[i], 0.0, s.maxSolidsFraction));
+        }
+        return d;
+    }();
+    return in;
+}
+
+void BM_DragScalar(benchmark::State& state) {
+    const auto& d = dragInputs();
+    const auto& p = bed();
+    const lc::DragSettings s;
+    std::vector<double> beta(p.size());
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            beta[i] = lc::beetstraParticleDragCoefficient(d.solids[i], d.slip[i], p.diameter[i], s.gas);
+        }
+        benchmark::DoNotOptimize(beta.data());
+    }
+}
+BENCHMARK(BM_DragScalar)->Unit(benchmark::kMillisecond);
+
+void BM_DragBatch(benchmark::State& state) {
+    const auto& d = dragInputs();
+    const auto& p = bed();
+    const lc::DragSettings s;
+    std::vector<double> beta(p.size());
+    for (auto _ : state) {
+        lc::beetstraParticleDragCoefficients(d.solids.data(), d.slip.data(), p.diameter.data(), s.gas, beta.data(),
+                                             p.size());
+        benchmark::DoNotOptimize(beta.data());
+    }
+}
+BENCHMARK(BM_DragBatch)->Unit(benchmark::kMillisecond);
 
 void BM_ParticleFluidForces(benchmark::State& state) {
     const auto& f = fields();

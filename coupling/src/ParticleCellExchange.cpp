@@ -150,15 +150,18 @@ void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>&
 }
 
 namespace {
-// beta_i and -V_p grad p(x_i) of particle i from alpha_s, u and grad p at x_i (the one definition
-// both force paths use).
-inline void particleForces(const ParticleBatch& particles, std::size_t i, double phi, const double* u,
-                           const double* gradP, const DragSettings& settings, ParticleFluidForces& out) {
+// Particles per block of the force passes: the drag of a block is one call of the vectorised
+// beetstraParticleDragCoefficients; its inputs stay in L1 (3 x 256 doubles).
+constexpr std::size_t forceBlock = 256;
+
+// The inputs of particle i's drag from alpha_s, u and grad p at x_i, and its -V_p grad p(x_i)
+// (the one definition both force paths use; beta follows for the block).
+inline void particleDragInputs(const ParticleBatch& particles, std::size_t i, double phi, const double* u,
+                               const double* gradP, const DragSettings& settings, double& solids, double& slip,
+                               ParticleFluidForces& out) {
     const double* v = &particles.velocity[3 * i];
-    const double slip = std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) +
-                                  (u[2] - v[2]) * (u[2] - v[2]));
-    const double solids = std::clamp(phi, 0.0, settings.maxSolidsFraction);
-    out.dragCoefficient[i] = beetstraParticleDragCoefficient(solids, slip, particles.diameter[i], settings.gas);
+    slip = std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]));
+    solids = std::clamp(phi, 0.0, settings.maxSolidsFraction);
     const double volume = sphereVolume(0.5 * particles.diameter[i]);
     for (int k = 0; k < 3; ++k) out.pressureForce[3 * i + k] = -volume * gradP[k];
 }
@@ -184,27 +187,36 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
         gas->implicitCoefficient.assign(localCells, 0.0);
         gas->explicitSource.assign(3 * localCells, 0.0);
     }
-    // One pass: alpha_s, u and grad p at each particle (the sums of interpolateToParticles, in
-    // the same order), then its forces; no per-particle field is allocated but the outputs.
+    // One pass over blocks of particles: alpha_s, u and grad p at each particle (the sums of
+    // interpolateToParticles, in the same order) and its pressure force, then the block's beta in
+    // one vectorised call, then (with `gas`) K_c and S_c; no per-particle field is allocated but
+    // the outputs.
     out.fluidVelocity.resize(3 * n);
     out.dragCoefficient.resize(n);
     out.pressureForce.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-        double phi = 0.0;
-        double* u = &out.fluidVelocity[3 * i];
-        double gradP[3] = {0.0, 0.0, 0.0};
-        u[0] = u[1] = u[2] = 0.0;
-        for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
-            const auto c = static_cast<std::size_t>(w.cell[e]);
-            const double we = w.weight[e];
-            phi += we * cellSolidsFraction[c];
-            for (int k = 0; k < 3; ++k) {
-                u[k] += we * cellGasVelocity[3 * c + k];
-                gradP[k] += we * cellPressureGradient[3 * c + k];
+    double solids[forceBlock], slip[forceBlock];
+    for (std::size_t begin = 0; begin < n; begin += forceBlock) {
+        const std::size_t end = std::min(n, begin + forceBlock);
+        for (std::size_t i = begin; i < end; ++i) {
+            double phi = 0.0;
+            double* u = &out.fluidVelocity[3 * i];
+            double gradP[3] = {0.0, 0.0, 0.0};
+            u[0] = u[1] = u[2] = 0.0;
+            for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
+                const auto c = static_cast<std::size_t>(w.cell[e]);
+                const double we = w.weight[e];
+                phi += we * cellSolidsFraction[c];
+                for (int k = 0; k < 3; ++k) {
+                    u[k] += we * cellGasVelocity[3 * c + k];
+                    gradP[k] += we * cellPressureGradient[3 * c + k];
+                }
             }
+            particleDragInputs(particles, i, phi, u, gradP, settings, solids[i - begin], slip[i - begin], out);
         }
-        particleForces(particles, i, phi, u, gradP, settings, out);
-        if (gas != nullptr) {
+        beetstraParticleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
+                                         &out.dragCoefficient[begin], end - begin);
+        if (gas == nullptr) continue;
+        for (std::size_t i = begin; i < end; ++i) {
             const double beta = out.dragCoefficient[i];
             for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
                 const auto c = static_cast<std::size_t>(w.cell[e]);
@@ -254,8 +266,15 @@ void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const s
     out.fluidVelocity = std::move(fluidVelocity);
     out.dragCoefficient.resize(n);
     out.pressureForce.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-        particleForces(particles, i, phi[i], &out.fluidVelocity[3 * i], &gradP[3 * i], settings, out);
+    double solids[forceBlock], slip[forceBlock];
+    for (std::size_t begin = 0; begin < n; begin += forceBlock) {
+        const std::size_t end = std::min(n, begin + forceBlock);
+        for (std::size_t i = begin; i < end; ++i) {
+            particleDragInputs(particles, i, phi[i], &out.fluidVelocity[3 * i], &gradP[3 * i], settings,
+                               solids[i - begin], slip[i - begin], out);
+        }
+        beetstraParticleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
+                                         &out.dragCoefficient[begin], end - begin);
     }
 }
 

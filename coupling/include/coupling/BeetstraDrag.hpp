@@ -10,6 +10,7 @@
 // phi = alpha_s (solids volume fraction), eps = 1 - phi. F_d excludes the pressure-gradient
 // (buoyancy) force, which the solver applies separately as -V_p grad(p).
 #include <array>
+#include <cstddef>
 
 namespace ligfoam::coupling {
 
@@ -32,6 +33,15 @@ double superficialSlipReynolds(double voidFraction, double slipSpeed, double par
 // equation splits; it is positive for any admissible input.
 double beetstraParticleDragCoefficient(double solidsFraction, double slipSpeed,
                                        double particleDiameter, const GasProperties& gas);
+
+// beta_p [kg/s] of n particles at once (the exchange's per-CFD-step path): the same formula
+// with exp and log as branch-free polynomials (coupling/BeetstraDragLanes.hpp) so that the loop
+// vectorises; within a few 1e-16 of beetstraParticleDragCoefficient (unit test), and bit for bit
+// the same on every CPU. Every input is admissible as for the scalar function (phi in [0, 1),
+// any slip); Re below 1e-300 takes the Re -> 0 limit.
+void beetstraParticleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
+                                      const double* particleDiameter, const GasProperties& gas, double* beta,
+                                      std::size_t n);
 
 // Drag force [N] on one particle from gas velocity u and particle velocity v [m/s].
 std::array<double, 3> beetstraDragForce(double solidsFraction, const std::array<double, 3>& gasVelocity,
