@@ -8,9 +8,9 @@
 //   BM_Weights<BlockKernelQuery> the block and split kernels on cellsOverlapping's block, the
 //                             in-domain volume by sphereBoxVolume (the query before the narrow path)
 //   BM_Weights<GridMeshQuery> the weights as the solver computes them now
-//   BM_DragReference          Beetstra with the three pow() calls of the textbook form
-//   BM_DragScalar, BM_DragBatch  beta of every particle from given alpha_s and slip: the scalar
-//                             function per particle, and the vectorised batch the solver uses
+//   BM_Drag<reference|scalar|batch>  beta of every particle from given alpha_s and slip: the
+//                             three pow() calls of the textbook form, the scalar function per
+//                             particle (one log, two exp), the vectorised batch the solver uses
 //   BM_ParticleFluidForces    beta_i and -V_p grad p from interpolated fields (the solver's path)
 //   BM_WeightsReused<...>     the same into the previous step's ExchangeWeights (the solver's way)
 //   BM_SolidsFraction, BM_ParticleVelocity, BM_SolidsFractionAndVelocity: alpha_s and Us in two
@@ -243,30 +243,10 @@ double beetstraReference(double phi, double re) {
     return viscous + 0.413 * re / (24.0 * eps2) * numerator / denominator;
 }
 
-void BM_DragReference(benchmark::State& state) {
-    const auto& f = fields();
-    const auto& p = bed();
-    const lc::DragSettings s;
-    std::vector<double> beta(p.size());
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            const double* u = &f.u[3 * i];
-            const double* v = &p.velocity[3 * i];
-            const double slip = std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) +
-                                          (u[2] - v[2]) * (u[2] - v[2]));
-            const double phi = std::clamp(f.phi[i], 0.0, s.maxSolidsFraction);
-            const double eps = 1.0 - phi;
-            const double re = eps * s.gas.density * slip * p.diameter[i] / s.gas.dynamicViscosity;
-            beta[i] = 3.0 * M_PI * s.gas.dynamicViscosity * p.diameter[i] * eps * beetstraReference(phi, re);
-        }
-        benchmark::DoNotOptimize(beta.data());
-    }
-}
-BENCHMARK(BM_DragReference)->Unit(benchmark::kMillisecond);
 
-// beta of every particle of the bed from its alpha_s and slip (computed once): the scalar
-// beetstraParticleDragCoefficient per particle (the force passes' path before) against the
-// vectorised batch they use now, on the same inputs.
+// beta of every particle of the bed from its alpha_s and slip (computed once): the textbook
+// form, the scalar beetstraParticleDragCoefficient per particle (the force passes' path before)
+// and the vectorised batch they use now, on the same inputs.
 struct DragInputs {
     std::vector<double> solids, slip;
 };
@@ -288,32 +268,35 @@ const DragInputs& dragInputs() {
     return in;
 }
 
-void BM_DragScalar(benchmark::State& state) {
+enum class DragPath { reference, scalar, batch };
+
+template <DragPath path>
+void BM_Drag(benchmark::State& state) {
     const auto& d = dragInputs();
     const auto& p = bed();
     const lc::DragSettings s;
     std::vector<double> beta(p.size());
     for (auto _ : state) {
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            beta[i] = lc::beetstraParticleDragCoefficient(d.solids[i], d.slip[i], p.diameter[i], s.gas);
+        if (path == DragPath::batch) {
+            lc::beetstraParticleDragCoefficients(d.solids.data(), d.slip.data(), p.diameter.data(), s.gas,
+                                                 beta.data(), p.size());
+        }
+        for (std::size_t i = 0; path != DragPath::batch && i < p.size(); ++i) {
+            if (path == DragPath::scalar) {
+                beta[i] = lc::beetstraParticleDragCoefficient(d.solids[i], d.slip[i], p.diameter[i], s.gas);
+            } else {
+                const double eps = 1.0 - d.solids[i];
+                const double re = eps * s.gas.density * d.slip[i] * p.diameter[i] / s.gas.dynamicViscosity;
+                beta[i] = 3.0 * M_PI * s.gas.dynamicViscosity * p.diameter[i] * eps *
+                          beetstraReference(d.solids[i], re);
+            }
         }
         benchmark::DoNotOptimize(beta.data());
     }
 }
-BENCHMARK(BM_DragScalar)->Unit(benchmark::kMillisecond);
-
-void BM_DragBatch(benchmark::State& state) {
-    const auto& d = dragInputs();
-    const auto& p = bed();
-    const lc::DragSettings s;
-    std::vector<double> beta(p.size());
-    for (auto _ : state) {
-        lc::beetstraParticleDragCoefficients(d.solids.data(), d.slip.data(), p.diameter.data(), s.gas, beta.data(),
-                                             p.size());
-        benchmark::DoNotOptimize(beta.data());
-    }
-}
-BENCHMARK(BM_DragBatch)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Drag, DragPath::reference)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Drag, DragPath::scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Drag, DragPath::batch)->Unit(benchmark::kMillisecond);
 
 void BM_ParticleFluidForces(benchmark::State& state) {
     const auto& f = fields();
