@@ -9,7 +9,6 @@ add_library(ligfoam_analysis
   src/CalibrationOptions.cpp
   src/SlabGrid.cpp
   src/BallQuarters.cpp
-  src/BallQuartersBatch.cpp
   src/WallSampler.cpp
   src/WallSamplerBlock.cpp
   src/SlipRegression.cpp
@@ -27,9 +26,10 @@ add_library(ligfoam_analysis
   src/CompareAnalysis.cpp
   src/CompareOutput.cpp)
 add_library(ligfoam::analysis ALIAS ligfoam_analysis)
-# The batched wedge/corner kernel and the per-block sphere set-up of WallSampler: sqrt as an instruction and selects (vectorised; errno and FP flags
-# are never read) and no floating-point contraction, so its SSE2, AVX2 and AVX-512 variants (runtime dispatch) agree bit for bit.
-set_source_files_properties(src/BallQuartersBatch.cpp src/WallSamplerBlock.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+# The per-block sphere set-up of WallSampler (its wedges and corners: coupling/UnitBallBatch.hpp): sqrt as an instruction and selects
+# (vectorised; errno and FP flags are never read) and no floating-point contraction, so its SSE2, AVX2 and AVX-512 variants (runtime
+# dispatch) agree bit for bit.
+set_source_files_properties(src/WallSamplerBlock.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ligfoam_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_analysis
   PUBLIC ligfoam::coupling nlohmann_json::nlohmann_json

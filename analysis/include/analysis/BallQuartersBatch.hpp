@@ -1,31 +1,18 @@
 #pragma once
-// Batched wedges and corners of BallQuarters.hpp: out[i] = scale[i] * wedge(a[i], b[i]) and
-// out[i] = scale[i] * corner(a[i], b[i], c[i]) over arrays, branch-free so that the compiler
-// vectorises them across spheres. Arguments in [0, 1] (a distance >= 1 gives 0, as the scalar
-// functions). The same closed forms in the same order as BallQuarters.cpp, compiled without
-// floating-point contraction, so every instruction-set variant gives the same bits as the
-// others (and as the scalar functions to the last rounding of the final product).
-//
-// The variants: baseline x86-64 (SSE2, two lanes), AVX2 (four), AVX-512F (eight); the plain
-// entry points pick the widest one the running CPU has (checked once), or a narrower one named
-// by the environment variable LIGFOAM_BATCH_ISA (baseline or avx2), for timing.
-#include <cstddef>
+// Batched wedges and corners of BallQuarters.hpp (wedge, corner): the coupling core's lane
+// kernels (coupling/UnitBallBatch.hpp, the same closed forms), under the names analysis has
+// always used. out[i] = scale[i] * wedge(a[i], b[i]), out[i] = scale[i] * corner(a[i], b[i], c[i]);
+// baseline (SSE2), AVX2 and AVX-512F variants with the same bits, the widest the CPU has
+// dispatched (or the one LIGFOAM_BATCH_ISA names: baseline or avx2).
+#include "coupling/UnitBallBatch.hpp"
 
 namespace ligfoam::analysis::ball_quarters {
 
-enum class BatchIsa { baseline, avx2, avx512 };
-
-void wedgeBatch(const double* a, const double* b, const double* scale, double* out, std::size_t n);
-void cornerBatch(const double* a, const double* b, const double* c, const double* scale, double* out, std::size_t n);
-
-// One variant explicitly (tests); false if the CPU (or the build) lacks it.
-bool batchIsaAvailable(BatchIsa isa);
-void wedgeBatch(BatchIsa isa, const double* a, const double* b, const double* scale, double* out, std::size_t n);
-void cornerBatch(BatchIsa isa, const double* a, const double* b, const double* c, const double* scale, double* out,
-                 std::size_t n);
-BatchIsa selectedBatchIsa();
-// Makes the plain entry points (and WallSampler) use `isa` from now on, if available (tests
-// of whole frames on each variant); returns whether it was.
-bool selectBatchIsa(BatchIsa isa);
+using coupling::unit_ball_batch::BatchIsa;
+using coupling::unit_ball_batch::batchIsaAvailable;
+using coupling::unit_ball_batch::cornerBatch;
+using coupling::unit_ball_batch::selectBatchIsa;
+using coupling::unit_ball_batch::selectedBatchIsa;
+using coupling::unit_ball_batch::wedgeBatch;
 
 }  // namespace ligfoam::analysis::ball_quarters

@@ -1,6 +1,6 @@
-#include "analysis/BallQuartersBatch.hpp"
+#include "coupling/UnitBallBatch.hpp"
 
-#include "analysis/BallQuarters.hpp"
+#include "coupling/UnitBallPrimitives.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,11 +10,15 @@
 
 // Compiled with -fno-math-errno (sqrt becomes an instruction, vectorisable) and
 // -ffp-contract=off (no fused multiply-add in the AVX-512 variant: the same roundings in every
-// variant); see analysis/CMakeLists.txt. Each lane function is BallQuarters.cpp's closed form
-// with its branches turned into selects of values that are computed for every lane and kept
-// finite (no NaN from a sqrt of a negative or a 0/0 in a lane whose result is dropped).
+// variant); see coupling/CMakeLists.txt. Each lane function is UnitBallPrimitives.hpp's closed
+// form (wedgePositive, cornerPositive with atan2FirstQuadrant) with its branches turned into
+// selects of values that are computed for every lane and kept finite (no NaN from a sqrt of a
+// negative or a 0/0 in a lane whose result is dropped). Moved here from analysis/ (as
+// BallQuartersBatch.cpp) unchanged, so that the coupling core's exchange weights can use it.
 
-namespace ligfoam::analysis::ball_quarters {
+namespace ligfoam::coupling::unit_ball_batch {
+
+using unit_ball_primitives::pi;
 
 namespace {
 
@@ -31,8 +35,11 @@ LIGFOAM_LANE double atanLane(double y, double x) {
     const double fMid = (lo > tanEighthPi * hi) ? 1.0 : 0.0;
     const double num = lo - fMid * hi;
     const double den = hi + fMid * lo;
-    // den = 0 only when x = y = 0: then num = 0, t = 0 and the result 0, as the scalar's early return
-    const double t = num / (den > 0.0 ? den : 1.0);
+    // den = 0 only when x = y = 0: then num = 0, t = 0 and the result 0, as the scalar's early
+    // return. The 1 is added, not selected: GCC turns num / (den > 0 ? den : 1) into a select of
+    // num / den and num, and 0 / 0 in a lane raises FE_INVALID (a trap under OpenFOAM's
+    // FOAM_SIGFPE, which the exchange weights run under). den + 0 = den: the same quotient.
+    const double t = num / (den + (den > 0.0 ? 0.0 : 1.0));
     const double z = t * t, w = z * z;
     const double s1 = z * (aT[0] + w * (aT[2] + w * (aT[4] + w * (aT[6] + w * (aT[8] + w * aT[10])))));
     const double s2 = w * (aT[1] + w * (aT[3] + w * (aT[5] + w * (aT[7] + w * aT[9]))));
@@ -44,13 +51,18 @@ LIGFOAM_LANE double cubicLane(double z) { return z - z * z * z / 3.0; }
 
 LIGFOAM_LANE double positive(double v) { return v > 0.0 ? v : 0.0; }
 
+// sqrt(positive(v)), bit for bit, with the clamp as arithmetic: (v + |v|) / 2 is v for v > 0 and
+// +0 otherwise, exactly. GCC turns sqrt(v > 0 ? v : 0) into a select of sqrt(v) and 0, and
+// sqrt of a negative in a lane raises FE_INVALID (a trap under OpenFOAM's FOAM_SIGFPE).
+LIGFOAM_LANE double sqrtPositive(double v) { return std::sqrt((v + std::abs(v)) * 0.5); }
+
 struct Terms {
     double G, H;
 };
 
 LIGFOAM_LANE Terms discCutLane(double a, double z) {
     const double k2 = 1.0 - a * a;
-    const double s = std::sqrt(positive(k2 - z * z));
+    const double s = sqrtPositive(k2 - z * z);
     const double asinZOverK = atanLane(z, s);
     const double g = atanLane(a, s);
     return Terms{cubicLane(z) * g - (a / 3.0) * ((0.5 * k2 - 2.0) * asinZOverK - 0.5 * z * s)
@@ -65,9 +77,9 @@ LIGFOAM_LANE double cornerPrimitiveLane(double a, double b, double z) {
 }
 
 LIGFOAM_LANE double wedgeLane(double a, double b) {
-    // wedgePrimitiveTop(a) - wedgePrimitive(a, b) of BallQuarters.cpp
+    // wedgePrimitiveTop(a) - wedgePrimitive(a, b) of UnitBallPrimitives.hpp
     const double k2 = 1.0 - a * a;
-    const double k = std::sqrt(positive(k2));
+    const double k = sqrtPositive(k2);
     const double halfPi = 0.5 * pi;
     const double gTop = cubicLane(k) * halfPi - (a / 3.0) * (0.5 * k2 - 2.0) * halfPi - (2.0 / 3.0) * halfPi;
     const double G = a > 0.0 ? gTop : 0.0;
@@ -81,7 +93,7 @@ LIGFOAM_LANE double wedgeLane(double a, double b) {
 
 LIGFOAM_LANE double cornerLane(double a, double b, double c) {
     const double r2 = a * a + b * b;
-    const double zm = std::sqrt(positive(1.0 - r2));
+    const double zm = sqrtPositive(1.0 - r2);
     const double v = positive(cornerPrimitiveLane(a, b, zm) - cornerPrimitiveLane(a, b, c));
     return r2 + c * c >= 1.0 ? 0.0 : v;
 }
@@ -138,7 +150,7 @@ BatchIsa detectedIsa() {
 }
 
 // The CPU's widest, or a narrower one named by LIGFOAM_BATCH_ISA (baseline, avx2; for timing
-// the variants, e.g. bench/calibration_throughput.cpp).
+// the variants, e.g. bench/calibration_throughput.cpp, bench/exchange/ExchangeBench.cpp).
 BatchIsa initialIsa() {
     const BatchIsa widest = detectedIsa();
     const char* name = std::getenv("LIGFOAM_BATCH_ISA");
@@ -200,4 +212,4 @@ void cornerBatch(const double* a, const double* b, const double* c, const double
     cornerBatch(selectedBatchIsa(), a, b, c, scale, out, n);
 }
 
-}  // namespace ligfoam::analysis::ball_quarters
+}  // namespace ligfoam::coupling::unit_ball_batch
