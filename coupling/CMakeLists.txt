@@ -6,13 +6,16 @@ add_library(ligfoam_coupling
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
   src/UnitBallBatch.cpp
+  src/NarrowSphereBlock.cpp
   src/CouplingSchedule.cpp
   src/DistributedExchange.cpp
   src/DidYouMean.cpp)
 add_library(ligfoam::coupling ALIAS ligfoam_coupling)
-# The batched wedge/corner kernel (moved from analysis/): sqrt as an instruction and selects (vectorised; errno and FP flags are
-# never read) and no floating-point contraction, so its SSE2, AVX2 and AVX-512 variants (runtime dispatch) agree bit for bit.
-set_source_files_properties(src/UnitBallBatch.cpp PROPERTIES
+# The batched wedge/corner kernel (moved from analysis/) and the exchange weights' narrow-sphere blocks: sqrt as an instruction and
+# selects (vectorised; errno and FP flags are never read) and no floating-point contraction, so their SSE2, AVX2 and AVX-512 variants
+# (runtime dispatch) agree bit for bit, with each other and with the scalar narrowSphereWeights (MeshQuery.cpp, compiled for
+# baseline x86-64: no FMA to contract to).
+set_source_files_properties(src/UnitBallBatch.cpp src/NarrowSphereBlock.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ligfoam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_coupling PUBLIC MPI::MPI_CXX PRIVATE fmt::fmt ligfoam::warnings)

@@ -10,7 +10,10 @@
 //   BM_Weights<GridMeshQuery> the weights as the solver computes them now
 //   BM_DragReference          Beetstra with the three pow() calls of the textbook form
 //   BM_ParticleFluidForces    beta_i and -V_p grad p from interpolated fields (the solver's path)
-//   BM_WeightsReused<...>     the same into the previous step's ExchangeWeights (the solver's way)
+//   BM_WeightsReused<...>     the same into the previous step's ExchangeWeights (the solver's way;
+//                             on GridMeshQuery a block of spheres at a time, vectorised across them;
+//                             LIGFOAM_BATCH_ISA=baseline or avx2 picks a narrower variant)
+//   BM_WeightsReusedSphereBySphere  the same one sphere at a time (narrowSphereWeights: before the blocks)
 //   BM_SolidsFraction, BM_ParticleVelocity, BM_SolidsFractionAndVelocity: alpha_s and Us in two
 //                             passes and in one
 //   BM_ExchangeStep<true>     everything the serial solver does per CFD step with the core
@@ -169,6 +172,22 @@ void BM_WeightsReused(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_WeightsReused, BlockKernelQuery)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_WeightsReused, lc::GridMeshQuery)->Unit(benchmark::kMillisecond);
+
+// The same one sphere at a time (narrowSphereWeights per sphere: the solver's path before the
+// blocks of spheres), for the before/after comparison in one run.
+void BM_WeightsReusedSphereBySphere(benchmark::State& state) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto& particles = bed();
+    lc::ExchangeWeights w;
+    for (auto _ : state) {
+        lc::computeExchangeWeightsSphereBySphere(mesh, particles, w);
+        benchmark::DoNotOptimize(w.weight.data());
+    }
+    state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(particles.size()),
+                                                           benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WeightsReusedSphereBySphere)->Unit(benchmark::kMillisecond);
 
 // Spheres of one kind only: centred on a face (1 plane cut), an edge (2) or a corner (3) of the grid.
 template <class Query>

@@ -1,7 +1,10 @@
 #include "coupling/ParticleCellExchange.hpp"
 
+#include "NarrowSphereBlock.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -22,53 +25,158 @@ ExchangeWeights computeExchangeWeights(const MeshQuery& mesh, const ParticleBatc
     return w;
 }
 
-void computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& w) {
-    const std::size_t n = particles.size();
-    w.first.resize(n + 1);
-    // The entries are written from 0 over whatever cell/weight hold (the previous step's storage:
-    // no zero fill), grown when the next sphere's slots would not fit, and cut to size at the end.
-    // Growth: 3 per particle is the bed's typical 2.2 with room, plus a sphere's 8 slots.
-    constexpr std::size_t slots = GridMeshQuery::narrowMaxOverlaps;
-    std::size_t e = 0;
-    auto room = [&](std::size_t needed) {
-        if (e + needed > w.cell.size()) {
-            const std::size_t size = std::max(e + needed, std::max(3 * n + slots, 2 * w.cell.size()));
-            w.cell.resize(size);
-            w.weight.resize(size);
+namespace {
+
+// The entries of computeExchangeWeights are written from 0 over whatever cell/weight hold (the
+// previous step's storage: no zero fill), grown when the next sphere's slots would not fit, and
+// cut to size at the end. Growth: 3 per particle is the bed's typical 2.2 with room, plus a
+// sphere's 8 slots.
+class WeightsWriter {
+public:
+    WeightsWriter(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& w)
+        : mesh_(mesh), particles_(particles), w_(w) {
+        w_.first.resize(particles.size() + 1);
+        w_.first[0] = 0;
+    }
+    static constexpr std::size_t slots = GridMeshQuery::narrowMaxOverlaps;
+    // at least `needed` entries from end() on
+    void room(std::size_t needed) {
+        if (e_ + needed > w_.cell.size()) {
+            const std::size_t n = particles_.size();
+            const std::size_t size = std::max(e_ + needed, std::max(3 * n + slots, 2 * w_.cell.size()));
+            w_.cell.resize(size);
+            w_.weight.resize(size);
         }
-    };
-    auto outside = [&](std::size_t i) {
-        return std::invalid_argument("particle " + std::to_string(particles.id[i]) + " lies outside the fluid domain");
-    };
+    }
+    std::size_t end() const { return e_; }
+    std::int64_t* cell() { return &w_.cell[e_]; }
+    double* weight() { return &w_.weight[e_]; }
+    // `count` entries at end() were written for particle i (the next one)
+    void advance(std::size_t i, std::size_t count) {
+        e_ += count;
+        w_.first[i + 1] = e_;
+    }
+    std::invalid_argument outside(std::size_t i) const {
+        return std::invalid_argument("particle " + std::to_string(particles_.id[i]) + " lies outside the fluid domain");
+    }
+    Point3 centre(std::size_t i) const {
+        return {particles_.position[3 * i], particles_.position[3 * i + 1], particles_.position[3 * i + 2]};
+    }
+    // particle i by the mesh's general query
+    void general(std::size_t i) {
+        overlaps_.clear();
+        const double inside = mesh_.sphereOverlapsInDomain(centre(i), 0.5 * particles_.diameter[i], overlaps_);
+        if (!(inside > 0.0)) throw outside(i);
+        room(overlaps_.size());
+        for (std::size_t k = 0; k < overlaps_.size(); ++k) {
+            w_.cell[e_ + k] = overlaps_[k].cell;
+            w_.weight[e_ + k] = overlaps_[k].volume / inside;
+        }
+        advance(i, overlaps_.size());
+    }
+    void finish() {
+        w_.cell.resize(e_);
+        w_.weight.resize(e_);
+    }
+
+private:
+    const MeshQuery& mesh_;
+    const ParticleBatch& particles_;
+    ExchangeWeights& w_;
+    std::size_t e_ = 0;
+    std::vector<CellOverlap> overlaps_;
+};
+
+// The solver's mesh, a block of spheres at a time (NarrowSphereBlock.hpp): the narrow ones'
+// candidates compacted as narrowSphereWeights does (fixed trip counts, every slot written, the
+// count advanced by the kept ones: the same entries bit for bit), the others by the general query.
+void gridWeightsByBlocks(const GridMeshQuery& grid, const ParticleBatch& particles, ExchangeWeights& w) {
+    WeightsWriter out(grid, particles, w);
+    narrow_block::GridAxes axes{};
+    const CartesianGrid& g = grid.grid();
+    for (int a = 0; a < 3; ++a) {
+        axes.lower[a] = g.lower()[a];
+        axes.upper[a] = g.upper()[a];
+        axes.spacing[a] = g.spacing()[a];
+        axes.inverseSpacing[a] = 1.0 / g.spacing()[a];   // as GridMeshQuery's
+        axes.cells[a] = static_cast<double>(g.cells()[a]);
+    }
+    const std::int64_t stride[3] = {1, g.cells()[0], g.cells()[0] * g.cells()[1]};
+    const std::int64_t* map = grid.localCellMap().empty() ? nullptr : grid.localCellMap().data();
+    // about 60 kB: on the heap, once per call
+    const auto block = std::make_unique<narrow_block::NarrowBlock>();
+    const std::size_t n = particles.size();
+    for (std::size_t begin = 0; begin < n; begin += narrow_block::blockSpheres) {
+        const std::size_t count = std::min(narrow_block::blockSpheres, n - begin);
+        narrow_block::narrowBlockWeights(axes, &particles.position[3 * begin], &particles.diameter[begin], count,
+                                         *block);
+        const narrow_block::NarrowBlock& b = *block;
+        for (std::size_t q = 0; q < count; ++q) {
+            const std::size_t i = begin + q;
+            if (b.narrow[q] == 0.0) {
+                out.general(i);
+                continue;
+            }
+            if (!(b.inDomain[q] > 0.0)) throw out.outside(i);
+            out.room(WeightsWriter::slots);
+            std::int64_t* cell = out.cell();
+            double* weight = out.weight();
+            const auto firstLinear = static_cast<std::int64_t>(b.firstLinear[q]);
+            std::int64_t offset[3][2];
+            for (int a = 0; a < 3; ++a) {
+                offset[a][0] = 0;
+                offset[a][1] = b.twoCells[a][q] != 0.0 ? stride[a] : 0;
+            }
+            const double perVolume = b.perVolume[q];
+            int kept = 0;
+            for (int k = 0; k < 2; ++k) {
+                for (int j = 0; j < 2; ++j) {
+                    for (int ii = 0; ii < 2; ++ii) {
+                        const std::int64_t linear = firstLinear + offset[0][ii] + offset[1][j] + offset[2][k];
+                        const std::int64_t local = map != nullptr ? map[linear] : linear;
+                        const double v = b.candidate[ii + 2 * j + 4 * k][q];
+                        cell[kept] = local;
+                        weight[kept] = v * perVolume;
+                        kept += static_cast<int>((v > 0.0) & (local >= 0));
+                    }
+                }
+            }
+            out.advance(i, static_cast<std::size_t>(kept));
+        }
+    }
+    out.finish();
+}
+
+}  // namespace
+
+void computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& w) {
+    if (const auto* grid = dynamic_cast<const GridMeshQuery*>(&mesh)) {
+        gridWeightsByBlocks(*grid, particles, w);
+    } else {
+        computeExchangeWeightsSphereBySphere(mesh, particles, w);
+    }
+}
+
+void computeExchangeWeightsSphereBySphere(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& w) {
+    WeightsWriter out(mesh, particles, w);
     // the solver's mesh: a narrow sphere (the usual case) straight into the weights, the count of
     // its 8 slots kept (no loop over a count that varies at random)
     const auto* grid = dynamic_cast<const GridMeshQuery*>(&mesh);
-    std::vector<CellOverlap> overlaps;
-    w.first[0] = 0;
+    const std::size_t n = particles.size();
     for (std::size_t i = 0; i < n; ++i) {
-        const Point3 c{particles.position[3 * i], particles.position[3 * i + 1], particles.position[3 * i + 2]};
-        const double r = 0.5 * particles.diameter[i];
-        room(slots);
+        out.room(WeightsWriter::slots);
         double inside = 0.0;
-        const int count = grid != nullptr ? grid->narrowSphereWeights(c, r, &w.cell[e], &w.weight[e], inside) : -1;
-        if (count >= 0) {
-            if (!(inside > 0.0)) throw outside(i);
-            e += static_cast<std::size_t>(count);
-        } else {
-            overlaps.clear();
-            inside = mesh.sphereOverlapsInDomain(c, r, overlaps);
-            if (!(inside > 0.0)) throw outside(i);
-            room(overlaps.size());
-            for (const CellOverlap& o : overlaps) {
-                w.cell[e] = o.cell;
-                w.weight[e] = o.volume / inside;
-                ++e;
-            }
+        const int count = grid != nullptr ? grid->narrowSphereWeights(out.centre(i), 0.5 * particles.diameter[i],
+                                                                      out.cell(), out.weight(), inside)
+                                          : -1;
+        if (count < 0) {
+            out.general(i);
+            continue;
         }
-        w.first[i + 1] = e;
+        if (!(inside > 0.0)) throw out.outside(i);
+        out.advance(i, static_cast<std::size_t>(count));
     }
-    w.cell.resize(e);
-    w.weight.resize(e);
+    out.finish();
 }
 
 void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,

@@ -4,6 +4,8 @@
 #include "coupling/CouplingSchedule.hpp"
 #include "coupling/ParticleCellExchange.hpp"
 
+#include "BedParticles.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cfenv>
@@ -15,35 +17,9 @@
 namespace lc = ligfoam::coupling;
 
 namespace {
-const lc::CartesianGrid bedGrid({0, 0, 0}, {0.15, 0.2, 0.01}, {45, 60, 3});
-constexpr double d = 1.14e-3;
-
-// Random particles; a third placed exactly on a cell face, edge or corner, a tenth touching a
-// wall (overlapping it by up to 1 % of d, as soft spheres do).
-lc::ParticleBatch randomParticles(std::size_t n, unsigned seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    lc::ParticleBatch b;
-    b.resize(n);
-    const auto& h = bedGrid.spacing();
-    for (std::size_t i = 0; i < n; ++i) {
-        b.id[i] = static_cast<std::int64_t>(i + 1);
-        b.diameter[i] = d * (0.8 + 0.4 * u(rng));
-        const double r = 0.5 * b.diameter[i];
-        for (int a = 0; a < 3; ++a) {
-            const double lo = bedGrid.lower()[a] + r, hi = bedGrid.upper()[a] - r;
-            double x = lo + (hi - lo) * u(rng);
-            // i % 9 = 0, 3, 6: centre on a cell face (x), an edge (x, y) or a corner (x, y, z)
-            if (i % 3 == 0 && a <= static_cast<int>(i % 9) / 3) {
-                x = std::clamp(bedGrid.lower()[a] + h[a] * std::round((x - bedGrid.lower()[a]) / h[a]), lo, hi);
-            }
-            if (i % 10 == 1 && a == static_cast<int>(i % 3)) x = (u(rng) < 0.5 ? lo : hi) + (u(rng) < 0.5 ? -1 : 1) * 0.01 * d;
-            b.position[3 * i + a] = x;
-            b.velocity[3 * i + a] = u(rng) - 0.5;
-        }
-    }
-    return b;
-}
+const lc::CartesianGrid& bedGrid = lc::test_support::bedTestGrid();
+constexpr double d = lc::test_support::bedTestDiameter;
+using lc::test_support::randomParticles;
 
 double totalParticleVolume(const lc::ParticleBatch& b) {
     double v = 0.0;

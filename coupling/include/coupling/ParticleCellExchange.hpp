@@ -30,7 +30,13 @@ struct ExchangeWeights {
 ExchangeWeights computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles);
 // The same into `out`, reusing its storage: a caller that keeps its weights from one CFD step to
 // the next saves the allocation and the first-touch page faults of ~4 MB per 70,000 particles.
+// On a GridMeshQuery, the spheres a block at a time (their narrow-sphere work vectorised across
+// them, the wedges and corners by the lane kernels of UnitBallBatch.hpp): the weights of the
+// sphere-by-sphere path below bit for bit, in every instruction-set variant.
 void computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& out);
+// The same one sphere at a time (GridMeshQuery::narrowSphereWeights, or the mesh's
+// sphereOverlapsInDomain): the blocks' reference (tests, bench/exchange).
+void computeExchangeWeightsSphereBySphere(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& out);
 
 // alpha_s per local cell (resized to the local cell count).
 void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,

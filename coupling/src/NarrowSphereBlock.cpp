@@ -1,0 +1,268 @@
+#include "NarrowSphereBlock.hpp"
+
+#include "coupling/UnitBallPrimitives.hpp"
+
+#include <cmath>
+
+// Same flags as UnitBallBatch.cpp (coupling/CMakeLists.txt): no errno, no FP-exception
+// semantics (selects instead of branches, vectorised), no contraction. The loops below are
+// GridMeshQuery::narrowSphereWeights (MeshQuery.cpp) and narrowAxis, one sphere per lane: keep
+// them in step with it (the unit tests compare the two bit for bit).
+
+namespace ligfoam::coupling::narrow_block {
+
+namespace {
+
+#define LIGFOAM_LANE inline __attribute__((always_inline))
+
+namespace ubp = unit_ball_primitives;
+
+LIGFOAM_LANE double one(bool condition) { return condition ? 1.0 : 0.0; }
+
+// floorIndex (CartesianGrid.hpp) in doubles, exact for |x| < 2^51: x + 1.5 * 2^52 lies in [2^52, 2^53),
+// where the spacing of doubles is 1, so the sum rounds x to an integer (round to nearest, the
+// default mode); one less if that rounded up. Exact.
+LIGFOAM_LANE double floorLane(double x) {
+    constexpr double shift = 6755399441055744.0;   // 1.5 * 2^52
+    const double rounded = (x + shift) - shift;
+    return rounded - one(rounded > x);
+}
+
+struct AxisLane {
+    // flags as 0 or 1 (bool members would be bytes: GCC vectorises no selects on those here)
+    double distance, firstCell, twoCells, firstBeyond, wall, narrow;
+};
+
+// narrowAxis (MeshQuery.cpp) for one lane. A quotient beyond 2^51 (a sphere absurdly far
+// outside) gets a floor off by a few units, as huge as the quotient: the same classification
+// (below the lower wall, above the upper one) and values never used.
+LIGFOAM_LANE AxisLane axisLane(double c, double r, double invR, double lower, double upper, double h, double invH,
+                               double n) {
+    const double qLow = (c - r - lower) * invH, qHigh = (c + r - lower) * invH;
+    const double f = floorLane(qLow), l = floorLane(qHigh);
+    const double first = f > 0.0 ? f : 0.0;
+    const double last = l < n - 1.0 ? l : n - 1.0;
+    const bool belowWall = f < 0.0, aboveWall = l > n - 1.0;
+    const bool two = last == first + 1.0;
+    const bool wall = (!two) & (belowWall | aboveWall);
+    const bool cut = two | belowWall | aboveWall;
+    const double face = lower + h * (first + 1.0);
+    const double plane = two ? face : (belowWall ? lower : upper);
+    const double offset = (plane - c) * invR;
+    const bool lowerWall = wall & belowWall;
+    // narrowAxis' (!cut) | (lowerWall & (offset <= 0)) | (!lowerWall & (offset >= 0)), with the
+    // sign flipped by a select of doubles (GCC 12 vectorises no select of two comparisons)
+    const double towardsFirst = lowerWall ? -offset : offset;
+    const bool firstOnCentreSide = (!cut) | (towardsFirst >= 0.0);
+    const double absOffset = std::abs(offset);
+    const double clipped = absOffset > 1.0 ? 1.0 : absOffset;
+    AxisLane ax;
+    ax.distance = cut ? clipped : 1.0;   // max(min(|offset|, 1), !cut): clipped <= 1
+    ax.firstCell = first;
+    ax.twoCells = one(two);
+    ax.firstBeyond = one(!firstOnCentreSide);
+    ax.wall = one(wall);
+    ax.narrow = one((last >= first) & (last <= first + 1.0) & !(two & (belowWall | aboveWall)) & !(belowWall & aboveWall));
+    return ax;
+}
+
+LIGFOAM_LANE void store(const AxisLane& ax, int a, std::size_t i, NarrowBlock& __restrict out) {
+    out.distance[a][i] = ax.distance;
+    out.firstCell[a][i] = ax.firstCell;
+    out.twoCells[a][i] = ax.twoCells;
+    out.firstBeyond[a][i] = ax.firstBeyond;
+    out.cap[a][i] = ubp::capPositive(ax.distance);
+}
+
+// Coordinates of sphere i at px[Stride * i] etc.: the rows themselves (Stride 3) or three arrays
+// (Stride 1; the baseline variant, which does not vectorise strided loads of three).
+template <std::size_t Stride>
+LIGFOAM_LANE void setupLoop(const GridAxes& grid, const double* __restrict px, const double* __restrict py,
+                            const double* __restrict pz, const double* __restrict diameter, std::size_t n,
+                            NarrowBlock& __restrict out) {
+    const GridAxes g = grid;   // a copy the stores cannot alias: its values stay in registers
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = 0.5 * diameter[i];
+        const double invR = 1.0 / r;
+        // the axes written out: GCC vectorises no loop nest with inner loops
+        const AxisLane x = axisLane(px[Stride * i], r, invR, g.lower[0], g.upper[0], g.spacing[0], g.inverseSpacing[0],
+                                    g.cells[0]);
+        const AxisLane y = axisLane(py[Stride * i], r, invR, g.lower[1], g.upper[1], g.spacing[1], g.inverseSpacing[1],
+                                    g.cells[1]);
+        const AxisLane z = axisLane(pz[Stride * i], r, invR, g.lower[2], g.upper[2], g.spacing[2], g.inverseSpacing[2],
+                                    g.cells[2]);
+        store(x, 0, i, out);
+        store(y, 1, i, out);
+        store(z, 2, i, out);
+        out.narrow[i] = x.narrow * y.narrow * z.narrow;
+        out.wall[i] = one(x.wall + y.wall + z.wall > 0.0);
+        out.radiusCubed[i] = r * r * r;
+        // grid.linearIndex(i, j, k) = i + cells[0] (j + cells[1] k), exact in doubles
+        out.firstLinear[i] = x.firstCell + g.cells[0] * (y.firstCell + g.cells[1] * z.firstCell);
+    }
+}
+
+// max(0, piece) r^3, as narrowSphereWeights
+LIGFOAM_LANE double volume(double piece, double r3) { return (0.0 < piece ? piece : 0.0) * r3; }
+
+// Swaps each pair (lo, hi) if `swap`.
+LIGFOAM_LANE void swapPairs(bool swap, double& a0, double& a1, double& b0, double& b1, double& c0, double& c1,
+                            double& d0, double& d1) {
+    const double pairs[8] = {a0, a1, b0, b1, c0, c1, d0, d1};
+    a0 = swap ? pairs[1] : pairs[0];
+    a1 = swap ? pairs[0] : pairs[1];
+    b0 = swap ? pairs[3] : pairs[2];
+    b1 = swap ? pairs[2] : pairs[3];
+    c0 = swap ? pairs[5] : pairs[4];
+    c1 = swap ? pairs[4] : pairs[5];
+    d0 = swap ? pairs[7] : pairs[6];
+    d1 = swap ? pairs[6] : pairs[7];
+}
+
+// splitPieces' inclusion-exclusion and the candidates of narrowSphereWeights: piece index
+// fx | 2 fy | 4 fz (f = 1 beyond the axis' plane); candidate m = i + 2 j + 4 k is the piece
+// m ^ s with s the first cells' sides (firstBeyond), 0 for a second cell the range lacks.
+LIGFOAM_LANE void volumesLoop(std::size_t n, NarrowBlock& __restrict b) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double cap0 = b.cap[0][i], cap1 = b.cap[1][i], cap2 = b.cap[2][i];
+        const double w01 = b.wedge[0][i], w02 = b.wedge[1][i], w12 = b.wedge[2][i];
+        const double k012 = b.corner[i];
+        double piece[8];
+        piece[7] = k012;
+        piece[3] = w01 - k012;
+        piece[5] = w02 - k012;
+        piece[6] = w12 - k012;
+        piece[1] = cap0 - w01 - w02 + k012;
+        piece[2] = cap1 - w01 - w12 + k012;
+        piece[4] = cap2 - w02 - w12 + k012;
+        piece[0] = ubp::unitBallVolume - cap0 - cap1 - cap2 + w01 + w02 + w12 - k012;
+        const double r3 = b.radiusCubed[i];
+        double v[8] = {volume(piece[0], r3), volume(piece[1], r3), volume(piece[2], r3), volume(piece[3], r3),
+                       volume(piece[4], r3), volume(piece[5], r3), volume(piece[6], r3), volume(piece[7], r3)};
+        // v[m] <- v[m ^ s], one axis bit at a time (written out: no inner loops, see setupLoop)
+        swapPairs(b.firstBeyond[0][i] != 0.0, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
+        swapPairs(b.firstBeyond[1][i] != 0.0, v[0], v[2], v[1], v[3], v[4], v[6], v[5], v[7]);
+        swapPairs(b.firstBeyond[2][i] != 0.0, v[0], v[4], v[1], v[5], v[2], v[6], v[3], v[7]);
+        // a second cell the range lacks: 0 (bit a of m set on an axis with one cell)
+        const bool twoX = b.twoCells[0][i] != 0.0, twoY = b.twoCells[1][i] != 0.0, twoZ = b.twoCells[2][i] != 0.0;
+        const double c0 = v[0];
+        const double c1 = twoX ? v[1] : 0.0;
+        const double c2 = twoY ? v[2] : 0.0;
+        const double c3 = twoX & twoY ? v[3] : 0.0;
+        const double c4 = twoZ ? v[4] : 0.0;
+        const double c5 = twoX & twoZ ? v[5] : 0.0;
+        const double c6 = twoY & twoZ ? v[6] : 0.0;
+        const double c7 = twoX & twoY & twoZ ? v[7] : 0.0;
+        // summed in the candidates' order (i fastest), from 0, as narrowSphereWeights
+        const double inside = ((((((((0.0 + c0) + c1) + c2) + c3) + c4) + c5) + c6) + c7);
+        b.candidate[0][i] = c0;
+        b.candidate[1][i] = c1;
+        b.candidate[2][i] = c2;
+        b.candidate[3][i] = c3;
+        b.candidate[4][i] = c4;
+        b.candidate[5][i] = c5;
+        b.candidate[6][i] = c6;
+        b.candidate[7][i] = c7;
+        // no wall cut: the whole sphere, as narrowSphereWeights (sphereBoxVolume's value)
+        const double inDomain = b.wall[i] != 0.0 ? inside : ubp::unitBallVolume * r3;
+        b.inDomain[i] = inDomain;
+        // 1 added, not selected (see atanLane in UnitBallBatch.cpp: no 1 / 0 in any lane)
+        b.perVolume[i] = 1.0 / (inDomain + (inDomain > 0.0 ? 0.0 : 1.0));
+    }
+}
+
+void setupBaseline(const GridAxes& g, const double* position, const double* diameter, std::size_t n,
+                   NarrowBlock& out) {
+    double xs[blockSpheres], ys[blockSpheres], zs[blockSpheres];
+    for (std::size_t i = 0; i < n; ++i) {
+        xs[i] = position[3 * i];
+        ys[i] = position[3 * i + 1];
+        zs[i] = position[3 * i + 2];
+    }
+    setupLoop<1>(g, xs, ys, zs, diameter, n, out);
+}
+void volumesBaseline(NarrowBlock& b) { volumesLoop(b.n, b); }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define LIGFOAM_NARROW_X86 1
+__attribute__((target("avx2"))) void setupAvx2(const GridAxes& g, const double* position, const double* diameter,
+                                               std::size_t n, NarrowBlock& out) {
+    setupLoop<3>(g, position, position + 1, position + 2, diameter, n, out);
+}
+__attribute__((target("avx2"))) void volumesAvx2(NarrowBlock& b) { volumesLoop(b.n, b); }
+__attribute__((target("avx512f"))) void setupAvx512(const GridAxes& g, const double* position,
+                                                    const double* diameter, std::size_t n, NarrowBlock& out) {
+    setupLoop<3>(g, position, position + 1, position + 2, diameter, n, out);
+}
+__attribute__((target("avx512f"))) void volumesAvx512(NarrowBlock& b) { volumesLoop(b.n, b); }
+#endif
+
+// The wedges and corners of the cut spheres as jobs for the lane kernels, then back to their
+// spheres (0 elsewhere). Appended branch-free: whether a sphere is cut is random.
+void wedgesAndCorners(unit_ball_batch::BatchIsa isa, NarrowBlock& b) {
+    static const auto ones = [] {
+        struct Ones {
+            double v[NarrowBlock::wedgeSlots];
+        } o{};
+        for (double& x : o.v) x = 1.0;
+        return o;
+    }();
+    constexpr int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+    NarrowBlock::Jobs& jobs = b.jobs;
+    std::size_t wedges = 0, corners = 0;
+    for (std::size_t i = 0; i < b.n; ++i) {
+        const bool narrow = b.narrow[i] != 0.0;
+        // splitPieces' cuts: a distance below 1
+        bool cut[3];
+        for (int a = 0; a < 3; ++a) cut[a] = narrow && b.distance[a][i] < 1.0;
+        for (int p = 0; p < 3; ++p) {
+            jobs.wedgeA[wedges] = b.distance[pairs[p][0]][i];
+            jobs.wedgeB[wedges] = b.distance[pairs[p][1]][i];
+            jobs.wedgeOwner[wedges] = static_cast<std::size_t>(p) * blockSpheres + i;
+            wedges += static_cast<std::size_t>(cut[pairs[p][0]] & cut[pairs[p][1]]);
+        }
+        jobs.cornerA[corners] = b.distance[0][i];
+        jobs.cornerB[corners] = b.distance[1][i];
+        jobs.cornerC[corners] = b.distance[2][i];
+        jobs.cornerOwner[corners] = i;
+        corners += static_cast<std::size_t>(cut[0] & cut[1] & cut[2]);
+        b.wedge[0][i] = b.wedge[1][i] = b.wedge[2][i] = 0.0;
+        b.corner[i] = 0.0;
+    }
+    unit_ball_batch::wedgeBatch(isa, jobs.wedgeA, jobs.wedgeB, ones.v, jobs.wedgeValue, wedges);
+    unit_ball_batch::cornerBatch(isa, jobs.cornerA, jobs.cornerB, jobs.cornerC, ones.v, jobs.cornerValue, corners);
+    double* wedge = &b.wedge[0][0];
+    for (std::size_t j = 0; j < wedges; ++j) wedge[jobs.wedgeOwner[j]] = jobs.wedgeValue[j];
+    for (std::size_t j = 0; j < corners; ++j) b.corner[jobs.cornerOwner[j]] = jobs.cornerValue[j];
+}
+
+}  // namespace
+
+void narrowBlockWeights(unit_ball_batch::BatchIsa isa, const GridAxes& grid, const double* position,
+                        const double* diameter, std::size_t n, NarrowBlock& out) {
+    out.n = n;
+    using unit_ball_batch::BatchIsa;
+#ifdef LIGFOAM_NARROW_X86
+    if (isa == BatchIsa::avx512) {
+        setupAvx512(grid, position, diameter, n, out);
+    } else if (isa == BatchIsa::avx2) {
+        setupAvx2(grid, position, diameter, n, out);
+    } else {
+        setupBaseline(grid, position, diameter, n, out);
+    }
+    wedgesAndCorners(isa, out);
+    if (isa == BatchIsa::avx512) return volumesAvx512(out);
+    if (isa == BatchIsa::avx2) return volumesAvx2(out);
+#else
+    setupBaseline(grid, position, diameter, n, out);
+    wedgesAndCorners(isa, out);
+#endif
+    volumesBaseline(out);
+}
+
+void narrowBlockWeights(const GridAxes& grid, const double* position, const double* diameter, std::size_t n,
+                        NarrowBlock& out) {
+    narrowBlockWeights(unit_ball_batch::selectedBatchIsa(), grid, position, diameter, n, out);
+}
+
+}  // namespace ligfoam::coupling::narrow_block
