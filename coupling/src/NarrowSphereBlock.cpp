@@ -19,9 +19,9 @@ namespace ubp = unit_ball_primitives;
 
 LIGFOAM_LANE double one(bool condition) { return condition ? 1.0 : 0.0; }
 
-// floorIndex (CartesianGrid.hpp) in doubles, exact for |x| < 2^51: x + 1.5 * 2^52 lies in [2^52, 2^53),
-// where the spacing of doubles is 1, so the sum rounds x to an integer (round to nearest, the
-// default mode); one less if that rounded up. Exact.
+// floorIndex (CartesianGrid.hpp) in doubles, exact for |x| < 2^51: x + 1.5 * 2^52 lies in
+// [2^52, 2^53), where the spacing of doubles is 1, so the sum rounds x to an integer (round to
+// nearest, the default mode); one less if that rounded up.
 LIGFOAM_LANE double floorLane(double x) {
     constexpr double shift = 6755399441055744.0;   // 1.5 * 2^52
     const double rounded = (x + shift) - shift;
@@ -62,7 +62,8 @@ LIGFOAM_LANE AxisLane axisLane(double c, double r, double invR, double lower, do
     ax.twoCells = one(two);
     ax.firstBeyond = one(!firstOnCentreSide);
     ax.wall = one(wall);
-    ax.narrow = one((last >= first) & (last <= first + 1.0) & !(two & (belowWall | aboveWall)) & !(belowWall & aboveWall));
+    ax.narrow = one((last >= first) & (last <= first + 1.0) & !(two & (belowWall | aboveWall)) &
+                    !(belowWall & aboveWall));
     return ax;
 }
 
@@ -214,7 +215,7 @@ void wedgesAndCorners(unit_ball_batch::BatchIsa isa, NarrowBlock& b) {
         const bool narrow = b.narrow[i] != 0.0;
         // splitPieces' cuts: a distance below 1
         bool cut[3];
-        for (int a = 0; a < 3; ++a) cut[a] = narrow && b.distance[a][i] < 1.0;
+        for (int a = 0; a < 3; ++a) cut[a] = narrow & (b.distance[a][i] < 1.0);
         for (int p = 0; p < 3; ++p) {
             jobs.wedgeA[wedges] = b.distance[pairs[p][0]][i];
             jobs.wedgeB[wedges] = b.distance[pairs[p][1]][i];
