@@ -4,6 +4,10 @@
 
 #include <cmath>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 // Same flags as UnitBallBatch.cpp (coupling/CMakeLists.txt): no errno, no FP-exception
 // semantics (selects instead of branches, vectorised), no contraction. The loops below are
 // GridMeshQuery::narrowSphereWeights (MeshQuery.cpp) and narrowAxis, one sphere per lane: keep
@@ -237,7 +241,86 @@ void wedgesAndCorners(unit_ball_batch::BatchIsa isa, NarrowBlock& b) {
     for (std::size_t j = 0; j < corners; ++j) b.corner[jobs.cornerOwner[j]] = jobs.cornerValue[j];
 }
 
+// writeNarrowRun one candidate at a time: the compaction of narrowSphereWeights (fixed trip
+// count, every slot written, the count advanced by the kept ones).
+std::size_t writeRunScalar(const GridCells& g, const NarrowBlock& b, std::size_t q, std::int64_t* cell,
+                           double* weight, std::size_t e, std::size_t* ends) {
+    std::size_t k = q;
+    for (; k < b.n; ++k) {
+        if (b.narrow[k] == 0.0 || !(b.inDomain[k] > 0.0)) break;
+        const auto firstLinear = static_cast<std::int64_t>(b.firstLinear[k]);
+        std::int64_t offset[3][2];
+        for (int a = 0; a < 3; ++a) {
+            offset[a][0] = 0;
+            offset[a][1] = g.stride[a] * static_cast<std::int64_t>(b.twoCells[a][k]);   // 0 or the stride
+        }
+        const double perVolume = b.perVolume[k];
+        std::size_t kept = 0;
+        for (int z = 0; z < 2; ++z) {
+            for (int y = 0; y < 2; ++y) {
+                for (int x = 0; x < 2; ++x) {
+                    const std::int64_t linear = firstLinear + offset[0][x] + offset[1][y] + offset[2][z];
+                    const std::int64_t local = g.localCell != nullptr ? g.localCell[linear] : linear;
+                    const double v = b.candidate[x + 2 * y + 4 * z][k];
+                    cell[e + kept] = local;
+                    weight[e + kept] = v * perVolume;
+                    kept += static_cast<std::size_t>((v > 0.0) & (local >= 0));
+                }
+            }
+        }
+        e += kept;
+        ends[k - q] = e;
+    }
+    return k - q;
+}
+
+#ifdef LIGFOAM_NARROW_X86
+// The same with the 8 candidates in one register each (volumes, linear indices, local cells):
+// kept mask, compress, one full store per array (slots past the kept ones get zeros).
+__attribute__((target("avx512f"))) std::size_t writeRunAvx512(const GridCells& g, const NarrowBlock& b,
+                                                              std::size_t q, std::int64_t* cell, double* weight,
+                                                              std::size_t e, std::size_t* ends) {
+    constexpr auto B = static_cast<long long>(blockSpheres);
+    const __m512i candidateRow = _mm512_set_epi64(7 * B, 6 * B, 5 * B, 4 * B, 3 * B, 2 * B, B, 0);
+    const __m512i stride[3] = {_mm512_set1_epi64(g.stride[0]), _mm512_set1_epi64(g.stride[1]),
+                               _mm512_set1_epi64(g.stride[2])};
+    // candidates m with bit a set: the second cell of axis a
+    constexpr __mmask8 secondCell[3] = {0xAA, 0xCC, 0xF0};
+    std::size_t k = q;
+    for (; k < b.n; ++k) {
+        if (b.narrow[k] == 0.0 || !(b.inDomain[k] > 0.0)) break;
+        const __m512i index = _mm512_add_epi64(candidateRow, _mm512_set1_epi64(static_cast<long long>(k)));
+        const __m512d v = _mm512_i64gather_pd(index, &b.candidate[0][0], 8);
+        __m512i linear = _mm512_set1_epi64(static_cast<long long>(b.firstLinear[k]));
+        for (int a = 0; a < 3; ++a) {
+            // a product, not a ternary: GCC made a branch of that (mispredicted at random)
+            const auto two = static_cast<__mmask8>(static_cast<unsigned>(b.twoCells[a][k]) * secondCell[a]);
+            linear = _mm512_mask_add_epi64(linear, two, linear, stride[a]);
+        }
+        const __m512i local =
+            g.localCell != nullptr ? _mm512_i64gather_epi64(linear, g.localCell, 8) : linear;
+        const __mmask8 kept = static_cast<__mmask8>(_mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ) &
+                                                    _mm512_cmpge_epi64_mask(local, _mm512_setzero_si512()));
+        const __m512d w = _mm512_mul_pd(v, _mm512_set1_pd(b.perVolume[k]));
+        _mm512_storeu_pd(weight + e, _mm512_maskz_compress_pd(kept, w));
+        _mm512_storeu_si512(cell + e, _mm512_maskz_compress_epi64(kept, local));
+        e += static_cast<std::size_t>(__builtin_popcount(kept));
+        ends[k - q] = e;
+    }
+    return k - q;
+}
+#endif
+
 }  // namespace
+
+std::size_t writeNarrowRun(unit_ball_batch::BatchIsa isa, const GridCells& grid, const NarrowBlock& b, std::size_t q,
+                           std::int64_t* cell, double* weight, std::size_t e, std::size_t* ends) {
+#ifdef LIGFOAM_NARROW_X86
+    if (isa == unit_ball_batch::BatchIsa::avx512) return writeRunAvx512(grid, b, q, cell, weight, e, ends);
+#endif
+    (void)isa;
+    return writeRunScalar(grid, b, q, cell, weight, e, ends);
+}
 
 void narrowBlockWeights(unit_ball_batch::BatchIsa isa, const GridAxes& grid, const double* position,
                         const double* diameter, std::size_t n, NarrowBlock& out) {

@@ -12,6 +12,7 @@
 #include "coupling/UnitBallBatch.hpp"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace ligfoam::coupling::narrow_block {
 
@@ -61,11 +62,28 @@ struct NarrowBlock {
     } jobs;
 };
 
+// The grid's linear-index strides and its local-cell map (localCell[linear], -1: another
+// rank's; nullptr: local = linear), for writing the weights.
+struct GridCells {
+    std::int64_t stride[3];
+    const std::int64_t* localCell;
+};
+
 // Spheres [0, n) of position (N x 3, [m]) and diameter [m], n <= blockSpheres: everything of
 // `out` (with the selected variant, or `isa`).
 void narrowBlockWeights(const GridAxes& grid, const double* position, const double* diameter, std::size_t n,
                         NarrowBlock& out);
 void narrowBlockWeights(unit_ball_batch::BatchIsa isa, const GridAxes& grid, const double* position,
                         const double* diameter, std::size_t n, NarrowBlock& out);
+
+// The weights of spheres q, q + 1, ... of the block while they are narrow with an in-domain
+// volume > 0: each one's kept candidates (overlap > 0, local cell) in narrowSphereWeights' order
+// and values, bit for bit, at cell[e], weight[e] on, e advanced by them and stored to ends[k]
+// after sphere q + k. Every sphere may write all 8 slots from its e (the caller makes room for
+// 8 per sphere). Returns how many spheres were written; the next one, if any, needs the general
+// query or lies outside the domain. The AVX-512 variant compacts the 8 candidates with one
+// compress per array; the others one candidate at a time, branch-free.
+std::size_t writeNarrowRun(unit_ball_batch::BatchIsa isa, const GridCells& grid, const NarrowBlock& b, std::size_t q,
+                           std::int64_t* cell, double* weight, std::size_t e, std::size_t* ends);
 
 }  // namespace ligfoam::coupling::narrow_block

@@ -74,6 +74,10 @@ public:
         }
         advance(i, overlaps_.size());
     }
+    // particles [i, i + count) were written with their first[] (writeNarrowRun)
+    void wrote(std::size_t i, std::size_t count) {
+        if (count > 0) e_ = w_.first[i + count];
+    }
     void finish() {
         w_.cell.resize(e_);
         w_.weight.resize(e_);
@@ -87,12 +91,13 @@ private:
     std::vector<CellOverlap> overlaps_;
 };
 
-// The solver's mesh, a block of spheres at a time (NarrowSphereBlock.hpp): the narrow ones'
-// candidates compacted as narrowSphereWeights does (fixed trip counts, every slot written, the
-// count advanced by the kept ones: the same entries bit for bit), the others by the general query.
+// The solver's mesh, a block of spheres at a time (NarrowSphereBlock.hpp): runs of narrow
+// spheres written by writeNarrowRun (narrowSphereWeights' entries bit for bit), the others by
+// the general query.
 void gridWeightsByBlocks(const GridMeshQuery& grid, const ParticleBatch& particles, ExchangeWeights& w) {
     WeightsWriter out(grid, particles, w);
     narrow_block::GridAxes axes{};
+    narrow_block::GridCells cells{};
     const CartesianGrid& g = grid.grid();
     for (int a = 0; a < 3; ++a) {
         axes.lower[a] = g.lower()[a];
@@ -101,47 +106,31 @@ void gridWeightsByBlocks(const GridMeshQuery& grid, const ParticleBatch& particl
         axes.inverseSpacing[a] = 1.0 / g.spacing()[a];   // as GridMeshQuery's
         axes.cells[a] = static_cast<double>(g.cells()[a]);
     }
-    const std::int64_t stride[3] = {1, g.cells()[0], g.cells()[0] * g.cells()[1]};
-    const std::int64_t* map = grid.localCellMap().empty() ? nullptr : grid.localCellMap().data();
-    // about 60 kB: on the heap, once per call
+    cells.stride[0] = 1;
+    cells.stride[1] = g.cells()[0];
+    cells.stride[2] = g.cells()[0] * g.cells()[1];
+    cells.localCell = grid.localCellMap().empty() ? nullptr : grid.localCellMap().data();
+    const unit_ball_batch::BatchIsa isa = unit_ball_batch::selectedBatchIsa();
+    // about 50 kB: on the heap, once per call
     const auto block = std::make_unique<narrow_block::NarrowBlock>();
     const std::size_t n = particles.size();
     for (std::size_t begin = 0; begin < n; begin += narrow_block::blockSpheres) {
         const std::size_t count = std::min(narrow_block::blockSpheres, n - begin);
-        narrow_block::narrowBlockWeights(axes, &particles.position[3 * begin], &particles.diameter[begin], count,
+        narrow_block::narrowBlockWeights(isa, axes, &particles.position[3 * begin], &particles.diameter[begin], count,
                                          *block);
         const narrow_block::NarrowBlock& b = *block;
-        for (std::size_t q = 0; q < count; ++q) {
-            const std::size_t i = begin + q;
-            if (b.narrow[q] == 0.0) {
-                out.general(i);
-                continue;
-            }
-            if (!(b.inDomain[q] > 0.0)) throw out.outside(i);
-            out.room(WeightsWriter::slots);
-            std::int64_t* cell = out.cell();
-            double* weight = out.weight();
-            const auto firstLinear = static_cast<std::int64_t>(b.firstLinear[q]);
-            std::int64_t offset[3][2];
-            for (int a = 0; a < 3; ++a) {
-                offset[a][0] = 0;
-                offset[a][1] = b.twoCells[a][q] != 0.0 ? stride[a] : 0;
-            }
-            const double perVolume = b.perVolume[q];
-            int kept = 0;
-            for (int k = 0; k < 2; ++k) {
-                for (int j = 0; j < 2; ++j) {
-                    for (int ii = 0; ii < 2; ++ii) {
-                        const std::int64_t linear = firstLinear + offset[0][ii] + offset[1][j] + offset[2][k];
-                        const std::int64_t local = map != nullptr ? map[linear] : linear;
-                        const double v = b.candidate[ii + 2 * j + 4 * k][q];
-                        cell[kept] = local;
-                        weight[kept] = v * perVolume;
-                        kept += static_cast<int>((v > 0.0) & (local >= 0));
-                    }
-                }
-            }
-            out.advance(i, static_cast<std::size_t>(kept));
+        std::size_t q = 0;
+        while (q < count) {
+            out.room(WeightsWriter::slots * (count - q));
+            const std::size_t written = narrow_block::writeNarrowRun(isa, cells, b, q, w.cell.data(), w.weight.data(),
+                                                                     out.end(), &w.first[begin + q + 1]);
+            out.wrote(begin + q, written);
+            q += written;
+            if (q == count) break;
+            // not narrow (the general query), or narrow with nothing inside the domain
+            if (b.narrow[q] != 0.0) throw out.outside(begin + q);
+            out.general(begin + q);
+            ++q;
         }
     }
     out.finish();
