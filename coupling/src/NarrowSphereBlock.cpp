@@ -290,7 +290,9 @@ __attribute__((target("avx512f"))) std::size_t writeRunAvx512(const GridCells& g
     for (; k < b.n; ++k) {
         if (b.narrow[k] == 0.0 || !(b.inDomain[k] > 0.0)) break;
         const __m512i index = _mm512_add_epi64(candidateRow, _mm512_set1_epi64(static_cast<long long>(k)));
-        const __m512d v = _mm512_i64gather_pd(index, &b.candidate[0][0], 8);
+        // the masked gathers with a zero source: the plain ones start from an undefined register,
+        // which GCC 12 reports as maybe uninitialized
+        const __m512d v = _mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xFF, index, &b.candidate[0][0], 8);
         __m512i linear = _mm512_set1_epi64(static_cast<long long>(b.firstLinear[k]));
         for (int a = 0; a < 3; ++a) {
             // a product, not a ternary: GCC made a branch of that (mispredicted at random)
@@ -298,7 +300,9 @@ __attribute__((target("avx512f"))) std::size_t writeRunAvx512(const GridCells& g
             linear = _mm512_mask_add_epi64(linear, two, linear, stride[a]);
         }
         const __m512i local =
-            g.localCell != nullptr ? _mm512_i64gather_epi64(linear, g.localCell, 8) : linear;
+            g.localCell != nullptr
+                ? _mm512_mask_i64gather_epi64(_mm512_setzero_si512(), 0xFF, linear, g.localCell, 8)
+                : linear;
         const __mmask8 kept = static_cast<__mmask8>(_mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ) &
                                                     _mm512_cmpge_epi64_mask(local, _mm512_setzero_si512()));
         const __m512d w = _mm512_mul_pd(v, _mm512_set1_pd(b.perVolume[k]));
