@@ -348,9 +348,4 @@ void narrowBlockWeights(unit_ball_batch::BatchIsa isa, const GridAxes& grid, con
     volumesBaseline(out);
 }
 
-void narrowBlockWeights(const GridAxes& grid, const double* position, const double* diameter, std::size_t n,
-                        NarrowBlock& out) {
-    narrowBlockWeights(unit_ball_batch::selectedBatchIsa(), grid, position, diameter, n, out);
-}
-
 }  // namespace ligfoam::coupling::narrow_block

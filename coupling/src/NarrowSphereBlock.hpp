@@ -1,6 +1,7 @@
 #pragma once
 // GridMeshQuery::narrowSphereWeights for a block of spheres at a time (internal to coupling/;
-// computeExchangeWeights compacts the candidates into the weights). The per-sphere work is
+// computeExchangeWeights' path on the grid: narrowBlockWeights, then writeNarrowRun for the runs
+// of narrow spheres, the general query for the others). The per-sphere work is
 // structure of arrays, vectorised across spheres: the three axes (cells, cut plane, side), the
 // caps, the eight pieces and the 2 x 2 x 2 candidate volumes. The wedges and corners (about 0.36
 // per sphere in the bed, at random) are collected into job arrays for the lane kernels of
@@ -16,7 +17,8 @@
 
 namespace ligfoam::coupling::narrow_block {
 
-// Spheres per block: the block's arrays (about 60 kB) stay in the first- and second-level caches.
+// Spheres per block: the block's arrays (about 50 kB) stay in the first- and second-level caches
+// (256 measured the same within noise, 64 about 8 % slower).
 inline constexpr std::size_t blockSpheres = 128;
 
 // The grid's axes as GridMeshQuery holds them; cell counts as doubles.
@@ -70,9 +72,7 @@ struct GridCells {
 };
 
 // Spheres [0, n) of position (N x 3, [m]) and diameter [m], n <= blockSpheres: everything of
-// `out` (with the selected variant, or `isa`).
-void narrowBlockWeights(const GridAxes& grid, const double* position, const double* diameter, std::size_t n,
-                        NarrowBlock& out);
+// `out`, with the variant `isa` (callers pass unit_ball_batch::selectedBatchIsa()).
 void narrowBlockWeights(unit_ball_batch::BatchIsa isa, const GridAxes& grid, const double* position,
                         const double* diameter, std::size_t n, NarrowBlock& out);
 
