@@ -6,13 +6,19 @@ add_library(ligfoam_coupling
   src/CartesianGrid.cpp
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
+  src/UnitBallBatch.cpp
+  src/NarrowSphereBlock.cpp
   src/CouplingSchedule.cpp
   src/DistributedExchange.cpp
   src/DidYouMean.cpp)
 add_library(ligfoam::coupling ALIAS ligfoam_coupling)
-# The vectorised drag lanes: sqrt as an instruction, selects computed on every lane, and no fused
-# multiply-add, so that every target clone rounds as the scalar lane does.
-set_source_files_properties(src/BeetstraDragBatch.cpp PROPERTIES
+# The vectorised kernels: the batched wedge/corner kernel (moved from analysis/), the exchange
+# weights' narrow-sphere blocks and the drag lanes. sqrt as an instruction and selects
+# (vectorised; errno and FP flags are never read) and no floating-point contraction, so their
+# SSE2, AVX2 and AVX-512 variants (runtime dispatch, target_clones for the drag) agree bit for
+# bit, with each other and with the scalar code (MeshQuery.cpp, the drag lane as compiled for
+# baseline x86-64: no FMA to contract to).
+set_source_files_properties(src/UnitBallBatch.cpp src/NarrowSphereBlock.cpp src/BeetstraDragBatch.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ligfoam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_coupling PUBLIC MPI::MPI_CXX PRIVATE fmt::fmt ligfoam::warnings)
