@@ -220,14 +220,18 @@ solvers
     // GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
     // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost).
     // The first PISO corrector only to relTol 1e-3: the second starts from a residual of 1e-3
-    // whatever the first reached, and it, solved to 1e-10, sets the fluxes and the pressure
-    // force. 28 -> 19 V-cycles per step. (relTol 1e-2 gave 17, but its remainder, different on
-    // 1 and 2 ranks, moved the 2-rank run 2e-4 away from the serial one in 10 steps:
-    // solver.parallel.dynamic allows 1e-6; 1e-3 gives 1e-7.)
+    // whatever the first reached, and it sets the fluxes and the pressure force. 28 -> 19
+    // V-cycles per step. (relTol 1e-2 gave 17, but its remainder, different on 1 and 2 ranks,
+    // moved the 2-rank run 2e-4 away from the serial one in 10 steps: solver.parallel.dynamic
+    // allows 1e-6; 1e-3 gives 1e-7.) The second to 1e-8 (was 1e-10): 19 -> 15 V-cycles; on the
+    // frozen full bed the continuity error per step goes from 1.3e-12 to 9.8e-11 of the volume
+    // and the bed pressure moves by 6e-9 relative (docs/coupled-solver.md, Cost).
     p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
                  tolerance 1e-10; relTol 0.001; }
-    p_rghFinal { $p_rgh; relTol 0; }
-    U          { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0; }
+    p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }
+    // U: 3-4 sweeps reach 1e-12 on the bed (11.1 per step for the 3 components); 4 sweeps per
+    // residual check instead of 1 saves up to 3 residual evaluations per component.
+    U          { solver smoothSolver; smoother symGaussSeidel; nSweeps 4; tolerance 1e-12; relTol 0; }
     UFinal     { $U; }
 }
 PIMPLE
