@@ -2,8 +2,10 @@
 // Branch-free lanes of the Beetstra drag for beetstraParticleDragCoefficients (one particle per
 // lane): exp and log as fdlibm's polynomials (e_exp.c, e_log.c; error below 1 ulp) with their
 // range reductions done on the bits, so a loop over them vectorises (libm's exp and log are calls).
-// Every lane computes finite values whatever its input (the solver runs under floating-point
-// traps): arguments are clamped, and the Re -> 0 limit is a select.
+// Every lane computes finite values for any finite input (the solver runs under floating-point
+// traps): arguments are clamped, and the Re -> 0 limit is a select. A NaN input may raise the
+// invalid-operation flag (the vector compares are ordered, signalling ones), which the scalar
+// function would not: the solver checks the gas and particle fields for NaN before the drag.
 #include <cmath>
 #include <cstdint>
 #include <cstring>

@@ -18,6 +18,8 @@ SourceFiles
 #define coupledCaseChecks_H
 
 #include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
 
 #include <cstdint>
 
@@ -54,6 +56,18 @@ std::int64_t checkedSnapshotSteps
     const ::ligfoam::coupling::CouplingSchedule& schedule
 );
 
+//- A field read at the start (the case's initial fields, or a checkpoint's)
+//  must be finite in every cell or face: a FatalError (collective) naming the
+//  file, the place of the first bad value (`centres`: mesh.C() or mesh.Cf())
+//  and its rank otherwise. Before LIGGGHTS sees the gas (a NaN there would
+//  end the run in a floating-point trap of the drag, or spread without one).
+template<class Type, template<class> class PatchField, class GeoMesh>
+void checkReadFieldFinite
+(
+    const GeometricField<Type, PatchField, GeoMesh>& field,
+    const vectorField& centres
+);
+
 //- All of the above, and the restart file (unless resuming from a checkpoint,
 //  which names its own).
 void checkCoupledCase
@@ -65,5 +79,9 @@ void checkCoupledCase
 );
 
 } // End namespace Foam
+
+#ifdef NoRepository
+    #include "coupledCaseChecksTemplates.C"
+#endif
 
 #endif

@@ -74,6 +74,11 @@ volScalarField voidfraction
     mesh
 );
 
+// Before anything is computed from them, and before LIGGGHTS starts
+checkReadFieldFinite(p_rgh, mesh.C());
+checkReadFieldFinite(U, mesh.C());
+checkReadFieldFinite(voidfraction, mesh.C());
+
 volVectorField Us
 (
     IOobject
@@ -210,6 +215,7 @@ surfaceScalarField phi
     ),
     fvc::interpolate(voidfraction)*fvc::flux(U)
 );
+checkReadFieldFinite(phi, mesh.Cf());
 
 const label inletPatch = mesh.boundaryMesh().findPatchID("inlet");
 const label outletPatch = mesh.boundaryMesh().findPatchID("outlet");

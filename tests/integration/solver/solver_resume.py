@@ -25,8 +25,8 @@ Checks:
   noCheckpoint  -resume in a case that never wrote a checkpoint: a clear error, nothing written.
   wrongRanks    a checkpoint of 1 rank resumed on 2: a clear error naming both counts.
   nanGas        a NaN planted in the checkpoint's gas velocity (binary U): the resumed run stops
-                in its first step (OpenFOAM's floating-point trap, or without it its linear
-                solver) before LIGGGHTS sees the gas and before anything is written; the
+                with an error naming the file and the place, with and without OpenFOAM's
+                floating-point trap, before LIGGGHTS starts and before anything is written; the
                 checkpoint manifest stays as it was.
 """
 import argparse
@@ -228,13 +228,18 @@ def check_nan(a):
     start = data.find(b"(", at) + 1
     data[start + 8 * 7:start + 8 * 8] = struct.pack("<d", float("nan"))  # cell 2, y
     open(u, "wb").write(bytes(data))
-    # OpenFOAM traps floating-point exceptions by default (FOAM_SIGFPE): the first operation on
-    # the NaN stops the run with a stack trace. Without trapping, OpenFOAM's linear solver stops
-    # on the NaN residual. Either way the step is named and nothing is written; the solver's own
-    # guard (checkGasFields.H) is the last line behind these.
-    ok = expect_error(a, 1, case, ["Time = 0.0101", "sigFpe"], "NaN in the gas, floating-point exceptions trapped")
-    ok &= expect_error(a, 1, case, ["Time = 0.0101", "'nan'"], "NaN in the gas, FOAM_SIGFPE=false",
-                       {"FOAM_SIGFPE": "false"})
+    # The solver checks the fields it starts from before anything is computed from them and
+    # before LIGGGHTS starts: the same clear error with OpenFOAM's floating-point trap
+    # (FOAM_SIGFPE, the default) and without it (the NaN would otherwise end the run in a trap
+    # of the first drag evaluation, or spread into the gas solve).
+    phrases = [f"{t}/U", "not finite (NaN or Inf)", "nothing was run or written"]
+    ok = True
+    for what, env in (("floating-point exceptions trapped", None), ("FOAM_SIGFPE=false", {"FOAM_SIGFPE": "false"})):
+        ok &= expect_error(a, 1, case, phrases, f"NaN in the gas, {what}", env)
+        log = open(os.path.join(case, "log.resume")).read()
+        early = "Starting LIGGGHTS" not in log and f"Time = {END + 1e-4:g}" not in log
+        ok &= early
+        print(f"{'PASS' if early else 'FAIL'} stopped before LIGGGHTS started and before the first step ({what})")
     later = [d for d in os.listdir(case) if d[0].isdigit() and float(d) > END]
     good = open(manifest).read() == before and not later
     print(f"{'PASS' if good else 'FAIL'} the checkpoint manifest is unchanged and no later time was written {later}")
