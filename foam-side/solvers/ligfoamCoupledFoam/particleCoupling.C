@@ -614,7 +614,11 @@ void Foam::particleCoupling::advanceParticles
     // one the gas momentum equation was solved with.
     // Both fields in one record per cell: one interpolation (one message in
     // parallel).
-    std::vector<double> cellRecords(6*std::size_t(U.size()));
+    // Members, reused from step to step: a fresh vector of 6 values per
+    // particle was zero-filled at every step (3.3 MB on the full bed).
+    std::vector<double>& cellRecords = cellRecords_;
+    std::vector<double>& atParticles = atParticles_;
+    cellRecords.resize(6*std::size_t(U.size()));
     forAll(U, celli)
     {
         for (direction d = 0; d < 3; ++d)
@@ -623,7 +627,6 @@ void Foam::particleCoupling::advanceParticles
             cellRecords[6*celli + 3 + d] = gradP[celli][d];
         }
     }
-    std::vector<double> atParticles;
     if (exchange_)
     {
         exchange_->interpolateToOwners(cellRecords, 6, atParticles);

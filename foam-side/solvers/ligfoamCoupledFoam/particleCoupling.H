@@ -102,6 +102,9 @@ class particleCoupling
         ::ligfoam::coupling::ParticleFluidForces forces_;
         ::ligfoam::coupling::GasMomentumExchange gas_;
         std::vector<double> cellSolidsFraction_;
+        //- advanceParticles' u and grad p per cell (6 values) and at the
+        //  particles, kept so the storage is reused
+        std::vector<double> cellRecords_, atParticles_;
 
         //- Time [s] of the last checkpoint, or of the start (fresh or
         //  resumed): the next is due at a write past the next multiple of
