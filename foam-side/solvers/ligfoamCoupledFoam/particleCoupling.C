@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -500,10 +501,28 @@ Foam::label Foam::particleCoupling::updateGasSources
     const lc::CouplingSettings& s = input_.settings;
 
     dem_->readLocalParticles(particles_);
-    checkParticlesFinite(particles_);
+    // Particle state at the start of the step: mean velocity and position.
+    // Their sums are finite exactly when every position and velocity is (a
+    // lost particle is LIGGGHTS' error long before a sum could overflow), so
+    // the per-particle search for a non-finite one runs only then.
+    double sums[7] = {double(particles_.size()), 0, 0, 0, 0, 0, 0};
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            sums[1 + d] += particles_.velocity[3*i + d];
+            sums[4 + d] += particles_.position[3*i + d];
+        }
+    }
+    sumOverRanks(comm_, sums, 7);
+    if (!std::all_of(sums, sums + 7, [](double v) { return std::isfinite(v); }))
+    {
+        checkParticlesFinite(particles_);   // collective; names the particle
+    }
     if (s.frozenParticles)
     {
         std::fill(particles_.velocity.begin(), particles_.velocity.end(), 0.0);
+        sums[1] = sums[2] = sums[3] = 0;
     }
     // The particles overlapping this rank's cells, with their weights: this
     // rank's own (serial), or those routed here from their DEM owners.
@@ -578,17 +597,6 @@ Foam::label Foam::particleCoupling::updateGasSources
     dragSource.correctBoundaryConditions();
     reduce(nBounded, sumOp<label>());
 
-    // Particle state at the start of the step: mean velocity and position
-    double sums[7] = {double(particles_.size()), 0, 0, 0, 0, 0, 0};
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-    {
-        for (int d = 0; d < 3; ++d)
-        {
-            sums[1 + d] += particles_.velocity[3*i + d];
-            sums[4 + d] += particles_.position[3*i + d];
-        }
-    }
-    sumOverRanks(comm_, sums, 7);
     const double n = std::max(sums[0], 1.0);
     Info<< setprecision(12) << "particles t = "
         << particleTime()
