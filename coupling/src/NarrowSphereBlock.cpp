@@ -133,14 +133,7 @@ LIGFOAM_LANE void volumesLoop(std::size_t n, NarrowBlock& __restrict b) {
         const double w01 = b.wedge[0][i], w02 = b.wedge[1][i], w12 = b.wedge[2][i];
         const double k012 = b.corner[i];
         double piece[8];
-        piece[7] = k012;
-        piece[3] = w01 - k012;
-        piece[5] = w02 - k012;
-        piece[6] = w12 - k012;
-        piece[1] = cap0 - w01 - w02 + k012;
-        piece[2] = cap1 - w01 - w12 + k012;
-        piece[4] = cap2 - w02 - w12 + k012;
-        piece[0] = ubp::unitBallVolume - cap0 - cap1 - cap2 + w01 + w02 + w12 - k012;
+        ubp::piecesFromCuts(cap0, cap1, cap2, w01, w02, w12, k012, piece);
         const double r3 = b.radiusCubed[i];
         double v[8] = {volume(piece[0], r3), volume(piece[1], r3), volume(piece[2], r3), volume(piece[3], r3),
                        volume(piece[4], r3), volume(piece[5], r3), volume(piece[6], r3), volume(piece[7], r3)};

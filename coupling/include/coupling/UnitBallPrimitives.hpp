@@ -121,6 +121,22 @@ inline double capPositive(double c) {
 // plane, by inclusion-exclusion from one cap per cut, one wedge per pair of cuts and one corner
 // if all three cut (the volumes beyond the cuts; no sign recursion). They sum to the ball's
 // volume up to round-off.
+// The eight pieces piece[fx + 2 fy + 4 fz] from the volumes beyond the cuts: one cap per axis, one
+// wedge per pair of axes (01, 02, 12) and the corner, by inclusion-exclusion (0 for what is not
+// cut). Shared by splitPieces and the exchange weights' vectorised blocks (NarrowSphereBlock.cpp),
+// which must round alike.
+[[gnu::always_inline]] inline void piecesFromCuts(double cap0, double cap1, double cap2, double w01, double w02,
+                                                 double w12, double k012, double piece[8]) {
+    piece[7] = k012;
+    piece[3] = w01 - k012;
+    piece[5] = w02 - k012;
+    piece[6] = w12 - k012;
+    piece[1] = cap0 - w01 - w02 + k012;
+    piece[2] = cap1 - w01 - w12 + k012;
+    piece[4] = cap2 - w02 - w12 + k012;
+    piece[0] = unitBallVolume - cap0 - cap1 - cap2 + w01 + w02 + w12 - k012;
+}
+
 template <class Atan2>
 void splitPieces(const double d[3], double piece[8], Atan2 atan2) {
     const bool cut[3] = {d[0] < 1.0, d[1] < 1.0, d[2] < 1.0};
@@ -130,14 +146,7 @@ void splitPieces(const double d[3], double piece[8], Atan2 atan2) {
     const double w02 = cut[0] && cut[2] ? wedgePositive(d[0], d[2], atan2) : 0.0;
     const double w12 = cut[1] && cut[2] ? wedgePositive(d[1], d[2], atan2) : 0.0;
     const double k012 = cut[0] && cut[1] && cut[2] ? cornerPositive(d[0], d[1], d[2], atan2) : 0.0;
-    piece[7] = k012;
-    piece[3] = w01 - k012;
-    piece[5] = w02 - k012;
-    piece[6] = w12 - k012;
-    piece[1] = cap0 - w01 - w02 + k012;
-    piece[2] = cap1 - w01 - w12 + k012;
-    piece[4] = cap2 - w02 - w12 + k012;
-    piece[0] = unitBallVolume - cap0 - cap1 - cap2 + w01 + w02 + w12 - k012;
+    piecesFromCuts(cap0, cap1, cap2, w01, w02, w12, k012, piece);
 }
 
 }  // namespace ligfoam::coupling::unit_ball_primitives
