@@ -229,8 +229,8 @@ solvers
     p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
                  tolerance 1e-10; relTol 0.001; }
     p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }
-    // U: 3-4 sweeps reach 1e-12 on the bed (11.1 per step for the 3 components); 4 sweeps per
-    // residual check instead of 1 saves up to 3 residual evaluations per component.
+    // U (solved only with momentumPredictor yes, see PIMPLE below): 3-4 sweeps reach 1e-12 on
+    // the bed; 4 sweeps per residual check instead of 1 save up to 3 residual evaluations.
     U          { solver smoothSolver; smoother symGaussSeidel; nSweeps 4; tolerance 1e-12; relTol 0; }
     UFinal     { $U; }
 }
@@ -239,7 +239,12 @@ PIMPLE
     nOuterCorrectors 1;     // PISO
     nCorrectors      2;
     nNonOrthogonalCorrectors 0;
-    momentumPredictor yes;
+    // No momentum predictor: the step's U is the flux reconstruction U = reconstruct(phi)/eps
+    // (pEqn.H) in any case, and the predictor's U, solved against the old pressure with the
+    // implicit drag, is not: the pressure equation then starts further off. Without it, on the
+    // frozen full bed, p_rgh needs 8 V-cycles per step instead of 15 and no U solves are done
+    // (gas step 11.2 -> 6.8 ms); validation: docs/coupled-solver.md, Cost.
+    momentumPredictor no;
     pRefCell  0;
     pRefValue 0;
 }
