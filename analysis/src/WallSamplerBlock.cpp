@@ -1,6 +1,7 @@
 #include "WallSamplerBlock.hpp"
 
 #include "analysis/BallQuarters.hpp"
+#include "coupling/UnitBallBatch.hpp"
 
 #include <cmath>
 
@@ -111,11 +112,7 @@ LIGFOAM_LANE void setupLoop(const BlockGrid& g, const double* __restrict px, con
 void setupBaseline(const BlockGrid& g, const double* position, const double* diameter, std::size_t n,
                    SphereSetup& out) {
     double xs[setupBlock], ys[setupBlock], zs[setupBlock];
-    for (std::size_t i = 0; i < n; ++i) {
-        xs[i] = position[3 * i];
-        ys[i] = position[3 * i + 1];
-        zs[i] = position[3 * i + 2];
-    }
+    coupling::unit_ball_batch::deinterleaveXyz(position, n, xs, ys, zs);
     setupLoop<double, 1>(g, xs, ys, zs, diameter, n, out);
 }
 

@@ -172,11 +172,7 @@ LIGFOAM_LANE void volumesLoop(std::size_t n, NarrowBlock& __restrict b) {
 void setupBaseline(const GridAxes& g, const double* position, const double* diameter, std::size_t n,
                    NarrowBlock& out) {
     double xs[blockSpheres], ys[blockSpheres], zs[blockSpheres];
-    for (std::size_t i = 0; i < n; ++i) {
-        xs[i] = position[3 * i];
-        ys[i] = position[3 * i + 1];
-        zs[i] = position[3 * i + 2];
-    }
+    unit_ball_batch::deinterleaveXyz(position, n, xs, ys, zs);
     setupLoop<1>(g, xs, ys, zs, diameter, n, out);
 }
 void volumesBaseline(NarrowBlock& b) { volumesLoop(b.n, b); }

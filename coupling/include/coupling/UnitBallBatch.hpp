@@ -20,6 +20,17 @@ enum class BatchIsa { baseline, avx2, avx512 };
 void wedgeBatch(const double* a, const double* b, const double* scale, double* out, std::size_t n);
 void cornerBatch(const double* a, const double* b, const double* c, const double* scale, double* out, std::size_t n);
 
+// Positions (n x 3, interleaved) split into x, y and z arrays: the structure-of-arrays input of
+// the vectorised set-up loops (the calibration's wall-sampler blocks, the exchange weights'
+// narrow-sphere blocks), which vectorise better over separate arrays than over strided loads.
+inline void deinterleaveXyz(const double* position, std::size_t n, double* x, double* y, double* z) {
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = position[3 * i];
+        y[i] = position[3 * i + 1];
+        z[i] = position[3 * i + 2];
+    }
+}
+
 // One variant explicitly (tests); false if the CPU (or the build) lacks it.
 bool batchIsaAvailable(BatchIsa isa);
 void wedgeBatch(BatchIsa isa, const double* a, const double* b, const double* scale, double* out, std::size_t n);
