@@ -23,9 +23,10 @@ Foam::coupledCheckpoint Foam::readLatestCheckpoint(const Time& runTime)
     if (!in)
     {
         FatalErrorInFunction
-            << "-resume: no checkpoint " << file << " (a run writes one at"
-            << " every field write, controlDict writeInterval; without one,"
-            << " start the run again without -resume)"
+            << "-resume: no checkpoint " << file << " (a run takes one at"
+            << " field writes, once per couplingProperties checkpointInterval"
+            << " or at every write if it is 0, and at its last step; without"
+            << " one, start the run again without -resume)"
             << exit(FatalError);
     }
     coupledCheckpoint c;

@@ -6,7 +6,10 @@ Description
     The checkpoint of a coupled run: everything needed to continue it after a
     crash (even kill -9) as if it had not stopped.
 
-    A checkpoint is taken at every field write (controlDict writeInterval):
+    A checkpoint is taken at field writes (controlDict writeInterval): at
+    every one with couplingProperties checkpointInterval 0, else at the first
+    write at or past each multiple of checkpointInterval, and at the last
+    step (particleCoupling::checkpointDue):
       - the gas: the OpenFOAM time directory itself (U, p_rgh, phi and
         voidfraction, which at that moment holds the previous step's void
         fraction: the old-time level the next step needs);

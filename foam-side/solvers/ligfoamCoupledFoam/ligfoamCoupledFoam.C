@@ -78,7 +78,8 @@ int main(int argc, char *argv[])
     (
         "resume",
         "continue from the last complete checkpoint (checkpoint/latest.json;"
-        " one is taken at every field write)"
+        " taken at field writes, once per couplingProperties"
+        " checkpointInterval)"
     );
 
     argList::addBoolOption
