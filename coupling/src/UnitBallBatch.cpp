@@ -24,27 +24,13 @@ namespace {
 
 #define LIGFOAM_LANE inline __attribute__((always_inline))
 
+// atan2FirstQuadrant with a division no lane can make 0 / 0. The 1 is added, not selected: GCC
+// turns num / (den > 0 ? den : 1) into a select of num / den and num, and 0 / 0 in a lane raises
+// FE_INVALID (a trap under OpenFOAM's FOAM_SIGFPE, which the exchange weights run under).
+// den + 0 = den: the same quotient.
 LIGFOAM_LANE double atanLane(double y, double x) {
-    constexpr double aT[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
-                               -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
-                               6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
-                               -3.65315727442169155270e-02, 1.62858201153657823623e-02};
-    constexpr double tanEighthPi = 0.41421356237309504880;
-    const double fSwap = (y > x) ? 1.0 : 0.0;
-    const double lo = x < y ? x : y, hi = x < y ? y : x;
-    const double fMid = (lo > tanEighthPi * hi) ? 1.0 : 0.0;
-    const double num = lo - fMid * hi;
-    const double den = hi + fMid * lo;
-    // den = 0 only when x = y = 0: then num = 0, t = 0 and the result 0, as the scalar's early
-    // return. The 1 is added, not selected: GCC turns num / (den > 0 ? den : 1) into a select of
-    // num / den and num, and 0 / 0 in a lane raises FE_INVALID (a trap under OpenFOAM's
-    // FOAM_SIGFPE, which the exchange weights run under). den + 0 = den: the same quotient.
-    const double t = num / (den + (den > 0.0 ? 0.0 : 1.0));
-    const double z = t * t, w = z * z;
-    const double s1 = z * (aT[0] + w * (aT[2] + w * (aT[4] + w * (aT[6] + w * (aT[8] + w * aT[10])))));
-    const double s2 = w * (aT[1] + w * (aT[3] + w * (aT[5] + w * (aT[7] + w * aT[9]))));
-    const double angle = fMid * (0.25 * pi) + (t - t * (s1 + s2));
-    return fSwap * (0.5 * pi) + (1.0 - 2.0 * fSwap) * angle;
+    return unit_ball_primitives::atan2FirstQuadrantWith(
+        y, x, [](double num, double den) { return num / (den + (den > 0.0 ? 0.0 : 1.0)); });
 }
 
 LIGFOAM_LANE double cubicLane(double z) { return z - z * z * z / 3.0; }

@@ -20,7 +20,13 @@ inline constexpr double unitBallVolume = 4.0 * pi / 3.0;
 // Reductions: t = min/max in [0, 1] (atan2 = pi/2 - atan(t) when y > x), then t > tan(pi/8) is
 // moved to |t'| <= tan(pi/8) by atan(t) = pi/4 + atan((t - 1)/(t + 1)), written as one division
 // of the operands. On |t'| < 7/16 the odd polynomial is fdlibm's (s_atan.c, error < 1 ulp).
-inline double atan2FirstQuadrant(double y, double x) {
+//
+// `quotient(num, den)` is the one step callers do differently: den = 0 only when x = y = 0, where
+// num = 0 and the result is 0 whatever the quotient returns that is 0. The scalar function
+// branches; the vectorised lanes (UnitBallBatch.cpp) must not divide 0 / 0 in any lane (FE_INVALID
+// traps under OpenFOAM's FOAM_SIGFPE) and add 1 to a zero divisor instead.
+template <class Quotient>
+[[gnu::always_inline]] inline double atan2FirstQuadrantWith(double y, double x, Quotient quotient) {
     constexpr double aT[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
                                -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
                                6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
@@ -32,14 +38,17 @@ inline double atan2FirstQuadrant(double y, double x) {
     const double fMid = static_cast<double>(lo > tanEighthPi * hi);
     const double num = lo - fMid * hi;
     const double den = hi + fMid * lo;
-    if (!(den > 0.0)) return 0.0;
-    const double t = num / den;
+    const double t = quotient(num, den);
     const double z = t * t, w = z * z;
     // even and odd coefficients as two independent chains (fdlibm's split)
     const double s1 = z * (aT[0] + w * (aT[2] + w * (aT[4] + w * (aT[6] + w * (aT[8] + w * aT[10])))));
     const double s2 = w * (aT[1] + w * (aT[3] + w * (aT[5] + w * (aT[7] + w * aT[9]))));
     const double angle = fMid * (0.25 * pi) + (t - t * (s1 + s2));
     return fSwap * (0.5 * pi) + (1.0 - 2.0 * fSwap) * angle;
+}
+
+inline double atan2FirstQuadrant(double y, double x) {
+    return atan2FirstQuadrantWith(y, x, [](double num, double den) { return den > 0.0 ? num / den : 0.0; });
 }
 
 // The arctangents as types of their own (not function pointers), so the compiler inlines them
