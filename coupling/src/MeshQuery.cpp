@@ -18,6 +18,13 @@ GridMeshQuery::GridMeshQuery(CartesianGrid grid, std::vector<std::int64_t> local
             throw std::invalid_argument("GridMeshQuery: the local-cell map needs one entry per grid cell");
         }
         localCount_ = 1 + *std::max_element(localCell_.begin(), localCell_.end());
+        // The identity (a serial blockMesh grid) as no map: the weights then skip a gather per
+        // entry (0.2 of 1.7 ms per CFD step on the full bed).
+        bool identity = true;
+        for (std::size_t c = 0; c < localCell_.size() && identity; ++c) {
+            identity = localCell_[c] == static_cast<std::int64_t>(c);
+        }
+        if (identity) localCell_.clear();
     }
 }
 

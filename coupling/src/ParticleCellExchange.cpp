@@ -43,7 +43,11 @@ public:
     void room(std::size_t needed) {
         if (e_ + needed > w_.cell.size()) {
             const std::size_t n = particles_.size();
-            const std::size_t size = std::max(e_ + needed, std::max(3 * n + slots, 2 * w_.cell.size()));
+            // Within the capacity of an earlier step, only what is needed: resize value-initialises
+            // every new entry.
+            const std::size_t size = e_ + needed <= std::min(w_.cell.capacity(), w_.weight.capacity())
+                                         ? e_ + needed
+                                         : std::max(e_ + needed, std::max(3 * n + slots, 2 * w_.cell.size()));
             w_.cell.resize(size);
             w_.weight.resize(size);
         }

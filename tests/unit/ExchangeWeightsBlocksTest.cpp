@@ -188,3 +188,42 @@ TEST(ExchangeWeightsBlocks, ReusedGarbageStorageUnderFpeTrapsOnEveryVariant) {
         });
     }
 }
+
+TEST(ExchangeWeightsBlocks, StorageShrunkByASmallerStepRegrowsWithinItsCapacity) {
+    // The solver's pattern from step to step: the entries are cut to size at the end of a call,
+    // the next call grows them again, within the capacity left by an earlier, larger step (only
+    // what a block needs, no zero fill of the spare capacity). Every step equals fresh weights.
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto large = randomParticles(5000, 41);
+    const auto small = randomParticles(3000, 42);
+    lc::ExchangeWeights reused;
+    for (const lc::ParticleBatch* step : {&large, &small, &large, &small, &large}) {
+        lc::computeExchangeWeights(mesh, *step, reused);
+        const lc::ExchangeWeights fresh = lc::computeExchangeWeights(mesh, *step);
+        ASSERT_EQ(reused.first, fresh.first);
+        ASSERT_EQ(reused.cell, fresh.cell);
+        ASSERT_EQ(reused.weight, fresh.weight);
+        ASSERT_EQ(reused.cell.size(), reused.first.back());
+    }
+}
+
+TEST(ExchangeWeightsBlocks, IdentityLocalCellMapIsNoMap) {
+    // A serial blockMesh grid numbers its cells as the grid does: GridMeshQuery keeps no map then
+    // (the weights skip its gather), with the same weights bit for bit; any other map is kept.
+    std::vector<std::int64_t> identity(static_cast<std::size_t>(bedGrid.cellCount()));
+    for (std::size_t c = 0; c < identity.size(); ++c) identity[c] = static_cast<std::int64_t>(c);
+    const lc::GridMeshQuery unmapped(bedGrid), mapped(bedGrid, identity);
+    EXPECT_TRUE(mapped.localCellMap().empty());
+    EXPECT_EQ(mapped.localCellCount(), bedGrid.cellCount());
+    const auto particles = randomParticles(5000, 43);
+    const lc::ExchangeWeights a = lc::computeExchangeWeights(unmapped, particles);
+    const lc::ExchangeWeights b = lc::computeExchangeWeights(mapped, particles);
+    EXPECT_EQ(a.cell, b.cell);
+    EXPECT_EQ(a.weight, b.weight);
+
+    std::vector<std::int64_t> swapped = identity;
+    swapped.at(0) = 1;
+    swapped.at(1) = 0;
+    EXPECT_EQ(lc::GridMeshQuery(bedGrid, swapped).localCellMap(), swapped);
+    EXPECT_EQ(lc::GridMeshQuery(bedGrid, leftHalf()).localCellMap(), leftHalf());
+}

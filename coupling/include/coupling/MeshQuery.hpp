@@ -55,7 +55,8 @@ public:
     int narrowSphereWeights(const Point3& centre, double radius, std::int64_t* cell, double* weight,
                             double& inDomain) const;
     const CartesianGrid& grid() const { return grid_; }
-    // localCell[linearIndex] of the constructor; empty: every grid cell is local (local = linear)
+    // localCell[linearIndex] of the constructor; empty: every grid cell is local (local = linear),
+    // also when the constructor was given that identity map
     const std::vector<std::int64_t>& localCellMap() const { return localCell_; }
 
 private:
