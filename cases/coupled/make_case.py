@@ -234,6 +234,12 @@ solvers
     U          { solver smoothSolver; smoother symGaussSeidel; nSweeps 4; tolerance 1e-12; relTol 0; }
     UFinal     { $U; }
 }
+// grad(U) once per step: the limiter of div(phi,U) and the stress term both take it (the same
+// field bit for bit; one gradient fewer per step, 0.1-0.2 ms of UEqn's ~2.2 on the full bed)
+cache
+{
+    grad(U);
+}
 PIMPLE
 {
     nOuterCorrectors 1;     // PISO

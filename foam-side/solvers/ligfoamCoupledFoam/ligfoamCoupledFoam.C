@@ -135,6 +135,7 @@ int main(int argc, char *argv[])
                 #include "pEqn.H"
             }
         }
+        #include "voidfractionContinuityErrs.H"
 
         // Before LIGGGHTS sees the new gas fields, and before anything of
         // this step is written: a bad step never replaces the last checkpoint.

@@ -1,32 +1,23 @@
 // Pressure equation: continuity with the void fraction as "density",
 //     ddt(eps) + div(phi) = 0,    phi = Dp ((H/eps)_f . Sf - snGrad(p_rgh) |Sf|),
 // from the cell relation  eps U = eps^2 rAU (H/eps - grad p_rgh),  H = UEqn.H().
-// Dp is the harmonic mean of the cells' eps^2 rAU and H/eps is interpolated
-// linearly: between two cells of different drag (the bed surface) this gives
-// the series resistance of the two half cells, so a 1D fixed bed has exactly
-// the pressure drop of its cells' drag (linear means of eps, rAU eps and
-// HbyA, as rhoPimpleFoam interpolates rho, were 9 % low on the fixed bed).
-volScalarField rAU(1.0/UEqn.A());
-volScalarField Dpc("Dpc", sqr(voidfraction)*rAU);
+// Dp (UEqn.H: the same for every corrector) is the harmonic mean of the cells'
+// eps^2 rAU and H/eps is interpolated linearly: between two cells of different
+// drag (the bed surface) this gives the series resistance of the two half
+// cells, so a 1D fixed bed has exactly the pressure drop of its cells' drag
+// (linear means of eps, rAU eps and HbyA, as rhoPimpleFoam interpolates rho,
+// were 9 % low on the fixed bed).
 volVectorField Hbyeps("Hbyeps", UEqn.H()/voidfraction);
 
-// On the boundary, Dp and H/eps are those of the boundary cell (the half cell
-// next to a boundary has its drag): fixedFluxPressure then gets the gradient
-// of that half cell's momentum balance, e.g. -Ksl U/eps at the distributor
-// below a packed bed (with HbyA = U there it would be 0: half the drag of the
-// bottom half cell missing from the inlet pressure and from the pressure
-// force on the particles of the bottom cell).
+// On the boundary, H/eps is that of the boundary cell, as Dp (UEqn.H).
 forAll(mesh.boundary(), patchi)
 {
     if (!mesh.boundary()[patchi].coupled())
     {
-        Dpc.boundaryFieldRef()[patchi] =
-            Dpc.boundaryField()[patchi].patchInternalField();
         Hbyeps.boundaryFieldRef()[patchi] =
             Hbyeps.boundaryField()[patchi].patchInternalField();
     }
 }
-surfaceScalarField Dp("Dp", harmonic(mesh).interpolate(Dpc));
 surfaceScalarField phiHbyA("phiHbyA", Dp*fvc::flux(Hbyeps));
 
 // fixedFluxPressure: the boundary gradient that gives the boundary flux
@@ -38,7 +29,7 @@ while (pimple.correctNonOrthogonal())
     (
         fvm::laplacian(Dp, p_rgh)
      ==
-        fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+        fvc::div(phiHbyA) + ddtVoidfraction
     );
 
     pEqn.setReference(pRefCell, pRefValue);
@@ -49,15 +40,6 @@ while (pimple.correctNonOrthogonal())
     {
         phi = phiHbyA - pEqn.flux();
     }
-}
-
-{
-    // Continuity error of the volume-averaged equation
-    const volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
-    const scalar sumLocalContErr =
-        runTime.deltaTValue()*mag(contErr)().weightedAverage(mesh.V()).value();
-    Info<< "time step continuity errors (eps): sum local = "
-        << sumLocalContErr << endl;
 }
 
 // The cell velocity from the fluxes, U = reconstruct(phi)/eps, rather than
