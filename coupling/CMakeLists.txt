@@ -4,6 +4,7 @@ add_library(ligfoam_coupling
   src/BeetstraDragBatch.cpp
   src/SphereBoxVolume.cpp
   src/CartesianGrid.cpp
+  src/CartesianMultigrid.cpp
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
   src/UnitBallBatch.cpp

@@ -15,7 +15,8 @@ target_link_libraries(ligfoam_mpi_gtest_main PUBLIC GTest::gtest MPI::MPI_CXX)
 add_executable(ligfoam_unit_tests
   unit/BeetstraDragTest.cpp
   unit/ParticleCellExchangeTest.cpp
-  unit/ExchangeWeightsBlocksTest.cpp)
+  unit/ExchangeWeightsBlocksTest.cpp
+  unit/CartesianMultigridTest.cpp)
 target_link_libraries(ligfoam_unit_tests PRIVATE ligfoam::coupling GTest::gtest_main ligfoam::warnings)
 gtest_discover_tests(ligfoam_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

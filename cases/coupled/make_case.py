@@ -214,11 +214,22 @@ laplacianSchemes { default Gauss linear orthogonal; }
 interpolationSchemes { default linear; }
 snGradSchemes   { default orthogonal; }
 """)
+    # The pressure solver: in a serial run PCG with one structured multigrid V-cycle per
+    # iteration (cartesianMG, foam-side cartesianMGPreconditioner.H), which works on the grid's
+    # arrays; decomposed, GAMG (cartesianMG needs one uncoupled block).
+    if a.np > 1:
+        pressureSolver = """// GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
+    // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost).
+    p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
+                 tolerance 1e-10; relTol 0.001; }"""
+    else:
+        pressureSolver = """// PCG preconditioned by a multigrid V-cycle on the structured grid (cartesianMG: serial runs;
+    // make_case.py --np N > 1 writes GAMG): on the full bed of case 1 about 10 iterations per CFD
+    // step, 2.1 ms, where GAMG took 12.8 V-cycles, 4.8 ms (docs/coupled-solver.md, Cost).
+    p_rgh      { solver PCG; preconditioner cartesianMG; tolerance 1e-10; relTol 0.001; }"""
     foam_file(f"{out}/system/fvSolution", pr, "dictionary", "fvSolution", """
 solvers
 {
-    // GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
-    // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost).
     // The first PISO corrector only to relTol 1e-3: the second starts from a residual of 1e-3
     // whatever the first reached, and it sets the fluxes and the pressure force. 28 -> 19
     // V-cycles per step. (relTol 1e-2 gave 17, but its remainder, different on 1 and 2 ranks,
@@ -226,8 +237,7 @@ solvers
     // allows 1e-6; 1e-3 gives 1e-7.) The second to 1e-8 (was 1e-10): 19 -> 15 V-cycles; on the
     // frozen full bed the continuity error per step goes from 1.3e-12 to 9.8e-11 of the volume
     // and the bed pressure moves by 6e-9 relative (docs/coupled-solver.md, Cost).
-    p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
-                 tolerance 1e-10; relTol 0.001; }
+    """ + pressureSolver + """
     p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }
     // U (solved only with momentumPredictor yes, see PIMPLE below): 3-4 sweeps reach 1e-12 on
     // the bed; 4 sweeps per residual check instead of 1 save up to 3 residual evaluations.

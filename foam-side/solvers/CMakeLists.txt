@@ -9,13 +9,14 @@ set(_src ligfoamCoupledFoam)
 add_executable(ligfoamCoupledFoam
   ${_src}/ligfoamCoupledFoam.C
   ${_src}/cartesianMeshQuery.C
+  ${_src}/cartesianMGPreconditioner.C
   ${_src}/couplingPropertiesReader.C
   ${_src}/coupledCaseChecks.C
   ${_src}/coupledCheckpoint.C
   ${_src}/particleCoupling.C
   ${_src}/staticMeshReconstruct.C)
 set_source_files_properties(
-  ${_src}/ligfoamCoupledFoam.C ${_src}/cartesianMeshQuery.C
+  ${_src}/ligfoamCoupledFoam.C ${_src}/cartesianMeshQuery.C ${_src}/cartesianMGPreconditioner.C
   ${_src}/couplingPropertiesReader.C ${_src}/coupledCaseChecks.C ${_src}/coupledCheckpoint.C
   ${_src}/particleCoupling.C ${_src}/staticMeshReconstruct.C
   PROPERTIES LANGUAGE CXX)
