@@ -19,7 +19,10 @@
 //   BM_SolidsFraction, BM_ParticleVelocity, BM_SolidsFractionAndVelocity: alpha_s and Us in two
 //                             passes and in one
 //   BM_ExchangeStep<true>     everything the serial solver does per CFD step with the core
-//                             (weights, alpha_s and Us, forces, K/S, u and grad p at the particles)
+//                             (weights, alpha_s and Us, drag and K/S, u and grad p at the particles)
+//   BM_ForcesAndGas<true|false>  the force pass with the pressure force / without it (the
+//                             solver's, computeDragAndGasMomentum)
+//   BM_Interpolate<m>         interpolateToParticles of m components (6: the solver's u and grad p)
 //   BM_ExchangeStep<false>    the same with the block-kernel query and separate passes (before)
 //
 // Positions: uniform random in the lower 0.06 m of the bed (about the packed bed's height) plus,
@@ -416,7 +419,8 @@ void BM_ExchangeStep(benchmark::State& state) {
             lc::accumulateParticleVelocity(w, p, mesh, us);
         }
         if (current) {
-            lc::computeParticleFluidForcesAndGasMomentum(w, p, alpha, f.gasVelocity, f.gradP, s, mesh, forces, gas);
+            // the solver's pass before the gas step: no pressure force (it follows the gas step)
+            lc::computeDragAndGasMomentum(w, p, alpha, f.gasVelocity, s, mesh, forces, gas);
         } else {
             lc::computeParticleFluidForces(w, p, alpha, f.gasVelocity, f.gradP, s, forces);
             lc::accumulateGasMomentumExchange(w, p, forces, mesh, gas);
@@ -426,6 +430,44 @@ void BM_ExchangeStep(benchmark::State& state) {
     }
 }
 BENCHMARK_TEMPLATE(BM_ExchangeStep, false)->Unit(benchmark::kMillisecond);
+
+template <bool withPressure>
+void BM_ForcesAndGas(benchmark::State& state) {
+    const auto& f = fields();
+    const auto& p = bed();
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto w = lc::computeExchangeWeights(mesh, p);
+    std::vector<double> alpha, us;
+    lc::accumulateSolidsFractionAndVelocity(w, p, mesh, alpha, us);
+    lc::ParticleFluidForces forces;
+    lc::GasMomentumExchange gas;
+    for (auto _ : state) {
+        if (withPressure) {
+            lc::computeParticleFluidForcesAndGasMomentum(w, p, alpha, f.gasVelocity, f.gradP, {}, mesh, forces, gas);
+        } else {
+            lc::computeDragAndGasMomentum(w, p, alpha, f.gasVelocity, {}, mesh, forces, gas);
+        }
+        benchmark::DoNotOptimize(gas.explicitSource.data());
+    }
+}
+BENCHMARK_TEMPLATE(BM_ForcesAndGas, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ForcesAndGas, false)->Unit(benchmark::kMillisecond);
+
+// m = 6 and 3 take the unrolled kernels, 5 the general loop (for the comparison per component)
+template <int m>
+void BM_Interpolate(benchmark::State& state) {
+    const auto& p = bed();
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto w = lc::computeExchangeWeights(mesh, p);
+    std::vector<double> field(static_cast<std::size_t>(m * mesh.localCellCount()), 0.5), at;
+    for (auto _ : state) {
+        lc::interpolateToParticles(w, field, m, at);
+        benchmark::DoNotOptimize(at.data());
+    }
+}
+BENCHMARK_TEMPLATE(BM_Interpolate, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Interpolate, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Interpolate, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_ExchangeStep, true)->Unit(benchmark::kMillisecond);
 
 }  // namespace

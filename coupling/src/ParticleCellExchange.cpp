@@ -235,9 +235,14 @@ void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const Particl
     }
 }
 
-void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>& cellField, int components,
-                            std::vector<double>& particleField) {
-    const auto m = static_cast<std::size_t>(components);
+namespace {
+// The interpolation with `M` components known at compile time (the inner loop unrolled: the
+// solver's 6-component record of u and grad p, 1.1 -> about 0.6 ms on the full bed), or `m` at
+// run time (M = 0); the same operations in the same order either way.
+template <std::size_t M>
+void interpolateComponents(const ExchangeWeights& w, const std::vector<double>& cellField, std::size_t m,
+                           std::vector<double>& particleField) {
+    if constexpr (M > 0) m = M;
     const std::size_t n = w.particleCount();
     particleField.resize(m * n);   // every entry is written below: no zero fill needed
     for (std::size_t i = 0; i < n; ++i) {
@@ -249,20 +254,35 @@ void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>&
         }
     }
 }
+}  // namespace
+
+void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>& cellField, int components,
+                            std::vector<double>& particleField) {
+    const auto m = static_cast<std::size_t>(components);
+    switch (m) {
+        case 1: interpolateComponents<1>(w, cellField, m, particleField); break;
+        case 3: interpolateComponents<3>(w, cellField, m, particleField); break;
+        case 6: interpolateComponents<6>(w, cellField, m, particleField); break;
+        default: interpolateComponents<0>(w, cellField, m, particleField); break;
+    }
+}
 
 namespace {
 // Particles per block of the force passes: the drag of a block is one call of the vectorised
 // beetstraParticleDragCoefficients; its inputs stay in L1 (3 x 256 doubles).
 constexpr std::size_t forceBlock = 256;
 
-// The inputs of particle i's drag from alpha_s, u and grad p at x_i, and its -V_p grad p(x_i)
-// (the one definition both force paths use; beta follows for the block).
-inline void particleDragInputs(const ParticleBatch& particles, std::size_t i, double phi, const double* u,
-                               const double* gradP, const DragSettings& settings, double& solids, double& slip,
-                               ParticleFluidForces& out) {
+// The inputs of particle i's drag from alpha_s and u at x_i (the one definition both force paths
+// use; beta follows for the block), and its -V_p grad p(x_i).
+inline void dragInputs(const ParticleBatch& particles, std::size_t i, double phi, const double* u,
+                       const DragSettings& settings, double& solids, double& slip) {
     const double* v = &particles.velocity[3 * i];
     slip = std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]));
     solids = std::clamp(phi, 0.0, settings.maxSolidsFraction);
+}
+
+inline void pressureForce(const ParticleBatch& particles, std::size_t i, const double* gradP,
+                          ParticleFluidForces& out) {
     const double volume = sphereVolume(0.5 * particles.diameter[i]);
     for (int k = 0; k < 3; ++k) out.pressureForce[3 * i + k] = -volume * gradP[k];
 }
@@ -271,13 +291,16 @@ inline void particleDragInputs(const ParticleBatch& particles, std::size_t i, do
 namespace {
 // The fused force pass; with `gas`, K_c and S_c are accumulated in the same pass, right after
 // beta_i (the sums of accumulateGasMomentumExchange, in its order: bit for bit).
+// Without the pressure force (WithPressure false: cellPressureGradient is not read and
+// out.pressureForce is left as it was) the gathers per weight entry are 4 doubles instead of 7.
+template <bool WithPressure>
 void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const std::vector<double>& cellSolidsFraction,
                const std::vector<double>& cellGasVelocity, const std::vector<double>& cellPressureGradient,
                const DragSettings& settings, ParticleFluidForces& out, const MeshQuery* mesh,
                GasMomentumExchange* gas) {
     const std::size_t cells = cellSolidsFraction.size();
     checkSize(cellGasVelocity, 3 * cells, "gas velocity");
-    checkSize(cellPressureGradient, 3 * cells, "pressure gradient");
+    if constexpr (WithPressure) checkSize(cellPressureGradient, 3 * cells, "pressure gradient");
     const std::size_t n = particles.size();
     if (w.particleCount() != n) {
         throw std::invalid_argument("exchange weights of " + std::to_string(w.particleCount()) +
@@ -294,7 +317,7 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
     // the outputs.
     out.fluidVelocity.resize(3 * n);
     out.dragCoefficient.resize(n);
-    out.pressureForce.resize(3 * n);
+    if constexpr (WithPressure) out.pressureForce.resize(3 * n);
     double solids[forceBlock], slip[forceBlock];
     for (std::size_t begin = 0; begin < n; begin += forceBlock) {
         const std::size_t end = std::min(n, begin + forceBlock);
@@ -309,10 +332,11 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
                 phi += we * cellSolidsFraction[c];
                 for (int k = 0; k < 3; ++k) {
                     u[k] += we * cellGasVelocity[3 * c + k];
-                    gradP[k] += we * cellPressureGradient[3 * c + k];
+                    if constexpr (WithPressure) gradP[k] += we * cellPressureGradient[3 * c + k];
                 }
             }
-            particleDragInputs(particles, i, phi, u, gradP, settings, solids[i - begin], slip[i - begin], out);
+            dragInputs(particles, i, phi, u, settings, solids[i - begin], slip[i - begin]);
+            if constexpr (WithPressure) pressureForce(particles, i, gradP, out);
         }
         beetstraParticleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
                                          &out.dragCoefficient[begin], end - begin);
@@ -344,7 +368,8 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
                                 const std::vector<double>& cellGasVelocity,
                                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
                                 ParticleFluidForces& out) {
-    forcePass(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, out, nullptr, nullptr);
+    forcePass<true>(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, out, nullptr,
+                    nullptr);
 }
 
 void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
@@ -353,7 +378,16 @@ void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const Pa
                                               const std::vector<double>& cellPressureGradient,
                                               const DragSettings& settings, const MeshQuery& mesh,
                                               ParticleFluidForces& forces, GasMomentumExchange& gas) {
-    forcePass(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, forces, &mesh, &gas);
+    forcePass<true>(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, forces, &mesh,
+                    &gas);
+    divideByCellVolumes(mesh, gas);
+}
+
+void computeDragAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
+                               const std::vector<double>& cellSolidsFraction,
+                               const std::vector<double>& cellGasVelocity, const DragSettings& settings,
+                               const MeshQuery& mesh, ParticleFluidForces& forces, GasMomentumExchange& gas) {
+    forcePass<false>(w, particles, cellSolidsFraction, cellGasVelocity, {}, settings, forces, &mesh, &gas);
     divideByCellVolumes(mesh, gas);
 }
 
@@ -371,8 +405,8 @@ void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const s
     for (std::size_t begin = 0; begin < n; begin += forceBlock) {
         const std::size_t end = std::min(n, begin + forceBlock);
         for (std::size_t i = begin; i < end; ++i) {
-            particleDragInputs(particles, i, phi[i], &out.fluidVelocity[3 * i], &gradP[3 * i], settings,
-                               solids[i - begin], slip[i - begin], out);
+            dragInputs(particles, i, phi[i], &out.fluidVelocity[3 * i], settings, solids[i - begin], slip[i - begin]);
+            pressureForce(particles, i, &gradP[3 * i], out);
         }
         beetstraParticleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
                                          &out.dragCoefficient[begin], end - begin);

@@ -297,3 +297,52 @@ TEST(ParticleCellExchange, ReusedWeightsAndFusedForcesMatchTheSeparateSteps) {
     EXPECT_EQ(gasFused.implicitCoefficient, gasSeparate.implicitCoefficient);
     EXPECT_EQ(gasFused.explicitSource, gasSeparate.explicitSource);
 }
+
+TEST(ParticleCellExchange, DragAndGasMomentumWithoutThePressureForceMatchTheFullPass) {
+    // The serial solver's pass before its gas step: beta, u, K and S bit for bit those of
+    // computeParticleFluidForcesAndGasMomentum, the pressure force left as it was.
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto particles = randomParticles(5000, 53);
+    const auto w = lc::computeExchangeWeights(mesh, particles);
+    const auto [alpha, gasVelocity, gradP] = cellFields(w, particles, mesh, 59);
+    lc::ParticleFluidForces full, drag;
+    lc::GasMomentumExchange gasFull, gasDrag;
+    lc::computeParticleFluidForcesAndGasMomentum(w, particles, alpha, gasVelocity, gradP, lc::DragSettings{}, mesh,
+                                                 full, gasFull);
+    drag.pressureForce = {1.0, 2.0, 3.0};   // a caller's earlier values
+    lc::computeDragAndGasMomentum(w, particles, alpha, gasVelocity, lc::DragSettings{}, mesh, drag, gasDrag);
+    EXPECT_EQ(drag.dragCoefficient, full.dragCoefficient);
+    EXPECT_EQ(drag.fluidVelocity, full.fluidVelocity);
+    EXPECT_EQ(gasDrag.implicitCoefficient, gasFull.implicitCoefficient);
+    EXPECT_EQ(gasDrag.explicitSource, gasFull.explicitSource);
+    EXPECT_EQ(drag.pressureForce, (std::vector<double>{1.0, 2.0, 3.0}));
+}
+
+TEST(ParticleCellExchange, InterpolationOfAnyComponentCountIsTheWeightedSum) {
+    // 1, 3 and 6 components take unrolled kernels, others the general loop: each is
+    // sum_e w_e q_c(e) in entry order, bit for bit.
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto particles = randomParticles(3000, 61);
+    const auto w = lc::computeExchangeWeights(mesh, particles);
+    const auto cells = static_cast<std::size_t>(mesh.localCellCount());
+    std::mt19937_64 rng(67);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const int m : {1, 2, 3, 4, 6, 7}) {
+        std::vector<double> field(static_cast<std::size_t>(m) * cells);
+        for (auto& v : field) v = u(rng);
+        std::vector<double> at = {42.0};   // reused storage of another size
+        lc::interpolateToParticles(w, field, m, at);
+        ASSERT_EQ(at.size(), static_cast<std::size_t>(m) * particles.size()) << m << " components";
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            for (int k = 0; k < m; ++k) {
+                double expected = 0.0;
+                for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
+                    expected += w.weight[e] * field[static_cast<std::size_t>(m) * static_cast<std::size_t>(w.cell[e]) +
+                                                    static_cast<std::size_t>(k)];
+                }
+                ASSERT_EQ(at[static_cast<std::size_t>(m) * i + static_cast<std::size_t>(k)], expected)
+                    << m << " components, particle " << i << ", component " << k;
+            }
+        }
+    }
+}

@@ -102,4 +102,12 @@ void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const Pa
                                               const DragSettings& settings, const MeshQuery& mesh,
                                               ParticleFluidForces& forces, GasMomentumExchange& gas);
 
+// The same without the pressure force (forces.pressureForce is left as it was; beta, u and K, S
+// bit for bit as above): the serial solver before its gas step, which sets the particles'
+// pressure force from the new gas fields after it.
+void computeDragAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
+                               const std::vector<double>& cellSolidsFraction,
+                               const std::vector<double>& cellGasVelocity, const DragSettings& settings,
+                               const MeshQuery& mesh, ParticleFluidForces& forces, GasMomentumExchange& gas);
+
 }  // namespace ligfoam::coupling

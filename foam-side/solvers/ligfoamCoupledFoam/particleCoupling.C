@@ -562,10 +562,12 @@ Foam::label Foam::particleCoupling::updateGasSources
     }
     else
     {
-        lc::computeParticleFluidForcesAndGasMomentum
+        // beta, u and K, S; the pressure force on the particles comes from
+        // the new gas fields (advanceParticles)
+        lc::computeDragAndGasMomentum
         (
-            weights_, particles_, cellSolidsFraction_, cellVectors(U),
-            cellVectors(gradP), s.drag, query_, forces_, gas_
+            weights_, particles_, cellSolidsFraction_, cellVectors(U), s.drag,
+            query_, forces_, gas_
         );
     }
     dumpForces();
