@@ -38,7 +38,8 @@ const Foam::fvMesh& gridMesh(const Foam::lduMatrix::solver& sol)
             FatalErrorInFunction
                 << "preconditioner cartesianMG (field " << sol.fieldName()
                 << ", system/fvSolution): the mesh has coupled patches"
-                << " (processor or cyclic; patch " << patchi << "), and"
+                << " (processor or cyclic; patch "
+                << mesh->boundaryMesh()[patchi].name() << "), and"
                 << " cartesianMG is for a serial run on one Cartesian block;"
                 << " use solver GAMG for this case"
                 << Foam::exit(Foam::FatalError);

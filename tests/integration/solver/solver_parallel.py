@@ -21,9 +21,13 @@ Checks:
             frame, the momentum budget (sum of particle drag + sum of gas sources) zero to 1e-12
             of the drag magnitudes every step, and the mean particle velocity of the serial run
             reproduced (to 1e-6 of its magnitude: the final pressure solve of each step
-            converges to 1e-10, the first PISO corrector's to 1e-3 relative, whose
-            decomposition-dependent remainder reaches the second corrector through U: about 1e-7
-            after 10 steps; 250 DEM steps do not amplify that to 1e-6).
+            converges to 1e-8, the first PISO corrector's to 1e-3 relative, whose remainder,
+            different for the serial solver (PCG with cartesianMG) and the 2-rank one (GAMG),
+            reaches the second corrector through U: about 1e-7 after 10 steps; 250 DEM steps do
+            not amplify that to 1e-6).
+  pressureSolver  make_case.py writes the serial pressure solver (PCG, preconditioner
+            cartesianMG) for 1 rank and GAMG for 2; cartesianMG on a decomposed case stops before
+            the first step with an error that names the processor patches and GAMG.
 """
 import argparse
 import os
@@ -189,16 +193,56 @@ def check_dynamic(a):
     return ok
 
 
+def check_pressure_solver(a):
+    ok = True
+    serial = os.path.join(a.work, "serial")
+    decomposed = os.path.join(a.work, "decomposed")
+    for case, np_ in ((serial, 1), (decomposed, 2)):
+        shutil.rmtree(case, ignore_errors=True)
+        subprocess.run([sys.executable, a.make_case, "bed", case, "--restart", a.restart, "--width", "0.01",
+                        "--end-time", f"{DT:.6g}", "--np", str(np_)], check=True, stdout=subprocess.DEVNULL)
+    solvers = {}
+    for case in (serial, decomposed):
+        m = re.search(r"^\s*p_rgh\s*\{([^}]*)\}", open(os.path.join(case, "system", "fvSolution")).read(), re.M)
+        solvers[case] = m.group(1) if m else ""
+    for case, want in ((serial, "preconditioner cartesianMG"), (decomposed, "solver GAMG")):
+        good = want in solvers[case]
+        ok &= good
+        print(f"{'PASS' if good else 'FAIL'} {os.path.basename(case)} case: p_rgh {{{solvers[case].strip()}}} has '{want}'")
+    # the decomposed case with the serial solver's p_rgh entry
+    path = os.path.join(decomposed, "system", "fvSolution")
+    text = open(path).read().replace(solvers[decomposed], solvers[serial])
+    open(path, "w").write(text)
+    bin_dir = os.path.dirname(a.blockmesh)
+    run([a.blockmesh], decomposed, "log.blockMesh")
+    run([os.path.join(bin_dir, "decomposePar")], decomposed, "log.decomposePar")
+    with open(os.path.join(decomposed, "log.run"), "w") as f:
+        r = subprocess.run([a.mpiexec, "--allow-run-as-root", "-np", "2", a.solver, "-parallel"], cwd=decomposed,
+                           stdout=f, stderr=subprocess.STDOUT)
+    log = open(os.path.join(decomposed, "log.run")).read()
+    expected = ("preconditioner cartesianMG (field p_rgh, system/fvSolution): the mesh has coupled patches "
+                "(processor or cyclic;")
+    good = r.returncode != 0 and expected in log and "use solver GAMG for this case" in log
+    ok &= good
+    print(f"{'PASS' if good else 'FAIL'} cartesianMG on 2 ranks: exit {r.returncode}, "
+          f"{'the error names the coupled patches and GAMG' if good else 'log tail:' + log[-1500:]}")
+    steps = log.count("\nTime = ")
+    good = steps <= 1 and "momentumBudget" not in log
+    ok &= good
+    print(f"{'PASS' if good else 'FAIL'} it stopped in the first step's pressure solve (no step finished)")
+    return ok
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["equality", "dynamic"])
+    ap.add_argument("check", choices=["equality", "dynamic", "pressureSolver"])
     for opt in ("--solver", "--make-case", "--blockmesh", "--mpiexec", "--restart", "--work"):
         ap.add_argument(opt, required=True)
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     if not os.path.exists(a.restart):
         sys.exit(f"FAIL: {a.restart} missing (the validation.coupled.pack fixture makes it)")
-    ok = {"equality": check_equality, "dynamic": check_dynamic}[a.check](a)
+    ok = {"equality": check_equality, "dynamic": check_dynamic, "pressureSolver": check_pressure_solver}[a.check](a)
     sys.exit(0 if ok else 1)
 
 
