@@ -143,11 +143,12 @@ void CartesianMultigrid::setup() {
     factorCoarsest();
 }
 
-void CartesianMultigrid::solveCoarsest(Level& l) const {
+void CartesianMultigrid::solveCoarsest(Level& l) {
     const auto& n = l.n;
     const std::size_t m = static_cast<std::size_t>(n[0]) * n[1] * n[2];
     const std::vector<double>& a = coarsestFactor_;
-    std::vector<double> y(m);
+    std::vector<double>& y = coarsestWork_;   // no allocation per V-cycle
+    y.resize(m);
     std::size_t r = 0;
     for (int k = 0; k < n[2]; ++k)
         for (int j = 0; j < n[1]; ++j)

@@ -56,7 +56,7 @@ private:
     void loadFine();
     void coarsen(const Level& fine, Level& coarse) const;
     void factorCoarsest();
-    void solveCoarsest(Level& l) const;
+    void solveCoarsest(Level& l);
     void forwardGaussSeidel(Level& l) const;
     void backwardGaussSeidel(Level& l) const;
     void residual(Level& l) const;   // r = b - A x
@@ -65,6 +65,7 @@ private:
     CartesianStencil fine_;
     std::vector<Level> levels_;
     std::vector<double> coarsestFactor_;   // dense LDL^T, row-major (L below, D on the diagonal)
+    std::vector<double> coarsestWork_;     // its right-hand side and solution
 };
 
 }  // namespace ligfoam::coupling
