@@ -8,8 +8,8 @@
 namespace ligfoam::coupling {
 
 namespace {
-// The coarsest level is solved exactly by a dense LDL^T: at most this many cells (12 on the bed's
-// grid: 45 x 60 x 3 -> 23 x 30 x 2 -> 12 x 15 x 1 -> 6 x 8 -> 3 x 4).
+// The coarsest level is solved exactly by a dense LDL^T: at most this many cells (48 on the bed's
+// grid: 45 x 60 x 3 -> 23 x 30 x 2 -> 12 x 15 x 1 -> 6 x 8 x 1).
 constexpr std::size_t coarsestCells = 64;
 // The coarse correction, scaled: the piecewise-constant prolongation of an aggregate leaves the
 // correction too small (a smooth error is interpolated as steps); over-correcting by 1.7 takes
@@ -17,6 +17,14 @@ constexpr std::size_t coarsestCells = 64;
 // coefficient contrast of e^8). Below 2 the V-cycle stays a symmetric positive definite
 // preconditioner (the scaled two-level correction contracts in the energy norm).
 constexpr double coarseCorrectionScale = 1.7;
+
+// f(i, j, k) for every cell of an n[0] x n[1] x n[2] grid, i fastest (the linear order)
+template <class F>
+void forEachCell(const std::array<int, 3>& n, F f) {
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) f(i, j, k);
+}
 
 }  // namespace
 
@@ -54,16 +62,15 @@ void CartesianMultigrid::loadFine() {
     Level& l = levels_.front();
     const auto& n = l.n;
     std::size_t c = 0;
-    for (int k = 0; k < n[2]; ++k)
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i, ++c) {
-                const std::ptrdiff_t p = l.index(i, j, k);
-                l.diag[p] = fine_.diag[c];
-                // towards the upper face of an axis: no neighbour (the ghost's coefficient is 0)
-                l.upper[0][p] = i + 1 < n[0] ? fine_.upper[0][c] : 0.0;
-                l.upper[1][p] = j + 1 < n[1] ? fine_.upper[1][c] : 0.0;
-                l.upper[2][p] = k + 1 < n[2] ? fine_.upper[2][c] : 0.0;
-            }
+    forEachCell(n, [&](int i, int j, int k) {
+        const std::ptrdiff_t p = l.index(i, j, k);
+        l.diag[p] = fine_.diag[c];
+        // towards the upper face of an axis: no neighbour (the ghost's coefficient is 0)
+        l.upper[0][p] = i + 1 < n[0] ? fine_.upper[0][c] : 0.0;
+        l.upper[1][p] = j + 1 < n[1] ? fine_.upper[1][c] : 0.0;
+        l.upper[2][p] = k + 1 < n[2] ? fine_.upper[2][c] : 0.0;
+        ++c;
+    });
 }
 
 // Galerkin with piecewise-constant prolongation: A_c = P^T A P sums the aggregate's diagonals,
@@ -72,23 +79,21 @@ void CartesianMultigrid::coarsen(const Level& f, Level& c) const {
     std::fill(c.diag.begin(), c.diag.end(), 0.0);
     for (auto& u : c.upper) std::fill(u.begin(), u.end(), 0.0);
     const auto& n = f.n;
-    for (int k = 0; k < n[2]; ++k)
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i) {
-                const std::ptrdiff_t p = f.index(i, j, k);
-                const std::ptrdiff_t q = c.index(i / 2, j / 2, k / 2);
-                c.diag[q] += f.diag[p];
-                const int at[3] = {i, j, k};
-                for (int a = 0; a < 3; ++a) {
-                    if (at[a] + 1 >= n[a]) continue;
-                    const double w = f.upper[a][p];
-                    if (at[a] / 2 == (at[a] + 1) / 2) {
-                        c.diag[q] += 2.0 * w;
-                    } else {
-                        c.upper[a][q] += w;
-                    }
-                }
+    forEachCell(n, [&](int i, int j, int k) {
+        const std::ptrdiff_t p = f.index(i, j, k);
+        const std::ptrdiff_t q = c.index(i / 2, j / 2, k / 2);
+        c.diag[q] += f.diag[p];
+        const int at[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+            if (at[a] + 1 >= n[a]) continue;
+            const double w = f.upper[a][p];
+            if (at[a] / 2 == (at[a] + 1) / 2) {
+                c.diag[q] += 2.0 * w;
+            } else {
+                c.upper[a][q] += w;
             }
+        }
+    });
 }
 
 void CartesianMultigrid::factorCoarsest() {
@@ -98,20 +103,18 @@ void CartesianMultigrid::factorCoarsest() {
     std::vector<double>& a = coarsestFactor_;
     a.assign(m * m, 0.0);
     auto linear = [&](int i, int j, int k) { return static_cast<std::size_t>(i + n[0] * (j + n[1] * k)); };
-    for (int k = 0; k < n[2]; ++k)
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i) {
-                const std::size_t r = linear(i, j, k);
-                const std::ptrdiff_t p = l.index(i, j, k);
-                a[r * m + r] = l.diag[p];
-                const int at[3] = {i, j, k};
-                for (int ax = 0; ax < 3; ++ax) {
-                    if (at[ax] + 1 >= n[ax]) continue;
-                    const std::size_t s = r + (ax == 0 ? 1 : ax == 1 ? static_cast<std::size_t>(n[0])
-                                                                     : static_cast<std::size_t>(n[0]) * n[1]);
-                    a[r * m + s] = a[s * m + r] = l.upper[ax][p];
-                }
-            }
+    forEachCell(n, [&](int i, int j, int k) {
+        const std::size_t r = linear(i, j, k);
+        const std::ptrdiff_t p = l.index(i, j, k);
+        a[r * m + r] = l.diag[p];
+        const int at[3] = {i, j, k};
+        for (int ax = 0; ax < 3; ++ax) {
+            if (at[ax] + 1 >= n[ax]) continue;
+            const std::size_t s = r + (ax == 0 ? 1 : ax == 1 ? static_cast<std::size_t>(n[0])
+                                                             : static_cast<std::size_t>(n[0]) * n[1]);
+            a[r * m + s] = a[s * m + r] = l.upper[ax][p];
+        }
+    });
     // LDL^T in place (no pivoting: the operator is definite). A pivot below 1e-12 of the largest
     // diagonal is a singular operator's zero in round-off (a closed box without a fixed value).
     double scale = 0.0;
@@ -150,9 +153,7 @@ void CartesianMultigrid::solveCoarsest(Level& l) {
     std::vector<double>& y = coarsestWork_;   // no allocation per V-cycle
     y.resize(m);
     std::size_t r = 0;
-    for (int k = 0; k < n[2]; ++k)
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i) y[r++] = l.b[l.index(i, j, k)];
+    forEachCell(n, [&](int i, int j, int k) { y[r++] = l.b[l.index(i, j, k)]; });
     for (std::size_t i = 0; i < m; ++i) {
         for (std::size_t k = 0; k < i; ++k) y[i] -= a[i * m + k] * y[k];
     }
@@ -161,9 +162,7 @@ void CartesianMultigrid::solveCoarsest(Level& l) {
         for (std::size_t k = i + 1; k < m; ++k) y[i] -= a[k * m + i] * y[k];
     }
     r = 0;
-    for (int k = 0; k < n[2]; ++k)
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i) l.x[l.index(i, j, k)] = y[r++];
+    forEachCell(n, [&](int i, int j, int k) { l.x[l.index(i, j, k)] = y[r++]; });
 }
 
 namespace {
@@ -234,13 +233,11 @@ void CartesianMultigrid::vcycle(std::size_t level) {
     residual(l);
     Level& c = levels_[level + 1];
     std::fill(c.b.begin(), c.b.end(), 0.0);
-    for (int k = 0; k < l.n[2]; ++k)
-        for (int j = 0; j < l.n[1]; ++j)
-            for (int i = 0; i < l.n[0]; ++i) c.b[c.index(i / 2, j / 2, k / 2)] += l.r[l.index(i, j, k)];
+    forEachCell(l.n, [&](int i, int j, int k) { c.b[c.index(i / 2, j / 2, k / 2)] += l.r[l.index(i, j, k)]; });
     vcycle(level + 1);
-    for (int k = 0; k < l.n[2]; ++k)
-        for (int j = 0; j < l.n[1]; ++j)
-            for (int i = 0; i < l.n[0]; ++i) l.x[l.index(i, j, k)] += coarseCorrectionScale * c.x[c.index(i / 2, j / 2, k / 2)];
+    forEachCell(l.n, [&](int i, int j, int k) {
+        l.x[l.index(i, j, k)] += coarseCorrectionScale * c.x[c.index(i / 2, j / 2, k / 2)];
+    });
     backwardGaussSeidel(l);
 }
 
@@ -265,14 +262,10 @@ void CartesianMultigrid::multiply(const double* x, double* y) const {
 void CartesianMultigrid::precondition(const double* r, double* z) {
     Level& l = levels_.front();
     std::size_t c = 0;
-    for (int k = 0; k < l.n[2]; ++k)
-        for (int j = 0; j < l.n[1]; ++j)
-            for (int i = 0; i < l.n[0]; ++i) l.b[l.index(i, j, k)] = r[c++];
+    forEachCell(l.n, [&](int i, int j, int k) { l.b[l.index(i, j, k)] = r[c++]; });
     vcycle(0);
     c = 0;
-    for (int k = 0; k < l.n[2]; ++k)
-        for (int j = 0; j < l.n[1]; ++j)
-            for (int i = 0; i < l.n[0]; ++i) z[c++] = l.x[l.index(i, j, k)];
+    forEachCell(l.n, [&](int i, int j, int k) { z[c++] = l.x[l.index(i, j, k)]; });
 }
 
 }  // namespace ligfoam::coupling
