@@ -16,6 +16,9 @@
                                          run, calibrate, both TFM reruns, compare
   ligfoam demo                           the pipeline on a reduced bed (0.03 m wide, 13,922
                                          spheres, 0.5 s of case 1; the coupled run on 2 ranks)
+  ligfoam reproduce <case> [--coupled-end-time T] [--tfm-end-time T] [--export DIR] ...
+                                         the paper's reproduction of a case, resumable and
+                                         extendable: the same command continues it
 
 Runs go to run/ (LIGFOAM_RUN_DIR overrides it); nothing tracked is ever edited, and an existing
 run directory is never overwritten. Every subcommand has --help.
@@ -43,6 +46,9 @@ FULL_BED_WIDTH = 0.15
 # The demo: case 1 on a bed 1/5 as wide (same thickness, particles and packing), 0.5 s.
 DEMO = {"case": "case1", "width": 0.03, "endTime": 0.5, "calibrateFrom": 0.2, "np": 2}
 CASE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+
+sys.path.insert(0, os.path.join(ROOT, "launcher"))
+import reproduce  # noqa: E402  (launcher/reproduce.py, beside this file in the source tree)
 
 
 def fail(msg):
@@ -105,16 +111,18 @@ def run_checked(cmd, label, cwd=None):
     return r.stdout
 
 
-def progress_run(cmd, cwd, log_name, end_time, label):
+def progress_run(cmd, cwd, log_name, end_time, label, pass_fds=(), eta_after=0.0, on_progress=None):
     """Run `cmd` in `cwd` with its output in `log_name`; print the simulated time, the wall
-    seconds per simulated second and an ETA from its 'Time = ' lines every 10 s."""
+    seconds per simulated second and an ETA from its 'Time = ' lines every 10 s (and, with
+    `eta_after`, the wall seconds of what follows it, the ETA of the whole job). `on_progress`
+    is called with the simulated time and the wall seconds so far at each print."""
     start = time.time()
     last = 0.0
     sim = 0.0
     sim0 = 0.0  # where the run starts: 0, or its checkpoint when resumed
     with open(os.path.join(cwd, log_name), "w") as log:
         proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                env=mpi_env())
+                                env=mpi_env(), pass_fds=pass_fds)
         for line in proc.stdout:
             log.write(line)
             if line.startswith("Resuming from the checkpoint at t = "):
@@ -128,15 +136,50 @@ def progress_run(cmd, cwd, log_name, end_time, label):
             now = time.time()
             if now - last > 10 and sim > sim0:
                 ratio = (now - start) / (sim - sim0)
+                eta = ratio * max(end_time - sim, 0.0)
                 say(f"{label}: t = {sim:.3f} of {end_time:g} s, {ratio:.0f} wall-s per simulated s, "
-                    f"ETA {ratio * max(end_time - sim, 0.0):.0f} s")
+                    f"ETA {eta:.0f} s" + (f" (all stages {(eta + eta_after) / 3600:.1f} h)" if eta_after else ""))
                 last = now
+                if on_progress:
+                    on_progress(sim, now - start)
         rc = proc.wait()
     wall = time.time() - start
     if rc != 0:
         fail(f"{label}: {' '.join(cmd)} failed (exit {rc}); see {os.path.join(cwd, log_name)}")
     say(f"{label}: {sim - sim0:g} s simulated (to t = {sim:g} s) in {wall:.0f} s wall")
     return wall
+
+
+def start_logged(cmd, cwd, log_name, pass_fds=()):
+    """Start `cmd` in `cwd` with its output in `log_name`; the caller waits for it."""
+    with open(os.path.join(cwd, log_name), "w") as log:
+        return subprocess.Popen(cmd, cwd=cwd, stdout=log, stderr=subprocess.STDOUT, env=mpi_env(), pass_fds=pass_fds)
+
+
+def last_time_in_log(path):
+    """The simulated time of the last 'Time = ' line in an OpenFOAM log (None before the first)."""
+    try:
+        with open(path, "rb") as f:
+            f.seek(max(0, os.path.getsize(path) - 65536))
+            tail = f.read().decode(errors="replace")
+    except OSError:
+        return None
+    times = re.findall(r"^Time = (\S+)", tail, re.M)
+    try:
+        return float(times[-1]) if times else None
+    except ValueError:
+        return None
+
+
+def set_end_time(case_dir, end_time):
+    path = os.path.join(case_dir, "system", "controlDict")
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(r"^(endTime\s+)[^;]+;", lambda m: m.group(1) + repr(end_time) + ";", text, flags=re.M)
+    if n != 1:
+        fail(f"{path}: expected one endTime entry, found {n}")
+    with open(path, "w") as f:
+        f.write(text)
 
 
 def end_time_of(case_dir):
@@ -197,19 +240,30 @@ def coupled_run(name, case, out, end_time, width, restart, np_=1):
     return os.path.join(out, "particles.h5")
 
 
-def resume_run(name, out, np_):
+def resume_run(name, out, np_, end_time=None):
     """Continue the coupled run in `out` from its last complete checkpoint (ligfoamCoupledFoam
-    -resume), with the rank count it was written by. Each attempt logs to a new file."""
+    -resume), with the rank count it was written by, to `end_time` if given (a later end time
+    extends a finished run). Each attempt logs to a new file."""
     import json
     manifest = os.path.join(out, "checkpoint", "latest.json")
     if not os.path.isfile(manifest):
         fail(f"{out}: no checkpoint ({manifest}); a run takes one at field writes (one per "
              "checkpointInterval of constant/couplingProperties: 0.1 s in the bed template), so this one "
              "stopped before its first; start it again without --resume")
-    c = json.load(open(manifest))
+    with open(manifest) as f:
+        c = json.load(f)
     if np_ is not None and np_ != c["nProcs"]:
         fail(f"{out}: its checkpoint at t = {c['timeName']} s was written by {c['nProcs']} ranks; "
              f"--np {np_} cannot continue it (leave --np out, or use --np {c['nProcs']})")
+    if end_time is not None:
+        if end_time <= float(c["time"]) + 1e-9:
+            fail(f"--end-time {end_time:g}: the run's last checkpoint is at t = {c['timeName']} s; give a later "
+                 "end time to extend it")
+        if abs(end_time - end_time_of(out)) > 1e-9:
+            say(f"{name}: end time {end_time_of(out):g} -> {end_time:g} s")
+            set_end_time(out, end_time)
+    elif float(c["time"]) >= end_time_of(out) - 1e-9:
+        fail(f"{out}: the run has reached its end time, t = {c['timeName']} s; give --end-time to extend it")
     n = 2
     while os.path.exists(os.path.join(out, f"log.ligfoamCoupledFoam.{n}")):
         n += 1
@@ -238,9 +292,18 @@ def calibrate(snapshots, out, restitution, first_time=None, extra=()):
     return os.path.join(out, "wallCalibration")
 
 
-def tfm_case(case_name, out, wall_bc, end_time, width, np_):
+def tfm_case(case_name, out, wall_bc, end_time, width, np_, write_interval=None, purge_write=None,
+             resumable=False):
+    """Make the TFM case in `out`; returns its solver command. `resumable`: it restarts from its
+    newest time directory, and its field snapshots continue their file."""
     make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
             "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare"]
+    if write_interval is not None:
+        make += ["--write-interval", repr(write_interval)]
+    if purge_write is not None:
+        make += ["--purge-write", str(purge_write)]
+    if resumable:
+        make += ["--start-from-latest"]
     if wall_bc == "jj":
         make += ["--variant", "JJ"]
     else:
@@ -254,7 +317,8 @@ def tfm_case(case_name, out, wall_bc, end_time, width, np_):
         make += ["--width", repr(width)]
     run_checked(make, "making the TFM case")
     run_checked([sys.executable, os.path.join(ROOT, "cases", "tfm", "add_field_snapshots.py"), "--case", out,
-                 "--lib-dir", os.path.join(BUILD, "lib")], "adding the field snapshots")
+                 "--lib-dir", os.path.join(BUILD, "lib"), *(["--resume"] if resumable else [])],
+                "adding the field snapshots")
     solver = ["twoPhaseEulerFoam"] if np_ == 1 else ["mpirun", "-np", str(np_), "twoPhaseEulerFoam", "-parallel"]
     return solver
 
@@ -378,7 +442,7 @@ def cmd_run(args):
         out = args.out or os.path.join(RUN, args.case)
         if not os.path.isdir(out):
             fail(f"--resume: no run directory {out} (--out names it)")
-        resume_run(args.case, out, args.np)
+        resume_run(args.case, out, args.np, args.end_time)
         return
     restart = args.restart or default_restart(args.width)
     if not os.path.isfile(restart):
@@ -476,6 +540,8 @@ def main():
     p.add_argument("--tfm-new")
     p.add_argument("--tfm-jj")
     p.add_argument("-o", "--output", default=".", help="output directory")
+    reproduce.add_arguments(sub.add_parser("reproduce", help="the paper's reproduction of a case, from the packed "
+                                                             "bed to figures 4-6; the same command continues it"))
     p = sub.add_parser("demo", help="the whole pipeline on a reduced bed (0.03 m wide, 0.5 s of case 1)")
     p.add_argument("--out", help="demo directory (new; default run/demo-<date>-<time>)")
     args, extra = ap.parse_known_args()
@@ -486,7 +552,7 @@ def main():
         passes_extra[args.command](args, extra)
     else:
         {"cases": cmd_cases, "check": cmd_check, "run": cmd_run, "tfm": cmd_tfm, "pipeline": cmd_pipeline,
-         "demo": cmd_demo}[args.command](args)
+         "demo": cmd_demo, "reproduce": lambda a: reproduce.main(sys.modules[__name__], a)}[args.command](args)
 
 
 if __name__ == "__main__":

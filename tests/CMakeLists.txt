@@ -127,4 +127,17 @@ if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/pipeline_smoke.py
             ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline)
   set_tests_properties(launcher.pipelineSmoke PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 900)
+  # `ligfoam reproduce` on a 0.01 m bed: stages in order, killed and continued, extended, refusals,
+  # the export and the results check on it (about 5 min)
+  add_test(NAME launcher.reproduceGlue
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/reproduce_glue.py
+            ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-reproduce
+            ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.py)
+  set_tests_properties(launcher.reproduceGlue PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 1500)
 endif()
+
+# ---- the committed reproductions (results/paper): files, keys, provenance, the README's figures
+add_test(NAME results.committed
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.py
+          ${PROJECT_SOURCE_DIR}/results/paper --allow-empty)
+set_tests_properties(results.committed PROPERTIES LABELS results)

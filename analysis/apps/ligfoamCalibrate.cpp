@@ -67,9 +67,14 @@ int main(int argc, char** argv) {
         writeJohnsonJacksonCsv(path("johnsonJackson.csv"), result);
         writeText(path("wallCalibration"), openFoamInclude(result, p));
         for (const std::string& w : result.warnings) std::cerr << "warning: " << w << '\n';
-        std::cout << fmt::format("A = {:.5g} +- {:.2g}, B = {:.5g} +- {:.2g} ({} frames, {} bins); wrote {}\n",
+        const BootstrapResult& b = result.bootstrap;
+        const std::string interval =
+            b.done ? fmt::format(" [{:.3g}, {:.3g}]", b.lowerZeroCrossing, b.upperZeroCrossing) : std::string();
+        std::cout << fmt::format("A = {:.5g} +- {:.2g}, B = {:.5g} +- {:.2g}, alpha_0 = exp(-B/A) = {:.4g}{} ({} frames, "
+                                 "{} bins); wrote {}\n",
                                  result.fit.A, result.fit.standardErrorA, result.fit.B, result.fit.standardErrorB,
-                                 result.frames, result.fit.bins, outputDir);
+                                 zeroCrossing(result.fit.A, result.fit.B), interval, result.frames, result.fit.bins,
+                                 outputDir);
     } catch (const CalibrationError& e) {
         std::cerr << "ligfoam-calibrate: " << e.what() << '\n';
         return 1;

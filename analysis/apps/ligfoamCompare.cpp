@@ -29,7 +29,7 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
 int main(int argc, char** argv) {
     CLI::App app{"ligfoam-compare: DEM and TFM solids hold-up, velocity profiles, convection cells and bubbles"};
     std::string dem, tfmNew, tfmJJ, outputDir = ".";
-    std::vector<double> fieldWindow, bubbleWindow;
+    std::vector<double> fieldWindow, bubbleWindow, demWindow, tfmWindow;
     bool noFigures = false;
     CompareOptions o;
     app.add_option("--dem", dem, "DEM particle snapshots (ligfoam-particles HDF5)");
@@ -39,6 +39,12 @@ int main(int argc, char** argv) {
     app.add_option("--field-window", fieldWindow, "START END [s] of the alpha_s/velocity averages (default: all frames)")
         ->expected(2);
     app.add_option("--bubble-window", bubbleWindow, "START END [s] of the bubble statistics (default: all frames)")
+        ->expected(2);
+    // The DEM and the TFM reruns start up over different times (e.g. 1 s and 5 s): one window
+    // per kind of source, for both the averages and the bubbles, overriding the two above.
+    app.add_option("--dem-window", demWindow, "START END [s] of the DEM's averages and bubbles (overrides both windows)")
+        ->expected(2);
+    app.add_option("--tfm-window", tfmWindow, "START END [s] of the TFM runs' averages and bubbles (overrides both windows)")
         ->expected(2);
     app.add_option("--cell-size", o.nominalCellSize, "DEM binning cell [m]; n = round(W / size)")->capture_default_str();
     app.add_option("--profile-height", o.profileHeight, "height of the velocity profile [m]")->capture_default_str();
@@ -63,19 +69,31 @@ int main(int argc, char** argv) {
         if (fieldWindow.size() == 2) o.fieldWindow = TimeWindow{fieldWindow[0], fieldWindow[1]};
         if (bubbleWindow.size() == 2) o.bubbleWindow = TimeWindow{bubbleWindow[0], bubbleWindow[1]};
         o.validate();
+        const auto withWindow = [&o](const std::vector<double>& w, const char* flag) {
+            CompareOptions s = o;
+            if (w.size() == 2) {
+                if (!(w[1] >= w[0])) {
+                    throw CompareError(fmt::format("{} {} {}: the end must be >= the start", flag, w[0], w[1]));
+                }
+                s.fieldWindow = s.bubbleWindow = TimeWindow{w[0], w[1]};
+            }
+            return s;
+        };
+        const CompareOptions demOptions = withWindow(demWindow, "--dem-window");
+        const CompareOptions tfmOptions = withWindow(tfmWindow, "--tfm-window");
         const std::filesystem::path out(outputDir);
         std::filesystem::create_directories(out);
         std::vector<SourceMetrics> sources;
         if (!dem.empty()) {
-            sources.push_back(analyseDem(SnapshotReader(dem), o));
+            sources.push_back(analyseDem(SnapshotReader(dem), demOptions));
             sources.back().label = "DEM";
         }
         if (!tfmNew.empty()) {
-            sources.push_back(analyseTfm(FieldSnapshotReader(tfmNew), o));
+            sources.push_back(analyseTfm(FieldSnapshotReader(tfmNew), tfmOptions));
             sources.back().label = "TFM new BC";
         }
         if (!tfmJJ.empty()) {
-            sources.push_back(analyseTfm(FieldSnapshotReader(tfmJJ), o));
+            sources.push_back(analyseTfm(FieldSnapshotReader(tfmJJ), tfmOptions));
             sources.back().label = "TFM JJ";
         }
         CompareProvenance p;

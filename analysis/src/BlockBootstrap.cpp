@@ -27,6 +27,8 @@ double standardDeviation(const std::vector<double>& v) {
 
 }  // namespace
 
+double zeroCrossing(double a, double b) { return std::exp(-b / a); }
+
 BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& perFrameBins,
                                const BootstrapSettings& s) {
     BootstrapResult result;
@@ -53,7 +55,7 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     const std::size_t blocksPerResample = (frames + block - 1) / block;
     std::mt19937_64 rng(s.seed);
     std::uniform_int_distribution<std::size_t> pick(0, starts - 1);
-    std::vector<double> as, bs;
+    std::vector<double> as, bs, zeros;
     for (int r = 0; r < s.resamples; ++r) {
         std::vector<RegressionSums> sums(binCount);
         for (std::size_t b = 0; b < blocksPerResample; ++b) {
@@ -67,6 +69,7 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
         }
         as.push_back(fit.fit.A);
         bs.push_back(fit.fit.B);
+        zeros.push_back(zeroCrossing(fit.fit.A, fit.fit.B));
     }
     if (as.size() < 2) {
         result.note = "fewer than two resamples gave a fit";
@@ -81,7 +84,21 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     result.upperB = percentile(bs, 1.0 - tail);
     result.standardErrorA = standardDeviation(as);
     result.standardErrorB = standardDeviation(bs);
+    result.lowerZeroCrossing = percentile(zeros, tail);
+    result.upperZeroCrossing = percentile(zeros, 1.0 - tail);
     return result;
+}
+
+std::vector<BlockLengthSpread> blockLengthSweep(const std::vector<std::vector<RegressionSums>>& perFrameBins,
+                                                BootstrapSettings settings, const std::vector<int>& blockFrames) {
+    std::vector<BlockLengthSpread> sweep;
+    for (const int length : blockFrames) {
+        if (length < 1 || perFrameBins.size() < 2 * static_cast<std::size_t>(length)) continue;
+        settings.blockFrames = length;
+        const BootstrapResult r = blockBootstrap(perFrameBins, settings);
+        if (r.done) sweep.push_back({length, r.resamples, r.standardErrorA, r.standardErrorB});
+    }
+    return sweep;
 }
 
 }  // namespace ligfoam::analysis

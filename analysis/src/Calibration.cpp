@@ -92,6 +92,10 @@ CalibrationResult CalibrationAccumulator::finish() const {
     bs.bedThickness = z;
     r.bootstrap = blockBootstrap(perFrame_, bs);
     if (!r.bootstrap.done) r.warnings.push_back(r.bootstrap.note);
+    // Whether the block outlasts the frames' correlation: the spread at shorter and longer blocks
+    // (at most a fifth of the resamples each, enough for a spread to a few per cent).
+    bs.resamples = std::min(options_.bootstrapResamples, 200);
+    if (bs.resamples > 0) r.blockSweep = blockLengthSweep(perFrame_, bs, {1, 5, 10, 25, 50, 100});
     r.scatter = scatter_;
 
     KineticTheoryClosures closures{options_.restitution, options_.alphaMax, options_.alphaMinFriction,

@@ -64,7 +64,14 @@ nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
         bootstrap["B"] = {r.bootstrap.lowerB, r.bootstrap.upperB};
         bootstrap["standardErrorA"] = r.bootstrap.standardErrorA;
         bootstrap["standardErrorB"] = r.bootstrap.standardErrorB;
+        bootstrap["zeroCrossingAlpha"] = {r.bootstrap.lowerZeroCrossing, r.bootstrap.upperZeroCrossing};
     }
+    nlohmann::json sweep = nlohmann::json::array();
+    for (const BlockLengthSpread& s : r.blockSweep) {
+        sweep.push_back({{"blockFrames", s.blockFrames}, {"resamples", s.resamples},
+                         {"standardErrorA", s.standardErrorA}, {"standardErrorB", s.standardErrorB}});
+    }
+    bootstrap["blockLengthSweep"] = sweep;
     nlohmann::json caseJson = nlohmann::json::parse(p.caseJson, nullptr, false);
     if (caseJson.is_discarded()) caseJson = p.caseJson;
     const ExclusionCounts& e = r.exclusions;
@@ -76,6 +83,7 @@ nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
         {"standardErrorA", r.fit.standardErrorA},
         {"standardErrorB", r.fit.standardErrorB},
         {"covarianceAB", r.fit.covarianceAB},
+        {"zeroCrossingAlpha", zeroCrossing(r.fit.A, r.fit.B)},
         {"chiSquared", r.fit.chiSquared},
         {"degreesOfFreedom", r.fit.degreesOfFreedom},
         {"binsInFit", r.fit.bins},

@@ -6,7 +6,7 @@ Writes <case>/system/fieldSnapshots and includes it from the case's controlDict
 (`functions { #include "fieldSnapshots" }`); the tracked template is not touched.
 
 usage: add_field_snapshots.py --case DIR --lib-dir DIR [--interval 0.02] [--file NAME]
-                              [--cells NXxNYxNZ] [--variant NAME] [--overwrite]
+                              [--cells NXxNYxNZ] [--variant NAME] [--overwrite | --resume]
 """
 import argparse
 import os
@@ -22,7 +22,10 @@ def main():
     ap.add_argument("--file", default="fieldSnapshots.h5", help="output, relative to the case")
     ap.add_argument("--cells", help="grid nx x ny x nz (default: the mesh at 3.333 mm cells)")
     ap.add_argument("--variant", help="recorded in the file's case JSON (default: from the case)")
-    ap.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+    mode = ap.add_mutually_exclusive_group()
+    mode.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+    mode.add_argument("--resume", action="store_true", help="a restarted run continues an existing output "
+                      "file, dropping its frames after the start time")
     a = ap.parse_args()
 
     case = os.path.abspath(a.case)
@@ -55,6 +58,7 @@ def main():
         f'    file            "{a.file}";\n'
         f"{cells}"
         f"    overwrite       {'true' if a.overwrite else 'false'};\n"
+        f"    resume          {'true' if a.resume else 'false'};\n"
         f"    caseInfo        {{ variant {variant}; }}\n"
         "}\n")
     with open(os.path.join(case, "system", "fieldSnapshots"), "w") as f:

@@ -7,7 +7,7 @@ edited: the case is written to --out.
 
 usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 45x60x3]
                     [--end-time T] [--delta-t DT] [--fixed-step] [--write-interval W]
-                    [--lib-dir DIR] [--np N] [--prepare]
+                    [--purge-write N] [--start-from-latest] [--lib-dir DIR] [--np N] [--prepare]
 
 --prepare runs blockMesh, copies 0.orig to 0, runs setFields and (with --np > 1) decomposePar.
 """
@@ -52,6 +52,9 @@ def main():
     ap.add_argument("--delta-t", type=float)
     ap.add_argument("--fixed-step", action="store_true", help="adjustTimeStep no")
     ap.add_argument("--write-interval", type=float)
+    ap.add_argument("--purge-write", type=int, help="keep only the N newest time directories (0: all)")
+    ap.add_argument("--start-from-latest", action="store_true",
+                    help="startFrom latestTime: running the solver again continues from the newest write")
     ap.add_argument("--lib-dir", help="directory of libligfoamTfm*.so (absolute paths in libs)")
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--prepare", action="store_true")
@@ -100,6 +103,12 @@ def main():
         set_entry(control, "adjustTimeStep", "no")
     if a.write_interval is not None:
         set_entry(control, "writeInterval", repr(a.write_interval))
+    if a.start_from_latest:
+        set_entry(control, "startFrom", "latestTime")
+    if a.purge_write is not None:
+        if a.purge_write < 0:
+            sys.exit(f"make_case.py: --purge-write {a.purge_write}: must be >= 0 (0 keeps every write)")
+        set_entry(control, "purgeWrite", str(a.purge_write))
     if a.lib_dir:
         libs = " ".join(f'"{os.path.join(os.path.abspath(a.lib_dir), n)}"'
                         for n in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so",

@@ -40,6 +40,7 @@ struct CalibrationResult {
     std::vector<BinSummary> bins;
     LogLawFit fit;
     BootstrapResult bootstrap;
+    std::vector<BlockLengthSpread> blockSweep;        // the bootstrap's spread against block length
     std::vector<ScatterPoint> scatter;                 // reservoir subsample
     std::vector<std::pair<double, double>> johnsonJackson;   // (alpha_s, h_JJ Z)
     std::vector<std::string> warnings;

@@ -14,6 +14,7 @@
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -110,6 +111,23 @@ void appendRow
     H5Dwrite(set, memType, memSpace, fileSpace, H5P_DEFAULT, data);
     H5Sclose(memSpace);
     H5Sclose(fileSpace);
+}
+
+//- Open an existing frame dataset and cut it to `frames` frames
+hid_t openFrameDataset(hid_t file, const char* name, hsize_t frames)
+{
+    const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+    if (set < 0)
+    {
+        return set;
+    }
+    const hid_t space = H5Dget_space(set);
+    std::vector<hsize_t> dims(H5Sget_simple_extent_ndims(space));
+    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    H5Sclose(space);
+    dims[0] = std::min(dims[0], frames);
+    H5Dset_extent(set, dims.data());
+    return set;
 }
 
 } // End anonymous namespace
@@ -292,6 +310,65 @@ void Foam::functionObjects::fieldSnapshots::createFile()
 }
 
 
+void Foam::functionObjects::fieldSnapshots::resumeFile()
+{
+    fileId_ = H5Fopen(file_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (fileId_ < 0)
+    {
+        FatalErrorInFunction
+            << "function object " << name() << ": resume: cannot open " << file_
+            << " with HDF5 (damaged?); it is left as it is" << exit(FatalError);
+    }
+    std::vector<std::int64_t> cells(3, 0);
+    const hid_t attr = H5Aopen(fileId_, schema::attrGridCells, H5P_DEFAULT);
+    if (attr < 0 || H5Aread(attr, H5T_NATIVE_INT64, cells.data()) < 0
+     || cells != std::vector<std::int64_t>{nx_, ny_, nz_})
+    {
+        FatalErrorInFunction
+            << "function object " << name() << ": resume: " << file_ << " holds a grid of "
+            << cells[0] << " x " << cells[1] << " x " << cells[2] << " cells, this run writes "
+            << nx_ << " x " << ny_ << " x " << nz_ << " (a file of another case?); it is left as it is"
+            << exit(FatalError);
+    }
+    H5Aclose(attr);
+
+    // /frames/time is written last per frame: its rows are the complete frames.
+    // Keep those up to the start time (half a step of round-off).
+    timeSet_ = openFrameDataset(fileId_, schema::frameTime, H5S_UNLIMITED);
+    const hid_t space = H5Dget_space(timeSet_);
+    hsize_t written = 0;
+    H5Sget_simple_extent_dims(space, &written, nullptr);
+    H5Sclose(space);
+    std::vector<double> times(written);
+    if (written)
+    {
+        H5Dread(timeSet_, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data());
+    }
+    const double startTime = time_.value() + 0.5*time_.deltaTValue();
+    hsize_t keep = 0;
+    while (keep < written && times[keep] <= startTime)
+    {
+        ++keep;
+    }
+    H5Dclose(timeSet_);
+    timeSet_ = openFrameDataset(fileId_, schema::frameTime, keep);
+    stepSet_ = openFrameDataset(fileId_, schema::frameStep, keep);
+    alphaSet_ = openFrameDataset(fileId_, schema::solidsFraction, keep);
+    velocitySet_ = openFrameDataset(fileId_, schema::solidsVelocity, keep);
+    if (timeSet_ < 0 || stepSet_ < 0 || alphaSet_ < 0 || velocitySet_ < 0)
+    {
+        FatalErrorInFunction
+            << "function object " << name() << ": resume: " << file_
+            << " lacks a frame dataset of the schema; it is left as it is" << exit(FatalError);
+    }
+    H5Fflush(fileId_, H5F_SCOPE_GLOBAL);
+    frames_ = keep;
+    Info<< type() << ' ' << name() << ": resuming " << file_ << " after frame " << label(keep)
+        << " (t <= " << time_.value() << "), " << label(written - keep) << " later frame(s) dropped"
+        << nl << endl;
+}
+
+
 void Foam::functionObjects::fieldSnapshots::closeFile()
 {
     for (std::int64_t* id : {&alphaSet_, &velocitySet_, &timeSet_, &stepSet_})
@@ -328,6 +405,7 @@ Foam::functionObjects::fieldSnapshots::fieldSnapshots
     ny_(0),
     nz_(0),
     overwrite_(false),
+    resume_(false),
     fileId_(-1),
     alphaSet_(-1),
     velocitySet_(-1),
@@ -365,6 +443,13 @@ bool Foam::functionObjects::fieldSnapshots::read(const dictionary& dict)
         file_ = time_.globalPath()/file_;
     }
     overwrite_ = dict.lookupOrDefault<bool>("overwrite", false);
+    resume_ = dict.lookupOrDefault<bool>("resume", false);
+    if (overwrite_ && resume_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "function object " << name() << ": overwrite and resume are both set"
+            << " (allowed: at most one)" << exit(FatalIOError);
+    }
 
     const boundBox& bb = mesh_.bounds();
     bedSize_ = dict.lookupOrDefault<vector>("bedSize", bb.max());
@@ -419,7 +504,14 @@ bool Foam::functionObjects::fieldSnapshots::read(const dictionary& dict)
     mapCells();
     if (Pstream::master())
     {
-        createFile();
+        if (resume_ && isFile(file_))
+        {
+            resumeFile();
+        }
+        else
+        {
+            createFile();
+        }
     }
     Info<< type() << ' ' << name() << ": " << alphaName_ << " and " << UName_
         << " on " << nx_ << " x " << ny_ << " x " << nz_ << " cells into " << file_

@@ -29,7 +29,12 @@ Description
     the paper's grid) and writes the frame alone with the serial HDF5 API.
     The file is flushed after every frame; a frame is in the file once its
     /frames/time row is written, after its fields.  An existing file is an
-    error unless overwrite is set.
+    error unless overwrite or resume is set.
+
+    Resume (a run restarted from its latest time directory): the existing
+    file is opened, its grid must be this one, and the frames after the
+    start time are dropped (written after the last field write, they are
+    written again); frames are then appended.  Without a file it is created.
 
 Usage
     \table
@@ -43,6 +48,7 @@ Usage
         cells     | (nx ny nz) of the grid                     | no       | round(size/3.333e-3)
         caseInfo  | dictionary of words/numbers for case JSON  | no       | {}
         overwrite | replace an existing file                   | no       | false
+        resume    | continue an existing file at the start time | no       | false
         writeControl / writeInterval | when frames are taken   | no       | timeStep / 1
     \endtable
 
@@ -91,6 +97,7 @@ class fieldSnapshots
         vector bedSize_;
         label nx_, ny_, nz_;
         bool overwrite_;
+        bool resume_;
         std::string caseJson_;
 
         //- Grid index of each local cell
@@ -115,6 +122,10 @@ class fieldSnapshots
 
         //- Master: create the file, its attributes and datasets
         void createFile();
+
+        //- Master: open the existing file and drop its frames after the
+        //  start time
+        void resumeFile();
 
         void closeFile();
 

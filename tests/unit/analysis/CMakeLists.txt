@@ -6,7 +6,8 @@ add_executable(ligfoam_analysis_tests
   BallQuartersTest.cpp
   SnapshotReaderTest.cpp
   SlipRegressionTest.cpp
-  CalibrationOutputTest.cpp)
+  CalibrationOutputTest.cpp
+  BlockBootstrapTest.cpp)
 # WallSamplerBlock.hpp (internal to analysis/) for the test of its instruction-set variants
 target_include_directories(ligfoam_analysis_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 target_link_libraries(ligfoam_analysis_tests PRIVATE ligfoam::analysis ligfoam::analysis_testing GTest::gtest_main

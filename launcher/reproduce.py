@@ -1,0 +1,594 @@
+"""`ligfoam reproduce <case>`: one Table 2 case the paper's way, from nothing to the comparison.
+
+Stages, each in a folder of the reproduction (default <run dir>/paper/<case>):
+
+  packed bed     the packed bed of the width that `ligfoam run` uses, packed if missing
+  coupled/       the coupled CFD-DEM run to --coupled-end-time, particle snapshots at 50 Hz
+  calibration/   the wall-BC fit of the frames after --start-up, figures 1 and 2
+  tfm-newBC/     twoPhaseEulerFoam with the calibrated front/rear walls, and
+  tfm-JJ/        with Johnson & Jackson's, side by side (a core each) to --tfm-end-time
+  compare/       figures 4-6 and report.md: the DEM after --start-up, the TFM after --tfm-discard
+
+Running the same command again continues: each stage from its last checkpoint (the coupled run's
+checkpoint/latest.json, the TFM runs' newest time directory), after a kill, a reboot or a stop at
+any moment. reproduce.json holds what the reproduction is (case, its parameters, width, ranks, the
+packed bed's SHA-256) and what each stage was made from; a command that would mix two
+reproductions in one folder is refused, and a stage whose inputs changed (a longer coupled run, a
+new calibration) is redone, its old folder kept beside it as <stage>.superseded-<n>. Later end
+times extend a finished reproduction; earlier ones are refused.
+"""
+import fcntl
+import hashlib
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+SCHEMA = "ligfoam-reproduce"
+VERSION = 1
+STAGES = ("packed bed", "coupled", "calibration", "tfm", "compare")
+EPS = 1e-9  # s: end times are compared to this
+
+# Planning figures for the ETA until a stage has measured its own (wall s per simulated s, the
+# full bed on this project's 2-core machine: docs/reproduce.md). They scale with the bed width.
+PLANNING_COUPLED = 1800.0
+PLANNING_TFM = 800.0
+
+# The paper's method: 10 s of DEM data after start-up, 55 s of TFM averages after 5 s.
+PAPER_PLAN = {"startUp": 1.0, "coupledEndTime": 11.0, "tfmDiscard": 5.0, "tfmEndTime": 60.0}
+
+# Files of each stage that --export copies (the bulky ones, snapshots and fields, stay out).
+EXPORT = {
+    "calibration": ("calibration.json", "bins.csv", "johnsonJackson.csv", "wallCalibration",
+                    "figures/figure1_scatter.png", "figures/figure2_hwZ.png"),
+    "compare": ("compare.json", "report.md", "*.csv", "fig*.png"),
+}
+
+
+class Refused(Exception):
+    """The command cannot go on without mixing or losing something; the message says why."""
+
+
+def say(msg):
+    print(f"[reproduce] {msg}", flush=True)
+
+
+def sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def hms(seconds):
+    seconds = max(0, int(seconds))
+    return f"{seconds // 3600}h{seconds % 3600 // 60:02d}m" if seconds >= 3600 else f"{seconds // 60}m{seconds % 60:02d}s"
+
+
+def code_version(root):
+    """The source's commit, with '-dirty' when the tree has uncommitted changes to tracked files."""
+    try:
+        head = subprocess.run(["git", "-C", root, "rev-parse", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return head + ("-dirty" if dirty else "")
+
+
+def set_aside(path, why):
+    n = 1
+    while os.path.exists(f"{path}.{why}-{n}"):
+        n += 1
+    os.rename(path, f"{path}.{why}-{n}")
+    return f"{path}.{why}-{n}"
+
+
+def time_dirs(case_dir):
+    """The time directories of a serial OpenFOAM case, oldest first: [(time, name)]."""
+    times = []
+    for name in os.listdir(case_dir):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case_dir, name)):
+            times.append((t, name))
+    return sorted(times)
+
+
+def newest_time(case_dir):
+    return time_dirs(case_dir)[-1][0] if time_dirs(case_dir) else 0.0
+
+
+def drop_incomplete_newest(case_dir):
+    """A run killed while it wrote leaves a time directory without some files, or with a file cut
+    short: compared with the write before it, it is moved aside (<time>.incomplete), so the
+    solver continues from the one before."""
+    times = time_dirs(case_dir)
+    if len(times) < 2:
+        return None
+
+    def sizes(name):
+        root = os.path.join(case_dir, name)
+        return {os.path.relpath(os.path.join(r, f), root): os.path.getsize(os.path.join(r, f))
+                for r, _, files in os.walk(root) for f in files}
+
+    newest, before = sizes(times[-1][1]), sizes(times[-2][1])
+    if all(k in newest and newest[k] >= 0.5 * size for k, size in before.items()):
+        return None
+    return set_aside(os.path.join(case_dir, times[-1][1]), "incomplete")
+
+
+def next_log(case_dir, base):
+    if not os.path.exists(os.path.join(case_dir, base)):
+        return base
+    n = 2
+    while os.path.exists(os.path.join(case_dir, f"{base}.{n}")):
+        n += 1
+    return f"{base}.{n}"
+
+
+class Reproduction:
+    """One reproduction folder: its state file, its lock and its stages."""
+
+    def __init__(self, lf, top, case_name, args):
+        self.lf = lf  # the launcher module: the stages' commands
+        self.top = os.path.abspath(top)
+        self.case_name = case_name
+        self.case = lf.case_or_fail(case_name)
+        self.args = args
+        self.state_path = os.path.join(self.top, "reproduce.json")
+        self.lock_file = None
+
+    # ---- the state ---------------------------------------------------------------------------
+
+    def identity(self, restart):
+        return {"case": self.case_name, "caseParameters": self.case, "width": self.width, "np": self.np,
+                "packedBed": {"sha256": sha256(restart)}}
+
+    def load(self):
+        if not os.path.isfile(self.state_path):
+            return None
+        with open(self.state_path) as f:
+            state = json.load(f)
+        if state.get("schema") != SCHEMA:
+            raise Refused(f"{self.state_path}: not a reproduction state file (schema {state.get('schema')!r})")
+        return state
+
+    def save(self):
+        tmp = self.state_path + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(self.state, f, indent=1)
+            f.write("\n")
+        os.replace(tmp, self.state_path)
+
+    def lock(self):
+        """Held by this command and every solver it starts (they inherit the descriptor), so a
+        second command in the same folder is refused while anything of the first still runs."""
+        self.lock_file = open(os.path.join(self.top, "reproduce.lock"), "a")
+        try:
+            fcntl.flock(self.lock_file, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise Refused(f"{self.top}: another `ligfoam reproduce`, or a solver it started, is still running "
+                          "there (reproduce.lock is held); wait for it or stop it first") from None
+
+    def plan(self, stored):
+        """The stored plan, with the end times the command gives (later only) and the windows."""
+        plan = dict(stored or PAPER_PLAN)
+        given = {"startUp": self.args.start_up, "coupledEndTime": self.args.coupled_end_time,
+                 "tfmDiscard": self.args.tfm_discard, "tfmEndTime": self.args.tfm_end_time}
+        for key, value in given.items():
+            if value is None:
+                continue
+            if stored and key.endswith("EndTime") and value < stored[key] - EPS:
+                flag = "--" + re.sub("([A-Z])", r"-\1", key).lower()
+                raise Refused(f"{flag} {value:g}: this reproduction already runs to {stored[key]:g} s; an end "
+                              "time can only be extended")
+            plan[key] = value
+        if not plan["coupledEndTime"] > plan["startUp"]:
+            raise Refused(f"--coupled-end-time {plan['coupledEndTime']:g} s: must exceed --start-up "
+                          f"{plan['startUp']:g} s (the calibration uses the frames in between)")
+        if not plan["tfmEndTime"] > plan["tfmDiscard"]:
+            raise Refused(f"--tfm-end-time {plan['tfmEndTime']:g} s: must exceed --tfm-discard "
+                          f"{plan['tfmDiscard']:g} s")
+        return plan
+
+    def start(self):
+        os.makedirs(self.top, exist_ok=True)
+        stored = self.load()
+        if stored is None and any(n not in ("reproduce.lock",) for n in os.listdir(self.top)):
+            raise Refused(f"{self.top} exists and is not a reproduction (no reproduce.json); choose another --out")
+        self.lock()
+        # width and ranks: as given, else as stored (so the bare command continues), else the paper's
+        given = stored["identity"] if stored else {}
+        self.width = self.args.width or given.get("width") or self.lf.FULL_BED_WIDTH
+        self.np = self.args.np or given.get("np") or 2
+        restart = self.packed_bed()
+        ident = self.identity(restart)
+        if stored is not None:
+            if stored["identity"] != ident:
+                diff = [k for k in ident if stored["identity"].get(k) != ident[k]]
+                raise Refused(f"{self.top} holds a reproduction of another set-up (it differs in: {', '.join(diff)}; "
+                              f"stored {json.dumps({k: stored['identity'].get(k) for k in diff})}, "
+                              f"now {json.dumps({k: ident[k] for k in diff})}); use another --out")
+            self.state = stored
+        else:
+            self.state = {"schema": SCHEMA, "version": VERSION, "identity": ident, "plan": None, "stages": {}}
+        self.state["plan"] = self.plan(stored["plan"] if stored else None)
+        self.save()
+        self.restart = restart
+
+    # ---- ETA -----------------------------------------------------------------------------------
+
+    def scale(self):
+        return self.width / self.lf.FULL_BED_WIDTH
+
+    def rate(self, stage, planning):
+        segs = self.state["stages"].get(stage, {}).get("segments", [])
+        sim = sum(s["to"] - s["from"] for s in segs)
+        return sum(s["wallSeconds"] for s in segs) / sim if sim > 0 else planning * self.scale()
+
+    def remaining(self, after):
+        """Estimated wall seconds of the stages after `after`."""
+        plan, st = self.state["plan"], self.state["stages"]
+        left = 0.0
+        if STAGES.index(after) < STAGES.index("coupled"):
+            done = st.get("coupled", {}).get("completedTo", 0.0)
+            left += max(plan["coupledEndTime"] - done, 0) * self.rate("coupled", PLANNING_COUPLED)
+        if STAGES.index(after) < STAGES.index("tfm"):
+            done = min(st.get(f"tfm-{v}", {}).get("completedTo", 0.0) for v in ("newBC", "JJ"))
+            rate = max(self.rate("tfm-newBC", PLANNING_TFM), self.rate("tfm-JJ", PLANNING_TFM))
+            left += max(plan["tfmEndTime"] - done, 0) * rate
+        return left
+
+    # ---- the stages ------------------------------------------------------------------------------
+
+    def packed_bed(self):
+        lf, width = self.lf, self.width
+        restart = lf.default_restart(width)
+        if os.path.isfile(restart):
+            say(f"packed bed: {restart} (existing)")
+            return restart
+        say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")
+        t0 = time.time()
+        lf.pack_bed(os.path.dirname(restart), self.np, width)
+        say(f"packed bed: done in {hms(time.time() - t0)}")
+        return restart
+
+    def coupled(self):
+        lf, plan = self.lf, self.state["plan"]
+        rec = self.state["stages"].setdefault("coupled", {"segments": []})
+        out, end = os.path.join(self.top, "coupled"), plan["coupledEndTime"]
+        if rec.get("completedTo", -1.0) >= end - EPS:
+            say(f"coupled: done to t = {rec['completedTo']:g} s")
+            return
+        manifest = os.path.join(out, "checkpoint", "latest.json")
+        if os.path.isdir(out) and not os.path.isfile(manifest):
+            aside = set_aside(out, "no-checkpoint")
+            say(f"coupled: {out} stopped before its first checkpoint; moved to {aside}, starting again")
+        if not os.path.isdir(out):
+            partial = out + ".partial"
+            shutil.rmtree(partial, ignore_errors=True)
+            lf.make_coupled_case(self.case, partial, end, self.width, self.restart, self.np)
+            os.rename(partial, out)
+            cmd, log, t_from = lf.solver_command(self.np), "log.ligfoamCoupledFoam", 0.0
+        else:
+            with open(manifest) as f:
+                c = json.load(f)
+            t_from = float(c["time"])
+            lf.set_end_time(out, end)
+            cmd, log = lf.solver_command(c["nProcs"], "-resume"), next_log(out, "log.ligfoamCoupledFoam")
+        say(f"coupled: t = {t_from:g} -> {end:g} s on {self.np} rank(s); after it about "
+            f"{hms(self.remaining('coupled'))} of TFM reruns")
+        segment = self.open_segment(rec, t_from, log)
+        wall = lf.progress_run(cmd, out, log, end, "coupled CFD-DEM", pass_fds=(self.lock_file.fileno(),),
+                               eta_after=self.remaining("coupled"),
+                               on_progress=lambda sim, wall: self.advance(segment, sim, wall))
+        self.close_segment(segment, end, wall)
+        rec["completedTo"] = end
+        self.save()
+
+    # A segment is one solver process. Its record is kept up to date while it runs (every minute),
+    # so one ended by a kill or the end of a session still counts in the wall time: the next
+    # command marks it interrupted, its end at the checkpoint it was resumed from.
+    def open_segment(self, rec, t_from, log):
+        for s in rec["segments"]:
+            if s.pop("open", False):
+                s["interrupted"] = True
+                s["to"] = min(s["to"], t_from)
+        segment = {"from": t_from, "to": t_from, "wallSeconds": 0.0, "log": log, "code": code_version(self.lf.ROOT),
+                   "open": True, "saved": 0.0}
+        rec["segments"].append(segment)
+        self.save()
+        return segment
+
+    def advance(self, segment, sim, wall):
+        segment["to"], segment["wallSeconds"] = sim, round(wall, 1)
+        if wall - segment["saved"] >= 60:
+            segment["saved"] = wall
+            self.save()
+
+    def close_segment(self, segment, end, wall):
+        segment.pop("open", None)
+        segment.pop("saved", None)
+        segment["to"], segment["wallSeconds"] = end, round(wall, 1)
+
+    def calibration(self):
+        lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        out = os.path.join(self.top, "calibration")
+        inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"]}
+        rec = st.get("calibration", {})
+        if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "calibration.json")):
+            say("calibration: done")
+            return
+        if os.path.exists(out):
+            say(f"calibration: its inputs changed (now {inputs}); the old one moved to {set_aside(out, 'superseded')}")
+        partial = out + ".partial"
+        shutil.rmtree(partial, ignore_errors=True)
+        t0 = time.time()
+        say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
+        lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, self.case["restitution"],
+                     plan["startUp"])
+        lf.run_checked([sys.executable, os.path.join(lf.ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
+                        "-o", os.path.join(partial, "figures")], "calibration figures")
+        os.rename(partial, out)
+        st["calibration"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1),
+                             "code": code_version(lf.ROOT),
+                             "wallCalibrationSha256": sha256(os.path.join(out, "wallCalibration"))}
+        self.save()
+
+    def tfm(self):
+        lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        end = plan["tfmEndTime"]
+        wall_bc = {"newBC": os.path.join(self.top, "calibration", "wallCalibration"), "JJ": "jj"}
+        running = []
+        for variant in ("newBC", "JJ"):
+            out = os.path.join(self.top, f"tfm-{variant}")
+            inputs = {"wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"]} if variant == "newBC" else {}
+            rec = st.get(f"tfm-{variant}")
+            if rec is not None and rec.get("inputs") != inputs:
+                say(f"tfm-{variant}: the calibration changed; the old run moved to {set_aside(out, 'superseded')}")
+                rec = None
+            if rec is None:
+                rec = st[f"tfm-{variant}"] = {"inputs": inputs, "segments": []}
+                self.save()
+            if rec.get("completedTo", -1.0) >= end - EPS:
+                say(f"tfm-{variant}: done to t = {rec['completedTo']:g} s")
+                continue
+            if not os.path.isdir(out):
+                partial = out + ".partial"
+                shutil.rmtree(partial, ignore_errors=True)
+                cmd = lf.tfm_case(self.case_name, partial, wall_bc[variant], end, self.width, 1,
+                                  write_interval=0.1, purge_write=3, resumable=True)
+                os.rename(partial, out)
+            else:
+                lf.set_end_time(out, end)
+                cmd = ["twoPhaseEulerFoam"]
+                aside = drop_incomplete_newest(out)
+                if aside:
+                    say(f"tfm-{variant}: its newest write was cut short by the stop; moved to {aside}")
+            t_from = newest_time(out)
+            log = next_log(out, "log.twoPhaseEulerFoam")
+            segment = self.open_segment(rec, t_from, log)
+            running.append((variant, out, segment, t_from, log,
+                            lf.start_logged(cmd, out, log, pass_fds=(self.lock_file.fileno(),))))
+            say(f"tfm-{variant}: t = {t_from:g} -> {end:g} s (one core)")
+        if not running:
+            return
+        t0 = time.time()
+        last = 0.0
+        finished = {}
+        while len(finished) < len(running):
+            time.sleep(2)
+            for variant, *_, p in running:
+                if variant not in finished and p.poll() is not None:
+                    finished[variant] = time.time()
+            if time.time() - last < 60:
+                continue
+            last = time.time()
+            parts = []
+            slowest = 0.0
+            for variant, out, segment, t_from, log, p in running:
+                t = lf.last_time_in_log(os.path.join(out, log)) or t_from
+                if variant not in finished:
+                    self.advance(segment, t, time.time() - t0)
+                rate = (time.time() - t0) / (t - t_from) if t > t_from else None
+                eta = rate * (end - t) if rate else None
+                slowest = max(slowest, eta or 0.0)
+                parts.append(f"{variant} t = {t:.2f} of {end:g} s"
+                             + (f", {rate:.0f} wall-s per simulated s" if rate else ""))
+            say("TFM: " + "; ".join(parts) + (f"; ETA {hms(slowest)}" if slowest else ""))
+        failed = []
+        for variant, out, segment, t_from, log, p in running:
+            if p.returncode != 0:
+                failed.append(f"tfm-{variant} (exit {p.returncode}; see {os.path.join(out, log)})")
+                continue
+            self.close_segment(segment, end, finished[variant] - t0)
+            st[f"tfm-{variant}"]["completedTo"] = end
+        self.save()
+        if failed:
+            raise Refused("twoPhaseEulerFoam failed: " + "; ".join(failed))
+
+    def compare(self):
+        lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        out = os.path.join(self.top, "compare")
+        inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
+                  "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
+                  "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"]}
+        rec = st.get("compare", {})
+        if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "report.md")):
+            say(f"compare: done ({os.path.join(out, 'report.md')})")
+            return
+        if os.path.exists(out):
+            say(f"compare: its inputs changed; the old one moved to {set_aside(out, 'superseded')}")
+        partial = out + ".partial"
+        shutil.rmtree(partial, ignore_errors=True)
+        t0 = time.time()
+        top = self.top
+        lf.compare(os.path.join(top, "coupled", "particles.h5"), os.path.join(top, "tfm-newBC", "fieldSnapshots.h5"),
+                   os.path.join(top, "tfm-JJ", "fieldSnapshots.h5"), partial, None,
+                   ["--dem-window", repr(plan["startUp"]), repr(inputs["coupledTo"]),
+                    "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"]))])
+        os.rename(partial, out)
+        st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(lf.ROOT)}
+        self.save()
+
+    def run(self, until):
+        t0 = time.time()
+        say(f"{self.case_name} in {self.top}: plan {json.dumps(self.state['plan'])}; "
+            f"estimated {hms(self.remaining('packed bed'))} of runs left")
+        for stage in STAGES[1:]:
+            getattr(self, stage)()
+            if stage == until:
+                say(f"stopped after {stage} (--until)")
+                break
+        say(f"done in {hms(time.time() - t0)}: {self.top}")
+
+    # ---- export --------------------------------------------------------------------------------
+
+    def export(self, dest):
+        """Copy the small results into `dest` with paths relative to the reproduction folder."""
+        import glob
+        if "compare" not in self.state["stages"]:
+            raise Refused(f"--export: {self.top} has no comparison yet; run the reproduction to the end first")
+        replacements = [(self.top + os.sep, ""), (self.top, "."), (self.lf.BUILD + os.sep, "<build>/"),
+                        (self.lf.ROOT + os.sep, "<source>/"), (self.lf.RUN + os.sep, "<run dir>/")]
+        os.makedirs(dest, exist_ok=True)
+        for stage, patterns in EXPORT.items():
+            for pattern in patterns:
+                for src in sorted(glob.glob(os.path.join(self.top, stage, pattern))):
+                    rel = os.path.relpath(src, self.top)
+                    target = os.path.join(dest, rel)
+                    os.makedirs(os.path.dirname(target), exist_ok=True)
+                    if src.endswith((".png",)):
+                        shutil.copyfile(src, target)
+                        continue
+                    with open(src, encoding="utf-8") as f:
+                        text = f.read()
+                    for old, new in replacements:
+                        text = text.replace(old, new)
+                    with open(target, "w", encoding="utf-8") as f:
+                        f.write(text)
+        state = json.loads(json.dumps(self.state))
+        state["identity"]["packedBed"]["report"] = self.packed_bed_report()
+        with open(os.path.join(dest, "reproduce.json"), "w") as f:
+            json.dump(state, f, indent=1)
+            f.write("\n")
+        write_summary(dest, self.case_name)
+        say(f"exported to {dest} (README.md: its figures block rewritten, the rest kept)")
+
+    def packed_bed_report(self):
+        path = os.path.join(os.path.dirname(self.restart), "packedBed.json")
+        if not os.path.isfile(path):
+            return None
+        with open(path) as f:
+            report = json.load(f)
+        return {k: report[k] for k in ("particles", "bedHeight") if k in report}
+
+
+# ---- the figures of an exported reproduction, from its files alone ----------------------------
+# The README of an export holds them between these markers; `--export` rewrites that block (the
+# text around it is the reader's) and tests/results/check_results.py recomputes it.
+BEGIN = "<!-- figures: written by ligfoam reproduce --export from the files beside it -->"
+END = "<!-- end of figures -->"
+
+
+def stage_time(rec):
+    """(simulated s, wall s) of a stage's segments; an interrupted one counts to its checkpoint."""
+    segs = rec.get("segments", [])
+    return sum(s["to"] - s["from"] for s in segs), sum(s["wallSeconds"] for s in segs)
+
+
+def summary_block(dest):
+    with open(os.path.join(dest, "reproduce.json")) as f:
+        st = json.load(f)
+    with open(os.path.join(dest, "calibration", "calibration.json")) as f:
+        cal = json.load(f)
+    with open(os.path.join(dest, "compare", "compare.json")) as f:
+        cmp_ = json.load(f)
+    ident, plan, stages = st["identity"], st["plan"], st["stages"]
+    packed = ident["packedBed"].get("report") or {}
+    boot = cal["bootstrap"]
+    rows = [("case", f"{ident['case']} ({', '.join(f'{k} {v:g}' for k, v in ident['caseParameters'].items())})"),
+            ("bed", f"{ident['width']:g} m wide, {packed.get('particles', '?')} particles, packed bed "
+                    f"{packed.get('bedHeight', float('nan')):.4f} m high; coupled run on {ident['np']} rank(s)")]
+    for name, label in (("coupled", "coupled CFD-DEM"), ("tfm-newBC", "TFM, new BC"), ("tfm-JJ", "TFM, JJ")):
+        sim, wall = stage_time(stages[name])
+        n = len(stages[name]["segments"])
+        rows.append((label, f"t = 0 .. {stages[name]['completedTo']:g} s in {n} segment(s), {wall / 3600:.2f} h wall, "
+                            f"{wall / sim:.0f} wall s per simulated s" if sim > 0 else "not run"))
+    for name in ("calibration", "compare"):
+        rows.append((name, f"{stages[name]['wallSeconds']:.0f} s wall"))
+    rows.append(("particle frames in the calibration window",
+                 f"{cal['frames']}"))
+    rows.append(("calibration window", f"t = {plan['startUp']:g} .. {stages['coupled']['completedTo']:g} s"))
+    interval = (lambda k: f" [{boot[k][0]:.4g}, {boot[k][1]:.4g}]") if boot.get("done") else (lambda k: "")
+    rows.append(("A", f"{cal['A']:.4g} ± {cal['standardErrorA']:.2g}{interval('A')}"))
+    rows.append(("B", f"{cal['B']:.4g} ± {cal['standardErrorB']:.2g}{interval('B')}"))
+    zero = cal.get("zeroCrossingAlpha")
+    rows.append(("α₀ = exp(−B/A)", (f"{zero:.4g}" if zero is not None else "none") + interval("zeroCrossingAlpha")))
+    rows.append(("bootstrap", f"{boot['resamples']} resamples of {boot['blockFrames']}-frame blocks"
+                 if boot.get("done") else boot.get("note", "not done")))
+    for source in cmp_["sources"]:
+        used = source["field_window_used"]
+        rows.append((f"{source['label']} frames compared",
+                     f"{used['frames']} (t = {used['first_s']:.2f} .. {used['last_s']:.2f} s)"))
+    codes = sorted({seg["code"] for rec in stages.values() for seg in rec.get("segments", [])}
+                   | {rec["code"] for rec in stages.values() if "code" in rec})
+    rows.append(("code", ", ".join(codes)))
+    lines = [BEGIN, "", "| quantity | value |", "|---|---|"] + [f"| {k} | {v} |" for k, v in rows] + ["", END]
+    return "\n".join(lines)
+
+
+def write_summary(dest, case_name):
+    readme = os.path.join(dest, "README.md")
+    block = summary_block(dest)
+    if os.path.isfile(readme):
+        with open(readme, encoding="utf-8") as f:
+            text = f.read()
+        if BEGIN in text and END in text:
+            text = text[:text.index(BEGIN)] + block + text[text.index(END) + len(END):]
+        else:
+            text = text.rstrip("\n") + "\n\n" + block + "\n"
+    else:
+        text = f"# {case_name}: the paper's reproduction\n\n{block}\n"
+    with open(readme, "w", encoding="utf-8") as f:
+        f.write(text)
+
+
+def add_arguments(p):
+    p.add_argument("case", help="a Table 2 case (ligfoam cases lists them)")
+    p.add_argument("--out", help="reproduction folder (default <run dir>/paper/<case>); the same folder continues it")
+    p.add_argument("--np", type=int, help="MPI ranks of the packing and the coupled run (default 2)")
+    p.add_argument("--width", type=float, help="bed width [m] (default 0.15: the paper's bed)")
+    p.add_argument("--start-up", type=float, help=f"DEM start-up left out of the calibration and comparison [s] "
+                   f"(default {PAPER_PLAN['startUp']:g})")
+    p.add_argument("--coupled-end-time", type=float, help=f"end of the coupled run [s] (default "
+                   f"{PAPER_PLAN['coupledEndTime']:g}: the paper's 10 s of data)")
+    p.add_argument("--tfm-discard", type=float, help=f"TFM start-up left out of the comparison [s] (default "
+                   f"{PAPER_PLAN['tfmDiscard']:g})")
+    p.add_argument("--tfm-end-time", type=float, help=f"end of the TFM reruns [s] (default "
+                   f"{PAPER_PLAN['tfmEndTime']:g}: the paper's 55 s of averages)")
+    p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
+    p.add_argument("--export", metavar="DIR", help="after the last stage, copy the small results (calibration, "
+                   "comparison, figures, reproduce.json) into DIR with relative paths")
+
+
+def main(lf, args):
+    if args.np is not None and args.np < 1:
+        lf.fail(f"--np {args.np}: must be at least 1")
+    top = args.out or os.path.join(lf.RUN, "paper", args.case)
+    r = Reproduction(lf, top, args.case, args)
+    try:
+        r.start()
+        r.run(args.until)
+        if args.export:
+            r.export(os.path.abspath(args.export))
+    except Refused as e:
+        lf.fail(f"reproduce {args.case}: {e}")

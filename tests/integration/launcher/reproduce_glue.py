@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""The `ligfoam reproduce` glue on a tiny bed (0.01 m wide, 4,641 spheres, a few tenths of a second):
+
+  1. the coupled stage alone (--until coupled): the state file records it;
+  2. the whole reproduction, killed (its process group, as the end of a session does) while the
+     TFM reruns run, then the same command again: the TFM runs continue from their newest write,
+     and their field snapshots have every frame once, in order;
+  3. a later coupled end time: the coupled run continues from where it ended, the calibration,
+     the new-BC rerun and the comparison are redone (the old ones kept aside), the JJ rerun is not;
+  4. what must be refused: another rank count, an earlier end time, a folder that is not a
+     reproduction, a second command while the first still runs;
+  5. --export, and the committed-results check on what it wrote: it passes, and fails once a
+     figure the README states is changed.
+
+usage: reproduce_glue.py <build/bin/ligfoam> <work dir> <check_results.py>
+"""
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+errors = []
+
+
+def check(ok, what):
+    if not ok:
+        errors.append(what)
+        print(f"FAIL: {what}", flush=True)
+
+
+def main():
+    ligfoam, work, checker = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    env = dict(os.environ, LIGFOAM_RUN_DIR=work)
+    top = os.path.join(work, "paper", "case1")
+    base = ["reproduce", "case1", "--width", "0.01", "--np", "2", "--start-up", "0.05", "--tfm-discard", "0.1"]
+
+    def run(*args, expect_ok=True):
+        r = subprocess.run([ligfoam, *args], env=env, capture_output=True, text=True)
+        if expect_ok and r.returncode != 0:
+            sys.exit(f"FAIL: ligfoam {' '.join(args)} exited {r.returncode}:\n{r.stdout[-4000:]}\n{r.stderr[-4000:]}")
+        return r
+
+    def state():
+        with open(os.path.join(top, "reproduce.json")) as f:
+            return json.load(f)
+
+    # 1. the packed bed and the coupled stage alone
+    run(*base, "--coupled-end-time", "0.2", "--tfm-end-time", "0.4", "--until", "coupled")
+    s = state()
+    check(s["stages"]["coupled"]["completedTo"] == 0.2, f"coupled completedTo {s['stages']['coupled']}")
+    check("calibration" not in s["stages"], "--until coupled went on to the calibration")
+    check(s["identity"]["np"] == 2 and s["identity"]["width"] == 0.01, f"identity {s['identity']}")
+
+    # 2. the rest, killed while the TFM reruns run, then continued by the same command
+    proc = subprocess.Popen([ligfoam, *base], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, start_new_session=True)
+    deadline = time.time() + 600
+    killed_at = None
+    while time.time() < deadline and proc.poll() is None:
+        time.sleep(1)
+        times = [newest_time(os.path.join(top, f"tfm-{v}")) for v in ("newBC", "JJ")]
+        if all(t is not None and t >= 0.2 for t in times):
+            os.killpg(proc.pid, signal.SIGKILL)
+            killed_at = times
+            break
+    proc.wait()
+    check(killed_at is not None, "the TFM reruns did not both reach a write at t >= 0.2 s before the run ended")
+    time.sleep(1)  # the killed solvers' lock is released as they go
+    r = run(*base)
+    s = state()
+    for v in ("newBC", "JJ"):
+        segs = s["stages"][f"tfm-{v}"]["segments"]
+        check(len(segs) == 2 and segs[0].get("interrupted") and segs[1]["from"] >= 0.2 - 1e-9,
+              f"tfm-{v} segments after the kill: {segs}")
+        with h5py.File(os.path.join(top, f"tfm-{v}", "fieldSnapshots.h5"), "r") as f:
+            t = f["frames/time"][:]
+        expected = np.round(np.arange(1, 21) * 0.02, 10)
+        check(len(t) == 20 and np.allclose(t, expected, atol=1e-9),
+              f"tfm-{v} field snapshot times after the resume: {list(t)}")
+    check(os.path.isfile(os.path.join(top, "compare", "report.md")), "no compare/report.md")
+    check("ETA" in r.stdout, "no ETA in the output")
+
+    # 3. extended: the coupled run goes on, what depends on it is redone, the JJ rerun is kept
+    jj_segments = s["stages"]["tfm-JJ"]["segments"]
+    run(*base, "--coupled-end-time", "0.3")
+    s = state()
+    segs = s["stages"]["coupled"]["segments"]
+    check(len(segs) == 2 and abs(segs[1]["from"] - 0.2) < 1e-9 and segs[1]["to"] == 0.3,
+          f"coupled segments after the extension: {segs}")
+    with h5py.File(os.path.join(top, "coupled", "particles.h5"), "r") as f:
+        t = f["frames/time"][:]
+    check(len(t) == 16 and np.allclose(t, np.arange(16) * 0.02), f"particle snapshot times {list(t)}")
+    for stage in ("calibration", "tfm-newBC", "compare"):
+        check(os.path.isdir(os.path.join(top, f"{stage}.superseded-1")), f"{stage} was not redone (no superseded-1)")
+    check(not os.path.exists(os.path.join(top, "tfm-JJ.superseded-1")), "the JJ rerun was redone")
+    check(s["stages"]["tfm-JJ"]["segments"] == jj_segments, "the JJ rerun's segments changed")
+    cal = json.load(open(os.path.join(top, "calibration", "calibration.json")))
+    check(cal["frames"] == 13, f"calibration of {cal['frames']} frames, expected the 13 of 0.06 .. 0.3 s")
+
+    # 4. refusals, each with its reason, and the folder left as it was
+    before = json.dumps(state(), sort_keys=True)
+    for args, reason in (((*base[:4], "--np", "1", *base[6:]), r"another set-up .*np"),
+                         ((*base, "--coupled-end-time", "0.25"), r"can only be extended"),
+                         (("reproduce", "case1", "--width", "0.01", "--out", os.path.join(work, "packedBed-w0.01")),
+                          r"is not a reproduction")):
+        r = run(*args, expect_ok=False)
+        check(r.returncode != 0 and re.search(reason, r.stderr),
+              f"ligfoam {' '.join(args)}: exit {r.returncode}, stderr {r.stderr[-500:]!r} (expected /{reason}/)")
+    holder = subprocess.Popen([sys.executable, "-c", "import fcntl,sys,time; f=open(sys.argv[1],'a'); "
+                               "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); time.sleep(60)",
+                               os.path.join(top, "reproduce.lock")], stdout=subprocess.PIPE, text=True)
+    holder.stdout.readline()
+    r = run(*base, expect_ok=False)
+    holder.kill()
+    check(r.returncode != 0 and "still running" in r.stderr, f"a held lock: exit {r.returncode}, {r.stderr[-300:]!r}")
+    check(json.dumps(state(), sort_keys=True) == before, "a refused command changed reproduce.json")
+
+    # 5. export and the committed-results check on it, then with a README figure changed
+    dest = os.path.join(work, "results", "paper", "case1")
+    run(*base, "--export", dest)
+    r = subprocess.run([sys.executable, checker, os.path.join(work, "results", "paper")], capture_output=True,
+                       text=True)
+    check(r.returncode == 0, f"check_results on the export failed:\n{r.stdout}\n{r.stderr}")
+    readme = os.path.join(dest, "README.md")
+    with open(readme) as f:
+        text = f.read()
+    with open(readme, "w") as f:
+        f.write(re.sub(r"(particle frames in the calibration window \| )(\d+)", lambda m: m.group(1) + "99", text))
+    r = subprocess.run([sys.executable, checker, os.path.join(work, "results", "paper")], capture_output=True,
+                       text=True)
+    check(r.returncode != 0 and "README" in r.stdout + r.stderr,
+          f"check_results passed a README whose frame count was changed:\n{r.stdout}\n{r.stderr}")
+
+    if errors:
+        sys.exit(f"FAIL: {len(errors)} check(s) failed")
+    print("OK: coupled alone, killed and continued TFM, extension, four refusals, export and its check")
+
+
+def newest_time(case):
+    if not os.path.isdir(case):
+        return None
+    times = []
+    for name in os.listdir(case):
+        try:
+            times.append(float(name))
+        except ValueError:
+            pass
+    return max(times, default=None)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Check committed reproductions (results/paper/<case>/, written by `ligfoam reproduce --export`).
+
+For every folder with a reproduce.json under the given root:
+  - the files are there: README.md, reproduce.json, the calibration's calibration.json, bins.csv,
+    wallCalibration and figures 1 and 2, the comparison's compare.json, report.md and figures 4-6;
+  - the JSON parses with the keys the README and the TFM patch read; the PNGs are PNGs;
+  - every commit the stages were run with is in this repository's history (a '-dirty' suffix
+    says the tree had uncommitted changes then);
+  - the figures block of README.md is the one its files give (frames, particles, A, B, wall
+    times: launcher/reproduce.py summary_block), so the prose cannot claim other numbers;
+  - no absolute paths in the text files, and at most 10 MB in all.
+
+usage: check_results.py <results/paper> [--allow-empty]
+Exit 1 with one line per problem. Needs only the Python standard library and git.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "launcher"))
+import reproduce  # noqa: E402
+
+REQUIRED = ("README.md", "reproduce.json", "calibration/calibration.json", "calibration/bins.csv",
+            "calibration/wallCalibration", "calibration/figures/figure1_scatter.png",
+            "calibration/figures/figure2_hwZ.png", "compare/compare.json", "compare/report.md",
+            "compare/fig4_alpha_map.png", "compare/fig5_holdup_velocity.png", "compare/fig6_bubbles.png")
+CALIBRATION_KEYS = ("A", "B", "standardErrorA", "standardErrorB", "zeroCrossingAlpha", "frames", "bins", "bootstrap")
+ABSOLUTE = re.compile(r"(?<![\w.<])/(?:root|home|tmp|work|usr/local|var/tmp)/")
+MAX_BYTES = 10 * 1024 * 1024
+
+
+def in_history(commit):
+    r = subprocess.run(["git", "-C", ROOT, "merge-base", "--is-ancestor", commit, "HEAD"], capture_output=True)
+    return r.returncode == 0
+
+
+def check_folder(path):
+    problems = []
+    for name in REQUIRED:
+        if not os.path.isfile(os.path.join(path, name)):
+            problems.append(f"missing {name}")
+    if problems:
+        return problems
+    with open(os.path.join(path, "calibration", "calibration.json")) as f:
+        cal = json.load(f)
+    problems += [f"calibration.json: no '{k}'" for k in CALIBRATION_KEYS if k not in cal]
+    if not cal.get("bootstrap", {}).get("done"):
+        problems.append(f"calibration.json: the bootstrap did not run ({cal.get('bootstrap', {}).get('note')})")
+    include = open(os.path.join(path, "calibration", "wallCalibration")).read()
+    for key in ("A", "B", "Z"):
+        if not re.search(rf"^{key}\s+\S+;", include, re.M):
+            problems.append(f"wallCalibration: no '{key}' entry")
+    with open(os.path.join(path, "compare", "compare.json")) as f:
+        labels = [s.get("label") for s in json.load(f).get("sources", [])]
+    if labels != ["DEM", "TFM new BC", "TFM JJ"]:
+        problems.append(f"compare.json: sources {labels}, expected DEM, TFM new BC, TFM JJ")
+    for root, _, files in os.walk(path):
+        for name in files:
+            full = os.path.join(root, name)
+            with open(full, "rb") as f:
+                data = f.read()
+            rel = os.path.relpath(full, path)
+            if name.endswith(".png"):
+                if not data.startswith(b"\x89PNG\r\n\x1a\n"):
+                    problems.append(f"{rel}: not a PNG")
+                continue
+            for m in ABSOLUTE.finditer(data.decode(errors="replace")):
+                problems.append(f"{rel}: absolute path {data[m.start():m.start() + 40].decode(errors='replace')!r}")
+                break
+    size = sum(os.path.getsize(os.path.join(r, n)) for r, _, fs in os.walk(path) for n in fs)
+    if size > MAX_BYTES:
+        problems.append(f"{size / 1e6:.1f} MB, more than {MAX_BYTES / 1e6:.0f} MB")
+    with open(os.path.join(path, "reproduce.json")) as f:
+        stages = json.load(f)["stages"]
+    codes = {seg["code"] for rec in stages.values() for seg in rec.get("segments", [])}
+    codes |= {rec["code"] for rec in stages.values() if "code" in rec}
+    for code in sorted(codes):
+        commit = code.removesuffix("-dirty")
+        if not re.fullmatch(r"[0-9a-f]{40}", commit) or not in_history(commit):
+            problems.append(f"reproduce.json: code {code} is not a commit in this repository's history")
+    with open(os.path.join(path, "README.md"), encoding="utf-8") as f:
+        readme = f.read()
+    expected = reproduce.summary_block(path)
+    if expected not in readme:
+        have = readme[readme.find(reproduce.BEGIN):readme.find(reproduce.END) + len(reproduce.END)] \
+            if reproduce.BEGIN in readme else "(no figures block)"
+        diff = [line for line in expected.splitlines() if line not in have.splitlines()]
+        problems.append("README.md: its figures block is not the one its files give; differing rows: "
+                        + "; ".join(diff[:5]))
+    return problems
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    if len(args) != 1:
+        sys.exit(__doc__)
+    top = args[0]
+    folders = sorted(os.path.join(top, d) for d in (os.listdir(top) if os.path.isdir(top) else [])
+                     if os.path.isfile(os.path.join(top, d, "reproduce.json")))
+    if not folders:
+        print(f"check_results: no reproduction under {top}")
+        sys.exit(0 if "--allow-empty" in sys.argv else 1)
+    failed = 0
+    for folder in folders:
+        problems = check_folder(folder)
+        for p in problems:
+            print(f"{folder}: {p}")
+        failed += bool(problems)
+        print(f"{folder}: {'FAILED' if problems else 'ok'}")
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
