@@ -156,19 +156,31 @@ def start_logged(cmd, cwd, log_name, pass_fds=()):
         return subprocess.Popen(cmd, cwd=cwd, stdout=log, stderr=subprocess.STDOUT, env=mpi_env(), pass_fds=pass_fds)
 
 
-def last_time_in_log(path):
-    """The simulated time of the last 'Time = ' line in an OpenFOAM log (None before the first)."""
+def last_in_log(path, pattern):
+    """The number of the last line of an OpenFOAM log that matches `pattern` (one group), in
+    its last 64 kB; None if there is none."""
     try:
         with open(path, "rb") as f:
             f.seek(max(0, os.path.getsize(path) - 65536))
             tail = f.read().decode(errors="replace")
     except OSError:
         return None
-    times = re.findall(r"^Time = (\S+)", tail, re.M)
+    found = re.findall(pattern, tail, re.M)
     try:
-        return float(times[-1]) if times else None
+        return float(found[-1]) if found else None
     except ValueError:
         return None
+
+
+def last_time_in_log(path):
+    """The simulated time of the last 'Time = ' line (None before the first)."""
+    return last_in_log(path, r"^Time = (\S+)")
+
+
+def cpu_seconds_in_log(path):
+    """The master's CPU seconds of the last 'ExecutionTime = ' line: unlike the wall clock, it
+    leaves out time the process was stopped or waiting for a core."""
+    return last_in_log(path, r"^ExecutionTime = (\S+) s")
 
 
 def set_end_time(case_dir, end_time):

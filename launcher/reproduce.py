@@ -38,7 +38,8 @@ PLANNING_COUPLED = 1800.0
 PLANNING_TFM = 800.0
 
 # The paper's method: 10 s of DEM data after start-up, 55 s of TFM averages after 5 s.
-PAPER_PLAN = {"startUp": 1.0, "coupledEndTime": 11.0, "tfmDiscard": 5.0, "tfmEndTime": 60.0}
+PAPER_PLAN = {"startUp": 1.0, "coupledEndTime": 11.0, "tfmDiscard": 5.0, "tfmEndTime": 60.0,
+              "blockFrames": 25}
 
 # Files of each stage that --export copies (the bulky ones, snapshots and fields, stay out).
 EXPORT = {
@@ -180,9 +181,10 @@ class Reproduction:
 
     def plan(self, stored):
         """The stored plan, with the end times the command gives (later only) and the windows."""
-        plan = dict(stored or PAPER_PLAN)
+        plan = {**PAPER_PLAN, **(stored or {})}  # a key added since the state was written: its default
         given = {"startUp": self.args.start_up, "coupledEndTime": self.args.coupled_end_time,
-                 "tfmDiscard": self.args.tfm_discard, "tfmEndTime": self.args.tfm_end_time}
+                 "tfmDiscard": self.args.tfm_discard, "tfmEndTime": self.args.tfm_end_time,
+                 "blockFrames": self.args.block_frames}
         for key, value in given.items():
             if value is None:
                 continue
@@ -191,6 +193,8 @@ class Reproduction:
                 raise Refused(f"{flag} {value:g}: this reproduction already runs to {stored[key]:g} s; an end "
                               "time can only be extended")
             plan[key] = value
+        if plan["blockFrames"] < 1:
+            raise Refused(f"--block-frames {plan['blockFrames']}: must be at least 1")
         if not plan["coupledEndTime"] > plan["startUp"]:
             raise Refused(f"--coupled-end-time {plan['coupledEndTime']:g} s: must exceed --start-up "
                           f"{plan['startUp']:g} s (the calibration uses the frames in between)")
@@ -286,7 +290,7 @@ class Reproduction:
             cmd, log = lf.solver_command(c["nProcs"], "-resume"), next_log(out, "log.ligfoamCoupledFoam")
         say(f"coupled: t = {t_from:g} -> {end:g} s on {self.np} rank(s); after it about "
             f"{hms(self.remaining('coupled'))} of TFM reruns")
-        segment = self.open_segment(rec, t_from, log)
+        segment = self.open_segment(rec, t_from, log, out)
         wall = lf.progress_run(cmd, out, log, end, "coupled CFD-DEM", pass_fds=(self.lock_file.fileno(),),
                                eta_after=self.remaining("coupled"),
                                on_progress=lambda sim, wall: self.advance(segment, sim, wall))
@@ -297,19 +301,24 @@ class Reproduction:
     # A segment is one solver process. Its record is kept up to date while it runs (every minute),
     # so one ended by a kill or the end of a session still counts in the wall time: the next
     # command marks it interrupted, its end at the checkpoint it was resumed from.
-    def open_segment(self, rec, t_from, log):
+    def open_segment(self, rec, t_from, log, case_dir):
         for s in rec["segments"]:
             if s.pop("open", False):
+                s.pop("saved", None)
                 s["interrupted"] = True
                 s["to"] = min(s["to"], t_from)
-        segment = {"from": t_from, "to": t_from, "wallSeconds": 0.0, "log": log, "code": code_version(self.lf.ROOT),
-                   "open": True, "saved": 0.0}
+                s.setdefault("dir", os.path.relpath(case_dir, self.top))
+                self.read_cpu(s)
+        segment = {"from": t_from, "to": t_from, "wallSeconds": 0.0, "solverCpuSeconds": 0.0, "log": log,
+                   "code": code_version(self.lf.ROOT), "open": True, "saved": 0.0,
+                   "dir": os.path.relpath(case_dir, self.top)}
         rec["segments"].append(segment)
         self.save()
         return segment
 
     def advance(self, segment, sim, wall):
         segment["to"], segment["wallSeconds"] = sim, round(wall, 1)
+        self.read_cpu(segment)
         if wall - segment["saved"] >= 60:
             segment["saved"] = wall
             self.save()
@@ -318,11 +327,18 @@ class Reproduction:
         segment.pop("open", None)
         segment.pop("saved", None)
         segment["to"], segment["wallSeconds"] = end, round(wall, 1)
+        self.read_cpu(segment)
+
+    def read_cpu(self, segment):
+        cpu = self.lf.cpu_seconds_in_log(os.path.join(self.top, segment["dir"], segment["log"]))
+        if cpu is not None:
+            segment["solverCpuSeconds"] = cpu
 
     def calibration(self):
         lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
-        inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"]}
+        inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
+                  "blockFrames": plan["blockFrames"]}
         rec = st.get("calibration", {})
         if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "calibration.json")):
             say("calibration: done")
@@ -334,7 +350,7 @@ class Reproduction:
         t0 = time.time()
         say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
         lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, self.case["restitution"],
-                     plan["startUp"])
+                     plan["startUp"], ["--block-frames", str(plan["blockFrames"])])
         lf.run_checked([sys.executable, os.path.join(lf.ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
                         "-o", os.path.join(partial, "figures")], "calibration figures")
         os.rename(partial, out)
@@ -375,7 +391,7 @@ class Reproduction:
                     say(f"tfm-{variant}: its newest write was cut short by the stop; moved to {aside}")
             t_from = newest_time(out)
             log = next_log(out, "log.twoPhaseEulerFoam")
-            segment = self.open_segment(rec, t_from, log)
+            segment = self.open_segment(rec, t_from, log, out)
             running.append((variant, out, segment, t_from, log,
                             lf.start_logged(cmd, out, log, pass_fds=(self.lock_file.fileno(),))))
             say(f"tfm-{variant}: t = {t_from:g} -> {end:g} s (one core)")
@@ -500,9 +516,11 @@ END = "<!-- end of figures -->"
 
 
 def stage_time(rec):
-    """(simulated s, wall s) of a stage's segments; an interrupted one counts to its checkpoint."""
+    """(simulated s, wall s, the solver's CPU s) of a stage's segments; an interrupted one counts
+    to the checkpoint the next one resumed from."""
     segs = rec.get("segments", [])
-    return sum(s["to"] - s["from"] for s in segs), sum(s["wallSeconds"] for s in segs)
+    return (sum(s["to"] - s["from"] for s in segs), sum(s["wallSeconds"] for s in segs),
+            sum(s.get("solverCpuSeconds", 0.0) for s in segs))
 
 
 def summary_block(dest):
@@ -519,10 +537,11 @@ def summary_block(dest):
             ("bed", f"{ident['width']:g} m wide, {packed.get('particles', '?')} particles, packed bed "
                     f"{packed.get('bedHeight', float('nan')):.4f} m high; coupled run on {ident['np']} rank(s)")]
     for name, label in (("coupled", "coupled CFD-DEM"), ("tfm-newBC", "TFM, new BC"), ("tfm-JJ", "TFM, JJ")):
-        sim, wall = stage_time(stages[name])
+        sim, wall, cpu = stage_time(stages[name])
         n = len(stages[name]["segments"])
-        rows.append((label, f"t = 0 .. {stages[name]['completedTo']:g} s in {n} segment(s), {wall / 3600:.2f} h wall, "
-                            f"{wall / sim:.0f} wall s per simulated s" if sim > 0 else "not run"))
+        rows.append((label, f"t = 0 .. {stages[name]['completedTo']:g} s in {n} segment(s): {hms(wall)} wall, "
+                            f"{wall / sim:.0f} wall s per simulated s ({cpu / sim:.0f} solver CPU s)"
+                     if sim > 0 else "not run"))
     for name in ("calibration", "compare"):
         rows.append((name, f"{stages[name]['wallSeconds']:.0f} s wall"))
     rows.append(("particle frames in the calibration window",
@@ -575,6 +594,8 @@ def add_arguments(p):
                    f"{PAPER_PLAN['tfmDiscard']:g})")
     p.add_argument("--tfm-end-time", type=float, help=f"end of the TFM reruns [s] (default "
                    f"{PAPER_PLAN['tfmEndTime']:g}: the paper's 55 s of averages)")
+    p.add_argument("--block-frames", type=int, help=f"bootstrap block of the calibration [frames] (default "
+                   f"{PAPER_PLAN['blockFrames']}: 0.5 s at 50 Hz)")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
     p.add_argument("--export", metavar="DIR", help="after the last stage, copy the small results (calibration, "
                    "comparison, figures, reproduce.json) into DIR with relative paths")

@@ -41,7 +41,8 @@ def main():
     os.makedirs(work)
     env = dict(os.environ, LIGFOAM_RUN_DIR=work)
     top = os.path.join(work, "paper", "case1")
-    base = ["reproduce", "case1", "--width", "0.01", "--np", "2", "--start-up", "0.05", "--tfm-discard", "0.1"]
+    base = ["reproduce", "case1", "--width", "0.01", "--np", "2", "--start-up", "0.05", "--tfm-discard", "0.1",
+            "--block-frames", "2"]
 
     def run(*args, expect_ok=True):
         r = subprocess.run([ligfoam, *args], env=env, capture_output=True, text=True)
