@@ -469,10 +469,16 @@ class Reproduction:
     # ---- export --------------------------------------------------------------------------------
 
     def export(self, dest):
-        """Copy the small results into `dest` with paths relative to the reproduction folder."""
+        """Copy the small results of the stages done so far into `dest`, with paths relative to
+        the reproduction folder. Reads only finished stages (each renamed into place when
+        complete) and the state file (replaced whole), so it needs no lock: it may run while the
+        reproduction goes on."""
         import glob
-        if "compare" not in self.state["stages"]:
-            raise Refused(f"--export: {self.top} has no comparison yet; run the reproduction to the end first")
+        self.state = self.load()
+        if self.state is None:
+            raise Refused(f"--export: {self.top} is not a reproduction (no reproduce.json)")
+        if "calibration" not in self.state["stages"]:
+            raise Refused(f"--export: {self.top} has no calibration yet; an export holds at least the calibration")
         replacements = [(self.top + os.sep, ""), (self.top, "."), (self.lf.BUILD + os.sep, "<build>/"),
                         (self.lf.ROOT + os.sep, "<source>/"), (self.lf.RUN + os.sep, "<run dir>/")]
         os.makedirs(dest, exist_ok=True)
@@ -500,7 +506,8 @@ class Reproduction:
         say(f"exported to {dest} (README.md: its figures block rewritten, the rest kept)")
 
     def packed_bed_report(self):
-        path = os.path.join(os.path.dirname(self.restart), "packedBed.json")
+        path = os.path.join(os.path.dirname(self.lf.default_restart(self.state["identity"]["width"])),
+                            "packedBed.json")
         if not os.path.isfile(path):
             return None
         with open(path) as f:
@@ -524,37 +531,45 @@ def stage_time(rec):
 
 
 def summary_block(dest):
-    with open(os.path.join(dest, "reproduce.json")) as f:
-        st = json.load(f)
-    with open(os.path.join(dest, "calibration", "calibration.json")) as f:
-        cal = json.load(f)
-    with open(os.path.join(dest, "compare", "compare.json")) as f:
-        cmp_ = json.load(f)
+    """The figures block of an export; stages not done yet say so (an export may be taken after
+    the calibration, while the TFM reruns still run)."""
+    def load(*parts):
+        path = os.path.join(dest, *parts)
+        if not os.path.isfile(path):
+            return None
+        with open(path) as f:
+            return json.load(f)
+
+    st, cal, cmp_ = load("reproduce.json"), load("calibration", "calibration.json"), load("compare", "compare.json")
     ident, plan, stages = st["identity"], st["plan"], st["stages"]
     packed = ident["packedBed"].get("report") or {}
-    boot = cal["bootstrap"]
     rows = [("case", f"{ident['case']} ({', '.join(f'{k} {v:g}' for k, v in ident['caseParameters'].items())})"),
             ("bed", f"{ident['width']:g} m wide, {packed.get('particles', '?')} particles, packed bed "
-                    f"{packed.get('bedHeight', float('nan')):.4f} m high; coupled run on {ident['np']} rank(s)")]
+                    f"{packed.get('bedHeight', float('nan')):.4f} m high; coupled run on {ident['np']} rank(s)"),
+            ("plan", f"DEM start-up {plan['startUp']:g} s, coupled run to {plan['coupledEndTime']:g} s; TFM runs to "
+                     f"{plan['tfmEndTime']:g} s, the first {plan['tfmDiscard']:g} s left out")]
     for name, label in (("coupled", "coupled CFD-DEM"), ("tfm-newBC", "TFM, new BC"), ("tfm-JJ", "TFM, JJ")):
-        sim, wall, cpu = stage_time(stages[name])
-        n = len(stages[name]["segments"])
-        rows.append((label, f"t = 0 .. {stages[name]['completedTo']:g} s in {n} segment(s): {hms(wall)} wall, "
+        rec = stages.get(name, {})
+        sim, wall, cpu = stage_time(rec)
+        reached = f"t = 0 .. {rec['completedTo']:g} s" if "completedTo" in rec else \
+            f"not finished: t = 0 .. {max((s['to'] for s in rec.get('segments', [])), default=0):g} s so far"
+        rows.append((label, f"{reached} in {len(rec.get('segments', []))} segment(s): {hms(wall)} wall, "
                             f"{wall / sim:.0f} wall s per simulated s ({cpu / sim:.0f} solver CPU s)"
-                     if sim > 0 else "not run"))
+                     if sim > 0 else "not run yet"))
     for name in ("calibration", "compare"):
-        rows.append((name, f"{stages[name]['wallSeconds']:.0f} s wall"))
-    rows.append(("particle frames in the calibration window",
-                 f"{cal['frames']}"))
-    rows.append(("calibration window", f"t = {plan['startUp']:g} .. {stages['coupled']['completedTo']:g} s"))
-    interval = (lambda k: f" [{boot[k][0]:.4g}, {boot[k][1]:.4g}]") if boot.get("done") else (lambda k: "")
-    rows.append(("A", f"{cal['A']:.4g} ± {cal['standardErrorA']:.2g}{interval('A')}"))
-    rows.append(("B", f"{cal['B']:.4g} ± {cal['standardErrorB']:.2g}{interval('B')}"))
-    zero = cal.get("zeroCrossingAlpha")
-    rows.append(("α₀ = exp(−B/A)", (f"{zero:.4g}" if zero is not None else "none") + interval("zeroCrossingAlpha")))
-    rows.append(("bootstrap", f"{boot['resamples']} resamples of {boot['blockFrames']}-frame blocks"
-                 if boot.get("done") else boot.get("note", "not done")))
-    for source in cmp_["sources"]:
+        rows.append((name, f"{stages[name]['wallSeconds']:.0f} s wall" if name in stages else "not run yet"))
+    if cal is not None:
+        boot = cal["bootstrap"]
+        rows.append(("particle frames in the calibration window", f"{cal['frames']}"))
+        rows.append(("calibration window", f"t = {plan['startUp']:g} .. {stages['calibration']['inputs']['coupledTo']:g} s"))
+        interval = (lambda k: f" [{boot[k][0]:.4g}, {boot[k][1]:.4g}]") if boot.get("done") else (lambda k: "")
+        rows.append(("A", f"{cal['A']:.4g} ± {cal['standardErrorA']:.2g}{interval('A')}"))
+        rows.append(("B", f"{cal['B']:.4g} ± {cal['standardErrorB']:.2g}{interval('B')}"))
+        zero = cal.get("zeroCrossingAlpha")
+        rows.append(("α₀ = exp(−B/A)", (f"{zero:.4g}" if zero is not None else "none") + interval("zeroCrossingAlpha")))
+        rows.append(("bootstrap", f"{boot['resamples']} resamples of {boot['blockFrames']}-frame blocks"
+                     if boot.get("done") else boot.get("note", "not done")))
+    for source in (cmp_ or {}).get("sources", []):
         used = source["field_window_used"]
         rows.append((f"{source['label']} frames compared",
                      f"{used['frames']} (t = {used['first_s']:.2f} .. {used['last_s']:.2f} s)"))
@@ -597,8 +612,9 @@ def add_arguments(p):
     p.add_argument("--block-frames", type=int, help=f"bootstrap block of the calibration [frames] (default "
                    f"{PAPER_PLAN['blockFrames']}: 0.5 s at 50 Hz)")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
-    p.add_argument("--export", metavar="DIR", help="after the last stage, copy the small results (calibration, "
-                   "comparison, figures, reproduce.json) into DIR with relative paths")
+    p.add_argument("--export", metavar="DIR", help="only copy the small results of the stages done so far "
+                   "(calibration, comparison, figures, reproduce.json) into DIR with relative paths, and write "
+                   "the figures block of DIR/README.md; runs nothing, so it may be used while a reproduction runs")
 
 
 def main(lf, args):
@@ -607,9 +623,10 @@ def main(lf, args):
     top = args.out or os.path.join(lf.RUN, "paper", args.case)
     r = Reproduction(lf, top, args.case, args)
     try:
-        r.start()
-        r.run(args.until)
         if args.export:
             r.export(os.path.abspath(args.export))
+            return
+        r.start()
+        r.run(args.until)
     except Refused as e:
         lf.fail(f"reproduce {args.case}: {e}")

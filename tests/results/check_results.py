@@ -3,7 +3,8 @@
 
 For every folder with a reproduce.json under the given root:
   - the files are there: README.md, reproduce.json, the calibration's calibration.json, bins.csv,
-    wallCalibration and figures 1 and 2, the comparison's compare.json, report.md and figures 4-6;
+    wallCalibration and figures 1 and 2, and, once reproduce.json says the comparison is done,
+    its compare.json, report.md and figures 4-6;
   - the JSON parses with the keys the README and the TFM patch read; the PNGs are PNGs;
   - every commit the stages were run with is in this repository's history (a '-dirty' suffix
     says the tree had uncommitted changes then);
@@ -25,10 +26,14 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "launcher"))
 import reproduce  # noqa: E402
 
-REQUIRED = ("README.md", "reproduce.json", "calibration/calibration.json", "calibration/bins.csv",
-            "calibration/wallCalibration", "calibration/figures/figure1_scatter.png",
-            "calibration/figures/figure2_hwZ.png", "compare/compare.json", "compare/report.md",
-            "compare/fig4_alpha_map.png", "compare/fig5_holdup_velocity.png", "compare/fig6_bubbles.png")
+# by the stage that writes them; an export holds the stages its reproduce.json says are done
+REQUIRED = {
+    None: ("README.md", "reproduce.json"),
+    "calibration": ("calibration/calibration.json", "calibration/bins.csv", "calibration/wallCalibration",
+                    "calibration/figures/figure1_scatter.png", "calibration/figures/figure2_hwZ.png"),
+    "compare": ("compare/compare.json", "compare/report.md", "compare/fig4_alpha_map.png",
+                "compare/fig5_holdup_velocity.png", "compare/fig6_bubbles.png"),
+}
 CALIBRATION_KEYS = ("A", "B", "standardErrorA", "standardErrorB", "zeroCrossingAlpha", "frames", "bins", "bootstrap")
 ABSOLUTE = re.compile(r"(?<![\w.<])/(?:root|home|tmp|work|usr/local|var/tmp)/")
 MAX_BYTES = 10 * 1024 * 1024
@@ -41,9 +46,15 @@ def in_history(commit):
 
 def check_folder(path):
     problems = []
-    for name in REQUIRED:
-        if not os.path.isfile(os.path.join(path, name)):
-            problems.append(f"missing {name}")
+    if not os.path.isfile(os.path.join(path, "reproduce.json")):
+        return ["missing reproduce.json"]
+    with open(os.path.join(path, "reproduce.json")) as f:
+        stages = json.load(f)["stages"]
+    if "calibration" not in stages:
+        return ["reproduce.json: no calibration (an export holds at least the calibration)"]
+    for stage, names in REQUIRED.items():
+        if stage is None or stage in stages:
+            problems += [f"missing {n}" for n in names if not os.path.isfile(os.path.join(path, n))]
     if problems:
         return problems
     with open(os.path.join(path, "calibration", "calibration.json")) as f:
@@ -55,10 +66,11 @@ def check_folder(path):
     for key in ("A", "B", "Z"):
         if not re.search(rf"^{key}\s+\S+;", include, re.M):
             problems.append(f"wallCalibration: no '{key}' entry")
-    with open(os.path.join(path, "compare", "compare.json")) as f:
-        labels = [s.get("label") for s in json.load(f).get("sources", [])]
-    if labels != ["DEM", "TFM new BC", "TFM JJ"]:
-        problems.append(f"compare.json: sources {labels}, expected DEM, TFM new BC, TFM JJ")
+    if "compare" in stages:
+        with open(os.path.join(path, "compare", "compare.json")) as f:
+            labels = [s.get("label") for s in json.load(f).get("sources", [])]
+        if labels != ["DEM", "TFM new BC", "TFM JJ"]:
+            problems.append(f"compare.json: sources {labels}, expected DEM, TFM new BC, TFM JJ")
     for root, _, files in os.walk(path):
         for name in files:
             full = os.path.join(root, name)
@@ -75,8 +87,6 @@ def check_folder(path):
     size = sum(os.path.getsize(os.path.join(r, n)) for r, _, fs in os.walk(path) for n in fs)
     if size > MAX_BYTES:
         problems.append(f"{size / 1e6:.1f} MB, more than {MAX_BYTES / 1e6:.0f} MB")
-    with open(os.path.join(path, "reproduce.json")) as f:
-        stages = json.load(f)["stages"]
     codes = {seg["code"] for rec in stages.values() for seg in rec.get("segments", [])}
     codes |= {rec["code"] for rec in stages.values() if "code" in rec}
     for code in sorted(codes):

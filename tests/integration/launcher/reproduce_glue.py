@@ -7,10 +7,11 @@
      and their field snapshots have every frame once, in order;
   3. a later coupled end time: the coupled run continues from where it ended, the calibration,
      the new-BC rerun and the comparison are redone (the old ones kept aside), the JJ rerun is not;
+     and `ligfoam run --resume --end-time` extends a finished run (or says why it cannot);
   4. what must be refused: another rank count, an earlier end time, a folder that is not a
      reproduction, a second command while the first still runs;
-  5. --export, and the committed-results check on what it wrote: it passes, and fails once a
-     figure the README states is changed.
+  5. --export (while the folder is locked: it only reads), and the committed-results check on
+     what it wrote: it passes, and fails once a figure the README states is changed.
 
 usage: reproduce_glue.py <build/bin/ligfoam> <work dir> <check_results.py>
 """
@@ -107,6 +108,19 @@ def main():
     cal = json.load(open(os.path.join(top, "calibration", "calibration.json")))
     check(cal["frames"] == 13, f"calibration of {cal['frames']} frames, expected the 13 of 0.06 .. 0.3 s")
 
+    # 3b. `ligfoam run --resume --end-time` on a copy of the finished coupled run: extended, not ignored
+    copy = os.path.join(work, "run-extended")
+    shutil.copytree(os.path.join(top, "coupled"), copy)
+    r = run("run", "case1", "--resume", "--out", copy, "--end-time", "0.34")
+    check("end time 0.3 -> 0.34 s" in r.stdout, f"run --resume --end-time 0.34 did not say it extends: {r.stdout[-500:]}")
+    with h5py.File(os.path.join(copy, "particles.h5"), "r") as f:
+        t = f["frames/time"][:]
+    check(len(t) == 18 and abs(t[-1] - 0.34) < 1e-9, f"the extended run's frames end at {t[-1]} s ({len(t)} frames)")
+    for args, reason in ((("--end-time", "0.3"), r"last checkpoint is at t = 0\.34 s; give a later end time"),
+                         ((), r"has reached its end time, t = 0\.34 s; give --end-time to extend it")):
+        r = run("run", "case1", "--resume", "--out", copy, *args, expect_ok=False)
+        check(r.returncode != 0 and re.search(reason, r.stderr), f"run --resume {args}: {r.stderr[-300:]!r}")
+
     # 4. refusals, each with its reason, and the folder left as it was
     before = json.dumps(state(), sort_keys=True)
     for args, reason in (((*base[:4], "--np", "1", *base[6:]), r"another set-up .*np"),
@@ -127,7 +141,12 @@ def main():
 
     # 5. export and the committed-results check on it, then with a README figure changed
     dest = os.path.join(work, "results", "paper", "case1")
-    run(*base, "--export", dest)
+    holder = subprocess.Popen([sys.executable, "-c", "import fcntl,sys,time; f=open(sys.argv[1],'a'); "
+                               "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); time.sleep(60)",
+                               os.path.join(top, "reproduce.lock")], stdout=subprocess.PIPE, text=True)
+    holder.stdout.readline()
+    run("reproduce", "case1", "--export", dest)  # read-only: works while a reproduction holds the lock
+    holder.kill()
     r = subprocess.run([sys.executable, checker, os.path.join(work, "results", "paper")], capture_output=True,
                        text=True)
     check(r.returncode == 0, f"check_results on the export failed:\n{r.stdout}\n{r.stderr}")
@@ -143,7 +162,8 @@ def main():
 
     if errors:
         sys.exit(f"FAIL: {len(errors)} check(s) failed")
-    print("OK: coupled alone, killed and continued TFM, extension, four refusals, export and its check")
+    print("OK: coupled alone, killed and continued TFM, extension (reproduce and run --resume), refusals, export "
+          "and its check")
 
 
 def newest_time(case):
