@@ -54,7 +54,7 @@ target_compile_definitions(ligfoam_bench_calibration PRIVATE
   LIGFOAM_PYTHON="${Python3_EXECUTABLE}"
   LIGFOAM_NUMPY_BENCH="${PROJECT_SOURCE_DIR}/bench/calibration_binning_numpy.py")
 
-# ligfoam-compare: DEM and TFM metrics of PHYSICS.md §5, figures 4-6 (scripts/plot_compare.py).
+# ligfoam-compare: DEM and TFM metrics of docs/physics.md §5, figures 4-6 (scripts/plot_compare.py).
 add_executable(ligfoam-compare apps/ligfoamCompare.cpp)
 target_compile_definitions(ligfoam-compare PRIVATE
   LIGFOAM_CODE_VERSION="${PROJECT_VERSION}+${_ligfoam_git}"

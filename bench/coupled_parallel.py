@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Parallel efficiency of the coupled run (issue 5): the full bed (case 1) from the packed bed,
+"""Parallel efficiency of the coupled run: the full bed (case 1) from the packed bed,
 the same CFD steps on 1 and on 2 ranks, printed side by side from one invocation.
 
     bench/coupled_parallel.py [--restart run/packedBed/packedBed.restart] [--steps 40]

@@ -25,7 +25,7 @@
     the change of the machine's load (printed; on this VM up to 46 % within minutes).
 
 Prints per CFD step: the coupled split, LIGGGHTS alone, and the ratio coupled / LIGGGHTS alone
-(issue 4's target: <= 1.05), over the run and per segment (median and range: the spread is the
+(the target: <= 1.05), over the run and per segment (median and range: the spread is the
 machine's noise). Writes: the run has one field write and one checkpoint per segment (K per N
 steps); the production template (make_case.py's bed preset) writes fields every 0.02 s (200
 steps) and takes a checkpoint every 0.1 s (1000 steps), so the ratio is printed with the measured

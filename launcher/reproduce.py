@@ -503,7 +503,12 @@ class Reproduction:
             json.dump(state, f, indent=1)
             f.write("\n")
         write_summary(dest, self.case_name)
-        say(f"exported to {dest} (README.md: its figures block rewritten, the rest kept)")
+        if "compare" in self.state["stages"]:
+            findings = paper_findings(self.lf.ROOT)
+            with open(os.path.join(dest, "findings.md"), "w", encoding="utf-8") as f:
+                f.write(findings.markdown(findings.findings(dest)))
+        say(f"exported to {dest} (README.md: its figures block rewritten, the rest kept"
+            + ("; findings.md: the paper's findings next to ours" if "compare" in self.state["stages"] else "") + ")")
 
     def packed_bed_report(self):
         path = os.path.join(os.path.dirname(self.lf.default_restart(self.state["identity"]["width"])),
@@ -513,6 +518,16 @@ class Reproduction:
         with open(path) as f:
             report = json.load(f)
         return {k: report[k] for k in ("particles", "bedHeight") if k in report}
+
+
+def paper_findings(root):
+    """analysis/scripts/paper_findings.py as a module (the rules that decide each finding)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("paper_findings",
+                                                  os.path.join(root, "analysis", "scripts", "paper_findings.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 # ---- the figures of an exported reproduction, from its files alone ----------------------------

@@ -1,4 +1,4 @@
-// ligfoam-calibrate: HDF5 particle snapshots -> A, B of h_w Z = A ln alpha_s + B (PHYSICS.md §3),
+// ligfoam-calibrate: HDF5 particle snapshots -> A, B of h_w Z = A ln alpha_s + B (docs/physics.md §3),
 // with a JSON result, CSVs, an OpenFOAM include file and the data for figures 1-3.
 #include "analysis/CalibrateSnapshots.hpp"
 #include "analysis/CalibrationError.hpp"

@@ -1,4 +1,4 @@
-// ligfoam-compare: DEM particle snapshots and TFM field snapshots -> the metrics of PHYSICS.md §5
+// ligfoam-compare: DEM particle snapshots and TFM field snapshots -> the metrics of docs/physics.md §5
 // (figures 4-6): compare.json, CSVs, fig4/5/6 PNGs (scripts/plot_compare.py) and report.md.
 #include "analysis/CompareAnalysis.hpp"
 #include "analysis/CompareError.hpp"

@@ -155,7 +155,7 @@ void writeCompareCsv(const std::vector<SourceMetrics>& sources, const std::strin
 
 std::string compareReport(const nlohmann::json& r, const std::vector<std::string>& figures) {
     std::ostringstream md;
-    md << "# DEM and TFM comparison (PHYSICS.md §5, the paper's figures 4-6)\n\n";
+    md << "# DEM and TFM comparison (docs/physics.md §5, the paper's figures 4-6)\n\n";
     md << "Made by `" << text(r["command_line"]) << "` (ligfoam " << text(r["code_version"])
        << "). Every number below is in `compare.json`; the CSVs hold the curves.\n\n";
     md << "## Sources and windows\n\n| source | file | field frames (first–last s) | bubble frames (first–last s) |\n"

@@ -9,7 +9,8 @@ For every folder with a reproduce.json under the given root:
   - every commit the stages were run with is in this repository's history (a '-dirty' suffix
     says the tree had uncommitted changes then);
   - the figures block of README.md is the one its files give (frames, particles, A, B, wall
-    times: launcher/reproduce.py summary_block), so the prose cannot claim other numbers;
+    times: launcher/reproduce.py summary_block), and so is findings.md, the paper's findings next
+    to ours (analysis/scripts/paper_findings.py), so the prose cannot claim other numbers;
   - no absolute paths in the text files, and at most 10 MB in all.
 
 usage: check_results.py <results/paper> [--allow-empty]
@@ -93,6 +94,14 @@ def check_folder(path):
         commit = code.removesuffix("-dirty")
         if not re.fullmatch(r"[0-9a-f]{40}", commit) or not in_history(commit):
             problems.append(f"reproduce.json: code {code} is not a commit in this repository's history")
+    if "compare" in stages:
+        findings = reproduce.paper_findings(ROOT)
+        expected = findings.markdown(findings.findings(path))
+        have = open(os.path.join(path, "findings.md"), encoding="utf-8").read() \
+            if os.path.isfile(os.path.join(path, "findings.md")) else None
+        if have != expected:
+            problems.append("findings.md: missing, or not the table its files give "
+                            "(analysis/scripts/paper_findings.py); export again")
     with open(os.path.join(path, "README.md"), encoding="utf-8") as f:
         readme = f.read()
     expected = reproduce.summary_block(path)

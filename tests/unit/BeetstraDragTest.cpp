@@ -1,5 +1,5 @@
 // Beetstra drag against independent references: analytic limits, and the numbers of
-// ../shared/design/PHYSICS.md §2 (fixed-bed pressure gradient, U_mf, terminal velocity), which
+// docs/physics.md §2 (fixed-bed pressure gradient, U_mf, terminal velocity), which
 // were computed there independently of this code.
 #include "coupling/BeetstraDrag.hpp"
 #include "coupling/BeetstraDragLanes.hpp"
@@ -60,12 +60,12 @@ TEST(BeetstraDrag, ViscousLimitMatchesTheClosedForm) {
 }
 
 TEST(BeetstraDrag, FixedBedPressureGradientMatchesReference) {
-    // PHYSICS.md §2: alpha_s = 0.6, U = 0.3 m/s gives 5526 Pa/m (stated to 4 digits: 0.01 %).
+    // docs/physics.md §2: alpha_s = 0.6, U = 0.3 m/s gives 5526 Pa/m (stated to 4 digits: 0.01 %).
     EXPECT_NEAR(fixedBedPressureGradient(0.6, 0.3), 5526.0, 0.6);
 }
 
 TEST(BeetstraDrag, MinimumFluidizationVelocityMatchesReference) {
-    // PHYSICS.md §1: U_mf = 0.621 m/s at 0.60, 0.703 at 0.58, 0.545 at 0.62, from the balance of
+    // docs/physics.md §1: U_mf = 0.621 m/s at 0.60, 0.703 at 0.58, 0.545 at 0.62, from the balance of
     // drag and buoyant weight phi (rho_s - rho_g) g. References given to 3 digits: +-0.0005.
     const struct { double phi, umf; } cases[] = {{0.58, 0.703}, {0.60, 0.621}, {0.62, 0.545}};
     for (const auto& c : cases) {
@@ -77,7 +77,7 @@ TEST(BeetstraDrag, MinimumFluidizationVelocityMatchesReference) {
 }
 
 TEST(BeetstraDrag, SingleSphereTerminalVelocityMatchesReference) {
-    // PHYSICS.md §2: 6.04 m/s at phi -> 0 (3 digits: +-0.005 m/s).
+    // docs/physics.md §2: 6.04 m/s at phi -> 0 (3 digits: +-0.005 m/s).
     const double buoyantWeight = particleVolume * (solidsDensity - air.density) * g;
     const double vt = bisect(
         [&](double u) {

@@ -1,6 +1,6 @@
 """Independent references for the coupled-solver validation (numpy only, no ligfoam code).
 
-Beetstra, van der Hoef & Kuipers (2007) monodisperse drag exactly as PHYSICS.md section 2, the
+Beetstra, van der Hoef & Kuipers (2007) monodisperse drag exactly as docs/physics.md §2, the
 1D fixed-bed pressure drop of a particle set on a column of full-section layers, the
 single-particle settling curve and the minimum fluidization velocity.
 """
@@ -49,7 +49,7 @@ def layer_weights(y, d, H, ny):
 
 def fixed_bed_pressure_drop(y, d, U, W, H, Z, ny, max_solids=0.7, min_void=0.3):
     """Dynamic pressure drop [Pa] of frozen particles (centre heights y, diameters d) in a 1D
-    column of ny layers at superficial velocity U, with the model of PHYSICS.md section 2:
+    column of ny layers at superficial velocity U, with the model of docs/physics.md §2:
     alpha_s per layer from the exact overlap, alpha_s and u at the particles with the same
     weights, beta_i from Beetstra, K_c = sum_i w_ic beta_i / V_c, and in 1D steady state
     eps dp/dy = -K u with u = U / eps (continuity): dp = sum_c K_c U / eps_c^2 dy."""
@@ -68,7 +68,7 @@ def fixed_bed_pressure_drop(y, d, U, W, H, Z, ny, max_solids=0.7, min_void=0.3):
 
 
 def uniform_bed_gradient(alpha_s, U, d, rho=RHO_G, mu=MU_G):
-    """-dp/dy [Pa/m] of a uniform fixed bed (PHYSICS.md: 5526 Pa/m at 0.6, 0.3 m/s)."""
+    """-dp/dy [Pa/m] of a uniform fixed bed (docs/physics.md: 5526 Pa/m at 0.6, 0.3 m/s)."""
     eps = 1.0 - alpha_s
     n = alpha_s / (math.pi / 6.0 * d**3)
     re = rho * U * d / mu  # eps rho |u - v| d / mu with u = U / eps

@@ -132,7 +132,7 @@ def check_settling(a):
     vt = ref.terminal_velocity(phi, D_P, RHO_S)
     print(f"settling: v({t[-1]:.3f} s) = {v[-1, 1]:.6f} m/s, Beetstra ODE {expected[-1]:.6f} m/s; max relative "
           f"deviation over t >= 0.01 s {rel.max():.2e}; terminal velocity of the ODE {vt:.4f} m/s at "
-          f"alpha_s {phi:.2e} (PHYSICS.md: 6.04 m/s at alpha_s -> 0); the 0.2 m box allows "
+          f"alpha_s {phi:.2e} (docs/physics.md: 6.04 m/s at alpha_s -> 0); the 0.2 m box allows "
           f"{-v[-1, 1] / vt:.0%} of it (98 % would need ~6.5 m of fall), see the terminal check")
     # 2 %: the brief's tolerance; what differs from the ODE -- alpha_s(x_i) changing by 1e-4 as the
     # sphere crosses cell faces, the gas displaced by the sphere (~1e-4 m/s), the DEM's

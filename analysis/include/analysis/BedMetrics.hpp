@@ -1,5 +1,5 @@
 #pragma once
-// The comparison metrics of PHYSICS.md §5 on thickness-averaged plane frames (no I/O).
+// The comparison metrics of docs/physics.md §5 on thickness-averaged plane frames (no I/O).
 //
 // - FieldAverager: time-averaged alpha_s per cell (plain mean over frames) and time-averaged
 //   solids velocity per cell, solids-weighted: sum_t alpha v / sum_t alpha (a Favre mean; the

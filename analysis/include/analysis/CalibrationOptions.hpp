@@ -1,5 +1,5 @@
 #pragma once
-// Every choice of the wall calibration, with the defaults of ../shared/design/PHYSICS.md §3.
+// Every choice of the wall calibration, with the defaults of docs/physics.md §3.
 // The result records the options used (CalibrationOutput writes them all).
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The DEM/TFM comparison of PHYSICS.md §5 for one source at a time, and the differences of
+// The DEM/TFM comparison of docs/physics.md §5 for one source at a time, and the differences of
 // each TFM source from the DEM. analyseFrames() is the maths on a stream of plane frames;
 // analyseDem() and analyseTfm() feed it from the two readers.
 #include "analysis/BedMetrics.hpp"

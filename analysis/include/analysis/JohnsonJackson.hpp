@@ -1,7 +1,7 @@
 #pragma once
 // Johnson & Jackson (1987) partial slip, normalised: h_JJ Z as a function of alpha_s alone.
 //
-//   h_JJ = pi sqrt(3) phi' alpha_s rho_s g0 sqrt(Theta) / (6 alphaMax mu_s)       (PHYSICS.md §3)
+//   h_JJ = pi sqrt(3) phi' alpha_s rho_s g0 sqrt(Theta) / (6 alphaMax mu_s)       (docs/physics.md §3)
 //
 // with the closures of OpenFOAM v1912's twoPhaseEulerFoam kineticTheory. The TFM case
 // (cases/tfm, MFIX's closures) uses Syamlal viscosity and CarnahanStarling g0 with

@@ -1,5 +1,5 @@
 #pragma once
-// Thickness-averaged bed fields on the x-y grid of PHYSICS.md §3 (W/nx x H/ny cells), the common
+// Thickness-averaged bed fields on the x-y grid of docs/physics.md §3 (W/nx x H/ny cells), the common
 // ground of the DEM/TFM comparison (no I/O).
 //
 // - DEM: ColumnBinner bins one frame of particles: alpha_s of a column cell = particle volume

@@ -1,5 +1,5 @@
 #pragma once
-// The calibration grid of PHYSICS.md §3: n_x = round(W / cell), n_y = round(H / cell) cells in
+// The calibration grid of docs/physics.md §3: n_x = round(W / cell), n_y = round(H / cell) cells in
 // x-y (tiling the bed exactly) and `slabs` virtual slabs of Z / slabs across the thickness.
 // Slab 0 touches the front wall z = 0, slab slabs-1 the rear wall z = Z.
 #include <cstddef>

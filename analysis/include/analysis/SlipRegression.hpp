@@ -1,6 +1,6 @@
 #pragma once
 // Per-bin regression of (dV_y/dn)_wall on V_wall and the fit h_w Z = A ln alpha_s + B
-// (PHYSICS.md §3), as maths without I/O.
+// (docs/physics.md §3), as maths without I/O.
 #include <cstddef>
 #include <vector>
 

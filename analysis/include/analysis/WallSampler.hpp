@@ -1,5 +1,5 @@
 #pragma once
-// One frame of particles -> the wall-face samples of PHYSICS.md §3 (no I/O).
+// One frame of particles -> the wall-face samples of docs/physics.md §3 (no I/O).
 //
 // Per slab cell: particle count and the arithmetic mean of V_y over the centres inside it.
 // Per x-y cell: alpha_s of the wall region of each wall and of the whole column, from the exact

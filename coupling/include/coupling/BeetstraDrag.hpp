@@ -1,6 +1,6 @@
 #pragma once
 // Beetstra, van der Hoef & Kuipers (2007), AIChE J. 53(2):489-501, monodisperse drag.
-// Exactly the form of ../shared/design/PHYSICS.md §2:
+// Exactly the form of docs/physics.md §2:
 //
 //   F(phi, Re) = 10 phi/eps^2 + eps^2 (1 + 1.5 sqrt(phi))
 //              + 0.413 Re/(24 eps^2) (1/eps + 3 eps phi + 8.4 Re^-0.343)

@@ -1,6 +1,6 @@
 #pragma once
-// The particle <-> cell exchange across MPI ranks whose DEM and CFD subdomains need not coincide
-// (issue 5). Neighbourhood point-to-point exchange only: a rank talks to the ranks whose CFD
+// The particle <-> cell exchange across MPI ranks whose DEM and CFD subdomains need not coincide.
+// Neighbourhood point-to-point exchange only: a rank talks to the ranks whose CFD
 // subdomain its DEM subdomain (plus a particle diameter and the neighbour skin) can touch, and
 // sends a particle only to the ranks whose CFD box its sphere's bounding box intersects. Memory
 // and traffic per rank grow with local particles plus halo, never with the total count.

@@ -1,5 +1,5 @@
 #pragma once
-// The particle <-> cell exchange of unresolved CFD-DEM (PHYSICS.md §2), with one set of weights
+// The particle <-> cell exchange of unresolved CFD-DEM (docs/physics.md §2), with one set of weights
 // for everything, so the exchange conserves volume and momentum to round-off:
 //
 //   w_ic = V(sphere_i ∩ cell_c) / V(sphere_i ∩ domain)           Σ_c w_ic = 1 (over all ranks)

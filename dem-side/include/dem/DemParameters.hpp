@@ -1,6 +1,6 @@
 #pragma once
 // Every parameter of the DEM bed, in SI units, with the defaults of the paper's base case
-// (Table 1, Table 2 case 1; ../shared/design/PHYSICS.md §1). The five cases differ only in
+// (Table 1, Table 2 case 1; docs/physics.md §1). The five cases differ only in
 // restitution, friction and (on the gas side) U/U_mf.
 //
 // Contact model: linear spring-dashpot (LIGGGHTS hooke/stiffness, tangential history),

@@ -5,7 +5,7 @@ Application
 Description
     Unresolved CFD-DEM of a gas-fluidized bed: incompressible, volume-averaged
     Navier-Stokes for the gas ("model A": both phases share the pressure
-    gradient), coupled in-process with LIGGGHTS (../shared/design/PHYSICS.md
+    gradient), coupled in-process with LIGGGHTS (docs/physics.md
     section 2):
 
         ddt(eps) + div(eps U) = 0

@@ -12,7 +12,7 @@ Description
     Partial slip for the particulate (solids) velocity on the front and rear
     walls of a pseudo-2D bed, with the slip coefficient calibrated from DEM
     (Hernandez-Jimenez, Third, Acosta-Iborra & Mueller; ligfoam's
-    ../shared/design/PHYSICS.md section 4):
+    docs/physics.md §4):
 
         c  = (A ln max(alpha_s, alphaMin) + B)/Z          [1/m]
         c  = max(c, -kappa*deltaCoeffs)                   (lower bound)

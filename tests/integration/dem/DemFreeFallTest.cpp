@@ -12,7 +12,7 @@ std::string testLog(const std::string& name) {
     return std::string(LIGFOAM_TEST_OUTPUT_DIR) + "/" + name + ".log";
 }
 
-// The bed's box and contact model (PHYSICS.md §1), one particle type, no walls touched.
+// The bed's box and contact model (docs/physics.md §1), one particle type, no walls touched.
 void setUpBoxWithOneParticle(ligfoam::dem::DemSession& dem, double dt) {
     for (const char* line : {
              "units si", "atom_style granular", "atom_modify map array", "boundary f f f",

@@ -32,10 +32,10 @@ function(ligfoam_column_bed_tests group)
   endforeach()
 endfunction()
 
-# Under mpirun (issue 5): 1 vs 2 ranks with matched and mismatched decompositions, and a dynamic
+# Under mpirun: 1 vs 2 ranks with matched and mismatched decompositions, and a dynamic
 # 2-rank run; the serial pressure solver refused on a decomposed case.
 ligfoam_column_bed_tests(parallel equality dynamic pressureSolver)
-# Crash safety (issue 10): kill -9 at a random moment and -resume, on 1 and 2 ranks, against an
+# Crash safety: kill -9 at a random moment and -resume, on 1 and 2 ranks, against an
 # uninterrupted run (bitwise), also with a checkpoint every second write; the resume errors; a NaN
 # in a checkpoint.
 ligfoam_column_bed_tests(resume kill1 kill2 killSparse noCheckpoint wrongRanks nanGas)

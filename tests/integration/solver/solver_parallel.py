@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ligfoamCoupledFoam under mpirun (issue 5): the distributed particle <-> cell exchange.
+"""ligfoamCoupledFoam under mpirun: the distributed particle <-> cell exchange.
 
     solver_parallel.py <check> --solver EXE --make-case PY --blockmesh EXE --mpiexec EXE
                        --restart FILE --work DIR

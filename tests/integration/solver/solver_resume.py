@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Crash safety of ligfoamCoupledFoam (issue 10): kill -9 at a random moment, -resume, and the
+"""Crash safety of ligfoamCoupledFoam: kill -9 at a random moment, -resume, and the
 run ends exactly where an uninterrupted one does.
 
     solver_resume.py <check> --solver EXE --make-case PY --blockmesh EXE --mpiexec EXE

@@ -62,7 +62,7 @@ void checkKernel()
             }
         }
     }
-    // F -> 1 for phi -> 0, Re -> 0 (PHYSICS.md check value), exact
+    // F -> 1 for phi -> 0, Re -> 0 (docs/physics.md check value), exact
     if (dragModels::BeetstraMonodisperse::F(0, 0) != 1)
     {
         ++nFailures;
@@ -107,7 +107,7 @@ void checkK(const Time& runTime, const fvMesh& mesh)
     const volScalarField K(fluid.Kd());
     const volScalarField rhoAir(air.rho());
     const scalar d = particles.d()().primitiveField()[0];
-    const scalar mu = 1.8e-5;   // thermophysicalProperties.air (PHYSICS.md section 1)
+    const scalar mu = 1.8e-5;   // thermophysicalProperties.air (docs/physics.md §1)
     const scalar pi = constant::mathematical::pi;
 
     label nChecked = 0;

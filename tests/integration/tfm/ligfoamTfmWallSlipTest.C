@@ -64,7 +64,7 @@ struct Coeffs
     double A, B, Z, alphaMin, kappa;
 };
 
-// The closed form of PHYSICS.md section 4 (plain doubles, written independently).
+// The closed form of docs/physics.md §4 (plain doubles, written independently).
 double rawC(const Coeffs& k, const double alpha)
 {
     return (k.A*std::log(alpha < k.alphaMin ? k.alphaMin : alpha) + k.B)/k.Z;

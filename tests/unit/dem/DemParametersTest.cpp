@@ -1,4 +1,4 @@
-// DEM contact parameters against independent references: PHYSICS.md §1 (particle mass,
+// DEM contact parameters against independent references: docs/physics.md §1 (particle mass,
 // undamped collision times), BUILD-NOTES (LIGGGHTS gamman for e = 0.9), and the closed-form
 // restitution of a linear spring-dashpot, e = exp(-pi zeta / sqrt(1 - zeta^2)).
 #include "dem/BedScript.hpp"
@@ -16,7 +16,7 @@ TEST(DemParameters, ParticleMassAndCollisionTimesMatchPhysicsReference) {
     const ld::DemParameters p;
     const double m = ld::sphereMass(p.particleDiameter, p.particleDensity);
     EXPECT_NEAR(m, 1.9393e-6, 5e-11);  // 5 digits given
-    // Undamped (zeta = 0): pi sqrt(m_eff / k_n); PHYSICS.md gives 9.78e-5 s and 1.38e-4 s (3 digits).
+    // Undamped (zeta = 0): pi sqrt(m_eff / k_n); docs/physics.md gives 9.78e-5 s and 1.38e-4 s (3 digits).
     EXPECT_NEAR(ld::dampedCollisionTime(p.normalStiffness, m / 2, 0.0), 9.78e-5, 5e-8);
     EXPECT_NEAR(ld::dampedCollisionTime(p.normalStiffness, m, 0.0), 1.38e-4, 5e-7);
 }
@@ -42,7 +42,7 @@ TEST(DemParameters, DampingRatioReproducesTheRestitutionInClosedForm) {
 TEST(DemParameters, DefaultBedIsValidAndPacksToThePapersHeight) {
     const ld::DemParameters p;
     EXPECT_TRUE(ld::checkDemParameters(p, "default").empty());
-    // PHYSICS.md §1: 69,611 particles at alpha_s = 0.60 make the 0.06 m static bed.
+    // docs/physics.md §1: 69,611 particles at alpha_s = 0.60 make the 0.06 m static bed.
     EXPECT_NEAR(ld::packedSolidsFraction(p, 0.06), 0.600, 5e-5);
 }
 
