@@ -352,7 +352,7 @@ class Reproduction:
         lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, self.case["restitution"],
                      plan["startUp"], ["--block-frames", str(plan["blockFrames"])])
         lf.run_checked([sys.executable, os.path.join(lf.ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
-                        "-o", os.path.join(partial, "figures")], "calibration figures")
+                        "-o", os.path.join(partial, "figures"), "--labels", self.case_name], "calibration figures")
         os.rename(partial, out)
         st["calibration"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1),
                              "code": code_version(lf.ROOT),
@@ -584,6 +584,12 @@ def summary_block(dest):
         rows.append(("α₀ = exp(−B/A)", (f"{zero:.4g}" if zero is not None else "none") + interval("zeroCrossingAlpha")))
         rows.append(("bootstrap", f"{boot['resamples']} resamples of {boot['blockFrames']}-frame blocks"
                      if boot.get("done") else boot.get("note", "not done")))
+        sweep = boot.get("blockLengthSweep") or []
+        if sweep:
+            # the spread levels off once blocks outlast the frames' correlation
+            rows.append(("bootstrap SE of A (B) against the block length",
+                         ", ".join(f"{b['blockFrames']} frames: {b['standardErrorA']:.3g} ({b['standardErrorB']:.3g})"
+                                   for b in sweep)))
     for source in (cmp_ or {}).get("sources", []):
         used = source["field_window_used"]
         rows.append((f"{source['label']} frames compared",

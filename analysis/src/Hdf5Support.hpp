@@ -30,7 +30,11 @@ struct Handle {  // closes an HDF5 id with the matching function
     }
 };
 
-// A root string attribute, fixed-length or variable-length.
+// A root string attribute of any HDF5 string type: variable-length or fixed-length, null-
+// terminated, null-padded or space-padded, ASCII or UTF-8 (h5py writes a Python str as a
+// variable-length UTF-8 string). The memory type takes the file type's character set and padding,
+// since HDF5 converts neither between the two character sets nor a padded string to a terminated
+// one of the same size without losing its last character.
 template <class Fail>
 std::string readStringAttribute(hid_t file, const char* name, Fail&& fail) {
     if (H5Aexists(file, name) <= 0) fail(fmt::format("root attribute '{}' is missing", name));
@@ -38,6 +42,7 @@ std::string readStringAttribute(hid_t file, const char* name, Fail&& fail) {
     Handle type{H5Aget_type(attr.id), H5Tclose};
     if (H5Tget_class(type.id) != H5T_STRING) fail(fmt::format("root attribute '{}' is not a string", name));
     Handle memType{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_cset(memType.id, H5Tget_cset(type.id));
     if (H5Tis_variable_str(type.id) > 0) {
         H5Tset_size(memType.id, H5T_VARIABLE);
         char* value = nullptr;
@@ -48,10 +53,13 @@ std::string readStringAttribute(hid_t file, const char* name, Fail&& fail) {
         return s;
     }
     const std::size_t size = H5Tget_size(type.id);
+    const H5T_str_t pad = H5Tget_strpad(type.id);
     std::string s(size, '\0');
     H5Tset_size(memType.id, size);
+    H5Tset_strpad(memType.id, pad);
     if (H5Aread(attr.id, memType.id, s.data()) < 0) fail(fmt::format("cannot read attribute '{}'", name));
     s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
+    if (pad == H5T_STR_SPACEPAD) s.erase(s.find_last_not_of(' ') + 1);
     return s;
 }
 

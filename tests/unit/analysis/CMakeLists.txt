@@ -7,10 +7,12 @@ add_executable(ligfoam_analysis_tests
   SnapshotReaderTest.cpp
   SlipRegressionTest.cpp
   CalibrationOutputTest.cpp
-  BlockBootstrapTest.cpp)
+  BlockBootstrapTest.cpp
+  Hdf5StringAttributeTest.cpp)
 # WallSamplerBlock.hpp (internal to analysis/) for the test of its instruction-set variants
 target_include_directories(ligfoam_analysis_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 target_link_libraries(ligfoam_analysis_tests PRIVATE ligfoam::analysis ligfoam::analysis_testing GTest::gtest_main
+                      PkgConfig::HDF5MPI fmt::fmt
                       ligfoam::warnings)
 target_compile_definitions(ligfoam_analysis_tests PRIVATE
   LIGFOAM_TEST_OUTPUT_DIR="${LIGFOAM_TEST_OUTPUT_DIR}"
