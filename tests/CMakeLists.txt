@@ -90,36 +90,49 @@ set(_check_run "${LIGFOAM_TEST_OUTPUT_DIR}/launcher-check")
 add_test(NAME launcher.check.setUpRunDir
   COMMAND ${Python3_EXECUTABLE} -c "import os,sys; d=os.path.join(sys.argv[1],'packedBed'); os.makedirs(d,exist_ok=True); open(os.path.join(d,'packedBed.restart'),'a').close()" ${_check_run})
 set_tests_properties(launcher.check.setUpRunDir PROPERTIES LABELS unit FIXTURES_SETUP launcherRunDir)
-add_test(NAME launcher.check.validCase COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check case3)
-set_tests_properties(launcher.check.validCase PROPERTIES LABELS unit FIXTURES_REQUIRED launcherRunDir
-  ENVIRONMENT "LIGFOAM_RUN_DIR=${_check_run}" PASS_REGULAR_EXPRESSION "ligfoam check case3: no problems")
-add_test(NAME launcher.check.missingPackedBed COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check case1 --width 0.05)
-set_tests_properties(launcher.check.missingPackedBed PROPERTIES LABELS unit FIXTURES_REQUIRED launcherRunDir
-  ENVIRONMENT "LIGFOAM_RUN_DIR=${_check_run}"
-  PASS_REGULAR_EXPRESSION "no packed bed .*/packedBed-w0.05/packedBed.restart: make it with ligfoam pack-bed --width 0.05")
-add_test(NAME launcher.check.cfdStepNotWholeDemSteps
+# A command whose exit status and output are both required (tests/support/expect_output.py).
+function(ligfoam_expect_test name)
+  cmake_parse_arguments(E "" "EXIT" "REGEX;COMMAND;PROPERTIES" ${ARGN})
+  set(_regex)
+  foreach(r IN LISTS E_REGEX)
+    list(APPEND _regex --regex "${r}")
+  endforeach()
+  add_test(NAME ${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_output.py --exit ${E_EXIT} ${_regex}
+            -- ${E_COMMAND})
+  set_tests_properties(${name} PROPERTIES LABELS unit ${E_PROPERTIES})
+endfunction()
+
+set(_ligfoam ${PROJECT_BINARY_DIR}/bin/ligfoam)
+ligfoam_expect_test(launcher.check.validCase EXIT 0 REGEX "ligfoam check case3: no problems"
+  COMMAND ${_ligfoam} check case3
+  PROPERTIES FIXTURES_REQUIRED launcherRunDir ENVIRONMENT "LIGFOAM_RUN_DIR=${_check_run}")
+ligfoam_expect_test(launcher.check.missingPackedBed EXIT 1
+  REGEX "no packed bed .*/packedBed-w0.05/packedBed.restart: make it with ligfoam pack-bed --width 0.05"
+  COMMAND ${_ligfoam} check case1 --width 0.05
+  PROPERTIES FIXTURES_REQUIRED launcherRunDir ENVIRONMENT "LIGFOAM_RUN_DIR=${_check_run}")
+ligfoam_expect_test(launcher.check.cfdStepNotWholeDemSteps EXIT 1
+  REGEX "case: CFD step 0.0001 s is 33.3333 DEM steps of 3e-06 s; it must be a whole number >= 1 of them"
+        "case: snapshot rate 50 Hz with DEM step 3e-06 s: the interval is 6666.67 DEM steps"
   COMMAND $<TARGET_FILE:ligfoam-dem-check> --where case --cfd-time-step 1e-4 --snapshot-rate 50 timeStep=3e-6)
-set_tests_properties(launcher.check.cfdStepNotWholeDemSteps PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "case: CFD step 0.0001 s is 33.3333 DEM steps of 3e-06 s; it must be a whole number >= 1 of them.*case: snapshot rate 50 Hz with DEM step 3e-06 s: the interval is 6666.67 DEM steps")
-add_test(NAME launcher.check.caseNameWithSpace COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check "case 1")
-set_tests_properties(launcher.check.caseNameWithSpace PROPERTIES LABELS unit WILL_FAIL TRUE)
-add_test(NAME launcher.check.caseNameWithSpaceMessage COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam check "case 1")
-set_tests_properties(launcher.check.caseNameWithSpaceMessage PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "case name 'case 1': use letters, digits, '_', '.', '-' only \\(no spaces or quotes\\)")
+ligfoam_expect_test(launcher.check.caseNameWithSpace EXIT 1
+  REGEX "case name 'case 1': use letters, digits, '_', '.', '-' only \\(no spaces or quotes\\)"
+  COMMAND ${_ligfoam} check "case 1")
 add_test(NAME launcher.check.everyDemProblemMessages
   COMMAND ${Python3_EXECUTABLE} -c "import subprocess,sys; r=subprocess.run(sys.argv[1:],capture_output=True,text=True); e=r.stderr.splitlines(); ok=r.returncode==1 and len(e)==2 and e[0].startswith(\"broken: unknown DEM key 'kn'\") and e[1]=='broken: restitution = 1.5: must be in (0, 1] (a linear dashpot cannot give e = 0)'; print(r.stderr); sys.exit(0 if ok else 1)"
           $<TARGET_FILE:ligfoam-dem-check> --where broken restitution=1.5 kn=1)
 set_tests_properties(launcher.check.everyDemProblemMessages PROPERTIES LABELS unit)
-add_test(NAME launcher.run.resumeWithoutRunDir
-  COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam run case1 --resume --out ${_check_run}/no-such-run)
-set_tests_properties(launcher.run.resumeWithoutRunDir PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "--resume: no run directory .*/no-such-run \\(--out names it\\)")
-add_test(NAME launcher.run.resumeWithoutCheckpoint
-  COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam run case1 --resume --out ${_check_run})
-set_tests_properties(launcher.run.resumeWithoutCheckpoint PROPERTIES LABELS unit FIXTURES_REQUIRED launcherRunDir
-  PASS_REGULAR_EXPRESSION "no checkpoint .*checkpoint/latest.json.*start it again without --resume")
-add_test(NAME launcher.run.badRankCount COMMAND ${PROJECT_BINARY_DIR}/bin/ligfoam run case1 --np 0)
-set_tests_properties(launcher.run.badRankCount PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "--np 0: must be at least 1")
+ligfoam_expect_test(launcher.run.resumeWithoutRunDir EXIT 1
+  REGEX "--resume: no run directory .*/no-such-run \\(--out names it\\)"
+  COMMAND ${_ligfoam} run case1 --resume --out ${_check_run}/no-such-run)
+ligfoam_expect_test(launcher.run.resumeWithoutCheckpoint EXIT 1
+  REGEX "no checkpoint .*checkpoint/latest.json.*start it again without --resume"
+  COMMAND ${_ligfoam} run case1 --resume --out ${_check_run}
+  PROPERTIES FIXTURES_REQUIRED launcherRunDir)
+ligfoam_expect_test(launcher.run.badRankCount EXIT 1 REGEX "--np 0: must be at least 1"
+  COMMAND ${_ligfoam} run case1 --np 0)
+ligfoam_expect_test(launcher.reproduce.badRankCount EXIT 1 REGEX "--np 0: must be at least 1"
+  COMMAND ${_ligfoam} reproduce case1 --np 0)
 
 # ---- the launcher end to end: pack a 0.01 m bed, then `ligfoam pipeline` for 0.2 s (about 1 min)
 if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)

@@ -251,8 +251,10 @@ def main():
     ap.add_argument("check", choices=["kill1", "kill2", "killSparse", "noCheckpoint", "wrongRanks", "nanGas"])
     for opt in ("--solver", "--make-case", "--blockmesh", "--mpiexec", "--restart", "--work"):
         ap.add_argument(opt, required=True)
-    ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
+    # fixed, so a failure replays from the log alone; another seed moves the kill moment
+    ap.add_argument("--seed", type=int, default=20130501, help="seed of the kill moment (default 20130501)")
     a = ap.parse_args()
+    print(f"{a.check}: seed {a.seed} (replay with --seed {a.seed})", flush=True)
     os.makedirs(a.work, exist_ok=True)
     if not os.path.exists(a.restart):
         sys.exit(f"FAIL: {a.restart} missing (the validation.coupled.pack fixture makes it)")

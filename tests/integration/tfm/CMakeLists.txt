@@ -35,9 +35,10 @@ openfoam_target(ligfoamTfmBeetstraTest
        compressibleTurbulenceModels incompressibleTransportModels fvOptions sampling)
 target_link_libraries(ligfoamTfmBeetstraTest PRIVATE ligfoamTfmBeetstraDrag ligfoam::coupling
                       ligfoam::warnings)
-add_test(NAME tfm.beetstra.kernel COMMAND ligfoamTfmBeetstraTest -check kernel)
-set_tests_properties(tfm.beetstra.kernel PROPERTIES LABELS integration
-  ENVIRONMENT "${_tfm_env}" PASS_REGULAR_EXPRESSION "PASS kernel")
+add_test(NAME tfm.beetstra.kernel
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/support/expect_output.py --exit 0 --regex "PASS kernel"
+          -- $<TARGET_FILE:ligfoamTfmBeetstraTest> -check kernel)
+set_tests_properties(tfm.beetstra.kernel PROPERTIES LABELS integration ENVIRONMENT "${_tfm_env}")
 
 add_test(NAME tfm.beetstra.K
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py check
