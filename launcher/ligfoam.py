@@ -25,11 +25,14 @@ run directory is never overwritten. Every subcommand has --help.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 ROOT = os.environ.get("LIGFOAM_ROOT", "@LIGFOAM_SOURCE_DIR@")
@@ -209,7 +212,6 @@ def pack_bed(out, np_, width, extra=()):
     particles = round(FULL_BED_PARTICLES * width / FULL_BED_WIDTH)
     partial = out + ".partial"
     if os.path.exists(partial):
-        import shutil
         say(f"removing {partial}, left by an earlier packing that did not finish")
         shutil.rmtree(partial)
     cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", partial, "--width", repr(width),
@@ -256,7 +258,6 @@ def resume_run(name, out, np_, end_time=None):
     """Continue the coupled run in `out` from its last complete checkpoint (ligfoamCoupledFoam
     -resume), with the rank count it was written by, to `end_time` if given (a later end time
     extends a finished run). Each attempt logs to a new file."""
-    import json
     manifest = os.path.join(out, "checkpoint", "latest.json")
     if not os.path.isfile(manifest):
         fail(f"{out}: no checkpoint ({manifest}); a run takes one at field writes (one per "
@@ -286,7 +287,7 @@ def resume_run(name, out, np_, end_time=None):
 
 
 def first_frame_at(snapshots, t):
-    import h5py  # Debian's python3-h5py
+    import h5py  # Debian's python3-h5py; here only, so that the other commands start without it
     with h5py.File(snapshots, "r") as f:
         times = f["frames/time"][:]
     for i, ti in enumerate(times):
@@ -397,9 +398,9 @@ def cmd_check(args):
     if r.returncode not in (0, 1):
         problems.append(f"{DEM_CHECK} exited {r.returncode}")
     restart = default_restart(args.width)
-    if not os.path.isfile(restart):
-        problems.append(f"no packed bed {restart}: make it with ligfoam pack-bed"
-                        + (f" --width {args.width:g}" if args.width else ""))
+    missing = missing_packed_bed(restart, args.width)
+    if missing:
+        problems.append(missing)
     elif not problems:
         problems += solver_check(case, args.width, restart)
     for p in problems:
@@ -412,7 +413,6 @@ def cmd_check(args):
 def solver_check(case, width, restart):
     """The case as `ligfoam run` would write it, read and checked by the solver itself
     (ligfoamCoupledFoam -check-only: dictionaries, fields, mesh, steps) in a scratch directory."""
-    import tempfile
     if not os.path.isfile(SOLVER):
         say(f"{SOLVER} is not built (a build without OpenFOAM or LIGGGHTS): the case's dictionaries "
             "are not checked")
@@ -441,6 +441,16 @@ def cmd_pack_bed(args, extra):
     pack_bed(fresh_dir(args.output or os.path.dirname(default_restart(args.width))), args.np, args.width, extra)
 
 
+def missing_packed_bed(restart, width):
+    """The message for a packed bed that is not there (None when it is), with the command that makes it."""
+    if os.path.isfile(restart):
+        return None
+    make = "ligfoam pack-bed" + (f" --width {width:g}" if width else "")
+    if os.path.dirname(restart) != os.path.dirname(default_restart(width)):
+        make += f" --output {os.path.dirname(restart)}"
+    return f"no packed bed {restart}: make it with {make}"
+
+
 def default_restart(width):
     return os.path.join(RUN, "packedBed" if width in (None, FULL_BED_WIDTH) else f"packedBed-w{width:g}",
                         "packedBed.restart")
@@ -457,9 +467,8 @@ def cmd_run(args):
         resume_run(args.case, out, args.np, args.end_time)
         return
     restart = args.restart or default_restart(args.width)
-    if not os.path.isfile(restart):
-        fail(f"no packed bed {restart}; make it with: ligfoam pack-bed"
-             + (f" --width {args.width:g} --output {os.path.dirname(restart)}" if args.width else ""))
+    if missing_packed_bed(restart, args.width):
+        fail(missing_packed_bed(restart, args.width))
     out = fresh_dir(args.out or os.path.join(RUN, args.case))
     coupled_run(args.case, case, out, args.end_time, args.width, restart, args.np or 1)
 
@@ -482,8 +491,8 @@ def cmd_compare(args, extra):
 def cmd_pipeline(args):
     case = case_or_fail(args.case)
     restart = args.restart or default_restart(args.width)
-    if not os.path.isfile(restart):
-        fail(f"no packed bed {restart}; make it with ligfoam pack-bed")
+    if missing_packed_bed(restart, args.width):
+        fail(missing_packed_bed(restart, args.width))
     pipeline(args.case, case, fresh_dir(args.out or os.path.join(RUN, f"{args.case}-pipeline")),
              args.end_time, args.width, restart, args.calibrate_from, args.np or 1)
 
@@ -505,12 +514,13 @@ def cmd_demo(args):
 def main():
     ap = argparse.ArgumentParser(prog="ligfoam", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
-    sub.add_parser("cases", help="list the Table 2 cases with derived parameters")
+    sub.add_parser("cases", help="list the Table 2 cases with derived parameters").set_defaults(func=cmd_cases)
     p = sub.add_parser("check", help="validate a case without running (DEM parameters, DEM/CFD/snapshot "
                                      "steps, the packed bed, then the generated case read by the solver "
                                      "with -check-only); print every problem")
     p.add_argument("case")
     p.add_argument("--width", type=float, help="bed width [m] of the run to check (default 0.15)")
+    p.set_defaults(func=cmd_check)
     p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "
                                         "ligfoam-pack-bed, see its --help)")
     p.add_argument("--np", type=int, default=2, help="MPI ranks (default 2)")
@@ -518,6 +528,7 @@ def main():
                    "scales with it (default 0.15: 69,611 spheres)")
     p.add_argument("--output", help="output directory (new; default run/packedBed, or run/packedBed-w<W> "
                    "for another width, where run and pipeline look for it)")
+    p.set_defaults(func=cmd_pack_bed, passes_extra=True)
     for name, text in (("run", "the coupled CFD-DEM run of a case"),
                        ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
         p = sub.add_parser(name, help=text)
@@ -530,7 +541,9 @@ def main():
                        "mpirun -np N ligfoamCoupledFoam -parallel")
         if name == "pipeline":
             p.add_argument("--calibrate-from", type=float, help="start of the calibration and averaging window [s]")
+            p.set_defaults(func=cmd_pipeline)
         else:
+            p.set_defaults(func=cmd_run)
             p.add_argument("--resume", action="store_true", help="continue the run in --out (default "
                            "run/<case>) from its last checkpoint (one per 0.1 s in the bed template), e.g. after a crash")
     p = sub.add_parser("calibrate", help="the wall-BC fit of particle snapshots (further options go to "
@@ -539,6 +552,7 @@ def main():
     p.add_argument("-o", "--output", default=".", help="output directory")
     p.add_argument("--restitution", type=float, default=0.9, help="e of the case, for the JJ curve")
     p.add_argument("--from", dest="first_time", type=float, help="first snapshot time used [s]")
+    p.set_defaults(func=cmd_calibrate, passes_extra=True)
     p = sub.add_parser("tfm", help="twoPhaseEulerFoam rerun with the new or the JJ front/rear-wall BC")
     p.add_argument("case")
     p.add_argument("--wall-bc", required=True, help="wallCalibration include file (new BC) or 'jj'")
@@ -546,25 +560,29 @@ def main():
     p.add_argument("--end-time", type=float)
     p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
     p.add_argument("--out", help="run directory (default run/<case>-tfm-<bc>)")
+    p.set_defaults(func=cmd_tfm)
     p = sub.add_parser("compare", help="DEM vs TFM metrics, figures 4-6 and report (further options go to "
                                        "ligfoam-compare, see its --help)")
     p.add_argument("--dem")
     p.add_argument("--tfm-new")
     p.add_argument("--tfm-jj")
     p.add_argument("-o", "--output", default=".", help="output directory")
-    reproduce.add_arguments(sub.add_parser("reproduce", help="the paper's reproduction of a case, from the packed "
-                                                             "bed to figures 4-6; the same command continues it"))
+    p.set_defaults(func=cmd_compare, passes_extra=True)
+    p = sub.add_parser("reproduce", help="the paper's reproduction of a case, from the packed bed to figures "
+                                         "4-6; the same command continues it")
+    reproduce.add_arguments(p)
+    p.set_defaults(func=lambda a: reproduce.main(sys.modules[__name__], a))
     p = sub.add_parser("demo", help="the whole pipeline on a reduced bed (0.03 m wide, 0.5 s of case 1)")
     p.add_argument("--out", help="demo directory (new; default run/demo-<date>-<time>)")
+    p.set_defaults(func=cmd_demo)
+    # pack-bed, calibrate and compare pass the options they do not know on to their program
     args, extra = ap.parse_known_args()
-    passes_extra = {"pack-bed": cmd_pack_bed, "calibrate": cmd_calibrate, "compare": cmd_compare}
-    if args.command not in passes_extra and extra:
+    if getattr(args, "passes_extra", False):
+        args.func(args, extra)
+    elif extra:
         ap.error(f"unrecognized arguments: {' '.join(extra)}")
-    if args.command in passes_extra:
-        passes_extra[args.command](args, extra)
     else:
-        {"cases": cmd_cases, "check": cmd_check, "run": cmd_run, "tfm": cmd_tfm, "pipeline": cmd_pipeline,
-         "demo": cmd_demo, "reproduce": lambda a: reproduce.main(sys.modules[__name__], a)}[args.command](args)
+        args.func(args)
 
 
 if __name__ == "__main__":
