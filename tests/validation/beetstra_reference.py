@@ -89,14 +89,17 @@ def minimum_fluidization_velocity(alpha_s, d, rho_s, rho=RHO_G, mu=MU_G, g=G):
     return 0.5 * (lo + hi)
 
 
-def settling_curve(t_end, phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G, dt=1e-5):
-    """Velocity v(t) (negative: down) of a sphere released at rest in still gas, by RK4 of
-    m dv/dt = -(m - V_p rho) g - beta(phi, |v|) v.  Returns (t, v) arrays."""
+def settling_curve(t_end, phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G, dt=1e-5, drag_scale=1.0, gas=0.0):
+    """Velocity v(t) (negative: down) of a sphere released at rest in gas moving up at the
+    interstitial velocity `gas`, by RK4 of m dv/dt = -(m - V_p rho) g + s beta(phi, |u - v|) (u - v),
+    with the drag scaled by s = `drag_scale` (1: the law; other values: what a wrong drag gives).
+    Returns (t, v) arrays."""
     vp = math.pi / 6.0 * d**3
     m = vp * rho_s
 
     def acc(v):
-        return (-(m - vp * rho) * g - float(beta(phi, abs(v), d, rho, mu)) * v) / m
+        slip = gas - v
+        return (-(m - vp * rho) * g + drag_scale * float(beta(phi, abs(slip), d, rho, mu)) * slip) / m
 
     n = int(round(t_end / dt))
     ts, vs = [0.0], [0.0]
@@ -112,13 +115,13 @@ def settling_curve(t_end, phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G, dt=1e-5):
     return np.array(ts), np.array(vs)
 
 
-def terminal_velocity(phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G):
+def terminal_velocity(phi, d, rho_s, rho=RHO_G, mu=MU_G, g=G, drag_scale=1.0):
     vp = math.pi / 6.0 * d**3
     weight = vp * (rho_s - rho) * g
     lo, hi = 0.0, 100.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if float(beta(phi, mid, d, rho, mu)) * mid < weight:
+        if drag_scale * float(beta(phi, mid, d, rho, mu)) * mid < weight:
             lo = mid
         else:
             hi = mid

@@ -134,10 +134,48 @@ def check_settling(a):
           f"deviation over t >= 0.01 s {rel.max():.2e}; terminal velocity of the ODE {vt:.4f} m/s at "
           f"alpha_s {phi:.2e} (docs/physics.md: 6.04 m/s at alpha_s -> 0); the 0.2 m box allows "
           f"{-v[-1, 1] / vt:.0%} of it (98 % would need ~6.5 m of fall), see the terminal check")
-    # 2 %: the brief's tolerance; what differs from the ODE -- alpha_s(x_i) changing by 1e-4 as the
-    # sphere crosses cell faces, the gas displaced by the sphere (~1e-4 m/s), the DEM's
-    # velocity-Verlet with the drag coefficient held over a CFD step -- is ~1e-5 here.
-    return verdict(rel.max() < 0.02, f"settling: max |v / v_ODE - 1| = {rel.max():.2e} < 0.02")
+    # 2e-4: what differs from the ODE -- alpha_s(x_i) changing by 1e-4 as the sphere crosses cell
+    # faces (drag changes by ~1e-4 of that), the gas the sphere displaces (eps u = phi v: 1e-4 of v
+    # at phi = 7e-5), the DEM's velocity-Verlet with the drag coefficient held over a CFD step
+    # (O(dt/tau) = 1e-4 / 0.6 per step, not cumulative) -- is each ~1e-5 to 1e-4 (measured 5e-6).
+    # A drag off by 10 % moves v by far more: the same ODE with the drag scaled tells how much.
+    tol = 2e-4
+    wrong = {}
+    for scale in (0.9, 1.1):
+        Ts, Vs = ref.settling_curve(t[-1] + 1e-3, phi, D_P, RHO_S, drag_scale=scale)
+        wrong[scale] = np.abs(np.interp(t[sel], Ts, Vs) / expected[sel] - 1.0).max()
+    print(f"settling: a drag scaled by 0.9 or 1.1 would deviate by {wrong[0.9]:.2e}, {wrong[1.1]:.2e}")
+    return verdict(rel.max() < tol and min(wrong.values()) > 5 * tol,
+                   f"settling: max |v / v_ODE - 1| = {rel.max():.2e} < {tol:g}, and drags 10 % off would give "
+                   f"{min(wrong.values()):.1e} (> 5 x the tolerance)")
+
+
+def check_terminal_steady(a):
+    """A sphere released at rest in gas rising just below its terminal slip: it relaxes to the
+    small downward velocity u - v_t and stays there, at the full terminal slip (Re ~ 450, where
+    `settling` only reaches 28 % of v_t in its 0.2 m box). The steady value moves by the change
+    of v_t that a drag error makes."""
+    phi = math.pi / 6.0 * D_P**3 / 0.02**3
+    vt = ref.terminal_velocity(phi, D_P, RHO_S)
+    drift = 0.02   # m/s: the sphere moves about 6 cm in the 3 s, well inside the box
+    u = vt - drift  # interstitial gas velocity the sphere sees
+    case = make_and_run(a, "terminal", "terminalSteady", "--velocity", f"{(1.0 - phi) * u:.9g}", "--end-time", "3")
+    t, v, x = particle_history(case)
+    T, V = ref.settling_curve(t[-1] + 1e-3, phi, D_P, RHO_S, gas=u)
+    late = t >= 0.5
+    dev = np.abs(v[late, 1] - np.interp(t[late], T, V)).max()
+    wrong = {s: u - ref.terminal_velocity(phi, D_P, RHO_S, drag_scale=s) for s in (0.99, 1.01)}
+    print(f"terminalSteady: gas u = {u:.5f} m/s, v_t = {vt:.5f} m/s; v({t[-1]:.2f} s) = {v[-1, 1]:+.6f} m/s, the ODE "
+          f"{V[-1]:+.6f}, u - v_t = {-drift:+.6f}; max |v - v_ODE| over t >= 0.5 s {dev:.1e} m/s; a drag 1 % off "
+          f"would settle at {wrong[0.99]:+.4f} or {wrong[1.01]:+.4f} m/s")
+    # The ODE relaxes with tau = v_t / (1.6 g) = 0.38 s (F ~ slip^1.6 here): by 3 s it is within
+    # 0.02 e^-7.9 = 7e-6 m/s of u - v_t, a steady state. The coupled run may differ from it by
+    # what `settling` allows, 2e-4 of the slip (1.2e-3 m/s); a 1 % drag error moves it 0.03 m/s.
+    tol = 2e-4 * vt
+    steady = abs(V[-1] + drift) < 2e-5
+    return verdict(dev < tol and steady and min(abs(w + drift) for w in wrong.values()) > 10 * tol,
+                   f"terminalSteady: max |v - v_ODE| = {dev:.1e} < {tol:.1e} m/s, the ODE steady at u - v_t "
+                   f"to {abs(V[-1] + drift):.0e} m/s")
 
 
 def check_terminal(a):
@@ -282,7 +320,8 @@ def check_umf_sweep(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["pack", "fixedBed", "settling", "terminal", "hydrostatic", "budget", "umfSweep"])
+    ap.add_argument("check", choices=["pack", "fixedBed", "settling", "terminal", "terminalSteady", "hydrostatic", "budget",
+                                          "umfSweep"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
     ap.add_argument("--blockmesh")
@@ -294,7 +333,7 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
-              "terminal": check_terminal, "hydrostatic": check_hydrostatic, "budget": check_budget,
+              "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget,
               "umfSweep": check_umf_sweep}
     ok = checks[a.check](a)
     sys.exit(0 if ok else 1)
