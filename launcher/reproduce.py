@@ -151,7 +151,14 @@ class Reproduction:
 
     def identity(self, restart):
         return {"case": self.case_name, "caseParameters": self.case, "width": self.width, "np": self.np,
-                "packedBed": {"sha256": sha256(restart)}}
+                "packedBed": {"sha256": sha256(restart) if restart else None}}
+
+    def refuse_other_set_up(self, stored, ident):
+        diff = [k for k in ident if stored.get(k) != ident[k]]
+        if diff:
+            raise Refused(f"{self.top} holds a reproduction of another set-up (it differs in: {', '.join(diff)}; "
+                          f"stored {json.dumps({k: stored.get(k) for k in diff})}, "
+                          f"now {json.dumps({k: ident[k] for k in diff})}); use another --out")
 
     def load(self):
         if not os.path.isfile(self.state_path):
@@ -213,14 +220,14 @@ class Reproduction:
         given = stored["identity"] if stored else {}
         self.width = self.args.width or given.get("width") or self.lf.FULL_BED_WIDTH
         self.np = self.args.np or given.get("np") or 2
+        if stored is not None:
+            # before packing: a command for another width must not pack a bed only to be refused
+            self.refuse_other_set_up(stored["identity"], {k: v for k, v in self.identity(None).items()
+                                                          if k != "packedBed"})
         restart = self.packed_bed()
         ident = self.identity(restart)
         if stored is not None:
-            if stored["identity"] != ident:
-                diff = [k for k in ident if stored["identity"].get(k) != ident[k]]
-                raise Refused(f"{self.top} holds a reproduction of another set-up (it differs in: {', '.join(diff)}; "
-                              f"stored {json.dumps({k: stored['identity'].get(k) for k in diff})}, "
-                              f"now {json.dumps({k: ident[k] for k in diff})}); use another --out")
+            self.refuse_other_set_up(stored["identity"], ident)
             self.state = stored
         else:
             self.state = {"schema": SCHEMA, "version": VERSION, "identity": ident, "plan": None, "stages": {}}
@@ -369,7 +376,8 @@ class Reproduction:
             inputs = {"wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"]} if variant == "newBC" else {}
             rec = st.get(f"tfm-{variant}")
             if rec is not None and rec.get("inputs") != inputs:
-                say(f"tfm-{variant}: the calibration changed; the old run moved to {set_aside(out, 'superseded')}")
+                if os.path.exists(out):
+                    say(f"tfm-{variant}: the calibration changed; the old run moved to {set_aside(out, 'superseded')}")
                 rec = None
             if rec is None:
                 rec = st[f"tfm-{variant}"] = {"inputs": inputs, "segments": []}

@@ -124,12 +124,15 @@ def main():
     # 4. refusals, each with its reason, and the folder left as it was
     before = json.dumps(state(), sort_keys=True)
     for args, reason in (((*base[:4], "--np", "1", *base[6:]), r"another set-up .*np"),
+                         (("reproduce", "case1", "--width", "0.02"), r"another set-up .*width"),
                          ((*base, "--coupled-end-time", "0.25"), r"can only be extended"),
                          (("reproduce", "case1", "--width", "0.01", "--out", os.path.join(work, "packedBed-w0.01")),
                           r"is not a reproduction")):
         r = run(*args, expect_ok=False)
         check(r.returncode != 0 and re.search(reason, r.stderr),
               f"ligfoam {' '.join(args)}: exit {r.returncode}, stderr {r.stderr[-500:]!r} (expected /{reason}/)")
+    check(not os.path.exists(os.path.join(work, "packedBed-w0.02")),
+          "a command for another width packed a bed before it was refused")
     holder = subprocess.Popen([sys.executable, "-c", "import fcntl,sys,time; f=open(sys.argv[1],'a'); "
                                "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); time.sleep(60)",
                                os.path.join(top, "reproduce.lock")], stdout=subprocess.PIPE, text=True)
