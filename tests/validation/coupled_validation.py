@@ -29,6 +29,7 @@ import beetstra_reference as ref  # noqa: E402
 
 D_P = 1.14e-3
 RHO_S = 2500.0
+MIN_VOID_FRACTION = 0.3  # the solver's default (coupling/CouplingSettings.hpp), which the presets keep
 
 
 def run(cmd, cwd, log):
@@ -228,7 +229,43 @@ def check_budget(a):
     ok = verdict(len(rows) >= 50 and moving > 1e-4, "budget: a fluidizing run of >= 50 steps with moving particles")
     # 1e-12: both sums use the same weights, beta_i and v_i (sum_c w_ic = 1 per particle), so they
     # differ only by the round-off of ~1e4 terms (~1e-15 each, relative).
-    return ok & verdict(worst < 1e-12, f"budget: max relative residual {worst:.2e} < 1e-12")
+    ok &= verdict(worst < 1e-12, f"budget: max relative residual {worst:.2e} < 1e-12")
+    return ok & check_voidfraction_field(case, a.width)
+
+
+def written_scalar_field(path):
+    """internalField of an ASCII volScalarField as a numpy array."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(([^)]*)\)", text)
+    if not m:
+        sys.exit(f"FAIL: {path}: no nonuniform ASCII internalField")
+    values = np.array(m.group(2).split(), dtype=float)
+    if len(values) != int(m.group(1)):
+        sys.exit(f"FAIL: {path}: {len(values)} values, the header says {m.group(1)}")
+    return values
+
+
+def check_voidfraction_field(case, width):
+    """The solver's own written void fraction holds the particles' volume: sum (1 - eps_c) V_c =
+    sum V_p, except in cells at the clamp eps = minVoidFraction, which can only hold less."""
+    times = sorted((float(n), n) for n in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", n) and float(n) > 0)
+    eps = written_scalar_field(os.path.join(case, times[-1][1], "voidfraction"))
+    cell_volume = width * 0.2 * 0.01 / len(eps)    # the budget column: width x 0.2 x 0.01 m, one column of cells
+    particles = json.load(open(os.path.join(os.path.dirname(case), "packedBed", "packedBed.json")))["particles"]
+    solids = particles * math.pi / 6.0 * D_P**3
+    held = float(np.sum(1.0 - eps) * cell_volume)
+    clamped = int(np.sum(eps <= MIN_VOID_FRACTION + 1e-12))
+    rel = held / solids - 1.0
+    print(f"voidfraction: t = {times[-1][1]} s, {len(eps)} cells, eps from {eps.min():.4f} to {eps.max():.4f}, "
+          f"{clamped} at the clamp {MIN_VOID_FRACTION}; sum (1 - eps) V_c = {held:.9e} m3, {particles} spheres "
+          f"hold {solids:.9e} m3 (relative {rel:+.1e})")
+    # 1e-8: the field is written with 10 significant digits (5e-11 relative per value, 60 values);
+    # the exchange itself conserves the volume to round-off (sum_c w_ic = 1). The field lags the
+    # particles by a step (it is the old-time level), which moves no volume: none leaves the column.
+    if clamped:
+        return verdict(rel < 1e-8, f"voidfraction: with {clamped} clamped cells the field holds no more than the "
+                       f"particles ({rel:+.1e})")
+    return verdict(abs(rel) < 1e-8, f"voidfraction: |sum (1 - eps) V_c / sum V_p - 1| = {abs(rel):.1e} < 1e-8")
 
 
 def check_umf_sweep(a):
