@@ -307,10 +307,14 @@ def calibrate(snapshots, out, restitution, first_time=None, extra=()):
 
 def tfm_case(case_name, out, wall_bc, end_time, width, np_, write_interval=None, purge_write=None,
              resumable=False):
-    """Make the TFM case in `out`; returns its solver command. `resumable`: it restarts from its
-    newest time directory, and its field snapshots continue their file."""
+    """Make the TFM case of a Table 2 case in `out` (its superficial velocity, restitution and
+    friction angle; the template is case 1); returns its solver command. `resumable`: it restarts
+    from its newest time directory, and its field snapshots continue their file."""
+    case = case_or_fail(case_name)
     make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
-            "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare"]
+            "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare",
+            "--velocity", repr(case["superficialVelocity"]), "--restitution", repr(case["restitution"]),
+            "--friction-angle", repr(case["frictionAngleDeg"])]
     if write_interval is not None:
         make += ["--write-interval", repr(write_interval)]
     if purge_write is not None:
@@ -481,6 +485,9 @@ def cmd_tfm(args):
     case_or_fail(args.case)
     out = fresh_dir(args.out or os.path.join(RUN, f"{args.case}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
     solver = tfm_case(args.case, out, args.wall_bc, args.end_time, args.width, args.np)
+    if args.dry_run:
+        say(f"{args.case} TFM: case made in {out}; run it with: cd {out} && {' '.join(solver)}")
+        return
     progress_run(solver, out, "log.twoPhaseEulerFoam", end_time_of(out), f"{args.case} TFM")
 
 
@@ -560,6 +567,7 @@ def main():
     p.add_argument("--end-time", type=float)
     p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
     p.add_argument("--out", help="run directory (default run/<case>-tfm-<bc>)")
+    p.add_argument("--dry-run", action="store_true", help="make the case (meshed, initialised) without running it")
     p.set_defaults(func=cmd_tfm)
     p = sub.add_parser("compare", help="DEM vs TFM metrics, figures 4-6 and report (further options go to "
                                        "ligfoam-compare, see its --help)")

@@ -147,6 +147,10 @@ if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
             ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-reproduce
             ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.py)
   set_tests_properties(launcher.reproduceGlue PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 1500)
+  add_test(NAME launcher.tfmCaseParameters
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/tfm_case_parameters.py
+            ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-tfm-cases)
+  set_tests_properties(launcher.tfmCaseParameters PROPERTIES LABELS integration ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
 endif()
 
 # ---- the committed reproductions (results/paper): files, keys, provenance, the README's figures

@@ -7,7 +7,8 @@ edited: the case is written to --out.
 
 usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 45x60x3]
                     [--end-time T] [--delta-t DT] [--fixed-step] [--write-interval W]
-                    [--purge-write N] [--start-from-latest] [--lib-dir DIR] [--np N] [--prepare]
+                    [--purge-write N] [--start-from-latest] [--lib-dir DIR]
+                    [--velocity U] [--restitution E] [--friction-angle DEG] [--np N] [--prepare]
 
 --prepare runs blockMesh, copies 0.orig to 0, runs setFields and (with --np > 1) decomposePar.
 """
@@ -29,6 +30,18 @@ def set_entry(path, key, value):
     text, n = pattern.subn(lambda m: m.group(1) + value + ";", text)
     if n != 1:
         sys.exit(f"make_case.py: expected one '{key}' entry in {path}, found {n}")
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def set_keyword(path, key, value, count, old=r"[^;\s]+"):
+    """Replace the value of every `key <old>;` line at any depth, `old` a pattern of the value
+    replaced (default: one word or number); `count` of them must be there."""
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(rf"^(\s*{re.escape(key)}\s+){old};", lambda m: m.group(1) + value + ";", text, flags=re.M)
+    if n != count:
+        sys.exit(f"make_case.py: expected {count} '{key}' entries in {path}, found {n}")
     with open(path, "w") as f:
         f.write(text)
 
@@ -57,6 +70,11 @@ def main():
                     help="startFrom latestTime: running the solver again continues from the newest write")
     ap.add_argument("--lib-dir", help="directory of libligfoamTfm*.so (absolute paths in libs)")
     ap.add_argument("--np", type=int, default=1)
+    # The Table 2 columns (the template is case 1: 1.24 m/s, 0.9, 30 degrees)
+    ap.add_argument("--velocity", type=float, help="superficial gas velocity at the inlet [m/s]")
+    ap.add_argument("--restitution", type=float, help="restitution e, particle-particle and particle-wall (JJ walls)")
+    ap.add_argument("--friction-angle", type=float, help="angle of internal friction [deg] (JohnsonJackson "
+                    "frictional stress)")
     ap.add_argument("--prepare", action="store_true")
     a = ap.parse_args()
 
@@ -69,6 +87,11 @@ def main():
         sys.exit(f"make_case.py: --cells '{a.cells}' is not NXxNYxNZ, e.g. 45x60x3")
     if a.variant == "JJ" and a.calibration:
         sys.exit("make_case.py: --calibration is for --variant newBC only")
+
+    for name, value, lo, hi in (("--velocity", a.velocity, 0.0, 20.0), ("--restitution", a.restitution, 0.0, 1.0),
+                                ("--friction-angle", a.friction_angle, 0.0, 90.0)):
+        if value is not None and not lo < value <= hi:
+            sys.exit(f"make_case.py: {name} {value}: must be in ({lo:g}, {hi:g}]")
 
     out = os.path.abspath(a.out)
     shutil.rmtree(out, ignore_errors=True)
@@ -91,6 +114,19 @@ def main():
             sys.exit(f"make_case.py: expected 4 vertices at x = 0.15 in {mesh}, found {n}")
         with open(mesh, "w") as f:
             f.write(text)
+    if a.velocity is not None:
+        u_air = os.path.join(out, "0.orig", "U.air")
+        vector = r"uniform \([^)]*\)"
+        set_keyword(u_air, "inletVelocity", f"uniform (0 {a.velocity!r} 0)", 1, vector)
+        # the first guess of the patch value: interstitial under the initial alpha_s = 0.6
+        set_keyword(u_air, "value", f"uniform (0 {a.velocity / 0.4!r} 0)", 1, vector)
+    if a.restitution is not None:
+        set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "e", repr(a.restitution), 1)
+        set_keyword(os.path.join(out, "0.orig", "Theta.particles"), "restitutionCoefficient", repr(a.restitution), 1)
+        if a.variant == "JJ":
+            set_keyword(os.path.join(walls, "Theta.particles"), "restitutionCoefficient", repr(a.restitution), 1)
+    if a.friction_angle is not None:
+        set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "phi", repr(a.friction_angle), 1)
     density = os.path.join(out, "system", "meshDensity")
     for key, n in zip(("nx", "ny", "nz"), m.groups()):
         set_entry(density, key, n)
