@@ -54,6 +54,29 @@ sys.path.insert(0, os.path.join(ROOT, "launcher"))
 import reproduce  # noqa: E402  (launcher/reproduce.py, beside this file in the source tree)
 
 
+def in_range(lo, hi, unit="", kind=float, closed_low=False, allowed=None):
+    """An argparse type: a number in (lo, hi] ([lo, hi] with closed_low), else a usage error that
+    says what was given and what is allowed, before anything runs."""
+    allowed = allowed or f"in {'[' if closed_low else '('}{lo:g}, {hi:g}]{' ' + unit if unit else ''}"
+
+    def parse(text):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {'an integer' if kind is int else 'a number'}")
+        if not ((lo <= v if closed_low else lo < v) and v <= hi):
+            raise argparse.ArgumentTypeError(f"{text}: must be {allowed}")
+        return v
+    return parse
+
+
+WIDTH = in_range(0.0, 1.0, "m")             # bed width
+END_TIME = in_range(0.0, 1e4, "s")           # simulated end times
+START = in_range(0.0, 1e4, "s", closed_low=True)
+RANKS = in_range(1, 1 << 20, kind=int, closed_low=True, allowed="at least 1")
+FRAMES = in_range(1, 1 << 30, kind=int, closed_low=True, allowed="at least 1")
+
+
 def fail(msg):
     sys.exit(f"ligfoam: {msg}")
 
@@ -327,6 +350,13 @@ def tfm_case(case_name, out, wall_bc, end_time, width, np_, write_interval=None,
         if not os.path.isfile(wall_bc):
             fail(f"--wall-bc {wall_bc!r}: no such calibration file (give the wallCalibration include "
                  "file written by ligfoam calibrate, or 'jj')")
+        with open(wall_bc, errors="replace") as f:
+            text = f.read()
+        missing = [k for k in ("A", "B", "Z") if not re.search(rf"^{k}\s+[-+0-9.eE]+\s*;", text, re.M)]
+        if missing:
+            fail(f"--wall-bc {wall_bc}: no numeric {', '.join(missing)} entr{'y' if len(missing) == 1 else 'ies'} "
+                 "(a wallCalibration file of ligfoam calibrate holds 'A <number>;', 'B <number>;' and "
+                 "'Z <number>;' lines)")
         make += ["--variant", "newBC", "--calibration", wall_bc]
     if end_time:
         make += ["--end-time", repr(end_time)]
@@ -462,8 +492,6 @@ def default_restart(width):
 
 def cmd_run(args):
     case = case_or_fail(args.case)
-    if args.np is not None and args.np < 1:
-        fail(f"--np {args.np}: must be at least 1")
     if args.resume:
         out = args.out or os.path.join(RUN, args.case)
         if not os.path.isdir(out):
@@ -526,12 +554,12 @@ def main():
                                      "steps, the packed bed, then the generated case read by the solver "
                                      "with -check-only); print every problem")
     p.add_argument("case")
-    p.add_argument("--width", type=float, help="bed width [m] of the run to check (default 0.15)")
+    p.add_argument("--width", type=WIDTH, help="bed width [m] of the run to check (default 0.15)")
     p.set_defaults(func=cmd_check)
     p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "
                                         "ligfoam-pack-bed, see its --help)")
-    p.add_argument("--np", type=int, default=2, help="MPI ranks (default 2)")
-    p.add_argument("--width", type=float, default=FULL_BED_WIDTH, help="bed width [m]; the particle count "
+    p.add_argument("--np", type=RANKS, default=2, help="MPI ranks (default 2)")
+    p.add_argument("--width", type=WIDTH, default=FULL_BED_WIDTH, help="bed width [m]; the particle count "
                    "scales with it (default 0.15: 69,611 spheres)")
     p.add_argument("--output", help="output directory (new; default run/packedBed, or run/packedBed-w<W> "
                    "for another width, where run and pipeline look for it)")
@@ -540,14 +568,14 @@ def main():
                        ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
         p = sub.add_parser(name, help=text)
         p.add_argument("case", help="a Table 2 case (ligfoam cases lists them)")
-        p.add_argument("--end-time", type=float, help="simulated time [s] (default: the template's)")
-        p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
+        p.add_argument("--end-time", type=END_TIME, help="simulated time [s] (default: the template's)")
+        p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15)")
         p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
         p.add_argument("--out", help="run directory (new)")
-        p.add_argument("--np", type=int, help="MPI ranks of the coupled run (default 1): decomposePar, then "
+        p.add_argument("--np", type=RANKS, help="MPI ranks of the coupled run (default 1): decomposePar, then "
                        "mpirun -np N ligfoamCoupledFoam -parallel")
         if name == "pipeline":
-            p.add_argument("--calibrate-from", type=float, help="start of the calibration and averaging window [s]")
+            p.add_argument("--calibrate-from", type=START, help="start of the calibration and averaging window [s]")
             p.set_defaults(func=cmd_pipeline)
         else:
             p.set_defaults(func=cmd_run)
@@ -557,15 +585,15 @@ def main():
                                          "ligfoam-calibrate, see its --help)")
     p.add_argument("snapshots")
     p.add_argument("-o", "--output", default=".", help="output directory")
-    p.add_argument("--restitution", type=float, default=0.9, help="e of the case, for the JJ curve")
-    p.add_argument("--from", dest="first_time", type=float, help="first snapshot time used [s]")
+    p.add_argument("--restitution", type=in_range(0.0, 1.0), default=0.9, help="e of the case, for the JJ curve")
+    p.add_argument("--from", dest="first_time", type=START, help="first snapshot time used [s]")
     p.set_defaults(func=cmd_calibrate, passes_extra=True)
     p = sub.add_parser("tfm", help="twoPhaseEulerFoam rerun with the new or the JJ front/rear-wall BC")
     p.add_argument("case")
     p.add_argument("--wall-bc", required=True, help="wallCalibration include file (new BC) or 'jj'")
-    p.add_argument("--np", type=int, default=1)
-    p.add_argument("--end-time", type=float)
-    p.add_argument("--width", type=float, help="bed width [m] (default 0.15)")
+    p.add_argument("--np", type=RANKS, default=1)
+    p.add_argument("--end-time", type=END_TIME)
+    p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15)")
     p.add_argument("--out", help="run directory (default run/<case>-tfm-<bc>)")
     p.add_argument("--dry-run", action="store_true", help="make the case (meshed, initialised) without running it")
     p.set_defaults(func=cmd_tfm)
@@ -578,7 +606,7 @@ def main():
     p.set_defaults(func=cmd_compare, passes_extra=True)
     p = sub.add_parser("reproduce", help="the paper's reproduction of a case, from the packed bed to figures "
                                          "4-6; the same command continues it")
-    reproduce.add_arguments(p)
+    reproduce.add_arguments(p, sys.modules[__name__])
     p.set_defaults(func=lambda a: reproduce.main(sys.modules[__name__], a))
     p = sub.add_parser("demo", help="the whole pipeline on a reduced bed (0.03 m wide, 0.5 s of case 1)")
     p.add_argument("--out", help="demo directory (new; default run/demo-<date>-<time>)")

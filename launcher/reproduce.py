@@ -200,8 +200,6 @@ class Reproduction:
                 raise Refused(f"{flag} {value:g}: this reproduction already runs to {stored[key]:g} s; an end "
                               "time can only be extended")
             plan[key] = value
-        if plan["blockFrames"] < 1:
-            raise Refused(f"--block-frames {plan['blockFrames']}: must be at least 1")
         if not plan["coupledEndTime"] > plan["startUp"]:
             raise Refused(f"--coupled-end-time {plan['coupledEndTime']:g} s: must exceed --start-up "
                           f"{plan['startUp']:g} s (the calibration uses the frames in between)")
@@ -625,20 +623,21 @@ def write_summary(dest, case_name):
         f.write(text)
 
 
-def add_arguments(p):
+def add_arguments(p, lf):
+    """The options of `ligfoam reproduce`, checked by the launcher's argparse types (lf)."""
     p.add_argument("case", help="a Table 2 case (ligfoam cases lists them)")
     p.add_argument("--out", help="reproduction folder (default <run dir>/paper/<case>); the same folder continues it")
-    p.add_argument("--np", type=int, help="MPI ranks of the packing and the coupled run (default 2)")
-    p.add_argument("--width", type=float, help="bed width [m] (default 0.15: the paper's bed)")
-    p.add_argument("--start-up", type=float, help=f"DEM start-up left out of the calibration and comparison [s] "
+    p.add_argument("--np", type=lf.RANKS, help="MPI ranks of the packing and the coupled run (default 2)")
+    p.add_argument("--width", type=lf.WIDTH, help="bed width [m] (default 0.15: the paper's bed)")
+    p.add_argument("--start-up", type=lf.START, help=f"DEM start-up left out of the calibration and comparison [s] "
                    f"(default {PAPER_PLAN['startUp']:g})")
-    p.add_argument("--coupled-end-time", type=float, help=f"end of the coupled run [s] (default "
+    p.add_argument("--coupled-end-time", type=lf.END_TIME, help=f"end of the coupled run [s] (default "
                    f"{PAPER_PLAN['coupledEndTime']:g}: the paper's 10 s of data)")
-    p.add_argument("--tfm-discard", type=float, help=f"TFM start-up left out of the comparison [s] (default "
+    p.add_argument("--tfm-discard", type=lf.START, help=f"TFM start-up left out of the comparison [s] (default "
                    f"{PAPER_PLAN['tfmDiscard']:g})")
-    p.add_argument("--tfm-end-time", type=float, help=f"end of the TFM reruns [s] (default "
+    p.add_argument("--tfm-end-time", type=lf.END_TIME, help=f"end of the TFM reruns [s] (default "
                    f"{PAPER_PLAN['tfmEndTime']:g}: the paper's 55 s of averages)")
-    p.add_argument("--block-frames", type=int, help=f"bootstrap block of the calibration [frames] (default "
+    p.add_argument("--block-frames", type=lf.FRAMES, help=f"bootstrap block of the calibration [frames] (default "
                    f"{PAPER_PLAN['blockFrames']}: 0.5 s at 50 Hz)")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
     p.add_argument("--export", metavar="DIR", help="only copy the small results of the stages done so far "
@@ -647,8 +646,6 @@ def add_arguments(p):
 
 
 def main(lf, args):
-    if args.np is not None and args.np < 1:
-        lf.fail(f"--np {args.np}: must be at least 1")
     top = args.out or os.path.join(lf.RUN, "paper", args.case)
     r = Reproduction(lf, top, args.case, args)
     try:

@@ -129,10 +129,30 @@ ligfoam_expect_test(launcher.run.resumeWithoutCheckpoint EXIT 1
   REGEX "no checkpoint .*checkpoint/latest.json.*start it again without --resume"
   COMMAND ${_ligfoam} run case1 --resume --out ${_check_run}
   PROPERTIES FIXTURES_REQUIRED launcherRunDir)
-ligfoam_expect_test(launcher.run.badRankCount EXIT 1 REGEX "--np 0: must be at least 1"
+# Bad flags are usage errors (exit 2) before anything runs, naming the flag, the value and the range.
+# (a bracket in a REGEX would break the CMake list: "." stands for the interval brackets)
+ligfoam_expect_test(launcher.run.badRankCount EXIT 2 REGEX "argument --np: 0: must be at least 1"
   COMMAND ${_ligfoam} run case1 --np 0)
-ligfoam_expect_test(launcher.reproduce.badRankCount EXIT 1 REGEX "--np 0: must be at least 1"
+ligfoam_expect_test(launcher.reproduce.badRankCount EXIT 2 REGEX "argument --np: 0: must be at least 1"
   COMMAND ${_ligfoam} reproduce case1 --np 0)
+ligfoam_expect_test(launcher.run.negativeEndTime EXIT 2 REGEX "argument --end-time: -1: must be in .0, 10000. s"
+  COMMAND ${_ligfoam} run case1 --end-time -1)
+ligfoam_expect_test(launcher.packBed.zeroWidth EXIT 2 REGEX "argument --width: 0: must be in .0, 1. m"
+  COMMAND ${_ligfoam} pack-bed --width 0)
+ligfoam_expect_test(launcher.check.negativeWidth EXIT 2 REGEX "argument --width: -0.1: must be in .0, 1. m"
+  COMMAND ${_ligfoam} check case1 --width -0.1)
+ligfoam_expect_test(launcher.reproduce.badBlockFrames EXIT 2 REGEX "argument --block-frames: 'x' is not an integer"
+  COMMAND ${_ligfoam} reproduce case1 --block-frames x)
+# A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
+add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
+  COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"
+          ${LIGFOAM_TEST_OUTPUT_DIR}/notAWallCalibration)
+set_tests_properties(launcher.tfm.wallBcWithoutCoefficients.setUp PROPERTIES LABELS unit FIXTURES_SETUP badWallBc)
+ligfoam_expect_test(launcher.tfm.wallBcWithoutCoefficients EXIT 1
+  REGEX "--wall-bc .*notAWallCalibration: no numeric B, Z entries"
+  COMMAND ${_ligfoam} tfm case1 --wall-bc ${LIGFOAM_TEST_OUTPUT_DIR}/notAWallCalibration
+          --out ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-tfm-bad-wall-bc
+  PROPERTIES FIXTURES_REQUIRED badWallBc)
 
 # ---- the launcher end to end: pack a 0.01 m bed, then `ligfoam pipeline` for 0.2 s (about 1 min)
 if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
