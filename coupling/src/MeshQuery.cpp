@@ -19,7 +19,7 @@ GridMeshQuery::GridMeshQuery(CartesianGrid grid, std::vector<std::int64_t> local
         }
         localCount_ = 1 + *std::max_element(localCell_.begin(), localCell_.end());
         // The identity (a serial blockMesh grid) as no map: the weights then skip a gather per
-        // entry (0.2 of 1.7 ms per CFD step on the full bed).
+        // entry.
         bool identity = true;
         for (std::size_t c = 0; c < localCell_.size() && identity; ++c) {
             identity = localCell_[c] == static_cast<std::int64_t>(c);

@@ -236,9 +236,9 @@ void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const Particl
 }
 
 namespace {
-// The interpolation with `M` components known at compile time (the inner loop unrolled: the
-// solver's 6-component record of u and grad p, 1.1 -> about 0.6 ms on the full bed), or `m` at
-// run time (M = 0); the same operations in the same order either way.
+// The interpolation with `M` components known at compile time (the inner loop unrolled, for the
+// solver's 6-component record of u and grad p), or `m` at run time (M = 0); the same operations in
+// the same order either way.
 template <std::size_t M>
 void interpolateComponents(const ExchangeWeights& w, const std::vector<double>& cellField, std::size_t m,
                            std::vector<double>& particleField) {

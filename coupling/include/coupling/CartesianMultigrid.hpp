@@ -2,7 +2,7 @@
 // A multigrid V-cycle for a symmetric 7-point operator on a uniform Cartesian grid, as the
 // preconditioner of conjugate gradients: the gas pressure equation of the coupled solver on its
 // grid (45 x 60 x 3 cells on the full bed; foam-side cartesianMGPreconditioner), where
-// OpenFOAM's GAMG spends ~0.35 ms per V-cycle on its general face addressing. Here the levels
+// OpenFOAM's GAMG spends most of a V-cycle on its general face addressing. Here the levels
 // are structured arrays: aggregates of 2 x 2 x 2 cells (an axis of one cell stays one), Galerkin
 // coarse operators (the aggregates' sums: 7-point again), a symmetric V-cycle (forward
 // Gauss-Seidel before the coarse correction, backward after), a dense LDL^T on the coarsest

@@ -6,7 +6,7 @@
 // drag (the bed surface) this gives the series resistance of the two half
 // cells, so a 1D fixed bed has exactly the pressure drop of its cells' drag
 // (linear means of eps, rAU eps and HbyA, as rhoPimpleFoam interpolates rho,
-// were 9 % low on the fixed bed).
+// underestimate it: docs/coupled-solver.md).
 volVectorField Hbyeps("Hbyeps", UEqn.H()/voidfraction);
 
 // On the boundary, H/eps is that of the boundary cell, as Dp (UEqn.H).
@@ -46,7 +46,7 @@ while (pimple.correctNonOrthogonal())
 // HbyA - rAU eps grad(p_rgh): with drag, rAU eps changes by orders of
 // magnitude across the bed surface and the cell-averaged face gradients give
 // cell velocities that violate continuity there (in a 1D fixed bed U = U_s/eps
-// exactly; the momentum form was 35 % low in the top bed cell). The
+// exactly; the momentum form is too low in the top bed cell). The
 // particles' drag uses this U.
 U = meshReconstruct(phi)/voidfraction;
 U.correctBoundaryConditions();

@@ -624,8 +624,8 @@ void Foam::particleCoupling::advanceParticles
     // one the gas momentum equation was solved with.
     // Both fields in one record per cell: one interpolation (one message in
     // parallel).
-    // Members, reused from step to step: a fresh vector of 6 values per
-    // particle was zero-filled at every step (3.3 MB on the full bed).
+    // Members, reused from step to step: no allocation and zero fill of 6
+    // values per particle at every step.
     std::vector<double>& cellRecords = cellRecords_;
     std::vector<double>& atParticles = atParticles_;
     cellRecords.resize(6*std::size_t(U.size()));
