@@ -72,12 +72,11 @@ def run(cmd, cwd, log):
 
 
 def dem_time_step():
-    """Case 1's DEM time step from cases/table2.csv (the coupled case and the DEM bench both use
+    """Case 1's DEM time step from cases/case1.toml (the coupled case and the DEM bench both use
     DemParameters' case-1 defaults; checked here so the DEM step counts really match)."""
-    for line in open(os.path.join(ROOT, "cases", "table2.csv")):
-        if line.startswith("case1,"):
-            return float(line.strip().split(",")[4])
-    sys.exit("coupled_vs_dem: case1 missing from cases/table2.csv")
+    import tomllib
+    with open(os.path.join(ROOT, "cases", "case1.toml"), "rb") as f:
+        return float(tomllib.load(f)["dem"]["time_step"])
 
 
 def solver_iterations(log):

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # DEM step time of the full packed bed on 1 and 2 ranks, and the cost of one HDF5 snapshot, in
 # one run, side by side. Needs the packed bed (scripts/pack-bed.sh) and a built tree.
-# Reference seen on this machine (BUILD-NOTES): 13.3 ms per step on 1 rank, 6.5 ms on 2.
+# Reference seen on an idle machine of this kind: 13.3 ms per step on 1 rank, 6.5 ms on 2.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${LIGFOAM_BUILD_DIR:-$root/build}

@@ -24,9 +24,7 @@ Runs go to run/ (LIGFOAM_RUN_DIR overrides it); nothing tracked is ever edited, 
 run directory is never overwritten. Every subcommand has --help.
 """
 import argparse
-import csv
 import json
-import math
 import os
 import re
 import shutil
@@ -43,15 +41,13 @@ CALIBRATE = os.path.join(BUILD, "analysis", "ligfoam-calibrate")
 COMPARE = os.path.join(BUILD, "analysis", "ligfoam-compare")
 PACK_BED = os.path.join(BUILD, "dem-side", "ligfoam-pack-bed")
 DEM_CHECK = os.path.join(BUILD, "dem-side", "ligfoam-dem-check")
-U_MF = 0.62  # m/s, Table 1
 FULL_BED_PARTICLES = 69611
 FULL_BED_WIDTH = 0.15
 # The demo: case 1 on a bed 1/5 as wide (same thickness, particles and packing), 0.5 s.
 DEMO = {"case": "case1", "width": 0.03, "endTime": 0.5, "calibrateFrom": 0.2, "np": 2}
-CASE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
-
 sys.path.insert(0, os.path.join(ROOT, "launcher"))
-import reproduce  # noqa: E402  (launcher/reproduce.py, beside this file in the source tree)
+import casefile  # noqa: E402  (launcher/*.py, beside this file in the source tree)
+import reproduce  # noqa: E402
 
 
 def in_range(lo, hi, unit="", kind=float, closed_low=False, allowed=None):
@@ -93,34 +89,20 @@ def mpi_env():
     return env
 
 
-def table():
-    path = os.path.join(ROOT, "cases", "table2.csv")
-    with open(path) as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    cases = {}
-    for line, r in enumerate(rows, start=2):
-        name = r["case"]
-        if not CASE_NAME.match(name):
-            fail(f"{path}: case name {name!r} (row {line}): use letters, digits, '_', '.', '-' only")
-        angle = float(r["frictionAngleDeg"])
-        cases[name] = {
-            "superficialVelocity": float(r["U_over_Umf"]) * U_MF,
-            "U_over_Umf": float(r["U_over_Umf"]),
-            "restitution": float(r["restitution"]),
-            "frictionAngleDeg": angle,
-            "frictionCoefficient": math.tan(math.radians(angle)),
-            "timeStep": float(r["demTimeStep"]),
-        }
-    return cases
+def case_or_fail(arg):
+    """The case of a shipped name or a case file's path (launcher/casefile.py), or every problem."""
+    try:
+        return casefile.load(arg)
+    except casefile.CaseError as e:
+        fail(str(e) if "\n" not in str(e) else "the case has problems:\n" + str(e))
 
 
-def case_or_fail(name):
-    if not CASE_NAME.match(name):
-        fail(f"case name {name!r}: use letters, digits, '_', '.', '-' only (no spaces or quotes)")
-    cases = table()
-    if name not in cases:
-        fail(f"unknown case {name!r}; cases/table2.csv has: {', '.join(cases)}")
-    return cases[name]
+def case_label(arg):
+    """The name a case's runs are filed under (run/<label>, paper/<label>): the file's name."""
+    try:
+        return casefile.label(arg)
+    except casefile.CaseError as e:
+        fail(str(e))
 
 
 def fresh_dir(path):
@@ -328,12 +310,11 @@ def calibrate(snapshots, out, restitution, first_time=None, extra=()):
     return os.path.join(out, "wallCalibration")
 
 
-def tfm_case(case_name, out, wall_bc, end_time, width, np_, write_interval=None, purge_write=None,
+def tfm_case(case, out, wall_bc, end_time, width, np_, write_interval=None, purge_write=None,
              resumable=False):
     """Make the TFM case of a Table 2 case in `out` (its superficial velocity, restitution and
     friction angle; the template is case 1); returns its solver command. `resumable`: it restarts
     from its newest time directory, and its field snapshots continue their file."""
-    case = case_or_fail(case_name)
     make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
             "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare",
             "--velocity", repr(case["superficialVelocity"]), "--restitution", repr(case["restitution"]),
@@ -370,11 +351,11 @@ def tfm_case(case_name, out, wall_bc, end_time, width, np_, write_interval=None,
     return solver
 
 
-def tfm_runs(case_name, runs, end_time, width):
+def tfm_runs(case, runs, end_time, width):
     """Run TFM cases side by side (one core each): runs = [(out, wall_bc)]."""
     procs = []
     for out, wall_bc in runs:
-        solver = tfm_case(case_name, out, wall_bc, end_time, width, 1)
+        solver = tfm_case(case, out, wall_bc, end_time, width, 1)
         log = open(os.path.join(out, "log.twoPhaseEulerFoam"), "w")
         procs.append((out, subprocess.Popen(solver, cwd=out, stdout=log, stderr=subprocess.STDOUT, env=mpi_env()), log))
         say(f"TFM {os.path.basename(out)} started")
@@ -405,7 +386,7 @@ def pipeline(name, case, top, end_time, width, restart, calibrate_from, np_=1):
     t0 = time.time()
     snapshots = coupled_run(name, case, fresh_dir(os.path.join(top, "coupled")), end_time, width, restart, np_)
     wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")), case["restitution"], calibrate_from)
-    fields = tfm_runs(name, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
+    fields = tfm_runs(case, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
                              (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time, width)
     window = (calibrate_from, end_time) if calibrate_from and end_time else None
     report = compare(snapshots, fields[0], fields[1], fresh_dir(os.path.join(top, "compare")), window)
@@ -417,7 +398,8 @@ def pipeline(name, case, top, end_time, width, restart, calibrate_from, np_=1):
 
 def cmd_cases(args):
     print(f"{'case':8} {'U/Umf':>6} {'U [m/s]':>8} {'e':>5} {'angle':>6} {'mu':>6} {'DEM dt [s]':>10}")
-    for name, c in table().items():
+    for name in casefile.shipped_names():
+        c = case_or_fail(name)
         print(f"{name:8} {c['U_over_Umf']:6.2f} {c['superficialVelocity']:8.3f} {c['restitution']:5.2f} "
               f"{c['frictionAngleDeg']:6.2f} {c['frictionCoefficient']:6.3f} {c['timeStep']:10.1e}")
 
@@ -425,8 +407,10 @@ def cmd_cases(args):
 def cmd_check(args):
     case = case_or_fail(args.case)
     values = [f"{k}={case[k]!r}" for k in ("restitution", "frictionCoefficient", "timeStep")]
+    where = os.path.relpath(casefile.resolve(args.case), ROOT) if casefile.resolve(args.case).startswith(ROOT) \
+        else casefile.resolve(args.case)
     # the coupled run's CFD step and snapshot rate (cases/coupled/make_case.py's bed preset)
-    r = subprocess.run([DEM_CHECK, "--where", f"cases/table2.csv:{args.case}", "--cfd-time-step", "1e-4",
+    r = subprocess.run([DEM_CHECK, "--where", where, "--cfd-time-step", "1e-4",
                         "--snapshot-rate", "50", *values], capture_output=True, text=True)
     problems = [line for line in r.stderr.splitlines() if line.strip()]
     if r.returncode not in (0, 1):
@@ -491,18 +475,18 @@ def default_restart(width):
 
 
 def cmd_run(args):
-    case = case_or_fail(args.case)
+    case, name = case_or_fail(args.case), case_label(args.case)
     if args.resume:
-        out = args.out or os.path.join(RUN, args.case)
+        out = args.out or os.path.join(RUN, name)
         if not os.path.isdir(out):
             fail(f"--resume: no run directory {out} (--out names it)")
-        resume_run(args.case, out, args.np, args.end_time)
+        resume_run(name, out, args.np, args.end_time)
         return
     restart = args.restart or default_restart(args.width)
     if missing_packed_bed(restart, args.width):
         fail(missing_packed_bed(restart, args.width))
-    out = fresh_dir(args.out or os.path.join(RUN, args.case))
-    coupled_run(args.case, case, out, args.end_time, args.width, restart, args.np or 1)
+    out = fresh_dir(args.out or os.path.join(RUN, name))
+    coupled_run(name, case, out, args.end_time, args.width, restart, args.np or 1)
 
 
 def cmd_calibrate(args, extra):
@@ -510,13 +494,13 @@ def cmd_calibrate(args, extra):
 
 
 def cmd_tfm(args):
-    case_or_fail(args.case)
-    out = fresh_dir(args.out or os.path.join(RUN, f"{args.case}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
-    solver = tfm_case(args.case, out, args.wall_bc, args.end_time, args.width, args.np)
+    case, name = case_or_fail(args.case), case_label(args.case)
+    out = fresh_dir(args.out or os.path.join(RUN, f"{name}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
+    solver = tfm_case(case, out, args.wall_bc, args.end_time, args.width, args.np)
     if args.dry_run:
-        say(f"{args.case} TFM: case made in {out}; run it with: cd {out} && {' '.join(solver)}")
+        say(f"{name} TFM: case made in {out}; run it with: cd {out} && {' '.join(solver)}")
         return
-    progress_run(solver, out, "log.twoPhaseEulerFoam", end_time_of(out), f"{args.case} TFM")
+    progress_run(solver, out, "log.twoPhaseEulerFoam", end_time_of(out), f"{name} TFM")
 
 
 def cmd_compare(args, extra):
@@ -524,11 +508,11 @@ def cmd_compare(args, extra):
 
 
 def cmd_pipeline(args):
-    case = case_or_fail(args.case)
+    case, name = case_or_fail(args.case), case_label(args.case)
     restart = args.restart or default_restart(args.width)
     if missing_packed_bed(restart, args.width):
         fail(missing_packed_bed(restart, args.width))
-    pipeline(args.case, case, fresh_dir(args.out or os.path.join(RUN, f"{args.case}-pipeline")),
+    pipeline(name, case, fresh_dir(args.out or os.path.join(RUN, f"{name}-pipeline")),
              args.end_time, args.width, restart, args.calibrate_from, args.np or 1)
 
 
@@ -567,7 +551,7 @@ def main():
     for name, text in (("run", "the coupled CFD-DEM run of a case"),
                        ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
         p = sub.add_parser(name, help=text)
-        p.add_argument("case", help="a Table 2 case (ligfoam cases lists them)")
+        p.add_argument("case", help="a shipped case (ligfoam cases lists them) or the path of a .toml case file")
         p.add_argument("--end-time", type=END_TIME, help="simulated time [s] (default: the template's)")
         p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15)")
         p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")

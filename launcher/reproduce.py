@@ -141,7 +141,7 @@ class Reproduction:
     def __init__(self, lf, top, case_name, args):
         self.lf = lf  # the launcher module: the stages' commands
         self.top = os.path.abspath(top)
-        self.case_name = case_name
+        self.case_name = lf.case_label(case_name)   # a shipped name, or a case file's name
         self.case = lf.case_or_fail(case_name)
         self.args = args
         self.state_path = os.path.join(self.top, "reproduce.json")
@@ -386,7 +386,7 @@ class Reproduction:
             if not os.path.isdir(out):
                 partial = out + ".partial"
                 shutil.rmtree(partial, ignore_errors=True)
-                cmd = lf.tfm_case(self.case_name, partial, wall_bc[variant], end, self.width, 1,
+                cmd = lf.tfm_case(self.case, partial, wall_bc[variant], end, self.width, 1,
                                   write_interval=0.1, purge_write=3, resumable=True)
                 os.rename(partial, out)
             else:
@@ -625,7 +625,7 @@ def write_summary(dest, case_name):
 
 def add_arguments(p, lf):
     """The options of `ligfoam reproduce`, checked by the launcher's argparse types (lf)."""
-    p.add_argument("case", help="a Table 2 case (ligfoam cases lists them)")
+    p.add_argument("case", help="a shipped case (ligfoam cases lists them) or the path of a .toml case file")
     p.add_argument("--out", help="reproduction folder (default <run dir>/paper/<case>); the same folder continues it")
     p.add_argument("--np", type=lf.RANKS, help="MPI ranks of the packing and the coupled run (default 2)")
     p.add_argument("--width", type=lf.WIDTH, help="bed width [m] (default 0.15: the paper's bed)")
@@ -646,7 +646,8 @@ def add_arguments(p, lf):
 
 
 def main(lf, args):
-    top = args.out or os.path.join(lf.RUN, "paper", args.case)
+    name = lf.case_label(args.case)
+    top = args.out or os.path.join(lf.RUN, "paper", name)
     r = Reproduction(lf, top, args.case, args)
     try:
         if args.export:

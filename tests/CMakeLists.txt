@@ -143,6 +143,11 @@ ligfoam_expect_test(launcher.check.negativeWidth EXIT 2 REGEX "argument --width:
   COMMAND ${_ligfoam} check case1 --width -0.1)
 ligfoam_expect_test(launcher.reproduce.badBlockFrames EXIT 2 REGEX "argument --block-frames: 'x' is not an integer"
   COMMAND ${_ligfoam} reproduce case1 --block-frames x)
+# Case files: bad ones refused with every problem at once, a user's own file read as it should.
+add_test(NAME launcher.caseFiles
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/case_files.py ${_ligfoam}
+          ${PROJECT_SOURCE_DIR} ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-case-files)
+set_tests_properties(launcher.caseFiles PROPERTIES LABELS unit)
 # A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
 add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"

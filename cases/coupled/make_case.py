@@ -332,7 +332,7 @@ boundaryField
             dem["particleCount"] = str(json.load(open(report))["particles"])
     for k, v in p.get("dem", {}).items():
         dem[k] = repr(float(v))
-    for item in a.dem:  # the case's own values (cases/table2.csv via ligfoam run) win
+    for item in a.dem:  # the case's own values (its case file, via ligfoam run) win
         key, sep, value = item.partition("=")
         try:
             float(value)

@@ -1,5 +1,6 @@
 // DEM contact parameters against independent references: docs/physics.md §1 (particle mass,
-// undamped collision times), BUILD-NOTES (LIGGGHTS gamman for e = 0.9), and the closed-form
+// undamped collision times), the gamman LIGGGHTS itself reports for e = 0.9 (read from its log when the
+// build was set up), and the closed-form
 // restitution of a linear spring-dashpot, e = exp(-pi zeta / sqrt(1 - zeta^2)).
 #include "dem/BedScript.hpp"
 #include "dem/DemParameters.hpp"
@@ -22,7 +23,7 @@ TEST(DemParameters, ParticleMassAndCollisionTimesMatchPhysicsReference) {
 }
 
 TEST(DemParameters, DampingMatchesTheMeasuredLiggghtsCoefficients) {
-    // BUILD-NOTES: for e = 0.9, gamman = 2152.8 1/s particle-particle, 1522.3 particle-wall
+    // LIGGGHTS reports, for e = 0.9, gamman = 2152.8 1/s particle-particle, 1522.3 particle-wall
     // (given to 0.1 1/s).
     const ld::ContactCoefficients c = ld::contactCoefficients(ld::DemParameters{});
     EXPECT_NEAR(c.normalDampingParticle, 2152.8, 0.05);
@@ -60,7 +61,7 @@ TEST(DemParameters, EveryProblemIsReportedWithWhereWhatAndAllowed) {
 
 TEST(DemParameters, TimeStepTooLargeForTheCollisionIsRejected) {
     ld::DemParameters p;
-    p.timeStep = 5e-6;  // 19.6 steps per contact: restitution off by 0.008 (BUILD-NOTES)
+    p.timeStep = 5e-6;  // 19.6 steps per contact: restitution off by 0.008 (measured: docs/dem.md)
     const auto problems = ld::checkDemParameters(p, "case1");
     ASSERT_EQ(problems.size(), 1u);
     EXPECT_EQ(problems[0], "case1: timeStep = 5e-06 s: too large for the particle-particle "
