@@ -312,7 +312,7 @@ def calibrate(snapshots, out, restitution, first_time=None, extra=()):
 
 def tfm_case(case, out, wall_bc, end_time, width, np_, write_interval=None, purge_write=None,
              resumable=False):
-    """Make the TFM case of a Table 2 case in `out` (its superficial velocity, restitution and
+    """Make the TFM rerun of a case in `out` (its superficial velocity, restitution and
     friction angle; the template is case 1); returns its solver command. `resumable`: it restarts
     from its newest time directory, and its field snapshots continue their file."""
     make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
@@ -419,7 +419,9 @@ def cmd_check(args):
     missing = missing_packed_bed(restart, args.width)
     if missing:
         problems.append(missing)
-    elif not problems:
+    else:
+        problems += packed_bed_problems(restart, args.width)
+    if not missing and not problems:
         problems += solver_check(case, args.width, restart)
     for p in problems:
         print(p, file=sys.stderr)
@@ -469,6 +471,36 @@ def missing_packed_bed(restart, width):
     return f"no packed bed {restart}: make it with {make}"
 
 
+# The bed every case runs on (docs/physics.md §1) until the case files carry their own.
+PAPER_BED = {"particleDiameter_m": 1.14e-3, "particleDensity_kg_per_m3": 2500.0}
+
+
+def packed_bed_problems(restart, width):
+    """What differs between the packed bed at `restart` (its packedBed.json) and the bed a run of
+    this width expects: the particle count, and, where the packing recorded them, the particle
+    diameter and density and the box. Each names both values."""
+    report = os.path.join(os.path.dirname(restart), "packedBed.json")
+    if not os.path.isfile(report):
+        return [f"{restart}: no packedBed.json beside it (ligfoam pack-bed writes one): what bed is it?"]
+    with open(report) as f:
+        bed = json.load(f)
+    width = width or FULL_BED_WIDTH
+    expected = {"particles": round(FULL_BED_PARTICLES * width / FULL_BED_WIDTH), **PAPER_BED,
+                "box_m": [width, 0.2, 0.01]}
+    problems = []
+    for key, want in expected.items():
+        if key not in bed:
+            if key != "particles":
+                continue  # packed before the bed's provenance was recorded: the count still is
+        have = bed.get(key)
+        same = have == want if key == "particles" else (
+            have is not None and all(abs(a - b) <= 1e-9 * max(1.0, abs(b)) for a, b in
+                                     zip(have if isinstance(have, list) else [have], want if isinstance(want, list) else [want])))
+        if not same:
+            problems.append(f"{report}: {key} = {have}, but a run of a {width:g} m wide bed needs {want}")
+    return problems
+
+
 def default_restart(width):
     return os.path.join(RUN, "packedBed" if width in (None, FULL_BED_WIDTH) else f"packedBed-w{width:g}",
                         "packedBed.restart")
@@ -485,6 +517,8 @@ def cmd_run(args):
     restart = args.restart or default_restart(args.width)
     if missing_packed_bed(restart, args.width):
         fail(missing_packed_bed(restart, args.width))
+    if packed_bed_problems(restart, args.width):
+        fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, args.width)))
     out = fresh_dir(args.out or os.path.join(RUN, name))
     coupled_run(name, case, out, args.end_time, args.width, restart, args.np or 1)
 
@@ -512,6 +546,8 @@ def cmd_pipeline(args):
     restart = args.restart or default_restart(args.width)
     if missing_packed_bed(restart, args.width):
         fail(missing_packed_bed(restart, args.width))
+    if packed_bed_problems(restart, args.width):
+        fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, args.width)))
     pipeline(name, case, fresh_dir(args.out or os.path.join(RUN, f"{name}-pipeline")),
              args.end_time, args.width, restart, args.calibrate_from, args.np or 1)
 

@@ -262,6 +262,9 @@ class Reproduction:
         lf, width = self.lf, self.width
         restart = lf.default_restart(width)
         if os.path.isfile(restart):
+            problems = lf.packed_bed_problems(restart, width)
+            if problems:
+                raise Refused("the packed bed is not this reproduction's:\n" + "\n".join(problems))
             say(f"packed bed: {restart} (existing)")
             return restart
         say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")

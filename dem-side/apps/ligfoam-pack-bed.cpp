@@ -123,7 +123,10 @@ int main(int argc, char** argv) {
                 {"bulkRegion", {bulkLower, bulkUpper}}, {"highestParticleTop", packing.highestParticleTop},
                 {"solidsFractionProfile", {{"slabHeight", packing.slabHeight}, {"values", packing.solidsFraction}}},
                 {"history", history}, {"wallSeconds", wallSeconds},
-                {"restart", restart.filename().string()}};
+                {"restart", restart.filename().string()},
+                // what the bed is, so that a run from it can check it is the bed of its case
+                {"particleDiameter_m", p.particleDiameter}, {"particleDensity_kg_per_m3", p.particleDensity},
+                {"box_m", {p.box.width, p.box.height, p.box.thickness}}};
             std::ofstream(report) << out.dump(2) << '\n';
             std::cout << fmt::format("packed bed: height {:.4f} m, bulk alpha_s {:.4f}, {} particles, "
                                      "settled at t = {:.3f} s in {:.0f} s wall; {}\n",
