@@ -19,7 +19,9 @@ Checks:
             fields also carry the linear solvers' tolerance, so they are not compared bitwise).
   dynamic   a 10-step fluidizing run on 2 ranks: every particle present once in every snapshot
             frame, the momentum budget (sum of particle drag + sum of gas sources) zero to 1e-12
-            of the drag magnitudes every step, and the mean particle velocity of the serial run
+            of the drag magnitudes every step, each particle's position and velocity and each
+            cell's U, p_rgh, voidfraction, Ksl and dragSource against the serial run's
+            (GAS_TOLERANCE, PARTICLE_TOLERANCE say why), and the mean particle velocity of the serial run
             reproduced (to 1e-6 of its magnitude: the final pressure solve of each step
             converges to 1e-8, the first PISO corrector's to 1e-3 relative, whose remainder,
             different for the serial solver (PCG with cartesianMG) and the 2-rank one (GAMG),
@@ -41,6 +43,14 @@ import numpy as np
 
 DT = 1e-4
 FIRST_STEP = "0.0001"
+# Per cell and per particle after 10 steps, 1 rank against 2. The runs differ by their pressure
+# solvers (PCG with cartesianMG on 1 rank, GAMG on 2), equal only to their tolerances (the first
+# corrector's 1e-3 relative): measured 9.3e-6 of p_rgh's cell values, 2.0e-6 of U's, 3.3e-5 of
+# the largest particle speed. The contacts of the packed bed amplify the particles' difference
+# about 7-fold per 10 steps (2.4e-4 at 20 steps), so the comparison stays at 10 steps; the
+# limits are 3 times the measured: a bound from the solvers, not from round-off.
+GAS_TOLERANCE = 3e-5
+PARTICLE_TOLERANCE = 1e-4
 
 
 def run(cmd, cwd, log):
@@ -50,7 +60,7 @@ def run(cmd, cwd, log):
         sys.exit(f"FAIL: {' '.join(cmd)} exited with {r.returncode}:\n" + open(os.path.join(cwd, log)).read()[-3000:])
 
 
-def coupled_run(a, name, np_, axis="x", frozen=False, steps=1, snapshot_rate=0.0):
+def coupled_run(a, name, np_, axis="x", frozen=False, steps=1, snapshot_rate=0.0, reconstruct=FIRST_STEP):
     case = os.path.join(a.work, name)
     shutil.rmtree(case, ignore_errors=True)
     cmd = [sys.executable, a.make_case, "bed", case, "--restart", a.restart, "--width", "0.01",
@@ -67,7 +77,7 @@ def coupled_run(a, name, np_, axis="x", frozen=False, steps=1, snapshot_rate=0.0
     else:
         run([os.path.join(bin_dir, "decomposePar")], case, "log.decomposePar")
         run([a.mpiexec, "--allow-run-as-root", "-np", str(np_), a.solver, "-parallel"], case, "log.run")
-        run([os.path.join(bin_dir, "reconstructPar"), "-time", FIRST_STEP], case, "log.reconstructPar")
+        run([os.path.join(bin_dir, "reconstructPar"), "-time", reconstruct], case, "log.reconstructPar")
     log = open(os.path.join(case, "log.run")).read()
     if np_ > 1 and "distributed exchange over" not in log:
         sys.exit(f"FAIL: {name}: the log does not report the distributed exchange")
@@ -155,11 +165,22 @@ def log_values(case, prefix, pattern):
             for l in open(os.path.join(case, "log.run")) if l.startswith(prefix)]
 
 
+def last_frame(case):
+    """{id: (x, y, z, vx, vy, vz)} of the last particle snapshot frame."""
+    import h5py
+    with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
+        o, n = int(f["frames/offset"][-1]), int(f["frames/count"][-1])
+        ids = f["particles/id"][o:o + n]
+        x, v = f["particles/position"][o:o + n], f["particles/velocity"][o:o + n]
+    return {int(i): np.concatenate([xi, vi]) for i, xi, vi in zip(ids, x, v)}
+
+
 def check_dynamic(a):
     import h5py
     steps = 10
-    serial = coupled_run(a, "dynamic10.np1", 1, steps=steps, snapshot_rate=1 / DT)
-    case = coupled_run(a, "dynamic10.np2", 2, steps=steps, snapshot_rate=1 / DT)
+    last = f"{steps * DT:.6g}"
+    serial = coupled_run(a, "dynamic.np1", 1, steps=steps, snapshot_rate=1 / DT)
+    case = coupled_run(a, "dynamic.np2", 2, steps=steps, snapshot_rate=1 / DT, reconstruct=last)
     ok = True
 
     with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
@@ -190,6 +211,34 @@ def check_dynamic(a):
     ok &= good
     print(f"{'PASS' if good else 'FAIL'} 2 ranks reproduce the serial mean particle velocity: max difference "
           f"{diff:.3e} of its largest magnitude {scale:.4g} m/s (limit 1e-6)")
+
+    # Per particle after the last step, matched by id: position against the particle diameter,
+    # velocity against the largest particle speed (PARTICLE_TOLERANCE).
+    p1, p2 = last_frame(serial), last_frame(case)
+    same_ids = sorted(p1) == sorted(p2)
+    dx = max(np.linalg.norm(p2[i][:3] - p1[i][:3]) for i in p1) / 1.14e-3 if same_ids else np.inf
+    vmax = max(np.linalg.norm(p1[i][3:]) for i in p1)
+    dv = max(np.linalg.norm(p2[i][3:] - p1[i][3:]) for i in p1) / vmax if same_ids else np.inf
+    good = same_ids and dx <= PARTICLE_TOLERANCE and dv <= PARTICLE_TOLERANCE
+    ok &= good
+    print(f"{'PASS' if good else 'FAIL'} per particle at t = {last} s ({len(p1)} particles, ids "
+          f"{'the same' if same_ids else 'differ'}): max |dx| / d_p = {dx:.3e}, max |dv| / max |v| = {dv:.3e} "
+          f"(limit {PARTICLE_TOLERANCE:g})")
+    # The gas fields cell by cell, each cell against its own magnitude (floored at 1e-3 of the
+    # field's largest, where a component passes through zero).
+    for field in ("U", "p_rgh", "voidfraction", "Ksl", "dragSource"):
+        f1, f2 = internal_field(serial, last, field), internal_field(case, last, field)
+        if f1.shape != f2.shape:
+            ok = False
+            print(f"FAIL {field}: {f1.shape} vs {f2.shape} values")
+            continue
+        mag1 = np.linalg.norm(f1, axis=1)
+        floor = 1e-3 * mag1.max() if mag1.max() > 0 else 1.0
+        worst = np.max(np.linalg.norm(f2 - f1, axis=1) / np.maximum(mag1, floor))
+        good = worst <= GAS_TOLERANCE
+        ok &= good
+        print(f"{'PASS' if good else 'FAIL'} {field} at t = {last} s, cell by cell: max |difference| / "
+              f"max(|serial|, {floor:.3g}) = {worst:.3e} (limit {GAS_TOLERANCE:g})")
     return ok
 
 
