@@ -14,9 +14,9 @@ import tomllib
 SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases")
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
-# (table, key): (unit, low, high, low included, meaning). Only the keys every stage reads from
-# the case file are here; the rest of a bed (particles, gas, geometry, contact stiffnesses) is
-# still the paper's (docs/physics.md §1) until the stages read them.
+# (table, key): (unit, low, high, low included, meaning[, int]). Only the keys the stages read
+# from the case file are here; the rest of a bed (particles, gas, geometry, contact stiffnesses)
+# is still the paper's (docs/physics.md §1) until the stages read them.
 KEYS = {
     ("fluidization", "U_over_Umf"): ("-", 0.0, 20.0, False, "superficial velocity as a multiple of U_mf"),
     ("fluidization", "superficial_velocity"): ("m/s", 0.0, 20.0, False, "superficial gas velocity at the inlet"),
@@ -25,6 +25,36 @@ KEYS = {
     ("contact", "friction_angle"): ("deg", 0.0, 90.0, False, "friction angle; the coefficient is tan(angle)"),
     ("dem", "time_step"): ("s", 0.0, 1e-3, False, "DEM time step"),
 }
+# Options of the calibration (ligfoam-calibrate) and the comparison (ligfoam-compare): optional,
+# each passed as its flag; a key left out keeps the tool's default (docs/calibration.md).
+TOOL_KEYS = {
+    ("calibration", "cell_size"): ("m", 0.0, 0.1, False, "x-y cell; n = round(W / cell_size)", "--cell-size"),
+    ("calibration", "slabs"): ("-", 2, 100, True, "virtual slabs across the thickness", "--slabs", int),
+    ("calibration", "distributor_exclusion"): ("m", 0.0, 1.0, True, "cells below this height left out",
+                                               "--distributor-exclusion"),
+    ("calibration", "surface_exclusion"): ("m", 0.0, 1.0, True, "cells this far below the surface left out",
+                                           "--surface-exclusion"),
+    ("calibration", "surface_alpha"): ("-", 0.0, 1.0, False, "alpha_s that defines the bed surface", "--surface-alpha"),
+    ("calibration", "min_particles"): ("-", 1, 10**6, True, "particle centres needed in each wall slab",
+                                       "--min-particles", int),
+    ("calibration", "bin_low"): ("-", 0.0, 1.0, True, "lowest alpha_s bin edge", "--bin-low"),
+    ("calibration", "bin_high"): ("-", 0.0, 1.0, False, "highest alpha_s bin edge", "--bin-high"),
+    ("calibration", "bin_width"): ("-", 0.0, 1.0, False, "alpha_s bin width", "--bin-width"),
+    ("calibration", "min_bin_points"): ("-", 3, 10**9, True, "bins with fewer wall faces stay out of the fit",
+                                        "--min-bin-points", int),
+    ("calibration", "block_frames"): ("-", 1, 10**6, True, "bootstrap block [frames]", "--block-frames", int),
+    ("calibration", "bootstrap"): ("-", 0, 10**6, True, "bootstrap resamples (0: off)", "--bootstrap", int),
+    ("calibration", "confidence"): ("-", 0.0, 1.0, False, "bootstrap confidence level", "--confidence"),
+    ("calibration", "specularity"): ("-", 0.0, 1.0, True, "Johnson & Jackson specularity of the comparison curve",
+                                     "--specularity"),
+    ("compare", "profile_height"): ("m", 0.0, 10.0, False, "height of the velocity profile and convection cells",
+                                    "--profile-height"),
+    ("compare", "bubble_threshold"): ("-", 0.0, 1.0, False, "alpha_s below which a cell is bubble",
+                                      "--bubble-threshold"),
+    ("compare", "min_bubble_cells"): ("-", 1, 10**6, True, "smallest bubble counted [cells]", "--min-bubble-cells",
+                                      int),
+}
+KEYS.update({k: v[:5] for k, v in TOOL_KEYS.items()})
 TABLES = sorted({t for t, _ in KEYS})
 
 
@@ -98,13 +128,17 @@ def _read(path, chain):
                                 + (f"; did you mean {hint[0]!r}?" if hint else ""))
                 continue
             unit, lo, hi, closed, meaning = KEYS[(table, key)]
+            integer = len(TOOL_KEYS.get((table, key), ())) > 6
             number = value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+            if integer and not isinstance(number, int):
+                number = None
             if number is None or not math.isfinite(number) or not ((lo <= number) if closed else (lo < number)) \
                     or number > hi:
-                problems.append(f"{path}: [{table}] {key} = {value!r}: must be a number in "
-                                f"{'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit} ({meaning})")
+                problems.append(f"{path}: [{table}] {key} = {value!r}: must be {'an integer' if integer else 'a number'} "
+                                f"in {'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit} "
+                                f"({meaning})")
                 continue
-            values[(table, key)] = (float(number), path)
+            values[(table, key)] = (number if integer else float(number), path)
     # the two forms of the velocity: one in a file replaces the other of its base
     mine = {k for k in ("U_over_Umf", "superficial_velocity") if k in data.get("fluidization", {})}
     if len(mine) == 2:
@@ -132,6 +166,9 @@ def load(arg):
     has_ratio, has_velocity = "U_over_Umf" in given, "superficial_velocity" in given
     if not (has_ratio or has_velocity):
         problems.append(f"{path}: [fluidization] needs U_over_Umf or superficial_velocity (nor in its base)")
+    lo, hi = given.get("bin_low", 0.05), given.get("bin_high", 0.65)   # ligfoam-calibrate's defaults
+    if not lo < hi:
+        problems.append(f"{path}: [calibration] bin_low = {lo:g} must be below bin_high = {hi:g}")
     if problems:
         raise CaseError("\n".join(problems))
     u_mf = given["U_mf"]
@@ -146,3 +183,13 @@ def load(arg):
         "timeStep": given["time_step"],
     }
 
+
+def tool_options(arg, tool):
+    """The flags of ligfoam-calibrate (tool "calibration") or ligfoam-compare ("compare") that
+    the case file sets, e.g. ["--slabs", "6"]; the file must already have loaded cleanly."""
+    values = _read(resolve(arg), [])
+    flags = []
+    for (table, key), spec in TOOL_KEYS.items():
+        if table == tool and (table, key) in values:
+            flags += [spec[5], repr(values[(table, key)][0])]
+    return flags

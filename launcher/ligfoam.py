@@ -381,15 +381,20 @@ def compare(dem, tfm_new, tfm_jj, out, windows=None, extra=()):
     return os.path.join(out, "report.md")
 
 
-def pipeline(name, case, top, end_time, width, restart, calibrate_from, np_=1):
+def pipeline(name, case, top, end_time, width, restart, calibrate_from, np_=1, case_arg=None):
+    """The stages in a row; `case_arg` (a name or a case file) gives the calibration's and the
+    comparison's options of its case file."""
     os.makedirs(top, exist_ok=True)
     t0 = time.time()
+    options = {tool: casefile.tool_options(case_arg or name, tool) for tool in ("calibration", "compare")}
     snapshots = coupled_run(name, case, fresh_dir(os.path.join(top, "coupled")), end_time, width, restart, np_)
-    wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")), case["restitution"], calibrate_from)
+    wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")), case["restitution"], calibrate_from,
+                        options["calibration"])
     fields = tfm_runs(case, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
                              (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time, width)
     window = (calibrate_from, end_time) if calibrate_from and end_time else None
-    report = compare(snapshots, fields[0], fields[1], fresh_dir(os.path.join(top, "compare")), window)
+    report = compare(snapshots, fields[0], fields[1], fresh_dir(os.path.join(top, "compare")), window,
+                     options["compare"])
     say(f"pipeline of {name} done in {time.time() - t0:.0f} s: {report}")
     return report
 
@@ -549,7 +554,7 @@ def cmd_pipeline(args):
     if packed_bed_problems(restart, args.width):
         fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, args.width)))
     pipeline(name, case, fresh_dir(args.out or os.path.join(RUN, f"{name}-pipeline")),
-             args.end_time, args.width, restart, args.calibrate_from, args.np or 1)
+             args.end_time, args.width, restart, args.calibrate_from, args.np or 1, args.case)
 
 
 def cmd_demo(args):

@@ -38,8 +38,9 @@ PLANNING_COUPLED = 1800.0
 PLANNING_TFM = 800.0
 
 # The paper's method: 10 s of DEM data after start-up, 55 s of TFM averages after 5 s.
+# blockFrames: None keeps the case file's (its [calibration] block_frames).
 PAPER_PLAN = {"startUp": 1.0, "coupledEndTime": 11.0, "tfmDiscard": 5.0, "tfmEndTime": 60.0,
-              "blockFrames": 25}
+              "blockFrames": None}
 
 # Files of each stage that --export copies (the bulky ones, snapshots and fields, stay out).
 EXPORT = {
@@ -143,6 +144,7 @@ class Reproduction:
         self.top = os.path.abspath(top)
         self.case_name = lf.case_label(case_name)   # a shipped name, or a case file's name
         self.case = lf.case_or_fail(case_name)
+        self.case_arg = case_name
         self.args = args
         self.state_path = os.path.join(self.top, "reproduce.json")
         self.lock_file = None
@@ -345,8 +347,11 @@ class Reproduction:
     def calibration(self):
         lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
+        options = dict(zip(*[iter(lf.casefile.tool_options(self.case_arg, "calibration"))] * 2))
+        if plan["blockFrames"] is not None:
+            options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
-                  "blockFrames": plan["blockFrames"]}
+                  "options": [x for kv in sorted(options.items()) for x in kv]}
         rec = st.get("calibration", {})
         if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "calibration.json")):
             say("calibration: done")
@@ -358,7 +363,7 @@ class Reproduction:
         t0 = time.time()
         say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
         lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, self.case["restitution"],
-                     plan["startUp"], ["--block-frames", str(plan["blockFrames"])])
+                     plan["startUp"], inputs["options"])
         lf.run_checked([sys.executable, os.path.join(lf.ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
                         "-o", os.path.join(partial, "figures"), "--labels", self.case_name], "calibration figures")
         os.rename(partial, out)
@@ -445,7 +450,8 @@ class Reproduction:
         out = os.path.join(self.top, "compare")
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
-                  "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"]}
+                  "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"],
+                  "options": lf.casefile.tool_options(self.case_arg, "compare")}
         rec = st.get("compare", {})
         if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "report.md")):
             say(f"compare: done ({os.path.join(out, 'report.md')})")
@@ -459,7 +465,7 @@ class Reproduction:
         lf.compare(os.path.join(top, "coupled", "particles.h5"), os.path.join(top, "tfm-newBC", "fieldSnapshots.h5"),
                    os.path.join(top, "tfm-JJ", "fieldSnapshots.h5"), partial, None,
                    ["--dem-window", repr(plan["startUp"]), repr(inputs["coupledTo"]),
-                    "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"]))])
+                    "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"])), *inputs["options"]])
         os.rename(partial, out)
         st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(lf.ROOT)}
         self.save()
@@ -640,8 +646,8 @@ def add_arguments(p, lf):
                    f"{PAPER_PLAN['tfmDiscard']:g})")
     p.add_argument("--tfm-end-time", type=lf.END_TIME, help=f"end of the TFM reruns [s] (default "
                    f"{PAPER_PLAN['tfmEndTime']:g}: the paper's 55 s of averages)")
-    p.add_argument("--block-frames", type=lf.FRAMES, help=f"bootstrap block of the calibration [frames] (default "
-                   f"{PAPER_PLAN['blockFrames']}: 0.5 s at 50 Hz)")
+    p.add_argument("--block-frames", type=lf.FRAMES, help="bootstrap block of the calibration [frames] (default: "
+                   "the case file's [calibration] block_frames)")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
     p.add_argument("--export", metavar="DIR", help="only copy the small results of the stages done so far "
                    "(calibration, comparison, figures, reproduce.json) into DIR with relative paths, and write "

@@ -41,8 +41,12 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     env = dict(os.environ, LIGFOAM_RUN_DIR=work)
-    top = os.path.join(work, "paper", "case1")
-    base = ["reproduce", "case1", "--width", "0.01", "--np", "2", "--start-up", "0.05", "--tfm-discard", "0.1",
+    # a user's case file: case 1 with two options of the calibration and the comparison changed
+    case_file = os.path.join(work, "glue_case.toml")
+    with open(case_file, "w") as f:
+        f.write('base = "case1"\n[calibration]\nmin_bin_points = 20\n[compare]\nprofile_height = 0.03\n')
+    top = os.path.join(work, "paper", "glue_case")
+    base = ["reproduce", case_file, "--width", "0.01", "--np", "2", "--start-up", "0.05", "--tfm-discard", "0.1",
             "--block-frames", "2"]
 
     def run(*args, expect_ok=True):
@@ -107,6 +111,12 @@ def main():
     check(s["stages"]["tfm-JJ"]["segments"] == jj_segments, "the JJ rerun's segments changed")
     cal = json.load(open(os.path.join(top, "calibration", "calibration.json")))
     check(cal["frames"] == 13, f"calibration of {cal['frames']} frames, expected the 13 of 0.06 .. 0.3 s")
+    o = cal["options"]
+    check(o["minPointsPerBin"] == 20 and o["bootstrapBlockFrames"] == 2 and o["slabs"] == 6,
+          f"calibration options {o}: expected the case file's min_bin_points 20, the command's block of 2 frames "
+          "and case 1's 6 slabs")
+    cmp_options = json.load(open(os.path.join(top, "compare", "compare.json")))["options"]
+    check(cmp_options["profile_height_m"] == 0.03, f"compare options {cmp_options}: expected profile height 0.03 m")
 
     # 3b. `ligfoam run --resume --end-time` on a copy of the finished coupled run: extended, not ignored
     copy = os.path.join(work, "run-extended")
@@ -124,7 +134,7 @@ def main():
     # 4. refusals, each with its reason, and the folder left as it was
     before = json.dumps(state(), sort_keys=True)
     for args, reason in (((*base[:4], "--np", "1", *base[6:]), r"another set-up .*np"),
-                         (("reproduce", "case1", "--width", "0.02"), r"another set-up .*width"),
+                         (("reproduce", case_file, "--width", "0.02"), r"another set-up .*width"),
                          ((*base, "--coupled-end-time", "0.25"), r"can only be extended"),
                          (("reproduce", "case1", "--width", "0.01", "--out", os.path.join(work, "packedBed-w0.01")),
                           r"is not a reproduction")):
@@ -143,12 +153,12 @@ def main():
     check(json.dumps(state(), sort_keys=True) == before, "a refused command changed reproduce.json")
 
     # 5. export and the committed-results check on it, then with a README figure changed
-    dest = os.path.join(work, "results", "paper", "case1")
+    dest = os.path.join(work, "results", "paper", "glue_case")
     holder = subprocess.Popen([sys.executable, "-c", "import fcntl,sys,time; f=open(sys.argv[1],'a'); "
                                "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); time.sleep(60)",
                                os.path.join(top, "reproduce.lock")], stdout=subprocess.PIPE, text=True)
     holder.stdout.readline()
-    run("reproduce", "case1", "--export", dest)  # read-only: works while a reproduction holds the lock
+    run("reproduce", case_file, "--export", dest)  # read-only: works while a reproduction holds the lock
     holder.kill()
     r = subprocess.run([sys.executable, checker, os.path.join(work, "results", "paper")], capture_output=True,
                        text=True)

@@ -43,6 +43,12 @@ BAD = {
     "not_toml": ('[contact\nrestitution = 0.9\n', [r"not valid TOML"]),
     "key_outside_table": ('base = "case1"\nrestitution = 0.8\n',
                           [r"restitution = 0.8 outside a table .*'restitution' belongs in \[contact\]"]),
+    "slabs_not_an_integer": ('base = "case1"\n[calibration]\nslabs = 6.5\n',
+                             [r"\[calibration\] slabs = 6.5: must be an integer in \[2, 100\]"]),
+    "bins_inverted": ('base = "case1"\n[calibration]\nbin_low = 0.5\nbin_high = 0.4\n',
+                      [r"\[calibration\] bin_low = 0.5 must be below bin_high = 0.4"]),
+    "misspelt_compare_key": ('base = "case1"\n[compare]\nprofile_hight = 0.05\n',
+                             [r"\[compare\] unknown key 'profile_hight' .*did you mean 'profile_height'\?"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
                               [r"restitution = 2: must", r"friction_angle = -1: must",
                                r"unknown key 'timestep' .*did you mean 'time_step'"]),
@@ -86,6 +92,9 @@ def main():
             "frictionCoefficient": math.tan(math.radians(20.0)), "timeStep": 4e-6}
     if c != want or casefile.label(user) != "my_bed":
         errors.append(f"my_bed.toml read as {c} (label {casefile.label(user)}), expected {want}")
+    flags = casefile.tool_options(user, "calibration")
+    if flags[flags.index("--slabs") + 1] != "6" or flags[flags.index("--block-frames") + 1] != "25":
+        errors.append(f"my_bed.toml's calibration flags (from case 1) {flags}")
     listed = subprocess.run([ligfoam, "cases"], capture_output=True, text=True).stdout
     if [line.split()[0] for line in listed.splitlines()[1:]] != ["case1", "case2", "case3", "case4", "case5"]:
         errors.append(f"ligfoam cases lists:\n{listed}")
