@@ -268,6 +268,97 @@ def check_voidfraction_field(case, width):
     return verdict(abs(rel) < 1e-8, f"voidfraction: |sum (1 - eps) V_c / sum V_p - 1| = {abs(rel):.1e} < 1e-8")
 
 
+def check_gas_sources(a):
+    """The gas sources the solver writes, against the particles they come from, built here
+    without the code's weights: in the one-cell-wide column a sphere's share of a layer of cells
+    is the difference of two spherical caps. Per step n (fields written every step):
+      Ksl^n = sum_i w_ic beta_i / (rho_g V_c) and dragSource^n = sum_i w_ic beta_i v_i / (rho_g V_c),
+    with the particles of the snapshot at t_(n-1) and beta_i of the forces dump there; and the
+    gas momentum source rho_g V_c (dragSource - Ksl U^(n-1)) summed over the cells against the
+    particles' drag sum_i beta_i (u_i - v_i) of the dump (equal and opposite). The two staggerings
+    of the coupling are measured: the gas equation takes Ksl U implicitly (U^n), and the particles
+    integrate beta (u - v) over the DEM substeps while v moves (v^n against v^(n-1))."""
+    import h5py
+    steps = 20
+    case = make_and_run(a, "budget", "gasSources", "--restart", restart(a), "--width", str(a.width),
+                        "--end-time", f"{steps * 1e-4:g}", "--write-interval", "1e-4", "--snapshot-rate", "10000",
+                        "--particle-forces", "forces.txt")
+    r, ny, height, rho = D_P / 2, 60, 0.2, ref.RHO_G
+    dy = height / ny
+    vc = a.width * dy * 0.01
+    edges = np.arange(ny + 1) * dy
+
+    def layer_weights(yc):
+        h = np.clip(edges[:, None] - yc[None, :], -r, r) + r          # cap heights below each edge
+        w = np.diff(math.pi * h**2 * (3 * r - h) / 3, axis=0)          # (cells, spheres)
+        return w / w.sum(axis=0)   # a sphere's sliver outside the box (its wall overlap) stays its own
+
+    forces = {}
+    for line in open(os.path.join(case, "forces.txt.0")):
+        if not line.startswith("#"):
+            t, pid, *vals = line.split()
+            forces.setdefault(round(float(t), 9), {})[int(pid)] = [float(v) for v in vals]
+    with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
+        offsets, counts = f["frames/offset"][:], f["frames/count"][:]
+        frames = []
+        for o, n in zip(offsets, counts):
+            ids = f["particles/id"][o:o + n]
+            order = np.argsort(ids)
+            frames.append((ids[order], f["particles/position"][o:o + n][order], f["particles/velocity"][o:o + n][order]))
+    names = sorted((n for n in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", n)), key=float)
+
+    def vector_field(t, name):
+        text = open(os.path.join(case, t, name)).read()
+        m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*\d+\s*\((.*?)\n\)\s*;", text, re.S)
+        if m is None:
+            return np.zeros((ny, 3))
+        return np.array([[float(v) for v in c.split()] for c in re.findall(r"\(([^)]*)\)", m.group(1))])
+
+    worst_k = worst_s = worst_budget = worst_implicit = worst_substeps = overlap = 0.0
+    for n in range(2, len(names)):   # step 1 starts from U = 0: its explicit budget is trivially 0
+        ids, x, v = frames[n - 1]
+        dump = forces[round(float(names[n - 1]), 9)]
+        beta = np.array([dump[i][0] for i in ids])
+        drag = np.array([dump[i][1:] for i in ids]).sum(axis=0)
+        w = layer_weights(x[:, 1])
+        walls = np.minimum.reduce([x[:, 0], a.width - x[:, 0], x[:, 2], 0.01 - x[:, 2], x[:, 1]])
+        overlap = max(overlap, float(np.max(r - walls)))
+        ksl = written_scalar_field(os.path.join(case, names[n], "Ksl"))
+        source = vector_field(names[n], "dragSource")
+        u_old, u_new = vector_field(names[n - 1], "U"), vector_field(names[n], "U")
+        k_here = w @ beta / (rho * vc)
+        s_here = w @ (beta[:, None] * v) / (rho * vc)
+        worst_k = max(worst_k, np.abs(k_here - ksl).max() / np.abs(ksl).max())
+        worst_s = max(worst_s, np.abs(s_here - source).max() / np.abs(source).max())
+        gas = rho * vc * (source - ksl[:, None] * u_old).sum(axis=0)
+        worst_budget = max(worst_budget, np.linalg.norm(drag + gas) / np.linalg.norm(drag))
+        implicit = rho * vc * (ksl[:, None] * (u_new - u_old)).sum(axis=0)
+        worst_implicit = max(worst_implicit, np.linalg.norm(implicit) / np.linalg.norm(drag))
+        v_next = frames[n][2]
+        substeps = 0.5 * (beta[:, None] * (v_next - v)).sum(axis=0)
+        worst_substeps = max(worst_substeps, np.linalg.norm(substeps) / np.linalg.norm(drag))
+    print(f"gasSources: {len(names) - 2} steps; Ksl against the caps' sum {worst_k:.1e}, dragSource {worst_s:.1e} "
+          f"(of their largest values); gas source with U^(n-1) + particle drag: {worst_budget:.1e} of the drag; "
+          f"staggering: the implicit U^n moves the gas source by {worst_implicit:.1e}, the particles' v over the DEM "
+          f"substeps their drag impulse by {worst_substeps:.1e}")
+    # The caps are the exact sphere-layer volumes but for the sliver a sphere pushes through a side
+    # wall (its contact overlap delta): the code leaves it out and renormalises, the caps keep it in
+    # the layer of the sphere's centre; it is at most 0.75 (delta / R)^2 of the sphere (twice that
+    # for a corner). Plus the 10 written digits (5e-11 of each value).
+    tol = 1e-8 + 1.5 * (max(overlap, 0.0) / r) ** 2
+    ok = verdict(worst_k < tol and worst_s < tol,
+                 f"gasSources: Ksl and dragSource equal the caps' sums to {max(worst_k, worst_s):.1e} < {tol:.1e} "
+                 f"(largest wall overlap {overlap:.2e} m)")
+    # The budget holds to the written digits: its two sides are the same products, summed here
+    # from the written fields and the dump.
+    ok &= verdict(worst_budget < 1e-8, f"gasSources: gas source + particle drag = {worst_budget:.1e} of the drag < 1e-8")
+    # The staggerings are what the explicit exchange gives up: a step moves U and v by dt / tau of
+    # their difference (tau = m_p / beta ~ 0.06 s for a particle, longer for the bed), ~2e-3 per
+    # step; a sign or rho_g error in the sources would be of order 1.
+    return ok & verdict(worst_implicit < 1e-2 and worst_substeps < 1e-2,
+                        f"gasSources: the staggerings {worst_implicit:.1e} and {worst_substeps:.1e} < 1e-2 of the drag")
+
+
 def check_umf_sweep(a):
     # Up and down around U_mf (~0.6 m/s): three fixed-bed points, three fluidized ones.
     up = [0.15, 0.3, 0.45, 0.55, 0.65, 0.75, 0.9, 1.05]
@@ -358,7 +449,7 @@ def check_umf_sweep(a):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("check", choices=["pack", "fixedBed", "settling", "terminal", "terminalSteady", "hydrostatic", "budget",
-                                          "umfSweep"])
+                                          "gasSources", "umfSweep"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
     ap.add_argument("--blockmesh")
@@ -370,7 +461,7 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
-              "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget,
+              "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
               "umfSweep": check_umf_sweep}
     ok = checks[a.check](a)
     sys.exit(0 if ok else 1)
