@@ -153,7 +153,9 @@ def _read(path, chain):
 
 def load(arg):
     """The case as the stages read it: superficialVelocity [m/s], U_over_Umf, restitution,
-    frictionAngleDeg, frictionCoefficient, timeStep [s]. Raises CaseError with every problem."""
+    frictionAngleDeg, frictionCoefficient, timeStep [s]. Raises CaseError with every problem.
+    A reproduction stores this dict as its identity (launcher/reproduce.py): a key added to it
+    makes every stored reproduction "another set-up", so a new key needs a migration there."""
     path = resolve(arg)
     values = _read(path, [])
     problems = []
