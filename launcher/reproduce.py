@@ -517,11 +517,11 @@ class Reproduction:
         with open(os.path.join(dest, "reproduce.json"), "w") as f:
             json.dump(state, f, indent=1)
             f.write("\n")
-        write_summary(dest, self.case_name)
-        if "compare" in self.state["stages"]:
+        if "compare" in self.state["stages"]:   # before the README, whose block links it
             findings = paper_findings(self.lf.ROOT)
             with open(os.path.join(dest, "findings.md"), "w", encoding="utf-8") as f:
                 f.write(findings.markdown(findings.findings(dest)))
+        write_summary(dest, self.case_name)
         say(f"exported to {dest} (README.md: its figures block rewritten, the rest kept"
             + ("; findings.md: the paper's findings next to ours" if "compare" in self.state["stages"] else "") + ")")
 
@@ -612,7 +612,21 @@ def summary_block(dest):
     codes = sorted({seg["code"] for rec in stages.values() for seg in rec.get("segments", [])}
                    | {rec["code"] for rec in stages.values() if "code" in rec})
     rows.append(("code", ", ".join(codes)))
-    lines = [BEGIN, "", "| quantity | value |", "|---|---|"] + [f"| {k} | {v} |" for k, v in rows] + ["", END]
+    command = (f"ligfoam reproduce {ident['case']} --np {ident['np']}"
+               + (f" --width {ident['width']:g}" if ident["width"] != 0.15 else "")
+               + f" --start-up {plan['startUp']:g} --coupled-end-time {plan['coupledEndTime']:g}"
+               + f" --tfm-discard {plan['tfmDiscard']:g} --tfm-end-time {plan['tfmEndTime']:g}"
+               + (f" --block-frames {plan['blockFrames']}" if plan.get("blockFrames") else ""))
+    figures = [f for f in ("calibration/figures/figure1_scatter.png", "calibration/figures/figure2_hwZ.png",
+                           "compare/fig4_alpha_map.png", "compare/fig5_holdup_velocity.png", "compare/fig6_bubbles.png")
+               if os.path.isfile(os.path.join(dest, f))]
+    lines = [BEGIN, "", "Made, and continued after each stop, by", "", f"    {command}", "",
+             "| quantity | value |", "|---|---|"] + [f"| {k} | {v} |" for k, v in rows]
+    if figures:
+        lines += ["", "Figures: " + ", ".join(f"[{os.path.basename(f)}]({f})" for f in figures)
+                  + (". The paper's findings next to ours: [findings.md](findings.md)."
+                     if os.path.isfile(os.path.join(dest, "findings.md")) else ".")]
+    lines += ["", END]
     return "\n".join(lines)
 
 
