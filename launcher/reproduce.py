@@ -344,6 +344,20 @@ class Reproduction:
         if cpu is not None:
             segment["solverCpuSeconds"] = cpu
 
+    def short_stage(self, stage, inputs, product):
+        """A stage that runs in minutes (calibration, compare): None when it is done with these
+        inputs, else its empty <stage>.partial folder, the old result moved aside if its inputs
+        differed."""
+        out = os.path.join(self.top, stage)
+        if self.state["stages"].get(stage, {}).get("inputs") == inputs and os.path.isfile(os.path.join(out, product)):
+            say(f"{stage}: done ({os.path.join(out, product)})")
+            return None
+        if os.path.exists(out):
+            say(f"{stage}: its inputs changed (now {inputs}); the old one moved to {set_aside(out, 'superseded')}")
+        partial = out + ".partial"
+        shutil.rmtree(partial, ignore_errors=True)
+        return partial
+
     def calibration(self):
         lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
@@ -352,14 +366,9 @@ class Reproduction:
             options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "options": [x for kv in sorted(options.items()) for x in kv]}
-        rec = st.get("calibration", {})
-        if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "calibration.json")):
-            say("calibration: done")
+        partial = self.short_stage("calibration", inputs, "calibration.json")
+        if partial is None:
             return
-        if os.path.exists(out):
-            say(f"calibration: its inputs changed (now {inputs}); the old one moved to {set_aside(out, 'superseded')}")
-        partial = out + ".partial"
-        shutil.rmtree(partial, ignore_errors=True)
         t0 = time.time()
         say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
         lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, self.case["restitution"],
@@ -452,14 +461,9 @@ class Reproduction:
                   "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
                   "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"],
                   "options": lf.casefile.tool_options(self.case_arg, "compare")}
-        rec = st.get("compare", {})
-        if rec.get("inputs") == inputs and os.path.isfile(os.path.join(out, "report.md")):
-            say(f"compare: done ({os.path.join(out, 'report.md')})")
+        partial = self.short_stage("compare", inputs, "report.md")
+        if partial is None:
             return
-        if os.path.exists(out):
-            say(f"compare: its inputs changed; the old one moved to {set_aside(out, 'superseded')}")
-        partial = out + ".partial"
-        shutil.rmtree(partial, ignore_errors=True)
         t0 = time.time()
         top = self.top
         lf.compare(os.path.join(top, "coupled", "particles.h5"), os.path.join(top, "tfm-newBC", "fieldSnapshots.h5"),
