@@ -11,24 +11,62 @@ import os
 import re
 import tomllib
 
+import minimum_fluidization
+
 SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases")
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
-# (table, key): (unit, low, high, low included, meaning[, int]). Only the keys the stages read
-# from the case file are here; the rest of a bed (particles, gas, geometry, contact stiffnesses)
-# is still the paper's (docs/physics.md §1) until the stages read them.
+# (table, key): (unit, low, high, low included, meaning[, int]): every key a stage reads from the
+# case file. All are required (directly or through `base`) except those in OPTIONAL: case1.toml
+# writes out the paper's bed, so no value of a run is a silent default of this file.
 KEYS = {
+    ("bed", "width"): ("m", 0.0, 5.0, False, "bed width W (x)"),
+    ("bed", "height"): ("m", 0.0, 10.0, False, "bed (box) height H (y, gravity along -y)"),
+    ("bed", "thickness"): ("m", 0.0, 1.0, False, "bed thickness Z (z), between the front and rear walls"),
+    ("particles", "diameter"): ("m", 0.0, 0.1, False, "sphere diameter d_p"),
+    ("particles", "density"): ("kg/m^3", 0.0, 25000.0, False, "solids density rho_s"),
+    ("particles", "count"): ("-", 1, 10**8, True, "number of spheres", int),
+    ("particles", "static_bed_height"): ("m", 0.0, 10.0, False, "static bed height (instead of count)"),
+    ("particles", "static_solids_fraction"): ("-", 0.3, 0.74, True, "alpha_s of the static bed of "
+                                              "static_bed_height (the count follows from both)"),
+    ("contact", "normal_stiffness"): ("N/m", 0.0, 1e9, False, "linear spring k_n, every contact"),
+    ("contact", "tangential_stiffness"): ("N/m", 0.0, 1e9, False, "linear spring k_t, every contact"),
+    ("contact", "restitution"): ("-", 0.0, 1.0, False, "coefficient of restitution, particle-particle"),
+    ("contact", "friction_angle"): ("deg", 0.0, 90.0, False, "friction angle, particle-particle; "
+                                    "the coefficient is tan(angle)"),
+    ("contact", "wall_restitution"): ("-", 0.0, 1.0, False, "restitution, particle-wall (default: restitution)"),
+    ("contact", "wall_friction_angle"): ("deg", 0.0, 90.0, True, "friction angle, particle-wall "
+                                         "(default: friction_angle)"),
+    ("gas", "density"): ("kg/m^3", 0.0, 2000.0, False, "gas density rho_g"),
+    ("gas", "viscosity"): ("Pa s", 0.0, 1.0, False, "gas dynamic viscosity mu_g"),
     ("fluidization", "U_over_Umf"): ("-", 0.0, 20.0, False, "superficial velocity as a multiple of U_mf"),
     ("fluidization", "superficial_velocity"): ("m/s", 0.0, 20.0, False, "superficial gas velocity at the inlet"),
-    ("fluidization", "U_mf"): ("m/s", 0.0, 20.0, False, "minimum fluidization velocity"),
-    ("contact", "restitution"): ("-", 0.0, 1.0, False, "coefficient of restitution, particle-particle = particle-wall"),
-    ("contact", "friction_angle"): ("deg", 0.0, 90.0, False, "friction angle; the coefficient is tan(angle)"),
+    ("fluidization", "U_mf"): ("m/s", 0.0, 20.0, False, "minimum fluidization velocity; \"beetstra\": "
+                               "computed from the drag law at the packed bed's alpha_s"),
+    ("mesh", "cell_size"): ("m", 0.0, 1.0, False, "cubic CFD and TFM cell; W, H and Z whole multiples of it"),
+    ("cfd", "time_step"): ("s", 0.0, 0.1, False, "CFD step of the coupled run, a whole number of DEM steps"),
     ("dem", "time_step"): ("s", 0.0, 1e-3, False, "DEM time step"),
+    ("snapshots", "rate"): ("Hz", 0.0, 10000.0, False, "particle snapshots (coupled) and field frames (TFM)"),
+    ("tfm", "specularity"): ("-", 0.0, 1.0, True, "Johnson & Jackson specularity (side walls; front and "
+                             "rear walls of the JJ rerun)"),
+    ("tfm", "alpha_max"): ("-", 0.3, 0.74, False, "kinetic theory's packing limit alphaMax"),
+    ("tfm", "alpha_min_friction"): ("-", 0.0, 0.74, False, "alpha_s where the frictional stress starts"),
+    ("tfm", "initial_solids_fraction"): ("-", 0.0, 0.74, False, "alpha_s of the TFM's initial bed (its "
+                                         "height holds the DEM's solids volume)"),
 }
+OPTIONAL = {("particles", "count"), ("particles", "static_bed_height"), ("particles", "static_solids_fraction"),
+            ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
+            ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")}
+# Keys that also take a word: U_mf = "beetstra" computes it (minimum_fluidization.py).
+WORDS = {("fluidization", "U_mf"): ("beetstra",)}
+# Of each pair, a file gives one; the one it gives replaces the other of its base.
+EITHER = [(("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")),
+          (("particles", "count"), ("particles", "static_bed_height"))]
 # Options of the calibration (ligfoam-calibrate) and the comparison (ligfoam-compare): optional,
 # each passed as its flag; a key left out keeps the tool's default (docs/calibration.md).
 TOOL_KEYS = {
-    ("calibration", "cell_size"): ("m", 0.0, 0.1, False, "x-y cell; n = round(W / cell_size)", "--cell-size"),
+    ("calibration", "cell_size"): ("m", 0.0, 0.1, False, "x-y cell; n = round(W / cell_size) (default: [mesh])",
+                                   "--cell-size"),
     ("calibration", "slabs"): ("-", 2, 100, True, "virtual slabs across the thickness", "--slabs", int),
     ("calibration", "distributor_exclusion"): ("m", 0.0, 1.0, True, "cells below this height left out",
                                                "--distributor-exclusion"),
@@ -54,7 +92,8 @@ TOOL_KEYS = {
     ("compare", "min_bubble_cells"): ("-", 1, 10**6, True, "smallest bubble counted [cells]", "--min-bubble-cells",
                                       int),
 }
-KEYS.update({k: v[:5] for k, v in TOOL_KEYS.items()})
+INTEGER = {k for k, v in KEYS.items() if v[5:] == (int,)} | {k for k, v in TOOL_KEYS.items() if v[6:] == (int,)}
+KEYS = {k: v[:5] for k, v in {**KEYS, **TOOL_KEYS}.items()}
 TABLES = sorted({t for t, _ in KEYS})
 
 
@@ -128,62 +167,148 @@ def _read(path, chain):
                                 + (f"; did you mean {hint[0]!r}?" if hint else ""))
                 continue
             unit, lo, hi, closed, meaning = KEYS[(table, key)]
-            integer = len(TOOL_KEYS.get((table, key), ())) > 6
+            if (table, key) in WORDS and value in WORDS[(table, key)]:
+                values[(table, key)] = (value, path)
+                continue
+            integer = (table, key) in INTEGER
             number = value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
             if integer and not isinstance(number, int):
                 number = None
             if number is None or not math.isfinite(number) or not ((lo <= number) if closed else (lo < number)) \
                     or number > hi:
+                words = "".join(f" or {w!r}" for w in WORDS.get((table, key), ()))
                 problems.append(f"{path}: [{table}] {key} = {value!r}: must be {'an integer' if integer else 'a number'} "
-                                f"in {'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit} "
+                                f"in {'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit}{words} "
                                 f"({meaning})")
                 continue
             values[(table, key)] = (number if integer else float(number), path)
-    # the two forms of the velocity: one in a file replaces the other of its base
-    mine = {k for k in ("U_over_Umf", "superficial_velocity") if k in data.get("fluidization", {})}
-    if len(mine) == 2:
-        problems.append(f"{path}: [fluidization] gives both U_over_Umf and superficial_velocity; give one")
-    elif mine:
-        other = ({"U_over_Umf", "superficial_velocity"} - mine).pop()
-        values.pop(("fluidization", other), None)
+    # the two forms of the velocity, and of the particle count: one in a file replaces the other of its base
+    for first, second in EITHER:
+        mine = [k for k in (first, second) if k[1] in data.get(k[0], {})]
+        if len(mine) == 2:
+            problems.append(f"{path}: [{first[0]}] gives both {first[1]} and {second[1]}; give one")
+        elif mine:
+            values.pop(second if mine[0] == first else first, None)
     if problems:
         raise CaseError("\n".join(problems))
     return values
 
 
 def load(arg):
-    """The case as the stages read it: superficialVelocity [m/s], U_over_Umf, restitution,
-    frictionAngleDeg, frictionCoefficient, timeStep [s]. Raises CaseError with every problem.
-    A reproduction stores this dict as its identity (launcher/reproduce.py): a key added to it
-    makes every stored reproduction "another set-up", so a new key needs a migration there."""
+    """The case as the stages read it (the keys below, SI units). Raises CaseError with every
+    problem. U_mf, when the file leaves it out, is None until with_packed_bed() computes it.
+    A reproduction stores this dict as its identity (launcher/reproduce.py: IDENTITY_MIGRATION
+    says what a key added since means for the reproductions stored before it)."""
     path = resolve(arg)
     values = _read(path, [])
+    given = {k: v for k, (v, _) in values.items()}
     problems = []
-    given = {k: v for (t, k), (v, _) in values.items()}
-    for key in ("U_mf", "restitution", "friction_angle", "time_step"):
-        if key not in given:
-            table = next(t for t, k in KEYS if k == key)
-            problems.append(f"{path}: [{table}] {key} missing (nor in its base): {KEYS[(table, key)][4]}, "
-                            f"{KEYS[(table, key)][0]}")
-    has_ratio, has_velocity = "U_over_Umf" in given, "superficial_velocity" in given
-    if not (has_ratio or has_velocity):
-        problems.append(f"{path}: [fluidization] needs U_over_Umf or superficial_velocity (nor in its base)")
-    lo, hi = given.get("bin_low", 0.05), given.get("bin_high", 0.65)   # ligfoam-calibrate's defaults
-    if not lo < hi:
+    for key in KEYS:
+        if key not in given and key not in OPTIONAL and key[0] not in ("calibration", "compare"):
+            problems.append(f"{path}: [{key[0]}] {key[1]} missing (nor in its base): {KEYS[key][4]}, {KEYS[key][0]}")
+    for pair in EITHER:
+        if not any(k in given for k in pair):
+            problems.append(f"{path}: [{pair[0][0]}] needs {pair[0][1]} or {pair[1][1]} (nor in its base)")
+    if ("particles", "static_bed_height") in given and ("particles", "static_solids_fraction") not in given:
+        problems.append(f"{path}: [particles] static_bed_height needs static_solids_fraction (the count is "
+                        "their product's volume over the sphere's)")
+    lo, hi = given.get(("calibration", "bin_low"), 0.05), given.get(("calibration", "bin_high"), 0.65)
+    if not lo < hi:   # ligfoam-calibrate's defaults
         problems.append(f"{path}: [calibration] bin_low = {lo:g} must be below bin_high = {hi:g}")
     if problems:
         raise CaseError("\n".join(problems))
-    u_mf = given["U_mf"]
-    ratio = given["U_over_Umf"] if has_ratio else given["superficial_velocity"] / u_mf
-    angle = given["friction_angle"]
-    return {
-        "superficialVelocity": ratio * u_mf if has_ratio else given["superficial_velocity"],
-        "U_over_Umf": ratio,
-        "restitution": given["restitution"],
-        "frictionAngleDeg": angle,
+    def v(table, key, default=None):
+        return given.get((table, key), default)
+
+    box = [v("bed", "width"), v("bed", "height"), v("bed", "thickness")]
+    particle_volume = math.pi / 6.0 * v("particles", "diameter") ** 3
+    count = v("particles", "count") or round(v("particles", "static_solids_fraction") * box[0] * box[2]
+                                             * v("particles", "static_bed_height") / particle_volume)
+    angle = v("contact", "friction_angle")
+    wall_angle = v("contact", "wall_friction_angle", angle)
+    case = {
+        "box": box, "particleDiameter": v("particles", "diameter"), "particleDensity": v("particles", "density"),
+        "particleCount": count,
+        "normalStiffness": v("contact", "normal_stiffness"), "tangentialStiffness": v("contact", "tangential_stiffness"),
+        "restitution": v("contact", "restitution"), "frictionAngleDeg": angle,
         "frictionCoefficient": math.tan(math.radians(angle)),
-        "timeStep": given["time_step"],
+        "wallRestitution": v("contact", "wall_restitution", v("contact", "restitution")),
+        "wallFrictionAngleDeg": wall_angle, "wallFrictionCoefficient": math.tan(math.radians(wall_angle)),
+        "gasDensity": v("gas", "density"), "gasViscosity": v("gas", "viscosity"),
+        "U_mf": None if v("fluidization", "U_mf") == "beetstra" else v("fluidization", "U_mf"), "U_over_Umf": v("fluidization", "U_over_Umf"),
+        "superficialVelocity": v("fluidization", "superficial_velocity"),
+        "cellSize": v("mesh", "cell_size"), "cfdTimeStep": v("cfd", "time_step"), "timeStep": v("dem", "time_step"),
+        "snapshotRate": v("snapshots", "rate"), "specularity": v("tfm", "specularity"),
+        "alphaMax": v("tfm", "alpha_max"), "alphaMinFriction": v("tfm", "alpha_min_friction"),
+        "tfmInitialSolidsFraction": v("tfm", "initial_solids_fraction"),
     }
+    case = _fluidization(case, path)
+    problems = derived_problems(case, path)
+    if problems:
+        raise CaseError("\n".join(problems))
+    return case
+
+
+def _fluidization(case, where):
+    """Fill in whichever of the velocity, U/U_mf and U_mf follows from the others."""
+    case = dict(case)
+    u_mf, ratio, u = case["U_mf"], case["U_over_Umf"], case["superficialVelocity"]
+    if u_mf is not None:
+        if ratio is not None:
+            case["superficialVelocity"] = ratio * u_mf
+        else:
+            case["U_over_Umf"] = u / u_mf
+    return case
+
+
+def with_packed_bed(case, report):
+    """The case with U_mf computed where the file leaves it out: Beetstra at the packed bed's
+    bulk alpha_s (`report`: its packedBed.json). Returns (case, how U_mf was found)."""
+    if case["U_mf"] is not None:
+        return case, f"U_mf = {case['U_mf']:g} m/s (given)"
+    phi = report["bulkSolidsFraction"]
+    u_mf = minimum_fluidization.minimum_fluidization_velocity(
+        phi, case["particleDiameter"], case["particleDensity"], case["gasDensity"], case["gasViscosity"])
+    return _fluidization({**case, "U_mf": u_mf}, None), \
+        f"U_mf = {u_mf:.6g} m/s (computed: Beetstra drag at the packed bed's alpha_s = {phi:.4f})"
+
+
+def narrowed(case, width):
+    """The case on a bed `width` wide (the same thickness, particles and packing: the particle
+    count in proportion); the case itself for width None."""
+    if width is None or width == case["box"][0]:
+        return case
+    return {**case, "box": [width, *case["box"][1:]],
+            "particleCount": round(case["particleCount"] * width / case["box"][0])}
+
+
+def whole(ratio):
+    return abs(ratio - round(ratio)) <= 1e-6 * max(1.0, abs(ratio)) and round(ratio) >= 1
+
+
+def derived_problems(case, where):
+    """The checks that need several keys: the mesh fits the box in whole cells no smaller than a
+    particle; the CFD step is a whole number of DEM steps; the TFM's initial bed fits the box.
+    (The DEM step against the collision time is ligfoam-dem-check's, which `check` runs.)"""
+    problems = []
+    cell = case["cellSize"]
+    for axis, length in zip(("width", "height", "thickness"), case["box"]):
+        if not whole(length / cell):
+            problems.append(f"{where}: [mesh] cell_size = {cell:g} m: the bed {axis} {length:g} m is "
+                            f"{length / cell:.4g} cells; it must be a whole number of cells")
+    if cell < case["particleDiameter"]:
+        problems.append(f"{where}: [mesh] cell_size = {cell:g} m: smaller than the particle diameter "
+                        f"{case['particleDiameter']:g} m (the void fraction of a cell needs several particles)")
+    if not whole(case["cfdTimeStep"] / case["timeStep"]):
+        problems.append(f"{where}: [cfd] time_step = {case['cfdTimeStep']:g} s: must be a whole number of DEM steps "
+                        f"({case['timeStep']:g} s); it is {case['cfdTimeStep'] / case['timeStep']:.4g}")
+    W, H, Z = case["box"]
+    solids = case["particleCount"] * math.pi / 6.0 * case["particleDiameter"] ** 3
+    tfm_bed = solids / (case["tfmInitialSolidsFraction"] * W * Z)
+    if tfm_bed >= H:
+        problems.append(f"{where}: [particles]: {case['particleCount']} spheres make a bed {tfm_bed:.4g} m high at "
+                        f"alpha_s = {case['tfmInitialSolidsFraction']:g}, not below the box height {H:g} m")
+    return problems
 
 
 def tool_options(arg, tool):

@@ -25,6 +25,7 @@ run directory is never overwritten. Every subcommand has --help.
 """
 import argparse
 import json
+import math
 import os
 import re
 import shutil
@@ -41,8 +42,7 @@ CALIBRATE = os.path.join(BUILD, "analysis", "ligfoam-calibrate")
 COMPARE = os.path.join(BUILD, "analysis", "ligfoam-compare")
 PACK_BED = os.path.join(BUILD, "dem-side", "ligfoam-pack-bed")
 DEM_CHECK = os.path.join(BUILD, "dem-side", "ligfoam-dem-check")
-FULL_BED_PARTICLES = 69611
-FULL_BED_WIDTH = 0.15
+FULL_BED_WIDTH = 0.15  # the paper's (cases/case1.toml), where the packed bed is run/packedBed
 # The demo: case 1 on a bed 1/5 as wide (same thickness, particles and packing), 0.5 s.
 DEMO = {"case": "case1", "width": 0.03, "endTime": 0.5, "calibrateFrom": 0.2, "np": 2}
 sys.path.insert(0, os.path.join(ROOT, "launcher"))
@@ -210,18 +210,32 @@ def end_time_of(case_dir):
 
 # ---- the steps --------------------------------------------------------------------------------
 
-def pack_bed(out, np_, width, extra=()):
-    """Pack into <out>.partial and rename it to <out> once complete: a failed or interrupted
-    packing never leaves something that looks like a packed bed (its .partial folder, with the
-    logs, is replaced by the next attempt)."""
-    particles = round(FULL_BED_PARTICLES * width / FULL_BED_WIDTH)
+def dem_values(bed, *keys):
+    """`--dem KEY=VALUE` pairs of the case's DEM parameters (the keys of ligfoam-dem-check)."""
+    names = {"width": bed["box"][0], "height": bed["box"][1], "thickness": bed["box"][2]}
+    out = []
+    for key in keys:
+        out += ["--dem", f"{key}={names.get(key, bed.get(key))!r}"]
+    return out
+
+
+BED_KEYS = ("width", "height", "thickness", "particleDiameter", "particleDensity", "normalStiffness",
+            "tangentialStiffness")
+
+
+def pack_bed(out, np_, bed, extra=()):
+    """Pack `bed` (a case, narrowed to its width) into <out>.partial and rename it to <out> once
+    complete: a failed or interrupted packing never leaves something that looks like a packed bed
+    (its .partial folder, with the logs, is replaced by the next attempt)."""
     partial = out + ".partial"
     if os.path.exists(partial):
         say(f"removing {partial}, left by an earlier packing that did not finish")
         shutil.rmtree(partial)
-    cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", partial, "--width", repr(width),
-           "--particles", str(particles), *extra]
-    say(f"packing {particles} spheres into a {width:g} m wide bed ({np_} ranks)")
+    cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", partial, "--particles", str(bed["particleCount"]),
+           *dem_values(bed, *BED_KEYS), *extra]
+    W, H, Z = bed["box"]
+    say(f"packing {bed['particleCount']} spheres of {bed['particleDiameter'] * 1e3:g} mm into a {W:g} x {H:g} x {Z:g} m "
+        f"bed ({np_} ranks)")
     rc = subprocess.call(cmd, env=mpi_env())
     if rc != 0:
         fail(f"packing the bed failed (exit {rc}); logs in {partial}")
@@ -235,26 +249,29 @@ def solver_command(np_, *extra):
     return ["mpirun", "-np", str(np_), SOLVER, "-parallel", *extra]
 
 
-def make_coupled_case(case, out, end_time, width, restart, np_=1):
-    """The coupled case of a Table 2 row in `out`, meshed (and decomposed for np_ > 1)."""
+def make_coupled_case(bed, out, end_time, restart, np_=1):
+    """The coupled case of `bed` (a case narrowed to its width, its U_mf known) in `out`, meshed
+    (and decomposed for np_ > 1)."""
+    W, H, Z = bed["box"]
     make = [sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", out,
-            "--restart", os.path.abspath(restart), "--velocity", repr(case["superficialVelocity"]), "--binary",
-            "--np", str(np_),
-            "--dem", f"restitution={case['restitution']!r}",
-            "--dem", f"frictionCoefficient={case['frictionCoefficient']!r}",
-            "--dem", f"timeStep={case['timeStep']!r}"]
+            "--restart", os.path.abspath(restart), "--velocity", repr(bed["superficialVelocity"]), "--binary",
+            "--np", str(np_), "--width", repr(W), "--height", repr(H), "--thickness", repr(Z),
+            "--cell-size", repr(bed["cellSize"]), "--delta-t", repr(bed["cfdTimeStep"]),
+            "--snapshot-rate", repr(bed["snapshotRate"]),
+            "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
+            *dem_values(bed, "particleDiameter", "particleDensity", "normalStiffness", "tangentialStiffness",
+                        "restitution", "frictionCoefficient", "wallRestitution", "wallFrictionCoefficient",
+                        "timeStep")]
     if end_time:
         make += ["--end-time", repr(end_time)]
-    if width:
-        make += ["--width", repr(width)]
     run_checked(make, "making the coupled case")
     run_checked(["blockMesh"], "blockMesh", cwd=out)
     if np_ > 1:
         run_checked(["decomposePar"], "decomposePar", cwd=out)
 
 
-def coupled_run(name, case, out, end_time, width, restart, np_=1):
-    make_coupled_case(case, out, end_time, width, restart, np_)
+def coupled_run(name, bed, out, end_time, restart, np_=1):
+    make_coupled_case(bed, out, end_time, restart, np_)
     progress_run(solver_command(np_), out, "log.ligfoamCoupledFoam", end_time_of(out), f"{name} CFD-DEM")
     return os.path.join(out, "particles.h5")
 
@@ -301,8 +318,8 @@ def first_frame_at(snapshots, t):
     fail(f"{snapshots}: no frame at or after t = {t} s")
 
 
-def calibrate(snapshots, out, restitution, first_time=None, extra=()):
-    cmd = [CALIBRATE, snapshots, "-o", out, "--restitution", repr(restitution), *extra]
+def calibrate(snapshots, out, flags, first_time=None):
+    cmd = [CALIBRATE, snapshots, "-o", out, *flags]
     if first_time:
         cmd += ["--first-frame", str(first_frame_at(snapshots, first_time))]
     output = run_checked(cmd, "calibration").strip()
@@ -310,15 +327,43 @@ def calibrate(snapshots, out, restitution, first_time=None, extra=()):
     return os.path.join(out, "wallCalibration")
 
 
-def tfm_case(case, out, wall_bc, end_time, width, np_, write_interval=None, purge_write=None,
-             resumable=False):
-    """Make the TFM rerun of a case in `out` (its superficial velocity, restitution and
-    friction angle; the template is case 1); returns its solver command. `resumable`: it restarts
+def tool_flags(bed, case_arg, tool):
+    """ligfoam-calibrate's ("calibration") or ligfoam-compare's ("compare") flags for a case: what
+    follows from the bed (cell, diameter, restitution, TFM closures), then its case file's own
+    [calibration] or [compare] keys, which win."""
+    if tool == "calibration":
+        flags = {"--cell-size": bed["cellSize"], "--particle-diameter": bed["particleDiameter"],
+                 "--restitution": bed["restitution"], "--specularity": bed["specularity"],
+                 "--alpha-max": bed["alphaMax"], "--alpha-min-friction": bed["alphaMinFriction"]}
+    else:
+        flags = {"--cell-size": bed["cellSize"]}
+    own = casefile.tool_options(case_arg, tool) if case_arg else []
+    flags.update(zip(own[::2], own[1::2]))
+    return [str(x) if isinstance(x, str) else repr(x) for kv in flags.items() for x in kv]
+
+
+def tfm_cells(bed):
+    return "x".join(str(round(length / bed["cellSize"])) for length in bed["box"])
+
+
+def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=None, resumable=False):
+    """Make the TFM rerun of `bed` (a case narrowed to its width, its U_mf known) in `out`: its
+    box and mesh, particles, gas, velocity, contact and closures, and an initial bed at the case's
+    alpha_s holding the DEM's solids volume. Returns its solver command. `resumable`: it restarts
     from its newest time directory, and its field snapshots continue their file."""
+    W, H, Z = bed["box"]
+    solids = bed["particleCount"] * math.pi / 6.0 * bed["particleDiameter"] ** 3
+    a0 = bed["tfmInitialSolidsFraction"]
     make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
             "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare",
-            "--velocity", repr(case["superficialVelocity"]), "--restitution", repr(case["restitution"]),
-            "--friction-angle", repr(case["frictionAngleDeg"])]
+            "--width", repr(W), "--height", repr(H), "--thickness", repr(Z), "--cells", tfm_cells(bed),
+            "--diameter", repr(bed["particleDiameter"]), "--particle-density", repr(bed["particleDensity"]),
+            "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
+            "--bed-height", repr(solids / (a0 * W * Z)), "--initial-solids-fraction", repr(a0),
+            "--velocity", repr(bed["superficialVelocity"]), "--restitution", repr(bed["restitution"]),
+            "--wall-restitution", repr(bed["wallRestitution"]), "--friction-angle", repr(bed["frictionAngleDeg"]),
+            "--specularity", repr(bed["specularity"]), "--alpha-max", repr(bed["alphaMax"]),
+            "--alpha-min-friction", repr(bed["alphaMinFriction"])]
     if write_interval is not None:
         make += ["--write-interval", repr(write_interval)]
     if purge_write is not None:
@@ -341,21 +386,20 @@ def tfm_case(case, out, wall_bc, end_time, width, np_, write_interval=None, purg
         make += ["--variant", "newBC", "--calibration", wall_bc]
     if end_time:
         make += ["--end-time", repr(end_time)]
-    if width:
-        make += ["--width", repr(width)]
     run_checked(make, "making the TFM case")
     run_checked([sys.executable, os.path.join(ROOT, "cases", "tfm", "add_field_snapshots.py"), "--case", out,
-                 "--lib-dir", os.path.join(BUILD, "lib"), *(["--resume"] if resumable else [])],
+                 "--lib-dir", os.path.join(BUILD, "lib"), "--cells", tfm_cells(bed),
+                 "--interval", repr(1.0 / bed["snapshotRate"]), *(["--resume"] if resumable else [])],
                 "adding the field snapshots")
     solver = ["twoPhaseEulerFoam"] if np_ == 1 else ["mpirun", "-np", str(np_), "twoPhaseEulerFoam", "-parallel"]
     return solver
 
 
-def tfm_runs(case, runs, end_time, width):
+def tfm_runs(bed, runs, end_time):
     """Run TFM cases side by side (one core each): runs = [(out, wall_bc)]."""
     procs = []
     for out, wall_bc in runs:
-        solver = tfm_case(case, out, wall_bc, end_time, width, 1)
+        solver = tfm_case(bed, out, wall_bc, end_time, 1)
         log = open(os.path.join(out, "log.twoPhaseEulerFoam"), "w")
         procs.append((out, subprocess.Popen(solver, cwd=out, stdout=log, stderr=subprocess.STDOUT, env=mpi_env()), log))
         say(f"TFM {os.path.basename(out)} started")
@@ -381,53 +425,73 @@ def compare(dem, tfm_new, tfm_jj, out, windows=None, extra=()):
     return os.path.join(out, "report.md")
 
 
-def pipeline(name, case, top, end_time, width, restart, calibrate_from, np_=1, case_arg=None):
-    """The stages in a row; `case_arg` (a name or a case file) gives the calibration's and the
-    comparison's options of its case file."""
+def pipeline(name, bed, top, end_time, restart, calibrate_from, np_=1, case_arg=None):
+    """The stages in a row for `bed` (a case narrowed to its width, its U_mf known); `case_arg` (a
+    name or a case file) gives the calibration's and the comparison's options of its case file."""
     os.makedirs(top, exist_ok=True)
     t0 = time.time()
-    options = {tool: casefile.tool_options(case_arg or name, tool) for tool in ("calibration", "compare")}
-    snapshots = coupled_run(name, case, fresh_dir(os.path.join(top, "coupled")), end_time, width, restart, np_)
-    wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")), case["restitution"], calibrate_from,
-                        options["calibration"])
-    fields = tfm_runs(case, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
-                             (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time, width)
+    snapshots = coupled_run(name, bed, fresh_dir(os.path.join(top, "coupled")), end_time, restart, np_)
+    wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")),
+                        tool_flags(bed, case_arg or name, "calibration"), calibrate_from)
+    fields = tfm_runs(bed, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
+                            (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time)
     window = (calibrate_from, end_time) if calibrate_from and end_time else None
     report = compare(snapshots, fields[0], fields[1], fresh_dir(os.path.join(top, "compare")), window,
-                     options["compare"])
+                     tool_flags(bed, case_arg or name, "compare"))
     say(f"pipeline of {name} done in {time.time() - t0:.0f} s: {report}")
     return report
 
 
 # ---- the subcommands --------------------------------------------------------------------------
 
+def bed_or_fail(case_arg, width=None):
+    """The case of `case_arg` on a bed `width` wide (None: the case's own width)."""
+    return casefile.narrowed(case_or_fail(case_arg), width)
+
+
+def with_velocity(bed, restart):
+    """`bed` with its U_mf: the case's, or Beetstra's at the packed bed's alpha_s (said so)."""
+    if bed["U_mf"] is not None:
+        return bed
+    with open(os.path.join(os.path.dirname(restart), "packedBed.json")) as f:
+        bed, how = casefile.with_packed_bed(bed, json.load(f))
+    say(f"{how}: superficial velocity {bed['superficialVelocity']:.4g} m/s")
+    return bed
+
+
 def cmd_cases(args):
-    print(f"{'case':8} {'U/Umf':>6} {'U [m/s]':>8} {'e':>5} {'angle':>6} {'mu':>6} {'DEM dt [s]':>10}")
+    print(f"{'case':8} {'U/Umf':>6} {'U [m/s]':>8} {'e':>5} {'angle':>6} {'mu':>6} {'DEM dt [s]':>10}  bed")
     for name in casefile.shipped_names():
         c = case_or_fail(name)
-        print(f"{name:8} {c['U_over_Umf']:6.2f} {c['superficialVelocity']:8.3f} {c['restitution']:5.2f} "
-              f"{c['frictionAngleDeg']:6.2f} {c['frictionCoefficient']:6.3f} {c['timeStep']:10.1e}")
+        ratio = f"{c['U_over_Umf']:6.2f}" if c["U_over_Umf"] is not None else f"{'?':>6}"
+        speed = f"{c['superficialVelocity']:8.3f}" if c["superficialVelocity"] is not None else f"{'?':>8}"
+        print(f"{name:8} {ratio} {speed} {c['restitution']:5.2f} {c['frictionAngleDeg']:6.2f} "
+              f"{c['frictionCoefficient']:6.3f} {c['timeStep']:10.1e}  {c['box'][0]:g} x {c['box'][1]:g} x "
+              f"{c['box'][2]:g} m, {c['particleCount']} x {c['particleDiameter'] * 1e3:g} mm")
+
+
+DEM_KEYS = BED_KEYS + ("particleCount", "restitution", "frictionCoefficient", "wallRestitution",
+                       "wallFrictionCoefficient", "timeStep")
 
 
 def cmd_check(args):
-    case = case_or_fail(args.case)
-    values = [f"{k}={case[k]!r}" for k in ("restitution", "frictionCoefficient", "timeStep")]
-    where = os.path.relpath(casefile.resolve(args.case), ROOT) if casefile.resolve(args.case).startswith(ROOT) \
-        else casefile.resolve(args.case)
-    # the coupled run's CFD step and snapshot rate (cases/coupled/make_case.py's bed preset)
-    r = subprocess.run([DEM_CHECK, "--where", where, "--cfd-time-step", "1e-4",
-                        "--snapshot-rate", "50", *values], capture_output=True, text=True)
+    bed = bed_or_fail(args.case, args.width)
+    path = casefile.resolve(args.case)
+    where = os.path.relpath(path, ROOT) if path.startswith(ROOT) else path
+    values = [v for v in dem_values(bed, *DEM_KEYS) if v != "--dem"]
+    r = subprocess.run([DEM_CHECK, "--where", where, "--cfd-time-step", repr(bed["cfdTimeStep"]),
+                        "--snapshot-rate", repr(bed["snapshotRate"]), *values], capture_output=True, text=True)
     problems = [line for line in r.stderr.splitlines() if line.strip()]
     if r.returncode not in (0, 1):
         problems.append(f"{DEM_CHECK} exited {r.returncode}")
-    restart = default_restart(args.width)
-    missing = missing_packed_bed(restart, args.width)
+    restart = default_restart(args.case, args.width)
+    missing = missing_packed_bed(restart, args.case, args.width)
     if missing:
         problems.append(missing)
     else:
-        problems += packed_bed_problems(restart, args.width)
+        problems += packed_bed_problems(restart, bed)
     if not missing and not problems:
-        problems += solver_check(case, args.width, restart)
+        problems += solver_check(with_velocity(bed, restart), restart)
     for p in problems:
         print(p, file=sys.stderr)
     if problems:
@@ -435,7 +499,7 @@ def cmd_check(args):
     print(f"ligfoam check {args.case}: no problems")
 
 
-def solver_check(case, width, restart):
+def solver_check(bed, restart):
     """The case as `ligfoam run` would write it, read and checked by the solver itself
     (ligfoamCoupledFoam -check-only: dictionaries, fields, mesh, steps) in a scratch directory."""
     if not os.path.isfile(SOLVER):
@@ -444,7 +508,7 @@ def solver_check(case, width, restart):
         return []
     with tempfile.TemporaryDirectory(prefix="ligfoam-check-") as tmp:
         out = os.path.join(tmp, "case")
-        make_coupled_case(case, out, None, width, restart)
+        make_coupled_case(bed, out, None, restart)
         r = subprocess.run([SOLVER, "-check-only"], cwd=out, env=mpi_env(), capture_output=True, text=True)
     if r.returncode == 0:
         return []
@@ -463,79 +527,102 @@ def solver_check(case, width, restart):
 
 
 def cmd_pack_bed(args, extra):
-    pack_bed(fresh_dir(args.output or os.path.dirname(default_restart(args.width))), args.np, args.width, extra)
+    out = args.output or os.path.dirname(default_restart(args.case, args.width))
+    pack_bed(fresh_dir(out), args.np, bed_or_fail(args.case, args.width), extra)
 
 
-def missing_packed_bed(restart, width):
+def missing_packed_bed(restart, case_arg, width):
     """The message for a packed bed that is not there (None when it is), with the command that makes it."""
     if os.path.isfile(restart):
         return None
-    make = "ligfoam pack-bed" + (f" --width {width:g}" if width else "")
-    if os.path.dirname(restart) != os.path.dirname(default_restart(width)):
+    make = "ligfoam pack-bed" + ("" if case_arg == "case1" else f" {case_arg}") + (f" --width {width:g}" if width else "")
+    if os.path.dirname(restart) != os.path.dirname(default_restart(case_arg, width)):
         make += f" --output {os.path.dirname(restart)}"
     return f"no packed bed {restart}: make it with {make}"
 
 
-# The bed every case runs on (docs/physics.md §1) until the case files carry their own.
-PAPER_BED = {"particleDiameter_m": 1.14e-3, "particleDensity_kg_per_m3": 2500.0}
+def packed_bed_record(bed):
+    """What packedBed.json records of a bed (ligfoam-pack-bed's keys)."""
+    return {"particles": bed["particleCount"], "particleDiameter_m": bed["particleDiameter"],
+            "particleDensity_kg_per_m3": bed["particleDensity"], "box_m": list(bed["box"]),
+            "normalStiffness_N_per_m": bed["normalStiffness"], "tangentialStiffness_N_per_m": bed["tangentialStiffness"]}
 
 
-def packed_bed_problems(restart, width):
-    """What differs between the packed bed at `restart` (its packedBed.json) and the bed a run of
-    this width expects: the particle count, and, where the packing recorded them, the particle
-    diameter and density and the box. Each names both values."""
+def same_values(have, want):
+    have, want = (x if isinstance(x, list) else [x] for x in (have, want))
+    return len(have) == len(want) and all(abs(a - b) <= 1e-9 * max(1.0, abs(b)) for a, b in zip(have, want))
+
+
+def packed_bed_problems(restart, bed):
+    """What differs between the packed bed at `restart` (its packedBed.json) and `bed`: the
+    particle count, and, where the packing recorded them, the particle diameter and density, the
+    box and the stiffnesses. Each names both values."""
     report = os.path.join(os.path.dirname(restart), "packedBed.json")
     if not os.path.isfile(report):
         return [f"{restart}: no packedBed.json beside it (ligfoam pack-bed writes one): what bed is it?"]
     with open(report) as f:
-        bed = json.load(f)
-    width = width or FULL_BED_WIDTH
-    expected = {"particles": round(FULL_BED_PARTICLES * width / FULL_BED_WIDTH), **PAPER_BED,
-                "box_m": [width, 0.2, 0.01]}
+        packed = json.load(f)
     problems = []
-    for key, want in expected.items():
-        if key not in bed:
-            if key != "particles":
-                continue  # packed before the bed's provenance was recorded: the count still is
-        have = bed.get(key)
-        same = have == want if key == "particles" else (
-            have is not None and all(abs(a - b) <= 1e-9 * max(1.0, abs(b)) for a, b in
-                                     zip(have if isinstance(have, list) else [have], want if isinstance(want, list) else [want])))
-        if not same:
-            problems.append(f"{report}: {key} = {have}, but a run of a {width:g} m wide bed needs {want}")
+    for key, want in packed_bed_record(bed).items():
+        if key not in packed and key != "particles":
+            continue  # packed before the bed's provenance was recorded: the count still is
+        if not same_values(packed.get(key), want):
+            problems.append(f"{report}: {key} = {packed.get(key)}, but this case's bed needs {want}")
     return problems
 
 
-def default_restart(width):
-    return os.path.join(RUN, "packedBed" if width in (None, FULL_BED_WIDTH) else f"packedBed-w{width:g}",
-                        "packedBed.restart")
+def default_restart(case_arg, width=None):
+    """run/packedBed for the paper's bed (cases/case1.toml; packedBed-w<W> at another width), else
+    run/packedBed-<case>[-w<W>]: every case on the paper's bed shares one packing."""
+    bed = bed_or_fail(case_arg, width)
+    paper = casefile.narrowed(case_or_fail("case1"), bed["box"][0])
+    W = bed["box"][0]
+    if packed_bed_record(bed) == packed_bed_record(paper):
+        name = "packedBed" if W == FULL_BED_WIDTH else f"packedBed-w{W:g}"
+    else:
+        name = f"packedBed-{case_label(case_arg)}" + (f"-w{width:g}" if width else "")
+    return os.path.join(RUN, name, "packedBed.restart")
+
+
+def packed_bed_or_fail(args):
+    """The packed bed a run of args.case starts from, checked against the case's bed."""
+    bed = bed_or_fail(args.case, args.width)
+    restart = args.restart or default_restart(args.case, args.width)
+    if missing_packed_bed(restart, args.case, args.width):
+        fail(missing_packed_bed(restart, args.case, args.width))
+    if packed_bed_problems(restart, bed):
+        fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, bed)))
+    return with_velocity(bed, restart), restart
 
 
 def cmd_run(args):
-    case, name = case_or_fail(args.case), case_label(args.case)
+    name = case_label(args.case)
     if args.resume:
         out = args.out or os.path.join(RUN, name)
         if not os.path.isdir(out):
             fail(f"--resume: no run directory {out} (--out names it)")
         resume_run(name, out, args.np, args.end_time)
         return
-    restart = args.restart or default_restart(args.width)
-    if missing_packed_bed(restart, args.width):
-        fail(missing_packed_bed(restart, args.width))
-    if packed_bed_problems(restart, args.width):
-        fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, args.width)))
+    bed, restart = packed_bed_or_fail(args)
     out = fresh_dir(args.out or os.path.join(RUN, name))
-    coupled_run(name, case, out, args.end_time, args.width, restart, args.np or 1)
+    coupled_run(name, bed, out, args.end_time, restart, args.np or 1)
 
 
 def cmd_calibrate(args, extra):
-    calibrate(args.snapshots, args.output, args.restitution, args.first_time, extra)
+    calibrate(args.snapshots, args.output, ["--restitution", repr(args.restitution), *extra], args.first_time)
 
 
 def cmd_tfm(args):
-    case, name = case_or_fail(args.case), case_label(args.case)
+    name = case_label(args.case)
+    bed = bed_or_fail(args.case, args.width)
+    if bed["U_mf"] is None:
+        restart = default_restart(args.case, args.width)
+        if missing_packed_bed(restart, args.case, args.width):
+            fail(f"{args.case} gives no U_mf: it is computed at the packed bed's alpha_s, and there is "
+                 f"{missing_packed_bed(restart, args.case, args.width)[3:]}")
+        bed = with_velocity(bed, restart)
     out = fresh_dir(args.out or os.path.join(RUN, f"{name}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
-    solver = tfm_case(case, out, args.wall_bc, args.end_time, args.width, args.np)
+    solver = tfm_case(bed, out, args.wall_bc, args.end_time, args.np)
     if args.dry_run:
         say(f"{name} TFM: case made in {out}; run it with: cd {out} && {' '.join(solver)}")
         return
@@ -547,26 +634,23 @@ def cmd_compare(args, extra):
 
 
 def cmd_pipeline(args):
-    case, name = case_or_fail(args.case), case_label(args.case)
-    restart = args.restart or default_restart(args.width)
-    if missing_packed_bed(restart, args.width):
-        fail(missing_packed_bed(restart, args.width))
-    if packed_bed_problems(restart, args.width):
-        fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, args.width)))
-    pipeline(name, case, fresh_dir(args.out or os.path.join(RUN, f"{name}-pipeline")),
-             args.end_time, args.width, restart, args.calibrate_from, args.np or 1, args.case)
+    name = case_label(args.case)
+    bed, restart = packed_bed_or_fail(args)
+    pipeline(name, bed, fresh_dir(args.out or os.path.join(RUN, f"{name}-pipeline")),
+             args.end_time, restart, args.calibrate_from, args.np or 1, args.case)
 
 
 def cmd_demo(args):
     top = fresh_dir(args.out or os.path.join(RUN, time.strftime("demo-%Y%m%d-%H%M%S")))
     t0 = time.time()
     os.makedirs(top)
-    restart = default_restart(DEMO["width"])
+    bed = bed_or_fail(DEMO["case"], DEMO["width"])
+    restart = default_restart(DEMO["case"], DEMO["width"])
     if os.path.isfile(restart):
         say(f"reusing the demo's packed bed {restart}")
     else:
-        pack_bed(os.path.dirname(restart), 2, DEMO["width"])
-    report = pipeline(DEMO["case"], case_or_fail(DEMO["case"]), top, DEMO["endTime"], DEMO["width"], restart,
+        pack_bed(os.path.dirname(restart), 2, bed)
+    report = pipeline(DEMO["case"], with_velocity(bed, restart), top, DEMO["endTime"], restart,
                       DEMO["calibrateFrom"], DEMO["np"])
     say(f"demo done in {time.time() - t0:.0f} s; open {report} (figures beside it)")
 
@@ -579,22 +663,26 @@ def main():
                                      "steps, the packed bed, then the generated case read by the solver "
                                      "with -check-only); print every problem")
     p.add_argument("case")
-    p.add_argument("--width", type=WIDTH, help="bed width [m] of the run to check (default 0.15)")
+    p.add_argument("--width", type=WIDTH, help="bed width [m] of the run to check (default: the case's)")
     p.set_defaults(func=cmd_check)
     p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "
                                         "ligfoam-pack-bed, see its --help)")
+    p.add_argument("case", nargs="?", default="case1", help="the case whose bed it is (default case1: the "
+                   "paper's bed, which every shipped case shares)")
     p.add_argument("--np", type=RANKS, default=2, help="MPI ranks (default 2)")
-    p.add_argument("--width", type=WIDTH, default=FULL_BED_WIDTH, help="bed width [m]; the particle count "
-                   "scales with it (default 0.15: 69,611 spheres)")
-    p.add_argument("--output", help="output directory (new; default run/packedBed, or run/packedBed-w<W> "
-                   "for another width, where run and pipeline look for it)")
+    p.add_argument("--width", type=WIDTH, help="bed width [m]; the particle count scales with it (default: "
+                   "the case's)")
+    p.add_argument("--output", help="output directory (new; default run/packedBed for the paper's bed, "
+                   "run/packedBed-w<W> at another width, run/packedBed-<case> for another bed: where run "
+                   "and pipeline look for it)")
     p.set_defaults(func=cmd_pack_bed, passes_extra=True)
     for name, text in (("run", "the coupled CFD-DEM run of a case"),
                        ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
         p = sub.add_parser(name, help=text)
         p.add_argument("case", help="a shipped case (ligfoam cases lists them) or the path of a .toml case file")
         p.add_argument("--end-time", type=END_TIME, help="simulated time [s] (default: the template's)")
-        p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15)")
+        p.add_argument("--width", type=WIDTH, help="bed width [m] (default: the case's); the particle count "
+                       "scales with it")
         p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
         p.add_argument("--out", help="run directory (new)")
         p.add_argument("--np", type=RANKS, help="MPI ranks of the coupled run (default 1): decomposePar, then "
@@ -618,7 +706,7 @@ def main():
     p.add_argument("--wall-bc", required=True, help="wallCalibration include file (new BC) or 'jj'")
     p.add_argument("--np", type=RANKS, default=1)
     p.add_argument("--end-time", type=END_TIME)
-    p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15)")
+    p.add_argument("--width", type=WIDTH, help="bed width [m] (default: the case's)")
     p.add_argument("--out", help="run directory (default run/<case>-tfm-<bc>)")
     p.add_argument("--dry-run", action="store_true", help="make the case (meshed, initialised) without running it")
     p.set_defaults(func=cmd_tfm)

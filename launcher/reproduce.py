@@ -83,6 +83,23 @@ def code_version(root):
     return head + ("-dirty" if dirty else "")
 
 
+def pairs(flags):
+    """["--a", "1", "--b", "2"] -> [("--a", "1"), ("--b", "2")]"""
+    return list(zip(flags[::2], flags[1::2]))
+
+
+def migrated_case(lf, stored):
+    """A case's parameters stored by an older ligfoam, in the current form: the keys added since
+    are what that code used without a key, the paper's bed (cases/case1.toml) with particle-wall
+    contact = particle-particle."""
+    if stored is None:
+        return None
+    implicit = {**lf.case_or_fail("case1"), "wallRestitution": stored.get("restitution"),
+                "wallFrictionAngleDeg": stored.get("frictionAngleDeg"),
+                "wallFrictionCoefficient": stored.get("frictionCoefficient")}
+    return {**{k: v for k, v in implicit.items() if k not in stored}, **stored}
+
+
 def set_aside(path, why):
     n = 1
     while os.path.exists(f"{path}.{why}-{n}"):
@@ -156,6 +173,7 @@ class Reproduction:
                 "packedBed": {"sha256": sha256(restart) if restart else None}}
 
     def refuse_other_set_up(self, stored, ident):
+        stored = {**stored, "caseParameters": migrated_case(self.lf, stored.get("caseParameters"))}
         diff = [k for k in ident if stored.get(k) != ident[k]]
         if diff:
             raise Refused(f"{self.top} holds a reproduction of another set-up (it differs in: {', '.join(diff)}; "
@@ -220,6 +238,7 @@ class Reproduction:
         given = stored["identity"] if stored else {}
         self.width = self.args.width or given.get("width") or self.lf.FULL_BED_WIDTH
         self.np = self.args.np or given.get("np") or 2
+        self.bed = self.lf.casefile.narrowed(self.case, self.width)
         if stored is not None:
             # before packing: a command for another width must not pack a bed only to be refused
             self.refuse_other_set_up(stored["identity"], {k: v for k, v in self.identity(None).items()
@@ -231,9 +250,11 @@ class Reproduction:
             self.state = stored
         else:
             self.state = {"schema": SCHEMA, "version": VERSION, "identity": ident, "plan": None, "stages": {}}
+        self.state["identity"]["caseParameters"] = self.case  # a stored one in its current form
         self.state["plan"] = self.plan(stored["plan"] if stored else None)
         self.save()
         self.restart = restart
+        self.bed = self.lf.with_velocity(self.bed, restart)
 
     # ---- ETA -----------------------------------------------------------------------------------
 
@@ -261,17 +282,17 @@ class Reproduction:
     # ---- the stages ------------------------------------------------------------------------------
 
     def packed_bed(self):
-        lf, width = self.lf, self.width
-        restart = lf.default_restart(width)
+        lf = self.lf
+        restart = lf.default_restart(self.case_arg, self.width)
         if os.path.isfile(restart):
-            problems = lf.packed_bed_problems(restart, width)
+            problems = lf.packed_bed_problems(restart, self.bed)
             if problems:
                 raise Refused("the packed bed is not this reproduction's:\n" + "\n".join(problems))
             say(f"packed bed: {restart} (existing)")
             return restart
         say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")
         t0 = time.time()
-        lf.pack_bed(os.path.dirname(restart), self.np, width)
+        lf.pack_bed(os.path.dirname(restart), self.np, self.bed)
         say(f"packed bed: done in {hms(time.time() - t0)}")
         return restart
 
@@ -289,7 +310,7 @@ class Reproduction:
         if not os.path.isdir(out):
             partial = out + ".partial"
             shutil.rmtree(partial, ignore_errors=True)
-            lf.make_coupled_case(self.case, partial, end, self.width, self.restart, self.np)
+            lf.make_coupled_case(self.bed, partial, end, self.restart, self.np)
             os.rename(partial, out)
             cmd, log, t_from = lf.solver_command(self.np), "log.ligfoamCoupledFoam", 0.0
         else:
@@ -358,21 +379,37 @@ class Reproduction:
         shutil.rmtree(partial, ignore_errors=True)
         return partial
 
+    def migrate_calibration_inputs(self, inputs):
+        """A calibration stored while the case file still wrote out an option that now follows
+        from the bed ([calibration] cell_size and specularity: now [mesh] and [tfm]) is the same
+        calibration if the stored value is what the bed gives."""
+        rec = self.state["stages"].get("calibration")
+        if rec is None or rec.get("inputs") == inputs:
+            return
+        old = rec["inputs"].get("options", [])
+        derived, mine = dict(pairs(self.lf.tool_flags(self.bed, None, "calibration"))), dict(pairs(inputs["options"]))
+        kept = [x for k, v in pairs(old) if not (k not in mine and derived.get(k) == v) for x in (k, v)]
+        if {**rec["inputs"], "options": kept} == inputs:
+            rec["inputs"] = dict(inputs)
+            self.save()
+
     def calibration(self):
         lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
-        options = dict(zip(*[iter(lf.casefile.tool_options(self.case_arg, "calibration"))] * 2))
+        options = dict(pairs(lf.casefile.tool_options(self.case_arg, "calibration")))
         if plan["blockFrames"] is not None:
             options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "options": [x for kv in sorted(options.items()) for x in kv]}
+        self.migrate_calibration_inputs(inputs)
         partial = self.short_stage("calibration", inputs, "calibration.json")
         if partial is None:
             return
         t0 = time.time()
         say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
-        lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, self.case["restitution"],
-                     plan["startUp"], inputs["options"])
+        flags = dict(pairs(lf.tool_flags(self.bed, self.case_arg, "calibration")), **options)
+        flags = [x for kv in flags.items() for x in kv]
+        lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, flags, plan["startUp"])
         lf.run_checked([sys.executable, os.path.join(lf.ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
                         "-o", os.path.join(partial, "figures"), "--labels", self.case_name], "calibration figures")
         os.rename(partial, out)
@@ -403,7 +440,7 @@ class Reproduction:
             if not os.path.isdir(out):
                 partial = out + ".partial"
                 shutil.rmtree(partial, ignore_errors=True)
-                cmd = lf.tfm_case(self.case, partial, wall_bc[variant], end, self.width, 1,
+                cmd = lf.tfm_case(self.bed, partial, wall_bc[variant], end, 1,
                                   write_interval=0.1, purge_write=3, resumable=True)
                 os.rename(partial, out)
             else:
@@ -469,7 +506,8 @@ class Reproduction:
         lf.compare(os.path.join(top, "coupled", "particles.h5"), os.path.join(top, "tfm-newBC", "fieldSnapshots.h5"),
                    os.path.join(top, "tfm-JJ", "fieldSnapshots.h5"), partial, None,
                    ["--dem-window", repr(plan["startUp"]), repr(inputs["coupledTo"]),
-                    "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"])), *inputs["options"]])
+                    "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"])),
+                    *lf.tool_flags(self.bed, self.case_arg, "compare")])
         os.rename(partial, out)
         st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(lf.ROOT)}
         self.save()
@@ -530,7 +568,7 @@ class Reproduction:
             + ("; findings.md: the paper's findings next to ours" if "compare" in self.state["stages"] else "") + ")")
 
     def packed_bed_report(self):
-        path = os.path.join(os.path.dirname(self.lf.default_restart(self.state["identity"]["width"])),
+        path = os.path.join(os.path.dirname(self.lf.default_restart(self.case_arg, self.state["identity"]["width"])),
                             "packedBed.json")
         if not os.path.isfile(path):
             return None
@@ -564,6 +602,15 @@ def stage_time(rec):
             sum(s.get("solverCpuSeconds", 0.0) for s in segs))
 
 
+def case_summary(case):
+    """The case's parameters that tell the cases apart, e.g. 'U/U_mf 2, U 1.24 m/s, e 0.9, ...'."""
+    shown = (("U_over_Umf", "U/U_mf", ""), ("superficialVelocity", "U", " m/s"), ("restitution", "e", ""),
+             ("wallRestitution", "e_w", ""), ("frictionAngleDeg", "friction angle", "°"),
+             ("wallFrictionAngleDeg", "wall friction angle", "°"), ("timeStep", "DEM step", " s"),
+             ("particleDiameter", "d_p", " m"), ("particleDensity", "ρ_s", " kg/m³"))
+    return ", ".join(f"{label} {case[k]:g}{unit}" for k, label, unit in shown if case.get(k) is not None)
+
+
 def summary_block(dest):
     """The figures block of an export; stages not done yet say so (an export may be taken after
     the calibration, while the TFM reruns still run)."""
@@ -577,7 +624,7 @@ def summary_block(dest):
     st, cal, cmp_ = load("reproduce.json"), load("calibration", "calibration.json"), load("compare", "compare.json")
     ident, plan, stages = st["identity"], st["plan"], st["stages"]
     packed = ident["packedBed"].get("report") or {}
-    rows = [("case", f"{ident['case']} ({', '.join(f'{k} {v:g}' for k, v in ident['caseParameters'].items())})"),
+    rows = [("case", f"{ident['case']} ({case_summary(ident['caseParameters'])})"),
             ("bed", f"{ident['width']:g} m wide, {packed.get('particles', '?')} particles, packed bed "
                     f"{packed.get('bedHeight', float('nan')):.4f} m high; coupled run on {ident['np']} rank(s)"),
             ("plan", f"DEM start-up {plan['startUp']:g} s, coupled run to {plan['coupledEndTime']:g} s; TFM runs to "

@@ -149,11 +149,11 @@ add_test(NAME launcher.check.otherPackedBed.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import json,os,sys; d=os.path.join(sys.argv[1],'packedBed'); os.makedirs(d,exist_ok=True); open(os.path.join(d,'packedBed.restart'),'a').close(); json.dump({'particles': 69611, 'particleDiameter_m': 1.5e-3, 'particleDensity_kg_per_m3': 2500.0, 'box_m': [0.15, 0.2, 0.01]}, open(os.path.join(d,'packedBed.json'),'w'))" ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-other-bed)
 set_tests_properties(launcher.check.otherPackedBed.setUp PROPERTIES LABELS unit FIXTURES_SETUP otherPackedBed)
 ligfoam_expect_test(launcher.check.otherPackedBed EXIT 1
-  REGEX "packedBed.json: particleDiameter_m = 0.0015, but a run of a 0.15 m wide bed needs 0.00114"
+  REGEX "packedBed.json: particleDiameter_m = 0.0015, but this case.s bed needs 0.00114"
   COMMAND ${_ligfoam} check case1
   PROPERTIES FIXTURES_REQUIRED otherPackedBed ENVIRONMENT "LIGFOAM_RUN_DIR=${LIGFOAM_TEST_OUTPUT_DIR}/launcher-other-bed")
 ligfoam_expect_test(launcher.run.otherPackedBed EXIT 1
-  REGEX "the packed bed is not this run's:.*particleDiameter_m = 0.0015, but a run of a 0.15 m wide bed needs 0.00114"
+  REGEX "the packed bed is not this run.s:.*particleDiameter_m = 0.0015, but this case.s bed needs 0.00114"
   COMMAND ${_ligfoam} run case1 --out ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-other-bed/run
   PROPERTIES FIXTURES_REQUIRED otherPackedBed ENVIRONMENT "LIGFOAM_RUN_DIR=${LIGFOAM_TEST_OUTPUT_DIR}/launcher-other-bed")
 # Case files: bad ones refused with every problem at once, a user's own file read as it should.

@@ -86,6 +86,12 @@ def main():
     ap.add_argument("--end-time", type=float)
     ap.add_argument("--delta-t", type=float)
     ap.add_argument("--width", type=float, help="bed width W [m] (and cells in x = W / 3.333 mm for the bed presets)")
+    ap.add_argument("--height", type=float, help="bed height H [m]")
+    ap.add_argument("--thickness", type=float, help="bed thickness Z [m]")
+    ap.add_argument("--cell-size", type=float, help="cubic cell [m]: cells = box / size (the bed presets: "
+                    "3.333 mm)")
+    ap.add_argument("--gas-density", type=float, help="rho_g [kg/m^3] (default 1.2)")
+    ap.add_argument("--gas-viscosity", type=float, help="mu_g [Pa s] (default 1.8e-5)")
     ap.add_argument("--sweep", help="sweep preset: comma-separated superficial velocities [m/s]")
     ap.add_argument("--hold", type=float, default=0.25, help="sweep preset: time per velocity [s]")
     ap.add_argument("--snapshot-rate", type=float)
@@ -129,10 +135,16 @@ def main():
         sys.exit(f"make_case.py: --np {a.np}: must be at least 1")
     W, H, Z = p["size"]
     nx, ny, nz = p["cells"]
-    if a.width is not None:
-        if a.preset in ("bed", "sweep"):
-            nx = round(a.width / (H / ny))
-        W = a.width
+    cell = H / ny  # the bed presets' cubes (3.333 mm)
+    W, H, Z = a.width or W, a.height or H, a.thickness or Z
+    if a.cell_size is not None:
+        if a.preset not in ("bed", "sweep"):
+            sys.exit(f"make_case.py: --cell-size is for the bed presets (bed, sweep), not {a.preset}")
+        cell = a.cell_size
+    if a.preset in ("bed", "sweep"):
+        nx, ny, nz = (max(1, round(length / cell)) for length in (W, H, Z))
+        if any(abs(n * cell - length) > 1e-6 * length for n, length in zip((nx, ny, nz), (W, H, Z))):
+            sys.exit(f"make_case.py: {W:g} x {H:g} x {Z:g} m is not a whole number of {cell:g} m cells")
     if "positions" not in p and not a.restart:
         sys.exit(f"make_case.py: preset {a.preset} needs --restart (a packed bed)")
 
@@ -321,10 +333,10 @@ boundaryField
         cp["checkpointInterval"] = f"{p['checkpointInterval']:.9g}"
     if a.particle_forces:
         cp["particleForcesFile"] = f'"{a.particle_forces}"'
-    cp["gasDensity"] = "1.2"
-    cp["gasDynamicViscosity"] = "1.8e-5"
+    cp["gasDensity"] = repr(a.gas_density) if a.gas_density is not None else "1.2"
+    cp["gasDynamicViscosity"] = repr(a.gas_viscosity) if a.gas_viscosity is not None else "1.8e-5"
     cp["dragModel"] = "Beetstra"
-    dem = {"box": {"width": f"{W:.9g}", "height": f"{H:.9g}", "thickness": f"{Z:.9g}"}}
+    dem = {"box": {"width": f"{W!r}", "height": f"{H!r}", "thickness": f"{Z!r}"}}
     if a.restart and "positions" not in p:
         import json
         report = os.path.join(os.path.dirname(os.path.abspath(a.restart)), "packedBed.json")

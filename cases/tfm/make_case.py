@@ -9,6 +9,12 @@ usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 4
                     [--end-time T] [--delta-t DT] [--fixed-step] [--write-interval W]
                     [--purge-write N] [--start-from-latest] [--lib-dir DIR]
                     [--velocity U] [--restitution E] [--friction-angle DEG] [--np N] [--prepare]
+                    [--width W] [--height H] [--thickness Z] [--diameter D] [--particle-density RHO]
+                    [--gas-density RHO] [--gas-viscosity MU] [--bed-height H0]
+                    [--initial-solids-fraction A0] [--wall-restitution E] [--specularity S]
+                    [--alpha-max A] [--alpha-min-friction A]
+
+Every option left out keeps the template's value: the paper's bed and case 1.
 
 --prepare runs blockMesh, copies 0.orig to 0, runs setFields and (with --np > 1) decomposePar.
 """
@@ -20,6 +26,11 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# The template's air is a perfect gas at these (0.orig/p, 0.orig/T.air); its density is set
+# through the molar mass: M = rho R T / p.
+TEMPLATE_PRESSURE = 1e5      # Pa
+TEMPLATE_TEMPERATURE = 289.66  # K
+GAS_CONSTANT = 8314.47       # J/(kmol K)
 
 
 def set_entry(path, key, value):
@@ -42,6 +53,18 @@ def set_keyword(path, key, value, count, old=r"[^;\s]+"):
     text, n = re.subn(rf"^(\s*{re.escape(key)}\s+){old};", lambda m: m.group(1) + value + ";", text, flags=re.M)
     if n != count:
         sys.exit(f"make_case.py: expected {count} '{key}' entries in {path}, found {n}")
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def set_braced(path, outer, inner, value):
+    """Replace the value of `inner` in the one-line `outer { inner <value>; ... }` (once)."""
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(rf"^(\s*{re.escape(outer)}\s*\{{\s*{re.escape(inner)}\s+)[^;\s]+;",
+                      lambda m: m.group(1) + value + ";", text, flags=re.M)
+    if n != 1:
+        sys.exit(f"make_case.py: expected one '{outer} {{ {inner} ... }}' entry in {path}, found {n}")
     with open(path, "w") as f:
         f.write(text)
 
@@ -75,6 +98,21 @@ def main():
     ap.add_argument("--restitution", type=float, help="restitution e, particle-particle and particle-wall (JJ walls)")
     ap.add_argument("--friction-angle", type=float, help="angle of internal friction [deg] (JohnsonJackson "
                     "frictional stress)")
+    # The bed, the particles, the gas and the closures (the template: the paper's)
+    ap.add_argument("--height", type=float, help="bed (box) height H [m] (template 0.2)")
+    ap.add_argument("--thickness", type=float, help="bed thickness Z [m] (template 0.01)")
+    ap.add_argument("--diameter", type=float, help="particle diameter [m] (template 1.14e-3)")
+    ap.add_argument("--particle-density", type=float, help="solids density [kg/m^3] (template 2500)")
+    ap.add_argument("--gas-density", type=float, help="gas density [kg/m^3] at 1e5 Pa (template 1.2)")
+    ap.add_argument("--gas-viscosity", type=float, help="gas dynamic viscosity [Pa s] (template 1.8e-5)")
+    ap.add_argument("--bed-height", type=float, help="height of the initial bed [m] (template 0.06)")
+    ap.add_argument("--initial-solids-fraction", type=float, help="alpha_s of the initial bed (template 0.6)")
+    ap.add_argument("--wall-restitution", type=float, help="restitution particle-wall of the JJ walls "
+                    "(default: --restitution)")
+    ap.add_argument("--specularity", type=float, help="Johnson & Jackson specularity of the JJ walls "
+                    "(template 0.005)")
+    ap.add_argument("--alpha-max", type=float, help="kinetic theory's alphaMax (template 0.63)")
+    ap.add_argument("--alpha-min-friction", type=float, help="alphaMinFriction (template 0.5)")
     ap.add_argument("--prepare", action="store_true")
     a = ap.parse_args()
 
@@ -89,9 +127,19 @@ def main():
         sys.exit("make_case.py: --calibration is for --variant newBC only")
 
     for name, value, lo, hi in (("--velocity", a.velocity, 0.0, 20.0), ("--restitution", a.restitution, 0.0, 1.0),
-                                ("--friction-angle", a.friction_angle, 0.0, 90.0)):
+                                ("--friction-angle", a.friction_angle, 0.0, 90.0),
+                                ("--height", a.height, 0.0, 10.0), ("--thickness", a.thickness, 0.0, 1.0),
+                                ("--diameter", a.diameter, 0.0, 0.1), ("--particle-density", a.particle_density, 0.0, 25000.0),
+                                ("--gas-density", a.gas_density, 0.0, 2000.0), ("--gas-viscosity", a.gas_viscosity, 0.0, 1.0),
+                                ("--bed-height", a.bed_height, 0.0, 10.0),
+                                ("--initial-solids-fraction", a.initial_solids_fraction, 0.0, 0.74),
+                                ("--wall-restitution", a.wall_restitution, 0.0, 1.0),
+                                ("--specularity", a.specularity, -1e-300, 1.0), ("--alpha-max", a.alpha_max, 0.3, 0.74),
+                                ("--alpha-min-friction", a.alpha_min_friction, 0.0, 0.74)):
         if value is not None and not lo < value <= hi:
-            sys.exit(f"make_case.py: {name} {value}: must be in ({lo:g}, {hi:g}]")
+            sys.exit(f"make_case.py: {name} {value}: must be in ({max(lo, 0):g}, {hi:g}]")
+    if a.bed_height is not None and a.bed_height >= (a.height or 0.2):
+        sys.exit(f"make_case.py: --bed-height {a.bed_height}: must be below the box height {a.height or 0.2} m")
 
     out = os.path.abspath(a.out)
     shutil.rmtree(out, ignore_errors=True)
@@ -105,13 +153,16 @@ def main():
         shutil.copy(a.calibration or os.path.join(variant, "wallCalibration"),
                     os.path.join(out, "constant", "wallCalibration"))
 
-    if a.width is not None:
+    if a.width is not None or a.height is not None or a.thickness is not None:
+        W, H, Z = a.width or 0.15, a.height or 0.2, a.thickness or 0.01
         mesh = os.path.join(out, "system", "blockMeshDict")
         with open(mesh) as f:
             text = f.read()
-        text, n = re.subn(r"\(0\.15 ", f"({a.width!r} ", text)
-        if n != 4:
-            sys.exit(f"make_case.py: expected 4 vertices at x = 0.15 in {mesh}, found {n}")
+        vertices = (f"vertices\n(\n    (0 0 0) ({W!r} 0 0) ({W!r} {H!r} 0) (0 {H!r} 0)\n"
+                    f"    (0 0 {Z!r}) ({W!r} 0 {Z!r}) ({W!r} {H!r} {Z!r}) (0 {H!r} {Z!r})\n);")
+        text, n = re.subn(r"^vertices\s*\(.*?^\);", lambda _: vertices, text, flags=re.M | re.S)
+        if n != 1:
+            sys.exit(f"make_case.py: expected one vertices list in {mesh}, found {n}")
         with open(mesh, "w") as f:
             f.write(text)
     if a.velocity is not None:
@@ -119,14 +170,54 @@ def main():
         vector = r"uniform \([^)]*\)"
         set_keyword(u_air, "inletVelocity", f"uniform (0 {a.velocity!r} 0)", 1, vector)
         # the first guess of the patch value: interstitial under the initial alpha_s = 0.6
-        set_keyword(u_air, "value", f"uniform (0 {a.velocity / 0.4!r} 0)", 1, vector)
+        set_keyword(u_air, "value", f"uniform (0 {a.velocity / (1 - (a.initial_solids_fraction or 0.6))!r} 0)",
+                    1, vector)
     if a.restitution is not None:
         set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "e", repr(a.restitution), 1)
-        set_keyword(os.path.join(out, "0.orig", "Theta.particles"), "restitutionCoefficient", repr(a.restitution), 1)
+    wall_e = a.wall_restitution if a.wall_restitution is not None else a.restitution
+    if wall_e is not None:
+        set_keyword(os.path.join(out, "0.orig", "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
         if a.variant == "JJ":
-            set_keyword(os.path.join(walls, "Theta.particles"), "restitutionCoefficient", repr(a.restitution), 1)
+            set_keyword(os.path.join(walls, "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
     if a.friction_angle is not None:
         set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "phi", repr(a.friction_angle), 1)
+    constant = os.path.join(out, "constant")
+    if a.specularity is not None:
+        for path in [os.path.join(out, "0.orig", n) for n in ("U.particles", "Theta.particles")] + (
+                [os.path.join(walls, n) for n in ("U.particles", "Theta.particles")] if a.variant == "JJ" else []):
+            set_keyword(path, "specularityCoefficient", repr(a.specularity), 1)
+    if a.alpha_max is not None:
+        set_keyword(os.path.join(constant, "phaseProperties"), "alphaMax", repr(a.alpha_max), 1)
+        set_keyword(os.path.join(constant, "turbulenceProperties.particles"), "alphaMax", repr(a.alpha_max), 1)
+    if a.alpha_min_friction is not None:
+        set_keyword(os.path.join(constant, "turbulenceProperties.particles"), "alphaMinFriction",
+                    repr(a.alpha_min_friction), 1)
+    if a.diameter is not None:
+        with open(os.path.join(constant, "phaseProperties")) as f:   # the particles' d comes first
+            text = f.read().replace("constantCoeffs  { d 1.14e-3; }", f"constantCoeffs  {{ d {a.diameter!r}; }}", 1)
+        with open(os.path.join(constant, "phaseProperties"), "w") as f:
+            f.write(text)
+    if a.particle_density is not None:
+        set_braced(os.path.join(constant, "thermophysicalProperties.particles"), "equationOfState", "rho",
+                   repr(a.particle_density))
+    air = os.path.join(constant, "thermophysicalProperties.air")
+    if a.gas_density is not None:
+        set_braced(air, "specie", "molWeight", repr(a.gas_density * GAS_CONSTANT * TEMPLATE_TEMPERATURE / TEMPLATE_PRESSURE))
+    if a.gas_viscosity is not None:
+        set_braced(air, "transport", "mu", repr(a.gas_viscosity))
+    if a.bed_height is not None or a.initial_solids_fraction is not None:
+        fields = os.path.join(out, "system", "setFieldsDict")
+        a0 = a.initial_solids_fraction or 0.6
+        set_keyword(fields, "box", f"(-1 -1 -1) (1 {a.bed_height or 0.06!r} 1)", 1, r"\([^)]*\)\s*\([^)]*\)")
+        with open(fields) as f:
+            text = f.read()
+        for phase, template, value in (("air", "0.4", 1 - a0), ("particles", "0.6", a0)):
+            line = f"volScalarFieldValue alpha.{phase} {template}\n"
+            if text.count(line) != 1:
+                sys.exit(f"make_case.py: expected one '{line.strip()}' in {fields}")
+            text = text.replace(line, f"volScalarFieldValue alpha.{phase} {value!r}\n")
+        with open(fields, "w") as f:
+            f.write(text)
     density = os.path.join(out, "system", "meshDensity")
     for key, n in zip(("nx", "ny", "nz"), m.groups()):
         set_entry(density, key, n)

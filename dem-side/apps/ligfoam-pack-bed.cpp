@@ -13,12 +13,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "dem/BedPacking.hpp"
 #include "dem/BedScript.hpp"
+#include "dem/DemParameterTable.hpp"
 #include "dem/DemSession.hpp"
 
 namespace ld = ligfoam::dem;
@@ -35,6 +38,10 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", output, "output directory (must not hold a packed bed already)");
     app.add_option("--particles", p.particleCount, "number of particles")->capture_default_str();
     app.add_option("--width", p.box.width, "bed width W [m]")->capture_default_str();
+    std::vector<std::string> demValues;
+    app.add_option("--dem", demValues,
+                   "a DEM parameter KEY=VALUE of the bed (repeatable; the keys of ligfoam-dem-check), e.g. "
+                   "particleDiameter=1.5e-3 particleDensity=2600 thickness=0.006");
     app.add_option("--fill-height", fillHeight,
                    "top of the random fill region [m]; default: where the spheres fill a quarter of the "
                    "region (insert/pack fails above about 0.29), at most the box height");
@@ -51,7 +58,39 @@ int main(int argc, char** argv) {
         MPI_Finalize();
         return code;
     }
+    // --particles and --width are DEM keys too: the --dem values apply over them
+    std::vector<std::pair<std::string, double>> values;
+    std::vector<std::string> problems;
+    for (const auto& item : demValues) {
+        const auto eq = item.find('=');
+        char* end = nullptr;
+        const double v = eq == std::string::npos ? 0.0 : std::strtod(item.c_str() + eq + 1, &end);
+        if (eq == std::string::npos || eq == 0 || end == item.c_str() + eq + 1 || *end != '\0') {
+            problems.push_back(fmt::format("--dem '{}': expected KEY=NUMBER", item));
+        } else {
+            values.emplace_back(item.substr(0, eq), v);
+        }
+    }
+    // Without a step given, the largest the pouring's contacts admit, to one digit (4e-6 s for
+    // the paper's bed): the packing then depends on the bed, not on the case that asked for it.
+    const bool stepGiven = std::any_of(values.begin(), values.end(), [](const auto& kv) { return kv.first == "timeStep"; });
+    if (!stepGiven) values.emplace_back("timeStep", 1e-12);  // admissible for any bed; replaced below
+    for (auto& problem : ld::applyDemParameters(values, "ligfoam-pack-bed --dem", p)) problems.push_back(problem);
+    if (!stepGiven && problems.empty()) {
+        const double dtMax = ld::maximumTimeStep(p);
+        const double unit = std::pow(10.0, std::floor(std::log10(dtMax)));
+        p.timeStep = std::floor(dtMax / unit) * unit;
+    }
+    if (!problems.empty()) {
+        if (rank == 0) {
+            for (const auto& problem : problems) std::cerr << "ligfoam-pack-bed: " << problem << '\n';
+        }
+        MPI_Finalize();
+        return 2;
+    }
+    // the bed's own friction applies once the cases read the restart; the wall's too
     p.frictionCoefficient = fillFriction;
+    p.wallFrictionCoefficient = fillFriction;
     const std::filesystem::path restart = output / "packedBed.restart";
     const std::filesystem::path report = output / "packedBed.json";
     try {
@@ -126,6 +165,7 @@ int main(int argc, char** argv) {
                 {"restart", restart.filename().string()},
                 // what the bed is, so that a run from it can check it is the bed of its case
                 {"particleDiameter_m", p.particleDiameter}, {"particleDensity_kg_per_m3", p.particleDensity},
+                {"normalStiffness_N_per_m", p.normalStiffness}, {"tangentialStiffness_N_per_m", p.tangentialStiffness},
                 {"box_m", {p.box.width, p.box.height, p.box.thickness}}};
             std::ofstream(report) << out.dump(2) << '\n';
             std::cout << fmt::format("packed bed: height {:.4f} m, bulk alpha_s {:.4f}, {} particles, "

@@ -19,12 +19,12 @@ void appendModel(std::vector<std::string>& c, const DemParameters& p) {
     // Neighbour skin: a quarter diameter; particles here move < 1 m/s, i.e. < 1e-3 d a step.
     c.push_back(fmt::format("neighbor {:.17g} bin", 0.25 * p.particleDiameter));
     c.push_back("neigh_modify delay 0");
-    // particle-wall = particle-particle stiffness and friction; the dashpot differs by m_eff.
+    // one stiffness for every contact; the dashpot differs by m_eff (and e_w)
     c.push_back(pairTable("kn", "kn", p.normalStiffness, p.normalStiffness));
     c.push_back(pairTable("kt", "kt", p.tangentialStiffness, p.tangentialStiffness));
     c.push_back(pairTable("gamman", "gamman", k.normalDampingParticle, k.normalDampingWall));
     c.push_back(pairTable("gammat", "gammat", k.tangentialDampingParticle, k.tangentialDampingWall));
-    c.push_back(pairTable("friction", "coefficientFriction", p.frictionCoefficient, p.frictionCoefficient));
+    c.push_back(pairTable("friction", "coefficientFriction", p.frictionCoefficient, wallFrictionCoefficient(p)));
     c.push_back("pair_style gran model hooke/stiffness tangential history");
     c.push_back("pair_coeff * *");
     c.push_back(fmt::format("timestep {:.17g}", p.timeStep));

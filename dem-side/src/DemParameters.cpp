@@ -14,6 +14,12 @@ double sphereMass(double diameter, double density) {
     return density * pi * diameter * diameter * diameter / 6.0;
 }
 
+double wallRestitution(const DemParameters& p) { return p.wallRestitution.value_or(p.restitution); }
+
+double wallFrictionCoefficient(const DemParameters& p) {
+    return p.wallFrictionCoefficient.value_or(p.frictionCoefficient);
+}
+
 double dampingRatioFromRestitution(double restitution) {
     const double lnE = std::log(restitution);
     return -lnE / std::sqrt(pi * pi + lnE * lnE);
@@ -32,21 +38,24 @@ ContactCoefficients contactCoefficients(const DemParameters& p) {
     ContactCoefficients c{};
     c.particleMass = sphereMass(p.particleDiameter, p.particleDensity);
     c.dampingRatio = dampingRatioFromRestitution(p.restitution);
+    c.dampingRatioWall = dampingRatioFromRestitution(wallRestitution(p));
     const double mPair = 0.5 * c.particleMass;  // two equal spheres
     const double mWall = c.particleMass;         // a sphere against an immovable wall
     c.normalDampingParticle = massNormalisedDamping(p.normalStiffness, mPair, c.dampingRatio);
-    c.normalDampingWall = massNormalisedDamping(p.normalStiffness, mWall, c.dampingRatio);
+    c.normalDampingWall = massNormalisedDamping(p.normalStiffness, mWall, c.dampingRatioWall);
     c.tangentialDampingParticle = massNormalisedDamping(p.tangentialStiffness, mPair, c.dampingRatio);
-    c.tangentialDampingWall = massNormalisedDamping(p.tangentialStiffness, mWall, c.dampingRatio);
+    c.tangentialDampingWall = massNormalisedDamping(p.tangentialStiffness, mWall, c.dampingRatioWall);
     c.collisionTimeParticle = dampedCollisionTime(p.normalStiffness, mPair, c.dampingRatio);
-    c.collisionTimeWall = dampedCollisionTime(p.normalStiffness, mWall, c.dampingRatio);
+    c.collisionTimeWall = dampedCollisionTime(p.normalStiffness, mWall, c.dampingRatioWall);
     return c;
 }
 
 double maximumTimeStep(const DemParameters& p) {
     const ContactCoefficients c = contactCoefficients(p);
-    const double steps = std::fmax(p.minStepsPerCollision, p.stepsPerDampingRatio * c.dampingRatio);
-    return c.collisionTimeParticle / steps;
+    auto limit = [&](double collisionTime, double zeta) {
+        return collisionTime / std::fmax(p.minStepsPerCollision, p.stepsPerDampingRatio * zeta);
+    };
+    return std::fmin(limit(c.collisionTimeParticle, c.dampingRatio), limit(c.collisionTimeWall, c.dampingRatioWall));
 }
 
 std::vector<std::string> checkDemParameters(const DemParameters& p, const std::string& where) {
@@ -69,6 +78,13 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
             "must be in (0, 1] (a linear dashpot cannot give e = 0)");
     require(p.frictionCoefficient >= 0, "frictionCoefficient", p.frictionCoefficient,
             "must be >= 0 (tan of the friction angle)");
+    const double ew = wallRestitution(p), muw = wallFrictionCoefficient(p);
+    if (p.wallRestitution) {
+        require(ew > 0 && ew <= 1, "wallRestitution", ew, "must be in (0, 1] (a linear dashpot cannot give e = 0)");
+    }
+    if (p.wallFrictionCoefficient) {
+        require(muw >= 0, "wallFrictionCoefficient", muw, "must be >= 0 (tan of the friction angle)");
+    }
     require(p.gravity >= 0, "gravity", p.gravity, "must be >= 0 m/s^2 (it acts along -y)");
     require(p.minStepsPerCollision >= 10, "minStepsPerCollision", p.minStepsPerCollision,
             "must be >= 10");
@@ -78,6 +94,7 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     // The collision time needs valid diameter, density, stiffness and restitution.
     const bool contactValid = p.particleDiameter > 0 && p.particleDensity > 0 && p.normalStiffness > 0 &&
                               p.tangentialStiffness > 0 && p.restitution > 0 && p.restitution <= 1 &&
+                              ew > 0 && ew <= 1 &&
                               p.minStepsPerCollision >= 10 && p.stepsPerDampingRatio >= 0 && p.timeStep > 0;
     if (!contactValid) return problems;
 
@@ -85,10 +102,9 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     const double dtMax = maximumTimeStep(p);
     if (p.timeStep > dtMax) {
         problems.push_back(fmt::format(
-            "{}: timeStep = {:g} s: too large for the particle-particle collision time {:.4g} s at "
-            "restitution {:g}; must be <= t_c / {:.3g} = {:.4g} s",
-            where, p.timeStep, c.collisionTimeParticle, p.restitution,
-            c.collisionTimeParticle / dtMax, dtMax));
+            "{}: timeStep = {:g} s: too large for the collision times {:.4g} s (particle-particle, "
+            "restitution {:g}) and {:.4g} s (particle-wall, restitution {:g}); must be <= {:.4g} s",
+            where, p.timeStep, c.collisionTimeParticle, p.restitution, c.collisionTimeWall, ew, dtMax));
     }
     if (!(p.box.width > 0 && p.box.height > 0 && p.box.thickness > 0 && p.particleCount >= 1)) return problems;
     const double bedVolume = p.box.width * p.box.height * p.box.thickness;

@@ -3,11 +3,12 @@
 // (Table 1, Table 2 case 1; docs/physics.md §1). The five cases differ only in
 // restitution, friction and (on the gas side) U/U_mf.
 //
-// Contact model: linear spring-dashpot (LIGGGHTS hooke/stiffness, tangential history),
-// particle-wall = particle-particle stiffness, restitution and friction. The dashpot is
-// derived from the restitution coefficient for each contact kind, because the effective mass
-// differs: m/2 between two equal spheres, m against a wall.
+// Contact model: linear spring-dashpot (LIGGGHTS hooke/stiffness, tangential history), one
+// stiffness for every contact; restitution and friction particle-wall = particle-particle unless
+// the wall values are given. The dashpot is derived from the restitution coefficient for each
+// contact kind, because the effective mass differs: m/2 between two equal spheres, m against a wall.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,10 @@ struct DemParameters {
     double particleDensity = 2500.0;          // [kg/m^3]
     double normalStiffness = 1000.0;          // k_n [N/m]
     double tangentialStiffness = 500.0;       // k_t [N/m]
-    double restitution = 0.9;                 // e, both contact kinds
-    double frictionCoefficient = 0.57735026918962573;  // mu = tan(30 deg), both contact kinds
+    double restitution = 0.9;                 // e, particle-particle
+    double frictionCoefficient = 0.57735026918962573;  // mu = tan(30 deg), particle-particle
+    std::optional<double> wallRestitution;          // e_w, particle-wall; unset: restitution
+    std::optional<double> wallFrictionCoefficient;  // mu_w, particle-wall; unset: frictionCoefficient
     double gravity = 9.81;                    // [m/s^2], along -y
     double timeStep = 4e-6;                   // [s]
     // The time step must resolve the shortest contact: dt <= t_c,pp / N with
@@ -45,7 +48,8 @@ struct DemParameters {
 // effective mass: F_n = k_n delta + gamman m_eff v_n).
 struct ContactCoefficients {
     double particleMass;               // m [kg]
-    double dampingRatio;               // zeta = -ln e / sqrt(pi^2 + ln^2 e)
+    double dampingRatio;               // zeta = -ln e / sqrt(pi^2 + ln^2 e), particle-particle
+    double dampingRatioWall;           // the same of e_w, particle-wall
     double normalDampingParticle;      // gamman, particle-particle [1/s]
     double normalDampingWall;          // gamman, particle-wall [1/s]
     double tangentialDampingParticle;  // gammat, particle-particle [1/s]
@@ -55,6 +59,10 @@ struct ContactCoefficients {
 };
 
 double sphereMass(double diameter, double density);
+
+// The particle-wall values in force: the wall's own if given, else the particle-particle one.
+double wallRestitution(const DemParameters& p);
+double wallFrictionCoefficient(const DemParameters& p);
 
 // zeta for the linear spring-dashpot whose restitution is e (exact for that model).
 double dampingRatioFromRestitution(double restitution);
@@ -69,7 +77,8 @@ double dampedCollisionTime(double stiffness, double effectiveMass, double dampin
 // the normal one (gammat = 2 zeta sqrt(k_t / m_eff)), so both springs dissipate alike.
 ContactCoefficients contactCoefficients(const DemParameters& p);
 
-// The largest admissible DEM step [s]: t_c,pp / max(minStepsPerCollision, stepsPerDampingRatio zeta).
+// The largest admissible DEM step [s]: the shorter of t_c / max(minStepsPerCollision,
+// stepsPerDampingRatio zeta) of the two contact kinds (the wall's t_c is longer, its zeta may be larger).
 double maximumTimeStep(const DemParameters& p);
 
 // Every problem with `p`, each as "<where>: <key> = <given>: <what is allowed>"; empty if none.

@@ -415,11 +415,16 @@ Foam::particleCoupling::particleCoupling
             "{{\"solver\": \"ligfoamCoupledFoam\", \"case\": \"{}\", "
             "\"frozenParticles\": {}, \"cfdTimeStep\": {:.17g}, "
             "\"demTimeStep\": {:.17g}, \"particleCount\": {}, "
-            "\"restitution\": {:.17g}, \"frictionCoefficient\": {:.17g}}}",
+            "\"restitution\": {:.17g}, \"frictionCoefficient\": {:.17g}, "
+            "\"wallRestitution\": {:.17g}, \"wallFrictionCoefficient\": {:.17g}, "
+            "\"particleDiameter\": {:.17g}, \"particleDensity\": {:.17g}, "
+            "\"gasDensity\": {:.17g}, \"gasDynamicViscosity\": {:.17g}}}",
             std::string(mesh.time().globalPath()),
             s.frozenParticles ? "true" : "false", schedule_.cfdTimeStep,
             schedule_.demTimeStep, nParticles(), input_.dem.restitution,
-            input_.dem.frictionCoefficient
+            input_.dem.frictionCoefficient, ld::wallRestitution(input_.dem),
+            ld::wallFrictionCoefficient(input_.dem), input_.dem.particleDiameter,
+            input_.dem.particleDensity, s.drag.gas.density, s.drag.gas.dynamicViscosity
         );
         try
         {

@@ -56,9 +56,8 @@ ParticleBatch particles(const ld::DemSession& dem) {
     return sorted;
 }
 
-double particleParticleRestitution(double e) {
-    const auto p = collisionParameters(e);
-    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(fmt::format("pp_e{}", e)));
+double particleParticleRestitution(const ld::DemParameters& p, const std::string& log) {
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(log));
     const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.08, 0.1, 0.005};
     const double v1[3] = {0.5, 0, 0}, v2[3] = {-0.5, 0, 0};
     addParticle(*dem, 1, x1, v1, p);
@@ -68,20 +67,20 @@ double particleParticleRestitution(double e) {
     dem->run(static_cast<std::int64_t>(0.016 / p.timeStep), true);
     const ParticleBatch b = particles(*dem);
     const double measured = (b.velocity[3] - b.velocity[0]) / (v1[0] - v2[0]);
-    std::printf("particle-particle: e = %g, dt = %g s, measured %.5f\n", e, p.timeStep, measured);
+    std::printf("particle-particle: e = %g, dt = %g s, measured %.5f\n", p.restitution, p.timeStep, measured);
     return measured;
 }
 
-double particleWallRestitution(double e) {
-    const auto p = collisionParameters(e);
-    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(fmt::format("pw_e{}", e)));
+double particleWallRestitution(const ld::DemParameters& p, const std::string& log) {
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(log));
     const double x[3] = {0.002, 0.1, 0.005}, v[3] = {-0.5, 0, 0};
     addParticle(*dem, 1, x, v, p);
     dem->setExpectedParticleCount(1);
     dem->run(static_cast<std::int64_t>(0.008 / p.timeStep), true);  // contact after 2.9 ms, 0.14 ms long
     const ParticleBatch b = particles(*dem);
     const double measured = -b.velocity[0] / v[0];
-    std::printf("particle-wall: e = %g, dt = %g s, measured %.5f\n", e, p.timeStep, measured);
+    std::printf("particle-wall: e_w = %g, dt = %g s, measured %.5f\n", ld::wallRestitution(p), p.timeStep,
+                measured);
     return measured;
 }
 
@@ -89,20 +88,37 @@ double particleWallRestitution(double e) {
 
 // +-0.005: the acceptance band. The dashpot gives e exactly in continuous time; the
 // error is the time discretisation (see DemParameters::stepsPerDampingRatio).
-TEST(DemCollision, ParticleParticleRestitution09) { EXPECT_NEAR(particleParticleRestitution(0.9), 0.9, 0.005); }
-TEST(DemCollision, ParticleParticleRestitution05) { EXPECT_NEAR(particleParticleRestitution(0.5), 0.5, 0.005); }
-TEST(DemCollision, ParticleWallRestitution09) { EXPECT_NEAR(particleWallRestitution(0.9), 0.9, 0.005); }
-TEST(DemCollision, ParticleWallRestitution05) { EXPECT_NEAR(particleWallRestitution(0.5), 0.5, 0.005); }
+TEST(DemCollision, ParticleParticleRestitution09) {
+    EXPECT_NEAR(particleParticleRestitution(collisionParameters(0.9), "pp_e0.9"), 0.9, 0.005);
+}
+TEST(DemCollision, ParticleParticleRestitution05) {
+    EXPECT_NEAR(particleParticleRestitution(collisionParameters(0.5), "pp_e0.5"), 0.5, 0.005);
+}
+TEST(DemCollision, ParticleWallRestitution09) {
+    EXPECT_NEAR(particleWallRestitution(collisionParameters(0.9), "pw_e0.9"), 0.9, 0.005);
+}
+TEST(DemCollision, ParticleWallRestitution05) {
+    EXPECT_NEAR(particleWallRestitution(collisionParameters(0.5), "pw_e0.5"), 0.5, 0.005);
+}
 
-TEST(DemCollision, SlidingWallImpactFollowsCoulomb) {
+// A wall restitution of its own: each contact kind gets its own e, the other kind keeps its own.
+TEST(DemCollision, WallRestitutionDiffersFromTheParticleOne) {
+    auto p = collisionParameters(0.9);
+    p.wallRestitution = 0.5;
+    p.timeStep = 1e-6;  // what e_w = 0.5 needs
+    EXPECT_NEAR(particleWallRestitution(p, "pw_e0.9_ew0.5"), 0.5, 0.005);
+    EXPECT_NEAR(particleParticleRestitution(p, "pp_e0.9_ew0.5"), 0.9, 0.005);
+}
+
+void expectCoulombSlidingOnTheFrontWall(const ld::DemParameters& p, const std::string& log) {
     // Impact on the front wall (z = 0) with v_n = 0.2 m/s, v_t = 1.5 m/s. The contact point
-    // slides throughout if v_t > 3.5 mu (1 + e) v_n = 0.77 m/s (a solid sphere's contact-point
+    // slides throughout if v_t > 3.5 mu (1 + e) v_n (0.77 m/s at mu = 0.577; a solid sphere's contact-point
     // velocity changes 3.5x its centre's), and the spring k_t |v_t| t exceeds mu k_n v_n t from
     // the first step, so the tangential force is mu |F_n| for the whole contact and
     // Delta v_t = -mu Delta v_n. 1 %: the band; the end of contact, where the linear
     // dashpot's normal force turns slightly attractive, costs O(zeta^2) ~ 0.1 %.
-    const auto p = collisionParameters(0.9);
-    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog("oblique"));
+    const double mu = ld::wallFrictionCoefficient(p);
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(log));
     const double x[3] = {0.075, 0.1, 0.5 * p.particleDiameter + 0.001}, v[3] = {1.5, 0, -0.2};
     addParticle(*dem, 1, x, v, p);
     dem->setExpectedParticleCount(1);
@@ -110,8 +126,17 @@ TEST(DemCollision, SlidingWallImpactFollowsCoulomb) {
     const ParticleBatch b = particles(*dem);
     const double dvn = b.velocity[2] - v[2];  // normal impulse / m  (> 0)
     const double dvt = b.velocity[0] - v[0];  // tangential impulse / m (< 0)
-    std::printf("oblique: dv_t = %.6f m/s, -mu dv_n = %.6f m/s\n", dvt, -p.frictionCoefficient * dvn);
+    std::printf("oblique: mu_w = %g, dv_t = %.6f m/s, -mu_w dv_n = %.6f m/s\n", mu, dvt, -mu * dvn);
     ASSERT_GT(dvn, 0.3);                      // the impact happened and rebounded
-    EXPECT_NEAR(dvt, -p.frictionCoefficient * dvn, 0.01 * p.frictionCoefficient * dvn);
+    EXPECT_NEAR(dvt, -mu * dvn, 0.01 * mu * dvn);
     EXPECT_GT(b.velocity[0], 0.0);            // still moving forward: slid, never stuck
+}
+
+TEST(DemCollision, SlidingWallImpactFollowsCoulomb) { expectCoulombSlidingOnTheFrontWall(collisionParameters(0.9), "oblique"); }
+
+// The wall's own friction (0.2 against the particles' 0.577) is the one a wall contact slides with.
+TEST(DemCollision, SlidingWallImpactFollowsTheWallFriction) {
+    auto p = collisionParameters(0.9);
+    p.wallFrictionCoefficient = 0.2;
+    expectCoulombSlidingOnTheFrontWall(p, "oblique_muw0.2");
 }

@@ -64,8 +64,9 @@ TEST(DemParameters, TimeStepTooLargeForTheCollisionIsRejected) {
     p.timeStep = 5e-6;  // 19.6 steps per contact: restitution off by 0.008 (measured: docs/dem.md)
     const auto problems = ld::checkDemParameters(p, "case1");
     ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0], "case1: timeStep = 5e-06 s: too large for the particle-particle "
-                           "collision time 9.788e-05 s at restitution 0.9; must be <= t_c / 24 = 4.078e-06 s");
+    EXPECT_EQ(problems[0], "case1: timeStep = 5e-06 s: too large for the collision times 9.788e-05 s "
+                           "(particle-particle, restitution 0.9) and 0.0001384 s (particle-wall, restitution 0.9); "
+                           "must be <= 4.078e-06 s");
 }
 
 TEST(DemParameters, StrongDampingNeedsAShorterStep) {
@@ -76,6 +77,35 @@ TEST(DemParameters, StrongDampingNeedsAShorterStep) {
     EXPECT_FALSE(ld::checkDemParameters(p, "case3").empty());  // 4e-6 s is too large
     p.timeStep = 1e-6;
     EXPECT_TRUE(ld::checkDemParameters(p, "case3").empty());
+}
+
+TEST(DemParameters, WallValuesDefaultToTheParticleOnesAndOtherwiseSetTheWallContact) {
+    ld::DemParameters p;
+    const ld::ContactCoefficients same = ld::contactCoefficients(p);
+    EXPECT_EQ(same.dampingRatioWall, same.dampingRatio);
+    EXPECT_EQ(ld::wallFrictionCoefficient(p), p.frictionCoefficient);
+    p.wallRestitution = 0.5;
+    p.wallFrictionCoefficient = 0.2;
+    const ld::ContactCoefficients k = ld::contactCoefficients(p);
+    // zeta(0.5) = ln 2 / sqrt(pi^2 + ln^2 2) = 0.21545; the particle-particle contact keeps zeta(0.9)
+    const double zetaWall = std::log(2.0) / std::sqrt(M_PI * M_PI + std::log(2.0) * std::log(2.0));
+    EXPECT_NEAR(k.dampingRatioWall, zetaWall, 1e-15);
+    EXPECT_EQ(k.dampingRatio, same.dampingRatio);
+    EXPECT_EQ(k.normalDampingParticle, same.normalDampingParticle);
+    // gamma_n = 2 zeta sqrt(k_n / m_eff), m_eff = m against a wall
+    EXPECT_NEAR(k.normalDampingWall / (2 * zetaWall * std::sqrt(p.normalStiffness / k.particleMass)), 1.0, 1e-14);
+    // the wall contact (m_eff = m: t_c = sqrt 2 times longer) now limits the step: 450 zeta_w = 97 steps
+    EXPECT_NEAR(ld::maximumTimeStep(p), k.collisionTimeWall / (450 * k.dampingRatioWall), 1e-15);
+    EXPECT_FALSE(ld::checkDemParameters(p, "wall").empty());  // 4e-6 s > 1.43e-4 / 97 = 1.47e-6 s
+    const auto c = ld::bedSetupCommands(p);
+    EXPECT_NE(std::find(c.begin(), c.end(), fmt::format("fix friction all property/global coefficientFriction "
+                                                        "peratomtypepair 2 {:.17g} 0.20000000000000001 "
+                                                        "0.20000000000000001 0.20000000000000001",
+                                                        p.frictionCoefficient)),
+              c.end());
+    p.wallRestitution = 1.5;
+    EXPECT_EQ(ld::checkDemParameters(p, "wall")[0],
+              "wall: wallRestitution = 1.5: must be in (0, 1] (a linear dashpot cannot give e = 0)");
 }
 
 TEST(DemParameters, TooManyParticlesForTheBoxIsRejected) {

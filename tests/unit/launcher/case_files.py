@@ -35,8 +35,9 @@ BAD = {
     "both_velocities": ('base = "case1"\n[fluidization]\nU_over_Umf = 2\nsuperficial_velocity = 1.2\n',
                         [r"gives both U_over_Umf and superficial_velocity; give one"]),
     "missing_keys": ('[fluidization]\nU_over_Umf = 2\n[contact]\nrestitution = 0.9\n',
-                     [r"\[fluidization\] U_mf missing", r"\[contact\] friction_angle missing",
-                      r"\[dem\] time_step missing"]),
+                     [r"\[contact\] friction_angle missing", r"\[dem\] time_step missing",
+                      r"\[bed\] width missing", r"\[gas\] density missing",
+                      r"\[particles\] needs count or static_bed_height"]),
     "base_unknown": ('base = "case9"\n', [r"base = 'case9': unknown case 'case9'.*did you mean"]),
     "base_not_a_string": ('base = 3\n', [r"base = 3: must be a case name or a path"]),
     "base_cycle": ('base = "base_cycle_b.toml"\n', [r"base cases form a cycle"]),
@@ -49,6 +50,29 @@ BAD = {
                       [r"\[calibration\] bin_low = 0.5 must be below bin_high = 0.4"]),
     "misspelt_compare_key": ('base = "case1"\n[compare]\nprofile_hight = 0.05\n',
                              [r"\[compare\] unknown key 'profile_hight' .*did you mean 'profile_height'\?"]),
+    "cells_not_whole": ('base = "case1"\n[mesh]\ncell_size = 0.004\n',
+                        [r"\[mesh\] cell_size = 0.004 m: the bed width 0.15 m is 37.5 cells; it must be a whole "
+                         r"number of cells"]),
+    "cell_below_the_diameter": ('base = "case1"\n[mesh]\ncell_size = 0.001\n',
+                                [r"cell_size = 0.001 m: smaller than the particle diameter 0.00114 m"]),
+    "cfd_step_not_whole_dem_steps": ('base = "case1"\n[cfd]\ntime_step = 1.1e-5\n',
+                                     [r"\[cfd\] time_step = 1.1e-05 s: must be a whole number of DEM steps "
+                                      r"\(4e-06 s\); it is 2.75"]),
+    "count_and_height": ('base = "case1"\n[particles]\ncount = 100\nstatic_bed_height = 0.05\n',
+                         [r"\[particles\] gives both count and static_bed_height; give one"]),
+    "height_without_fraction": ('base = "case1"\n[particles]\nstatic_bed_height = 0.05\n',
+                                [r"static_bed_height needs static_solids_fraction"]),
+    "bed_taller_than_the_box": ('base = "case1"\n[particles]\ncount = 300000\n',
+                                [r"300000 spheres make a bed 0.2586 m high at alpha_s = 0.6, not below the box "
+                                 r"height 0.2 m"]),
+    "wall_restitution_zero": ('base = "case1"\n[contact]\nwall_restitution = 0\n',
+                              [r"\[contact\] wall_restitution = 0: must be a number in \(0, 1\]"]),
+    "misspelt_gas_key": ('base = "case1"\n[gas]\nviscosty = 1.8e-5\n',
+                         [r"\[gas\] unknown key 'viscosty' .*did you mean 'viscosity'\?"]),
+    "umf_a_wrong_word": ('base = "case1"\n[fluidization]\nU_mf = "ergun"\n',
+                         [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'beetstra'"]),
+    "count_not_an_integer": ('base = "case1"\n[particles]\ncount = 1e4\n',
+                             [r"\[particles\] count = 10000.0: must be an integer in \[1, 1e\+08\]"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
                               [r"restitution = 2: must", r"friction_angle = -1: must",
                                r"unknown key 'timestep' .*did you mean 'time_step'"]),
@@ -89,12 +113,43 @@ def main():
         f.write('base = "case1"\n[fluidization]\nsuperficial_velocity = 1.3\n[contact]\nfriction_angle = 20\n')
     c = casefile.load(user)
     want = {"superficialVelocity": 1.3, "U_over_Umf": 1.3 / 0.62, "restitution": 0.9, "frictionAngleDeg": 20.0,
-            "frictionCoefficient": math.tan(math.radians(20.0)), "timeStep": 4e-6}
-    if c != want or casefile.label(user) != "my_bed":
-        errors.append(f"my_bed.toml read as {c} (label {casefile.label(user)}), expected {want}")
+            "frictionCoefficient": math.tan(math.radians(20.0)), "timeStep": 4e-6,
+            # particle-wall follows particle-particle unless given; the rest is case 1's bed
+            "wallRestitution": 0.9, "wallFrictionAngleDeg": 20.0, "box": [0.15, 0.2, 0.01], "particleCount": 69611}
+    got = {k: c[k] for k in want}
+    if got != want or casefile.label(user) != "my_bed":
+        errors.append(f"my_bed.toml read as {got} (label {casefile.label(user)}), expected {want}")
+    # a bed of its own: the count from the static bed, U_mf left to the packed bed's alpha_s
+    own = os.path.join(work, "own_bed.toml")
+    with open(own, "w") as f:
+        f.write('base = "case1"\n[bed]\nwidth = 0.06\nheight = 0.12\nthickness = 0.006\n'
+                '[particles]\ndiameter = 1.5e-3\nstatic_bed_height = 0.04\nstatic_solids_fraction = 0.6\n'
+                '[fluidization]\nU_over_Umf = 1.5\nU_mf = 0.62\n[mesh]\ncell_size = 0.003\n')
+    c = casefile.load(own)
+    count = round(0.6 * 0.06 * 0.006 * 0.04 / (math.pi / 6 * 1.5e-3 ** 3))
+    if c["particleCount"] != count or c["box"] != [0.06, 0.12, 0.006]:
+        errors.append(f"own_bed.toml: {c['particleCount']} particles (expected {count}), box {c['box']}")
+    text = open(own).read().replace("U_mf = 0.62\n", 'U_mf = "beetstra"\n')
+    with open(own, "w") as f:
+        f.write(text)
+    c = casefile.load(own)
+    c2, how = casefile.with_packed_bed(c, {"bulkSolidsFraction": 0.6})
+    # that it ran and set U = 1.5 U_mf; its value against the validation's own reference below
+    if c["U_mf"] is not None or not ("computed" in how and abs(c2["superficialVelocity"] - 1.5 * c2["U_mf"]) < 1e-12):
+        errors.append(f"own_bed.toml without U_mf: {c['U_mf']}, then {how}")
     flags = casefile.tool_options(user, "calibration")
     if flags[flags.index("--slabs") + 1] != "6" or flags[flags.index("--block-frames") + 1] != "25":
         errors.append(f"my_bed.toml's calibration flags (from case 1) {flags}")
+    # the launcher's U_mf against the coupled-solver validation's reference (tests/validation, written
+    # apart from it): the same Beetstra balance, so to the bisections' 1e-9
+    sys.path.insert(0, os.path.join(source, "tests", "validation"))
+    import beetstra_reference
+    import minimum_fluidization
+    for phi, d, rho_s in ((0.6051, 1.14e-3, 2500.0), (0.55, 1.5e-3, 2600.0), (0.62, 0.5e-3, 1500.0)):
+        mine = minimum_fluidization.minimum_fluidization_velocity(phi, d, rho_s, 1.2, 1.8e-5)
+        ref = beetstra_reference.minimum_fluidization_velocity(phi, d, rho_s)
+        if abs(mine / ref - 1) > 1e-7:
+            errors.append(f"U_mf at alpha_s {phi}, d {d}, rho_s {rho_s}: {mine} against the reference's {ref}")
     listed = subprocess.run([ligfoam, "cases"], capture_output=True, text=True).stdout
     if [line.split()[0] for line in listed.splitlines()[1:]] != ["case1", "case2", "case3", "case4", "case5"]:
         errors.append(f"ligfoam cases lists:\n{listed}")
