@@ -26,7 +26,7 @@ foreach(check fixedBed budget gasSources)
     ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledColumnBed TIMEOUT 300)
 endforeach()
 
-foreach(check settling terminal terminalSteady hydrostatic)
+foreach(check settling dragReaction terminal terminalSteady hydrostatic)
   add_test(NAME validation.coupled.${check}
     COMMAND ${Python3_EXECUTABLE} ${_val_py} ${check} ${_val_args} --work ${_val_out}/${check})
   set_tests_properties(validation.coupled.${check} PROPERTIES LABELS validation

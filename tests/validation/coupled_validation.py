@@ -7,6 +7,7 @@ Checks (each prints its figures and PASS/FAIL with the tolerance and its reason)
   pack         pack the small bed the other checks use (ligfoam-pack-bed, --pack-bed EXE)
   fixedBed     frozen packed bed, pressure drop vs Beetstra for the measured packing, 3 velocities
   settling     one sphere released at rest in still gas, v(t) vs the Beetstra ODE
+  dragReaction the same sphere: the still gas column's pressure difference carries its drag
   terminal     one sphere at rest in gas rising at the Beetstra terminal velocity stays at rest
   hydrostatic  a neutrally buoyant sphere at rest in a still gas column stays at rest
   budget       sum of drag on particles + sum of gas sources = 0, every step of a fluidizing run
@@ -149,6 +150,34 @@ def check_settling(a):
     return verdict(rel.max() < tol and min(wrong.values()) > 5 * tol,
                    f"settling: max |v / v_ODE - 1| = {rel.max():.2e} < {tol:g}, and drags 10 % off would give "
                    f"{min(wrong.values()):.1e} (> 5 x the tolerance)")
+
+
+def check_drag_reaction(a):
+    """The gas feels the drag's reaction, with its sign and rho_g: the settling sphere of `settling`
+    pushes the still gas of its closed column down with beta |v|, which the gas can only hold by a
+    pressure rising downwards, so rho_g A (p_rgh(bottom cell) - p_rgh(top cell)) = beta |v|, the drag
+    on the sphere from the independent Beetstra reference at the sphere's velocity. (The budget and
+    gasSources checks sum the sources the solver builds; this one sees how UEqn uses them.)"""
+    case = make_and_run(a, "settling", "dragReaction")
+    t, v, x = particle_history(case)
+    end = sorted((n for n in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", n) and float(n) > 0), key=float)[-1]
+    p_rgh = written_scalar_field(os.path.join(case, end, "p_rgh"))
+    side, cell = 0.02, 0.2 / len(p_rgh)
+    phi = math.pi / 6.0 * D_P**3 / (side * side * cell)
+    speed = -v[-1, 1]
+    drag = float(ref.beta(phi, speed, D_P)) * speed
+    reaction = ref.RHO_G * side * side * (p_rgh[0] - p_rgh[-1])
+    inside = 1 <= int(x[-1, 1] / cell) <= len(p_rgh) - 2   # between the two cell centres compared
+    rel = reaction / drag - 1.0
+    print(f"dragReaction: t = {end} s, sphere at y = {x[-1, 1]:.4f} m falling at {speed:.5f} m/s: Beetstra drag "
+          f"{drag:.6e} N; the gas column's pressure difference x area {reaction:.6e} N ({rel:+.2e})")
+    # 2e-3: the drag the last gas step used was taken at the sphere's velocity one CFD step earlier
+    # (a dt / v = 9.81 x 1e-4 / 1.6 ~ 6e-4 of it); eps = 1 - 1e-4 in the sphere's cell and the
+    # sphere's own pressure force (V_p dp/dy, 1e-4 of the drag) are smaller still. A sign error in
+    # UEqn's drag source gives -2, a rho_g factor 0.2 or more.
+    return verdict(inside and abs(rel) < 2e-3,
+                   f"dragReaction: |rho_g A dp_rgh / (beta |v|) - 1| = {abs(rel):.1e} < 2e-3 (sphere between the "
+                   f"cell centres: {inside})")
 
 
 def check_terminal_steady(a):
@@ -448,7 +477,7 @@ def check_umf_sweep(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["pack", "fixedBed", "settling", "terminal", "terminalSteady", "hydrostatic", "budget",
+    ap.add_argument("check", choices=["pack", "fixedBed", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
                                           "gasSources", "umfSweep"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
@@ -461,6 +490,7 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
+              "dragReaction": check_drag_reaction,
               "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
               "umfSweep": check_umf_sweep}
     ok = checks[a.check](a)
