@@ -18,7 +18,9 @@ new calibration) is redone, its old folder kept beside it as <stage>.superseded-
 times extend a finished reproduction; earlier ones are refused.
 """
 import fcntl
+import glob
 import hashlib
+import importlib.util
 import json
 import os
 import re
@@ -530,7 +532,6 @@ class Reproduction:
         the reproduction folder. Reads only finished stages (each renamed into place when
         complete) and the state file (replaced whole), so it needs no lock: it may run while the
         reproduction goes on."""
-        import glob
         self.state = self.load()
         if self.state is None:
             raise Refused(f"--export: {self.top} is not a reproduction (no reproduce.json)")
@@ -579,7 +580,6 @@ class Reproduction:
 
 def paper_findings(root):
     """analysis/scripts/paper_findings.py as a module (the rules that decide each finding)."""
-    import importlib.util
     spec = importlib.util.spec_from_file_location("paper_findings",
                                                   os.path.join(root, "analysis", "scripts", "paper_findings.py"))
     module = importlib.util.module_from_spec(spec)

@@ -19,6 +19,7 @@ Presets (the same files, different parameters; see cases/coupled/README.md):
 The output directory must not exist (runs never overwrite anything).
 """
 import argparse
+import json
 import os
 import sys
 
@@ -338,10 +339,10 @@ boundaryField
     cp["dragModel"] = "Beetstra"
     dem = {"box": {"width": f"{W!r}", "height": f"{H!r}", "thickness": f"{Z!r}"}}
     if a.restart and "positions" not in p:
-        import json
         report = os.path.join(os.path.dirname(os.path.abspath(a.restart)), "packedBed.json")
         if os.path.exists(report):
-            dem["particleCount"] = str(json.load(open(report))["particles"])
+            with open(report) as f:
+                dem["particleCount"] = str(json.load(f)["particles"])
     for k, v in p.get("dem", {}).items():
         dem[k] = repr(float(v))
     for item in a.dem:  # the case's own values (its case file, via ligfoam run) win

@@ -67,6 +67,33 @@ def fixed_bed_pressure_drop(y, d, U, W, H, Z, ny, max_solids=0.7, min_void=0.3):
     return float(np.sum(K * U / eps**2 * dy)), alpha
 
 
+def layer_solids_fraction(y, d, W, H, Z, layers):
+    """alpha_s of each of `layers` full-section layers: the exact sphere volume below each layer
+    face (spherical caps), summed over the spheres, no weights, no clamp."""
+    r = 0.5 * np.asarray(d, dtype=float)
+    faces = np.linspace(0.0, H, layers + 1)
+    below = volume_below(faces[:, None], np.asarray(y)[None, :], r[None, :]).sum(axis=1)
+    return np.diff(below) / (W * Z * H / layers)
+
+
+def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
+    """Dynamic pressure drop [Pa] of a fixed bed whose layers (H / len(alpha) thick) hold the
+    solids fractions `alpha`, each taken as a uniform bed at superficial U: the closed form of the
+    law (Beetstra, or Ergun for comparison) on the measured profile, without the exchange's
+    particle-to-cell model. Ergun: -dp/dy = 150 mu U alpha^2 / (eps^3 d^2) + 1.75 rho U^2 alpha / (eps^3 d)."""
+    dy = H / len(alpha)
+    total = 0.0
+    for a in alpha:
+        if a <= 0.0:
+            continue
+        if law == "Beetstra":
+            total += uniform_bed_gradient(a, U, d, rho, mu) * dy
+        else:
+            eps = 1.0 - a
+            total += (150.0 * mu * U * a * a / (eps**3 * d * d) + 1.75 * rho * U * U * a / (eps**3 * d)) * dy
+    return total
+
+
 def uniform_bed_gradient(alpha_s, U, d, rho=RHO_G, mu=MU_G):
     """-dp/dy [Pa/m] of a uniform fixed bed (docs/physics.md: 5526 Pa/m at 0.6, 0.3 m/s)."""
     eps = 1.0 - alpha_s

@@ -30,6 +30,11 @@ import beetstra_reference as ref  # noqa: E402
 
 D_P = 1.14e-3
 RHO_S = 2500.0
+# 2 %: the closed form on the layer profile is itself only as good as its layers: on the bed of
+# `pack`, at U = 0.3 m/s, it gives 144.1 Pa on the 60 layers of the mesh, 145.0 on 120 and 145.9 on
+# 240 (+1.2 %; 130.8 on 30, where the surface layer is half empty). Measured: 0.3-0.4 % below the
+# 60-layer value at 0.1-0.5 m/s; Ergun on the same profile is 6-10 % lower, a drag 10 % off 10 %.
+TOL_CLOSED = 0.02
 MIN_VOID_FRACTION = 0.3  # the solver's default (coupling/CouplingSettings.hpp), which the presets keep
 
 
@@ -110,6 +115,13 @@ def check_fixed_bed(a):
         height = float(np.sum(alpha) * H / ny / bulk)
         uniform = ref.uniform_bed_gradient(bulk, U, D_P) * height
         rel = measured / predicted - 1.0
+        # the closed form on the measured layer profile, apart from the exchange's model (and Ergun)
+        layers = ref.layer_solids_fraction(x[:, 1], d, a.width, H, 0.01, ny)
+        closed = ref.profile_pressure_drop(layers, U, D_P, H)
+        ergun = ref.profile_pressure_drop(layers, U, D_P, H, law="Ergun")
+        rel_closed = measured / closed - 1.0
+        print(f"fixedBed U = {U} m/s: Beetstra's closed form on the layer profile {closed:.4f} Pa "
+              f"({100 * rel_closed:+.3f} %); Ergun on it {ergun:.4f} Pa, for comparison")
         print(f"fixedBed U = {U} m/s: measured dp {measured:.4f} Pa, Beetstra for the measured packing "
               f"{predicted:.4f} Pa ({100 * rel:+.3f} %); steady to {abs(dps[1] - dps[0]):.1e} Pa/step; "
               f"for information: bulk alpha_s {bulk:.4f}, bed height {height:.4f} m, uniform-bed Beetstra "
@@ -120,6 +132,10 @@ def check_fixed_bed(a):
         # surface (rho u^2 / 2 ~ 1 Pa), viscous stress, the discrete face interpolation -- is
         # below 1 % here.
         ok &= verdict(abs(rel) < 0.02, f"fixedBed U = {U}: |dp / dp_Beetstra - 1| = {abs(rel):.2e} < 0.02")
+        # TOL_CLOSED: the closed form takes each 3.3 mm layer as a uniform bed, where the solver takes
+        # beta of each particle at alpha_s interpolated from the cells it spans.
+        ok &= verdict(abs(rel_closed) < TOL_CLOSED, f"fixedBed U = {U}: |dp / dp_closed form on the profile - 1| = "
+                      f"{abs(rel_closed):.2e} < {TOL_CLOSED:g}")
     return ok
 
 
