@@ -657,7 +657,7 @@ def summary_block(dest):
                          ", ".join(f"{b['blockFrames']} frames: {b['standardErrorA']:.3g} ({b['standardErrorB']:.3g})"
                                    for b in sweep)))
     for source in (cmp_ or {}).get("sources", []):
-        used = source["field_window_used"]
+        used = source["fieldWindowUsed"]
         rows.append((f"{source['label']} frames compared",
                      f"{used['frames']} (t = {used['first_s']:.2f} .. {used['last_s']:.2f} s)"))
     codes = sorted({seg["code"] for rec in stages.values() for seg in rec.get("segments", [])}

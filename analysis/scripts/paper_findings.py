@@ -80,7 +80,7 @@ def finding_flow(src, label):
     s = src.get(label)
     if s is None:
         return None
-    v = [x if x is not None else 0.0 for x in s["velocity_profile"]["velocity_y_m_per_s"]]
+    v = [x if x is not None else 0.0 for x in s["velocityProfile"]["velocityY_m_per_s"]]
     outer, middle = bands(v, s["grid"]["nx"])
     return outer, middle
 
@@ -90,7 +90,7 @@ def finding_alpha(src, label):
     if s is None:
         return None
     nx, ny, dy = s["grid"]["nx"], s["grid"]["ny"], s["grid"]["dy_m"]
-    top = 0.5 * (s["holdup"]["surface_height_m"] or 0.0)
+    top = 0.5 * (s["holdup"]["surfaceHeight_m"] or 0.0)
     rows = [j for j in range(ny) if 0.01 <= (j + 0.5) * dy <= max(top, 0.01 + dy)]
     a = s["map"]["alpha_s"]
     columns = [sum(a[j * nx + i] for j in rows) / len(rows) for i in range(nx)]
@@ -100,7 +100,7 @@ def finding_alpha(src, label):
 
 def rise_slope(s):
     """Weighted least-squares slope of the mean rise velocity against D_b [1/s]."""
-    b = s["bubbles"]["rise_velocity_by_diameter"]
+    b = s["bubbles"]["riseVelocityByDiameter"]
     pts = [(0.5 * (b["edges"][k] + b["edges"][k + 1]), b["mean"][k], b["count"][k])
            for k in range(len(b["count"])) if b["count"][k] >= MIN_PAIRS and b["mean"][k] is not None]
     if len(pts) < 2:
@@ -147,25 +147,25 @@ def findings(folder):
             pairs = [(p, q) for p, q in zip(src[a]["map"][key], src[b]["map"][key]) if p is not None and q is not None]
             return math.sqrt(sum((p - q) ** 2 for p, q in pairs) / len(pairs))
         new_a, jj_a = rms("alpha_s", "TFM new BC", "DEM"), rms("alpha_s", "TFM JJ", "DEM")
-        new_v, jj_v = rms("velocity_y_m_per_s", "TFM new BC", "DEM"), rms("velocity_y_m_per_s", "TFM JJ", "DEM")
+        new_v, jj_v = rms("velocityY_m_per_s", "TFM new BC", "DEM"), rms("velocityY_m_per_s", "TFM JJ", "DEM")
         verdict = "agrees" if jj_a > new_a and jj_v > new_v else "differs"
         rows.append(("the TFM with JJ walls \"completely different\" from the DEM (figure 4c)",
                      f"RMS difference from the DEM's map: α_s new BC {new_a:.3f}, JJ {jj_a:.3f}; "
                      f"V_y new BC {new_v:.3f}, JJ {jj_v:.3f} m/s", verdict))
 
-        cells = {k: src[k]["velocity_profile"]["convection_cells"] for k in labels}
+        cells = {k: src[k]["velocityProfile"]["convectionCells"] for k in labels}
         verdict = "agrees" if (cells["DEM"], cells["TFM new BC"], cells["TFM JJ"]) == (2, 2, 4) else "differs"
         rows.append(("convection cells at 5.5 cm: DEM 2, new BC 2, JJ 4 (figure 5b)",
                      ", ".join(f"{k} {c}" for k, c in cells.items()), verdict))
 
-        surf = {k: src[k]["holdup"]["surface_height_m"] for k in labels}
+        surf = {k: src[k]["holdup"]["surfaceHeight_m"] for k in labels}
         if all(v is not None for v in surf.values()):
             d_new, d_jj = surf["TFM new BC"] - surf["DEM"], surf["TFM JJ"] - surf["DEM"]
             verdict = "agrees" if abs(d_new) < abs(d_jj) and d_jj < 0 else "differs"
             rows.append(("hold-up: bed expansion of the new BC similar to the DEM's, JJ below it (figure 5a)",
                          ", ".join(f"{k} {100 * v:.2f} cm" for k, v in surf.items()) + " (bed surface)", verdict))
 
-        db = {k: src[k]["bubbles"]["mean_diameter_m"] for k in labels}
+        db = {k: src[k]["bubbles"]["meanDiameter_m"] for k in labels}
         if all(v is not None for v in db.values()):
             verdict = "agrees" if db["TFM new BC"] < db["DEM"] and \
                 abs(db["TFM new BC"] - db["DEM"]) < abs(db["TFM JJ"] - db["DEM"]) else "differs"

@@ -36,8 +36,8 @@ def main(path):
         g = s["grid"]
         nx, ny, dx, dy = g["nx"], g["ny"], g["dx_m"], g["dy_m"]
         a = arr(s["map"]["alpha_s"]).reshape(ny, nx)
-        u = arr(s["map"]["velocity_x_m_per_s"]).reshape(ny, nx)
-        v = arr(s["map"]["velocity_y_m_per_s"]).reshape(ny, nx)
+        u = arr(s["map"]["velocityX_m_per_s"]).reshape(ny, nx)
+        v = arr(s["map"]["velocityY_m_per_s"]).reshape(ny, nx)
         im = ax.imshow(a, origin="lower", extent=[0, nx * dx * 100, 0, ny * dy * 100], vmin=0, vmax=0.65,
                        cmap="viridis", aspect="equal")
         step = 3
@@ -64,14 +64,14 @@ def main(path):
         y = (np.arange(g["ny"]) + 0.5) * g["dy_m"] * 100
         a1.plot(arr(s["holdup"]["alpha_s"]), y, color=c, label=s["label"])
         x = (np.arange(g["nx"]) + 0.5) * g["dx_m"] * 100
-        p = s["velocity_profile"]
-        a2.plot(x, arr(p["velocity_y_m_per_s"]), color=c, marker=m, ms=3,
-                label=f'{s["label"]} ({p["convection_cells"]} cells)')
+        p = s["velocityProfile"]
+        a2.plot(x, arr(p["velocityY_m_per_s"]), color=c, marker=m, ms=3,
+                label=f'{s["label"]} ({p["convectionCells"]} cells)')
     a1.set_xlabel("solids hold-up α_s")
     a1.set_ylabel("y [cm]")
     a1.set_title("a) solids hold-up")
     a1.legend()
-    h = sources[0]["velocity_profile"]["height_m"] * 100
+    h = sources[0]["velocityProfile"]["height_m"] * 100
     a2.axhline(0, color="gray", lw=0.5)
     a2.set_xlabel("x [cm]")
     a2.set_ylabel("V_y [m/s]")
@@ -87,11 +87,11 @@ def main(path):
     for s in sources:
         c, m = STYLE.get(s["label"], ("gray", "x"))
         b = s["bubbles"]
-        d = b["diameter_by_height"]
+        d = b["diameterByHeight"]
         ok = np.array(d["count"]) > 0
         b1.errorbar(centres(d["edges"])[ok] * 100, arr(d["mean"])[ok] * 100, yerr=arr(d["std"])[ok] * 100,
                     color=c, marker=m, capsize=3, label=s["label"])
-        v = b["rise_velocity_by_diameter"]
+        v = b["riseVelocityByDiameter"]
         ok = np.array(v["count"]) > 0
         dc = centres(v["edges"])
         if ok.any():

@@ -62,24 +62,24 @@ void CompareOptions::validate() const {
 }
 
 nlohmann::json CompareOptions::toJson() const {
-    return {{"cell_size_m", nominalCellSize},
-            {"field_window", windowJson(fieldWindow)},
-            {"bubble_window", windowJson(bubbleWindow)},
-            {"profile_height_m", profileHeight},
-            {"sign_dead_band_m_per_s", signDeadBand},
-            {"surface_holdup", surfaceHoldUp},
-            {"bubble_threshold", bubbles.threshold},
+    return {{"cellSize_m", nominalCellSize},
+            {"fieldWindow", windowJson(fieldWindow)},
+            {"bubbleWindow", windowJson(bubbleWindow)},
+            {"profileHeight_m", profileHeight},
+            {"signDeadBand_m_per_s", signDeadBand},
+            {"surfaceHoldup", surfaceHoldUp},
+            {"bubbleThreshold", bubbles.threshold},
             {"connectivity", bubbles.connectivity},
-            {"min_bubble_cells", bubbles.minCells},
-            {"max_bubble_speed_m_per_s", tracking.maxSpeed},
-            {"max_area_ratio", tracking.maxAreaRatio},
-            {"max_frame_gap_s", maxFrameGap},
-            {"height_bin_m", heightBinWidth},
-            {"diameter_bin_m", diameterBinWidth},
-            {"diameter_max_m", diameterBinMax},
+            {"minBubbleCells", bubbles.minCells},
+            {"maxBubbleSpeed_m_per_s", tracking.maxSpeed},
+            {"maxAreaRatio", tracking.maxAreaRatio},
+            {"maxFrameGap_s", maxFrameGap},
+            {"heightBin_m", heightBinWidth},
+            {"diameterBin_m", diameterBinWidth},
+            {"diameterMax_m", diameterBinMax},
             {"gravity_m_per_s2", gravity},
-            {"velocity_time_average", "solids-weighted: sum_t alpha v / sum_t alpha"},
-            {"thickness_average", "DEM: exact sphere-cell volumes; TFM: mean alpha, alpha-weighted U"}};
+            {"velocityTimeAverage", "solids-weighted: sum_t alpha v / sum_t alpha"},
+            {"thicknessAverage", "DEM: exact sphere-cell volumes; TFM: mean alpha, alpha-weighted U"}};
 }
 
 SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& frameTimes, const FrameLoader& load,
@@ -205,12 +205,12 @@ nlohmann::json differenceFromReference(const SourceMetrics& ref, const SourceMet
     const bool same = ref.grid.nx == s.grid.nx && ref.grid.ny == s.grid.ny
                       && std::abs(ref.grid.dx - s.grid.dx) < 1e-9 && std::abs(ref.grid.dy - s.grid.dy) < 1e-9;
     d["comparable"] = same;
-    d["convection_cells"] = {{"source", s.convectionCells}, {"reference", ref.convectionCells}};
-    d["surface_height_m"] = {{"source", s.surfaceHeight}, {"reference", ref.surfaceHeight},
+    d["convectionCells"] = {{"source", s.convectionCells}, {"reference", ref.convectionCells}};
+    d["surfaceHeight_m"] = {{"source", s.surfaceHeight}, {"reference", ref.surfaceHeight},
                              {"difference", s.surfaceHeight - ref.surfaceHeight}};
-    d["mean_bubble_diameter_m"] = {{"source", s.meanDiameter}, {"reference", ref.meanDiameter},
+    d["meanBubbleDiameter_m"] = {{"source", s.meanDiameter}, {"reference", ref.meanDiameter},
                                    {"difference", s.meanDiameter - ref.meanDiameter}};
-    d["rise_coefficient"] = {{"source", s.riseCoefficient}, {"reference", ref.riseCoefficient}};
+    d["riseCoefficient"] = {{"source", s.riseCoefficient}, {"reference", ref.riseCoefficient}};
     if (!same) return d;
     double sumAbs = 0.0, maxAbs = 0.0;
     for (std::size_t r = 0; r < ref.holdUp.size(); ++r) {
@@ -218,8 +218,8 @@ nlohmann::json differenceFromReference(const SourceMetrics& ref, const SourceMet
         sumAbs += e;
         maxAbs = std::max(maxAbs, e);
     }
-    d["holdup_mean_abs_difference"] = sumAbs / static_cast<double>(ref.holdUp.size());
-    d["holdup_max_abs_difference"] = maxAbs;
+    d["holdupMeanAbsDifference"] = sumAbs / static_cast<double>(ref.holdUp.size());
+    d["holdupMaxAbsDifference"] = maxAbs;
     double sum2 = 0.0;
     long n = 0;
     for (std::size_t i = 0; i < ref.profileVelocityY.size(); ++i) {
@@ -228,17 +228,17 @@ nlohmann::json differenceFromReference(const SourceMetrics& ref, const SourceMet
         sum2 += (a - b) * (a - b);
         ++n;
     }
-    d["profile_velocity_rms_difference_m_per_s"] = n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : nan;
+    d["profileVelocityRmsDifference_m_per_s"] = n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : nan;
     nlohmann::json byHeight = nlohmann::json::array();
     const BinStatistics& a = s.diameterByHeight;
     const BinStatistics& b = ref.diameterByHeight;
     for (std::size_t i = 0; i + 1 < a.edges.size() && i + 1 < b.edges.size(); ++i) {
         if (a.count[i] == 0 && b.count[i] == 0) continue;
-        byHeight.push_back({{"height_low_m", a.edges[i]}, {"height_high_m", a.edges[i + 1]},
+        byHeight.push_back({{"heightLow_m", a.edges[i]}, {"heightHigh_m", a.edges[i + 1]},
                             {"source_m", a.mean[i]}, {"reference_m", b.mean[i]},
                             {"difference_m", a.mean[i] - b.mean[i]}});
     }
-    d["bubble_diameter_by_height"] = byHeight;
+    d["bubbleDiameterByHeight"] = byHeight;
     return d;
 }
 

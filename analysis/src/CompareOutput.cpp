@@ -60,35 +60,35 @@ nlohmann::json sourceJson(const SourceMetrics& m) {
             {"path", m.path},
             {"case", caseJson},
             {"grid", {{"nx", m.grid.nx}, {"ny", m.grid.ny}, {"dx_m", m.grid.dx}, {"dy_m", m.grid.dy}}},
-            {"field_window_used", {{"frames", m.fieldFrames}, {"first_s", m.fieldFirst}, {"last_s", m.fieldLast}}},
-            {"bubble_window_used", {{"frames", m.bubbleFrames}, {"first_s", m.bubbleFirst}, {"last_s", m.bubbleLast}}},
+            {"fieldWindowUsed", {{"frames", m.fieldFrames}, {"first_s", m.fieldFirst}, {"last_s", m.fieldLast}}},
+            {"bubbleWindowUsed", {{"frames", m.bubbleFrames}, {"first_s", m.bubbleFirst}, {"last_s", m.bubbleLast}}},
             {"map", {{"alpha_s", numbers(m.meanSolidsFraction)},
-                     {"velocity_x_m_per_s", numbers(m.meanVelocityX)},
-                     {"velocity_y_m_per_s", numbers(m.meanVelocityY)},
+                     {"velocityX_m_per_s", numbers(m.meanVelocityX)},
+                     {"velocityY_m_per_s", numbers(m.meanVelocityY)},
                      {"layout", "row-major, index iy * nx + ix"}}},
             {"holdup", {{"alpha_s", numbers(m.holdUp)},
-                        {"surface_height_m", number(m.surfaceHeight)},
-                        {"solids_height_m", number(m.solidsHeight)}}},
-            {"velocity_profile", {{"row", m.profileRow},
+                        {"surfaceHeight_m", number(m.surfaceHeight)},
+                        {"solidsHeight_m", number(m.solidsHeight)}}},
+            {"velocityProfile", {{"row", m.profileRow},
                                   {"height_m", m.profileHeight},
-                                  {"velocity_y_m_per_s", numbers(m.profileVelocityY)},
-                                  {"convection_cells", m.convectionCells}}},
+                                  {"velocityY_m_per_s", numbers(m.profileVelocityY)},
+                                  {"convectionCells", m.convectionCells}}},
             {"bubbles", {{"count", m.bubbleCount},
-                         {"mean_diameter_m", number(m.meanDiameter)},
-                         {"std_diameter_m", number(m.stdDiameter)},
-                         {"diameter_by_height", binsJson(m.diameterByHeight)},
+                         {"meanDiameter_m", number(m.meanDiameter)},
+                         {"stdDiameter_m", number(m.stdDiameter)},
+                         {"diameterByHeight", binsJson(m.diameterByHeight)},
                          {"tracks", m.trackCount},
-                         {"mean_rise_velocity_m_per_s", number(m.meanRiseVelocity)},
-                         {"rise_coefficient", number(m.riseCoefficient)},
-                         {"rise_velocity_by_diameter", binsJson(m.riseVelocityByDiameter)}}}};
+                         {"meanRiseVelocity_m_per_s", number(m.meanRiseVelocity)},
+                         {"riseCoefficient", number(m.riseCoefficient)},
+                         {"riseVelocityByDiameter", binsJson(m.riseVelocityByDiameter)}}}};
 }
 
 nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const CompareOptions& options,
                            const CompareProvenance& provenance) {
     nlohmann::json j;
     j["tool"] = "ligfoam-compare";
-    j["code_version"] = provenance.codeVersion;
-    j["command_line"] = provenance.commandLine;
+    j["codeVersion"] = provenance.codeVersion;
+    j["commandLine"] = provenance.commandLine;
     j["options"] = options.toJson();
     j["sources"] = nlohmann::json::array();
     for (const SourceMetrics& m : sources) j["sources"].push_back(sourceJson(m));
@@ -156,24 +156,24 @@ void writeCompareCsv(const std::vector<SourceMetrics>& sources, const std::strin
 std::string compareReport(const nlohmann::json& r, const std::vector<std::string>& figures) {
     std::ostringstream md;
     md << "# DEM and TFM comparison (docs/physics.md §5, the paper's figures 4-6)\n\n";
-    md << "Made by `" << text(r["command_line"]) << "` (ligfoam " << text(r["code_version"])
+    md << "Made by `" << text(r["commandLine"]) << "` (ligfoam " << text(r["codeVersion"])
        << "). Every number below is in `compare.json`; the CSVs hold the curves.\n\n";
     md << "## Sources and windows\n\n| source | file | field frames (first–last s) | bubble frames (first–last s) |\n"
           "|---|---|---|---|\n";
     for (const auto& s : r["sources"]) {
         md << "| " << text(s["label"]) << " | `" << text(s["path"]) << "` | "
-           << s["field_window_used"]["frames"] << " (" << fmtNum(s["field_window_used"]["first_s"], "{:.2f}") << "–"
-           << fmtNum(s["field_window_used"]["last_s"], "{:.2f}") << ") | " << s["bubble_window_used"]["frames"] << " ("
-           << fmtNum(s["bubble_window_used"]["first_s"], "{:.2f}") << "–"
-           << fmtNum(s["bubble_window_used"]["last_s"], "{:.2f}") << ") |\n";
+           << s["fieldWindowUsed"]["frames"] << " (" << fmtNum(s["fieldWindowUsed"]["first_s"], "{:.2f}") << "–"
+           << fmtNum(s["fieldWindowUsed"]["last_s"], "{:.2f}") << ") | " << s["bubbleWindowUsed"]["frames"] << " ("
+           << fmtNum(s["bubbleWindowUsed"]["first_s"], "{:.2f}") << "–"
+           << fmtNum(s["bubbleWindowUsed"]["last_s"], "{:.2f}") << ") |\n";
     }
     const auto& o = r["options"];
-    md << "\nOptions: bubble threshold α_s < " << o["bubble_threshold"] << ", " << o["connectivity"]
-       << "-connected, at least " << o["min_bubble_cells"] << " cells; velocity profile at y = "
-       << fmtNum(o["profile_height_m"], "{:.4f}") << " m, sign dead band " << fmtNum(o["sign_dead_band_m_per_s"], "{:.3f}")
-       << " m/s; bed surface where the hold-up falls below " << o["surface_holdup"] << "; tracking: at most "
-       << o["max_bubble_speed_m_per_s"] << " m/s, area ratio ≤ " << o["max_area_ratio"] << ", frame gap ≤ "
-       << o["max_frame_gap_s"] << " s.\n\n";
+    md << "\nOptions: bubble threshold α_s < " << o["bubbleThreshold"] << ", " << o["connectivity"]
+       << "-connected, at least " << o["minBubbleCells"] << " cells; velocity profile at y = "
+       << fmtNum(o["profileHeight_m"], "{:.4f}") << " m, sign dead band " << fmtNum(o["signDeadBand_m_per_s"], "{:.3f}")
+       << " m/s; bed surface where the hold-up falls below " << o["surfaceHoldup"] << "; tracking: at most "
+       << o["maxBubbleSpeed_m_per_s"] << " m/s, area ratio ≤ " << o["maxAreaRatio"] << ", frame gap ≤ "
+       << o["maxFrameGap_s"] << " s.\n\n";
 
     md << "## Summary\n\n| metric | ";
     for (const auto& s : r["sources"]) md << text(s["label"]) << " | ";
@@ -186,38 +186,38 @@ std::string compareReport(const nlohmann::json& r, const std::vector<std::string
         md << "\n";
     };
     row("convection cells at the profile height", [](const nlohmann::json& s) {
-        return std::to_string(s["velocity_profile"]["convection_cells"].get<int>());
+        return std::to_string(s["velocityProfile"]["convectionCells"].get<int>());
     });
-    row("bed surface height [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["surface_height_m"], "{:.2f}", 100.0); });
-    row("solids height ∫α_s dy [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["solids_height_m"], "{:.3f}", 100.0); });
+    row("bed surface height [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["surfaceHeight_m"], "{:.2f}", 100.0); });
+    row("solids height ∫α_s dy [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["solidsHeight_m"], "{:.3f}", 100.0); });
     row("bubbles counted", [](const nlohmann::json& s) { return std::to_string(s["bubbles"]["count"].get<long>()); });
     row("mean D_b ± std [cm]", [](const nlohmann::json& s) {
-        return fmtNum(s["bubbles"]["mean_diameter_m"], "{:.2f}", 100.0) + " ± " +
-               fmtNum(s["bubbles"]["std_diameter_m"], "{:.2f}", 100.0);
+        return fmtNum(s["bubbles"]["meanDiameter_m"], "{:.2f}", 100.0) + " ± " +
+               fmtNum(s["bubbles"]["stdDiameter_m"], "{:.2f}", 100.0);
     });
     row("tracked bubble pairs", [](const nlohmann::json& s) { return std::to_string(s["bubbles"]["tracks"].get<long>()); });
-    row("mean rise velocity [m/s]", [](const nlohmann::json& s) { return fmtNum(s["bubbles"]["mean_rise_velocity_m_per_s"], "{:.3f}"); });
-    row("k in v_b = k √(g D_b) (3-D isolated: 0.711)", [](const nlohmann::json& s) { return fmtNum(s["bubbles"]["rise_coefficient"], "{:.3f}"); });
+    row("mean rise velocity [m/s]", [](const nlohmann::json& s) { return fmtNum(s["bubbles"]["meanRiseVelocity_m_per_s"], "{:.3f}"); });
+    row("k in v_b = k √(g D_b) (3-D isolated: 0.711)", [](const nlohmann::json& s) { return fmtNum(s["bubbles"]["riseCoefficient"], "{:.3f}"); });
 
     if (!r["differences"].empty()) {
         md << "\n## Differences from the DEM\n\n";
         for (const auto& d : r["differences"]) {
             md << "### " << text(d["source"]) << "\n\n";
-            md << "- convection cells: " << d["convection_cells"]["source"] << " (DEM " << d["convection_cells"]["reference"]
+            md << "- convection cells: " << d["convectionCells"]["source"] << " (DEM " << d["convectionCells"]["reference"]
                << ")\n";
-            md << "- bed surface: " << fmtNum(d["surface_height_m"]["difference"], "{:+.2f}", 100.0) << " cm from the DEM's\n";
-            md << "- mean bubble diameter: " << fmtNum(d["mean_bubble_diameter_m"]["difference"], "{:+.2f}", 100.0)
+            md << "- bed surface: " << fmtNum(d["surfaceHeight_m"]["difference"], "{:+.2f}", 100.0) << " cm from the DEM's\n";
+            md << "- mean bubble diameter: " << fmtNum(d["meanBubbleDiameter_m"]["difference"], "{:+.2f}", 100.0)
                << " cm from the DEM's\n";
             if (d["comparable"].get<bool>()) {
-                md << "- hold-up: mean |Δα_s| over the height " << fmtNum(d["holdup_mean_abs_difference"], "{:.4f}")
-                   << ", largest " << fmtNum(d["holdup_max_abs_difference"], "{:.4f}") << "\n";
+                md << "- hold-up: mean |Δα_s| over the height " << fmtNum(d["holdupMeanAbsDifference"], "{:.4f}")
+                   << ", largest " << fmtNum(d["holdupMaxAbsDifference"], "{:.4f}") << "\n";
                 md << "- vertical solids velocity at the profile height: RMS difference "
-                   << fmtNum(d["profile_velocity_rms_difference_m_per_s"], "{:.4f}") << " m/s\n";
-                if (!d["bubble_diameter_by_height"].empty()) {
+                   << fmtNum(d["profileVelocityRmsDifference_m_per_s"], "{:.4f}") << " m/s\n";
+                if (!d["bubbleDiameterByHeight"].empty()) {
                     md << "\n| height [cm] | D_b [cm] | DEM D_b [cm] | difference [cm] |\n|---|---|---|---|\n";
-                    for (const auto& b : d["bubble_diameter_by_height"]) {
-                        md << "| " << fmtNum(b["height_low_m"], "{:.0f}", 100.0) << "–"
-                           << fmtNum(b["height_high_m"], "{:.0f}", 100.0) << " | " << fmtNum(b["source_m"], "{:.2f}", 100.0)
+                    for (const auto& b : d["bubbleDiameterByHeight"]) {
+                        md << "| " << fmtNum(b["heightLow_m"], "{:.0f}", 100.0) << "–"
+                           << fmtNum(b["heightHigh_m"], "{:.0f}", 100.0) << " | " << fmtNum(b["source_m"], "{:.2f}", 100.0)
                            << " | " << fmtNum(b["reference_m"], "{:.2f}", 100.0) << " | "
                            << fmtNum(b["difference_m"], "{:+.2f}", 100.0) << " |\n";
                     }

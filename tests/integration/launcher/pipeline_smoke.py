@@ -175,8 +175,8 @@ def main():
         if n < 10:
             errors.append(f"{variant}: {n} field frames, expected 11 at 50 Hz over 0.2 s")
     cmp_ = json.load(open(os.path.join(top, "compare", "compare.json")))
-    expect("compare cell size", cmp_["options"]["cell_size_m"], 0.003)
-    expect("compare profile height", cmp_["options"]["profile_height_m"], 0.03)
+    expect("compare cell size", cmp_["options"]["cellSize_m"], 0.003)
+    expect("compare profile height", cmp_["options"]["profileHeight_m"], 0.03)
     report = open(os.path.join(top, "compare", "report.md")).read()
     for source in ("DEM", "TFM new BC", "TFM JJ"):
         if source not in report:

@@ -116,7 +116,7 @@ def main():
           f"calibration options {o}: expected the case file's min_bin_points 20, the command's block of 2 frames "
           "and case 1's 6 slabs")
     cmp_options = json.load(open(os.path.join(top, "compare", "compare.json")))["options"]
-    check(cmp_options["profile_height_m"] == 0.03, f"compare options {cmp_options}: expected profile height 0.03 m")
+    check(cmp_options["profileHeight_m"] == 0.03, f"compare options {cmp_options}: expected profile height 0.03 m")
 
     # 3b. `ligfoam run --resume --end-time` on a copy of the finished coupled run: extended, not ignored
     copy = os.path.join(work, "run-extended")

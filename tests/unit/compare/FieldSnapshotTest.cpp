@@ -178,16 +178,16 @@ TEST(CompareCommand, DemAndTwoTfmSourcesGiveJsonCsvFiguresAndReport) {
     std::ifstream in(dir + "/compare.json");
     const nlohmann::json j = nlohmann::json::parse(in);
     ASSERT_EQ(j["sources"].size(), 3u);
-    EXPECT_EQ(j["sources"][0]["velocity_profile"]["convection_cells"], 2);   // - + -
-    EXPECT_EQ(j["sources"][1]["velocity_profile"]["convection_cells"], 2);
-    EXPECT_EQ(j["sources"][2]["velocity_profile"]["convection_cells"], 4);
-    EXPECT_EQ(j["options"]["bubble_threshold"], 0.3);
+    EXPECT_EQ(j["sources"][0]["velocityProfile"]["convectionCells"], 2);   // - + -
+    EXPECT_EQ(j["sources"][1]["velocityProfile"]["convectionCells"], 2);
+    EXPECT_EQ(j["sources"][2]["velocityProfile"]["convectionCells"], 4);
+    EXPECT_EQ(j["options"]["bubbleThreshold"], 0.3);
     EXPECT_EQ(j["differences"].size(), 2u);
-    EXPECT_EQ(j["differences"][1]["convection_cells"]["source"], 4);
+    EXPECT_EQ(j["differences"][1]["convectionCells"]["source"], 4);
     // the lattice holds 125 x 25 x 8 spheres in 0.15 x 0.03 x 0.01 m: its solids height is
     // N V_p / (W Z); 1e-9 relative: exact volumes, summed over 60 rows
     const double solids = 125.0 * 25 * 8 * pi / 6 * std::pow(1.14e-3, 3) / (0.15 * 0.01);
-    EXPECT_NEAR(j["sources"][0]["holdup"]["solids_height_m"].get<double>() / solids, 1.0, 1e-9);
+    EXPECT_NEAR(j["sources"][0]["holdup"]["solidsHeight_m"].get<double>() / solids, 1.0, 1e-9);
     std::ifstream report(dir + "/report.md");
     std::stringstream buffer;
     buffer << report.rdbuf();
