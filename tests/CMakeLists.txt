@@ -177,7 +177,15 @@ if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
   add_test(NAME launcher.pipelineSmoke
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/pipeline_smoke.py
             ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline)
-  set_tests_properties(launcher.pipelineSmoke PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 900)
+  set_tests_properties(launcher.pipelineSmoke PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 900
+                       FIXTURES_SETUP userBedPipeline)
+  # The regression tier: that pipeline's key numbers against committed values, within what a
+  # round-off-seeded divergence moves them in 0.2 s (tests/regression/pipeline_regression.py)
+  add_test(NAME regression.userBedPipeline
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/pipeline_regression.py check
+            ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline/my_bed-pipeline
+            ${CMAKE_CURRENT_SOURCE_DIR}/regression/pipeline_reference.json)
+  set_tests_properties(regression.userBedPipeline PROPERTIES LABELS regression FIXTURES_REQUIRED userBedPipeline)
   # `ligfoam reproduce` on a 0.01 m bed: stages in order, killed and continued, extended, refusals,
   # the export and the results check on it (about 5 min)
   add_test(NAME launcher.reproduceGlue
