@@ -236,10 +236,9 @@ Foam::calibratedParticleSlipFvPatchVectorField::slipCoefficient
 
     forAll(c, facei)
     {
-        const scalar alphaCut = max(alphaWallCell[facei], alphaMin_);
         c[facei] = max
         (
-            (A_*log(alphaCut) + B_)/Z_,
+            calibratedCoefficient(alphaWallCell[facei]),
            -kappa_*deltaCoeffs[facei]
         );
     }
@@ -272,8 +271,7 @@ void Foam::calibratedParticleSlipFvPatchVectorField::updateCoeffs()
             ++nAlphaMin;
         }
 
-        const scalar alphaCut = max(alphaWallCell[facei], alphaMin_);
-        if ((A_*log(alphaCut) + B_)/Z_ < -kappa_*deltaCoeffs[facei])
+        if (calibratedCoefficient(alphaWallCell[facei]) < -kappa_*deltaCoeffs[facei])
         {
             ++nKappa;
         }

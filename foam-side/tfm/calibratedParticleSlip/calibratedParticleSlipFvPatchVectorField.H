@@ -139,6 +139,13 @@ class calibratedParticleSlipFvPatchVectorField
         //- Check the coefficients; FatalIOError naming the patch otherwise
         void checkCoefficients(const dictionary& dict) const;
 
+        //- The calibrated c = (A ln max(alpha, alphaMin) + B)/Z [1/m], before
+        //  its lower bound -kappa*deltaCoeffs
+        scalar calibratedCoefficient(const scalar alphaWallCell) const
+        {
+            return (A_*log(max(alphaWallCell, alphaMin_)) + B_)/Z_;
+        }
+
 
 public:
 
