@@ -18,24 +18,31 @@ Usage
         restartFile         | packed-bed restart (case-relative) | if restart |
         particlePositions   | ((x y z) ...) [m], at rest      | if list |
         frozenParticles     | particles held fixed, no DEM advance | no | false
-        snapshotRate        | particle snapshots [Hz], 0: none | no | 50
+        snapshotRate        | particle snapshots [Hz], 0: none | no | *
         snapshotFile        | HDF5 file (case-relative)       | no  | particles.h5
         particleForcesFile  | diagnostic: per-particle beta and drag of every step, text, one file per rank (case-relative) | no | none
-        gasDensity          | rho_g [kg/m^3]                  | no  | 1.2
-        gasDynamicViscosity | mu_g [Pa s]                     | no  | 1.8e-5
+        gasDensity          | rho_g [kg/m^3]                  | no  | *
+        gasDynamicViscosity | mu_g [Pa s]                     | no  | *
         dragModel           | Beetstra                        | no  | Beetstra
-        maxSolidsFraction   | clip of alpha_s in the drag law | no  | 0.7
-        minVoidFraction     | lower bound of eps in the gas   | no  | 0.3
-        maxCourant          | the run stops above this gas Courant number | no | 1
-        checkpointInterval  | simulated time between checkpoints [s], taken at field writes; 0: every write | no | 0
-        dem                 | DEM parameters (sub-dictionary) | no  | Table 1
+        maxSolidsFraction   | clip of alpha_s in the drag law | no  | *
+        minVoidFraction     | lower bound of eps in the gas   | no  | *
+        maxCourant          | the run stops above this gas Courant number | no | *
+        checkpointInterval  | simulated time between checkpoints [s], taken at field writes; 0: every write | no | *
+        dem                 | DEM parameters (sub-dictionary) | no  | **
     \endtable
+
+    *  the defaults and ranges of coupling::CouplingSettings and its key table
+       couplingScalarKeys() (coupling/CouplingSettings.hpp), the one place
+       they are written.
+    ** dem::DemParameters (dem-side/include/dem/DemParameters.hpp);
+       `ligfoam-dem-check --help` lists every key with its default.
 
     The dem sub-dictionary: box {width height thickness}, particleCount,
     particleDiameter, particleDensity, normalStiffness, tangentialStiffness,
-    restitution, frictionCoefficient, gravity, timeStep,
-    minStepsPerCollision, stepsPerDampingRatio, randomSeed (SI units;
-    defaults of dem::DemParameters). With particleSource list, particleCount
+    restitution, frictionCoefficient, wallRestitution,
+    wallFrictionCoefficient, gravity, timeStep, minStepsPerCollision,
+    stepsPerDampingRatio, randomSeed (SI units; defaults of
+    dem::DemParameters). With particleSource list, particleCount
     defaults to the number of positions.
 
 SourceFiles
