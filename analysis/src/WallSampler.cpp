@@ -26,6 +26,29 @@ int cellIndex(double coordinate, double inverseSize, int n) {
 
 }  // namespace
 
+namespace detail {
+// Wedges and corners waiting for the batched kernel (BallQuartersBatch.hpp): each value, times
+// its scale, is added to targets 0 and 3 and subtracted from 1 and 2 (a wedge), or added to 0,
+// 3, 5, 6 and subtracted from 1, 2, 4, 7 (a corner). Indices into bandVolume_. Filled without
+// branches (the slot is written, the count moves by 0 or 1); evaluated when a block is full and
+// at the end of the frame.
+constexpr std::size_t wedgeBlock = 512, cornerBlock = 128;
+struct WedgeJobs {
+    double a[wedgeBlock], b[wedgeBlock], scale[wedgeBlock], value[wedgeBlock];
+    std::uint32_t target[wedgeBlock][4];
+    std::size_t n = 0;
+};
+struct CornerJobs {
+    double a[cornerBlock], b[cornerBlock], c[cornerBlock], scale[cornerBlock], value[cornerBlock];
+    std::uint32_t target[cornerBlock][8];
+    std::size_t n = 0;
+};
+struct VolumeJobs {
+    WedgeJobs wedges;
+    CornerJobs corners;
+};
+}  // namespace detail
+
 WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options)
     : grid_(grid),
       options_(options),
@@ -37,14 +60,22 @@ WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options
       sumVy_(grid.columnCells() * grid.slabs),
       bandStride_(grid.columnCells() + discardSlots),
       bandVolume_(4 * bandStride_),
-      wedgeJobs_(1),
-      cornerJobs_(1),
+      planes_{0.0, wallRegionDepth_, grid.bed.thickness - wallRegionDepth_, grid.bed.thickness},
+      jobs_(std::make_unique<detail::VolumeJobs>()),
       surfaceRow_(static_cast<std::size_t>(grid.nx)) {
     if (2.0 * wallRegionDepth_ > grid.bed.thickness * (1.0 + 1e-12)) {
         throw CalibrationError(fmt::format("the wall regions ({} m deep each) overlap in a bed {} m thick: use at "
                                            "least 4 slabs ({} given)",
                                            wallRegionDepth_, grid.bed.thickness, grid.slabs));
     }
+}
+
+WallSampler::~WallSampler() = default;
+WallSampler::WallSampler(WallSampler&&) noexcept = default;
+WallSampler& WallSampler::operator=(WallSampler&&) noexcept = default;
+
+void WallSampler::flushJobsIfNearlyFull() {
+    if (jobs_->wedges.n + 2 > detail::wedgeBlock || jobs_->corners.n + 1 > detail::cornerBlock) flushJobs();
 }
 
 double WallSampler::slabMeanVelocity(int ix, int iy, int slab) const {
@@ -79,7 +110,7 @@ double WallSampler::columnSolidsFraction(int ix, int iy) const {
 // vectorised across spheres (flushJobs). Otherwise (spheres at the side walls, bottom or top;
 // sampleFrame's branch): addVolumeByBoxes, one box per cell and band.
 void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, double zc, double radius) {
-    if (wedgeJobs_[0].n + 1 > wedgeBlock) flushJobs();   // addBeyond checks for its own jobs
+    if (jobs_->wedges.n + 1 > detail::wedgeBlock) flushJobs();   // addBeyond checks for its own jobs
     const std::int32_t flags = setup.flags[j];
     const std::uint32_t columns[4] = {setup.column[0][j], setup.column[1][j], setup.column[2][j], setup.column[3][j]};
     const std::uint32_t centreBand = setup.centreBand[j];
@@ -88,7 +119,7 @@ void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, dou
     volume[centreBand + columns[0]] += setup.nearNear[j];
     volume[centreBand + columns[1]] += setup.farNear[j];
     volume[centreBand + columns[2]] += setup.nearFar[j];
-    WedgeJobs& w = wedgeJobs_[0];
+    detail::WedgeJobs& w = jobs_->wedges;
     w.a[w.n] = setup.xDistance[j];
     w.b[w.n] = setup.yDistance[j];
     w.scale[w.n] = r3;
@@ -99,10 +130,8 @@ void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, dou
     const int straddled = (flags >> detail::straddledShift) & 7;
     if (straddled > 1) {
         const bool cutX = (flags & detail::flagCutX) != 0, cutY = (flags & detail::flagCutY) != 0;
-        const double thickness = grid_.bed.thickness;
-        const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
         for (int k = 0; k < 4; ++k) {
-            if (zc - radius < planes[k] && zc + radius > planes[k]) {
+            if (zc - radius < planes_[k] && zc + radius > planes_[k]) {
                 addBeyond(k, zc, setup.inverseRadius[j], r3, setup.xDistance[j], setup.yDistance[j], cutX, cutY,
                           columns);
             }
@@ -112,7 +141,7 @@ void WallSampler::addVolume(const detail::SphereSetup& setup, std::size_t j, dou
 
 // The set-up's one straddled plane of row j.
 void WallSampler::addBeyondOfSetup(const detail::SphereSetup& setup, std::size_t j) {
-    if (wedgeJobs_[0].n + 2 > wedgeBlock || cornerJobs_[0].n + 1 > cornerBlock) flushJobs();
+    flushJobsIfNearlyFull();
     const std::int32_t flags = setup.flags[j];
     const std::uint32_t columns[4] = {setup.column[0][j], setup.column[1][j], setup.column[2][j], setup.column[3][j]};
     queueBeyond(setup.beyondTarget[j], setup.beyondSource[j], setup.beyondDistance[j], setup.beyondCap[j],
@@ -124,10 +153,8 @@ void WallSampler::addBeyondOfSetup(const detail::SphereSetup& setup, std::size_t
 // band on the centre's side to the other (WallSamplerBlock computes the same for one plane).
 void WallSampler::addBeyond(int plane, double zCentre, double inverseRadius, double r3, double xDistance,
                             double yDistance, bool cutX, bool cutY, const std::uint32_t* columns) {
-    if (wedgeJobs_[0].n + 2 > wedgeBlock || cornerJobs_[0].n + 1 > cornerBlock) flushJobs();
-    const double thickness = grid_.bed.thickness;
-    const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
-    const double p = planes[plane];
+    flushJobsIfNearlyFull();
+    const double p = planes_[plane];
     const bool centreBelow = p >= zCentre;   // as the band of the centre: a plane through it counts above
     const int to = ((centreBelow ? plane : plane - 1) + 4) & 3;
     const int from = ((centreBelow ? plane - 1 : plane) + 4) & 3;
@@ -143,7 +170,7 @@ void WallSampler::queueBeyond(std::uint32_t target, std::uint32_t source, double
     double* volume = bandVolume_.data();
     volume[target + columns[0]] += cap;
     volume[source + columns[0]] -= cap;
-    WedgeJobs& w = wedgeJobs_[0];
+    detail::WedgeJobs& w = jobs_->wedges;
     // the x face's wedge: + on the target's far-near and the source's near-near, - on the others
     w.a[w.n] = xDistance;
     w.b[w.n] = distance;
@@ -161,7 +188,7 @@ void WallSampler::queueBeyond(std::uint32_t target, std::uint32_t source, double
     w.target[w.n][2] = source + columns[2];
     w.target[w.n][3] = source + columns[0];
     w.n += static_cast<std::size_t>(cutY);
-    CornerJobs& q = cornerJobs_[0];
+    detail::CornerJobs& q = jobs_->corners;
     q.a[q.n] = xDistance;
     q.b[q.n] = yDistance;
     q.c[q.n] = distance;
@@ -175,7 +202,7 @@ void WallSampler::queueBeyond(std::uint32_t target, std::uint32_t source, double
 
 void WallSampler::flushJobs() {
     double* volume = bandVolume_.data();
-    WedgeJobs& w = wedgeJobs_[0];
+    detail::WedgeJobs& w = jobs_->wedges;
     ball_quarters::wedgeBatch(w.a, w.b, w.scale, w.value, w.n);
     for (std::size_t i = 0; i < w.n; ++i) {
         const double v = w.value[i];
@@ -186,7 +213,7 @@ void WallSampler::flushJobs() {
         volume[t[3]] += v;
     }
     w.n = 0;
-    CornerJobs& q = cornerJobs_[0];
+    detail::CornerJobs& q = jobs_->corners;
     ball_quarters::cornerBatch(q.a, q.b, q.c, q.scale, q.value, q.n);
     for (std::size_t i = 0; i < q.n; ++i) {
         const double v = q.value[i];
@@ -210,8 +237,7 @@ void WallSampler::addVolumeByBoxes(const double* c, double radius) {
     const int ix1 = cellIndex(c[0] + radius, inverseDx_, grid_.nx);
     const int iy0 = cellIndex(c[1] - radius, inverseDy_, grid_.ny);
     const int iy1 = cellIndex(c[1] + radius, inverseDy_, grid_.ny);
-    const double thickness = grid_.bed.thickness;
-    const double planes[4] = {0.0, wallRegionDepth_, thickness - wallRegionDepth_, thickness};
+    const double* planes = planes_;
     const coupling::Point3 centre{c[0], c[1], c[2]};
     for (int iy = iy0; iy <= iy1; ++iy) {
         for (int ix = ix0; ix <= ix1; ++ix) {
@@ -281,8 +307,8 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
     std::fill(count_.begin(), count_.end(), 0);
     std::fill(sumVy_.begin(), sumVy_.end(), 0.0);
     std::fill(bandVolume_.begin(), bandVolume_.end(), 0.0);
-    wedgeJobs_[0].n = 0;   // a frame that threw may have left jobs
-    cornerJobs_[0].n = 0;
+    jobs_->wedges.n = 0;   // a frame that threw may have left jobs
+    jobs_->corners.n = 0;
     const detail::BlockGrid blockGrid{inverseDx_,
                                       inverseDy_,
                                       inverseDz_,

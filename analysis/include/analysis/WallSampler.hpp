@@ -15,12 +15,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ligfoam::analysis {
 
 namespace detail {
 struct SphereSetup;
+struct VolumeJobs;   // the wedges and corners waiting for the batched kernel (WallSampler.cpp)
 }
 
 // Borrowed particle arrays of one frame: position and velocity row-major N x 3 [m], [m/s],
@@ -55,6 +57,9 @@ struct ExclusionCounts {
 class WallSampler {
 public:
     WallSampler(const SlabGrid& grid, const CalibrationOptions& options);
+    ~WallSampler();
+    WallSampler(WallSampler&&) noexcept;
+    WallSampler& operator=(WallSampler&&) noexcept;
 
     // Bins one frame and returns the accepted wall-face samples (valid until the next call).
     // Throws CalibrationError for a particle with a non-positive diameter, a diameter not
@@ -80,6 +85,7 @@ private:
     void queueBeyond(std::uint32_t target, std::uint32_t source, double distance, double cap, double xDistance,
                      double yDistance, double r3, bool cutX, bool cutY, const std::uint32_t* columns);
     void flushJobs();
+    void flushJobsIfNearlyFull();   // room for a plane's two wedges and its corner
     double columnVolume(std::size_t column) const;   // [m^3], the three bands' sum
     void collectSamples();
 
@@ -97,24 +103,8 @@ private:
     static constexpr int discardBand = 3;
     std::size_t bandStride_;
     std::vector<double> bandVolume_;
-    // Wedges and corners waiting for the batched kernel (BallQuartersBatch.hpp): each value,
-    // times its scale, is added to targets 0 and 3 and subtracted from 1 and 2 (a wedge), or
-    // added to 0, 3, 5, 6 and subtracted from 1, 2, 4, 7 (a corner). Indices into bandVolume_.
-    // Filled without branches (the slot is written, the count moves by 0 or 1); evaluated when
-    // a block is full and at the end of the frame.
-    static constexpr std::size_t wedgeBlock = 512, cornerBlock = 128;
-    struct WedgeJobs {
-        double a[wedgeBlock], b[wedgeBlock], scale[wedgeBlock], value[wedgeBlock];
-        std::uint32_t target[wedgeBlock][4];
-        std::size_t n = 0;
-    };
-    struct CornerJobs {
-        double a[cornerBlock], b[cornerBlock], c[cornerBlock], scale[cornerBlock], value[cornerBlock];
-        std::uint32_t target[cornerBlock][8];
-        std::size_t n = 0;
-    };
-    std::vector<WedgeJobs> wedgeJobs_;     // one element (kept off the object for its size)
-    std::vector<CornerJobs> cornerJobs_;   // one element
+    double planes_[4];   // the bands' faces: 0, D, Z - D, Z [m]
+    std::unique_ptr<detail::VolumeJobs> jobs_;
     std::vector<int> surfaceRow_;
     std::vector<WallSample> samples_;
     ExclusionCounts exclusions_;
