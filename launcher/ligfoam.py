@@ -223,10 +223,11 @@ BED_KEYS = ("width", "height", "thickness", "particleDiameter", "particleDensity
             "tangentialStiffness")
 
 
-def pack_bed(out, np_, bed, extra=()):
+def pack_bed(out, np_, bed, packed_for, extra=()):
     """Pack `bed` (a case, narrowed to its width) into <out>.partial and rename it to <out> once
     complete: a failed or interrupted packing never leaves something that looks like a packed bed
-    (its .partial folder, with the logs, is replaced by the next attempt)."""
+    (its .partial folder, with the logs, is replaced by the next attempt). packedBed.json records
+    `packed_for`, the case file it was packed for."""
     partial = out + ".partial"
     if os.path.exists(partial):
         say(f"removing {partial}, left by an earlier packing that did not finish")
@@ -239,6 +240,13 @@ def pack_bed(out, np_, bed, extra=()):
     rc = subprocess.call(cmd, env=mpi_env())
     if rc != 0:
         fail(f"packing the bed failed (exit {rc}); logs in {partial}")
+    report = os.path.join(partial, "packedBed.json")
+    with open(report) as f:
+        packed = json.load(f)
+    packed["packedFor"] = packed_for
+    with open(report, "w") as f:
+        json.dump(packed, f, indent=2)
+        f.write("\n")
     os.rename(partial, out)
     return os.path.join(out, "packedBed.restart")
 
@@ -474,16 +482,34 @@ DEM_KEYS = BED_KEYS + ("particleCount", "restitution", "frictionCoefficient", "w
                        "wallFrictionCoefficient", "timeStep")
 
 
-def cmd_check(args):
-    bed = bed_or_fail(args.case, args.width)
-    path = casefile.resolve(args.case)
-    where = os.path.relpath(path, ROOT) if path.startswith(ROOT) else path
+def case_where(case_arg):
+    """The case file as messages name it: relative to the source tree for a shipped one."""
+    path = casefile.resolve(case_arg)
+    return os.path.relpath(path, ROOT) if path.startswith(ROOT) else path
+
+
+def dem_problems(bed, case_arg):
+    """The DEM's own rules on the case (ligfoam-dem-check: the step against both collision times,
+    the box, the CFD step and the snapshot interval in whole DEM steps), one line per problem."""
     values = [v for v in dem_values(bed, *DEM_KEYS) if v != "--dem"]
-    r = subprocess.run([DEM_CHECK, "--where", where, "--cfd-time-step", repr(bed["cfdTimeStep"]),
+    r = subprocess.run([DEM_CHECK, "--where", case_where(case_arg), "--cfd-time-step", repr(bed["cfdTimeStep"]),
                         "--snapshot-rate", repr(bed["snapshotRate"]), *values], capture_output=True, text=True)
     problems = [line for line in r.stderr.splitlines() if line.strip()]
     if r.returncode not in (0, 1):
         problems.append(f"{DEM_CHECK} exited {r.returncode}")
+    return problems
+
+
+def dem_checked_or_fail(bed, case_arg):
+    problems = dem_problems(bed, case_arg)
+    if problems:
+        fail("the case has problems:\n" + "\n".join(problems))
+    return bed
+
+
+def cmd_check(args):
+    bed = bed_or_fail(args.case, args.width)
+    problems = dem_problems(bed, args.case)
     restart = default_restart(args.case, args.width)
     missing = missing_packed_bed(restart, args.case, args.width)
     if missing:
@@ -528,7 +554,8 @@ def solver_check(bed, restart):
 
 def cmd_pack_bed(args, extra):
     out = args.output or os.path.dirname(default_restart(args.case, args.width))
-    pack_bed(fresh_dir(out), args.np, bed_or_fail(args.case, args.width), extra)
+    bed = dem_checked_or_fail(bed_or_fail(args.case, args.width), args.case)
+    pack_bed(fresh_dir(out), args.np, bed, case_where(args.case), extra)
 
 
 def missing_packed_bed(restart, case_arg, width):
@@ -586,7 +613,7 @@ def default_restart(case_arg, width=None):
 
 def packed_bed_or_fail(args):
     """The packed bed a run of args.case starts from, checked against the case's bed."""
-    bed = bed_or_fail(args.case, args.width)
+    bed = dem_checked_or_fail(bed_or_fail(args.case, args.width), args.case)
     restart = args.restart or default_restart(args.case, args.width)
     if missing_packed_bed(restart, args.case, args.width):
         fail(missing_packed_bed(restart, args.case, args.width))
@@ -649,7 +676,7 @@ def cmd_demo(args):
     if os.path.isfile(restart):
         say(f"reusing the demo's packed bed {restart}")
     else:
-        pack_bed(os.path.dirname(restart), 2, bed)
+        pack_bed(os.path.dirname(restart), 2, bed, case_where(DEMO["case"]))
     report = pipeline(DEMO["case"], with_velocity(bed, restart), top, DEMO["endTime"], restart,
                       DEMO["calibrateFrom"], DEMO["np"])
     say(f"demo done in {time.time() - t0:.0f} s; open {report} (figures beside it)")

@@ -240,7 +240,7 @@ class Reproduction:
         given = stored["identity"] if stored else {}
         self.width = self.args.width or given.get("width") or self.lf.FULL_BED_WIDTH
         self.np = self.args.np or given.get("np") or 2
-        self.bed = self.lf.casefile.narrowed(self.case, self.width)
+        self.bed = self.lf.dem_checked_or_fail(self.lf.casefile.narrowed(self.case, self.width), self.case_arg)
         if stored is not None:
             # before packing: a command for another width must not pack a bed only to be refused
             self.refuse_other_set_up(stored["identity"], {k: v for k, v in self.identity(None).items()
@@ -294,7 +294,7 @@ class Reproduction:
             return restart
         say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")
         t0 = time.time()
-        lf.pack_bed(os.path.dirname(restart), self.np, self.bed)
+        lf.pack_bed(os.path.dirname(restart), self.np, self.bed, lf.case_where(self.case_arg))
         say(f"packed bed: done in {hms(time.time() - t0)}")
         return restart
 

@@ -89,6 +89,7 @@ def main():
     packed_dir = os.path.join(work, "packedBed-my_bed")
     packed = json.load(open(os.path.join(packed_dir, "packedBed.json")))
     expect("packed particles", packed["particles"], SOLIDS_COUNT)
+    expect("packed for", packed.get("packedFor"), case)
     expect("packed particle diameter", packed["particleDiameter_m"], 1.5e-3)
     expect("packed particle density", packed["particleDensity_kg_per_m3"], 2600.0)
     for got, want in zip(packed["box_m"], (0.06, 0.15, 0.006)):

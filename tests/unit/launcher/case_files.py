@@ -69,6 +69,12 @@ BAD = {
                               [r"\[contact\] wall_restitution = 0: must be a number in \(0, 1\]"]),
     "misspelt_gas_key": ('base = "case1"\n[gas]\nviscosty = 1.8e-5\n',
                          [r"\[gas\] unknown key 'viscosty' .*did you mean 'viscosity'\?"]),
+    "dem_step_too_large": ('base = "case1"\n[dem]\ntime_step = 8e-6\n[cfd]\ntime_step = 8e-5\n',
+                           [r"timeStep = 8e-06 s: too large for the collision times 9.788e-05 s \(particle-particle, "
+                            r"restitution 0.9\) and 0.0001384 s \(particle-wall, restitution 0.9\); must be <= 4.078e-06 s"]),
+    "wall_restitution_needs_a_shorter_step": ('base = "case1"\n[contact]\nwall_restitution = 0.5\n',
+                                              [r"timeStep = 4e-06 s: too large .*particle-wall, restitution 0.5.*"
+                                               r"must be <= 1.4"]),
     "umf_a_wrong_word": ('base = "case1"\n[fluidization]\nU_mf = "ergun"\n',
                          [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'beetstra'"]),
     "count_not_an_integer": ('base = "case1"\n[particles]\ncount = 1e4\n',
