@@ -2,6 +2,7 @@
 add_library(ligfoam_coupling
   src/BeetstraDrag.cpp
   src/BeetstraDragBatch.cpp
+  src/DragLaw.cpp
   src/SphereBoxVolume.cpp
   src/CartesianGrid.cpp
   src/CartesianMultigrid.cpp

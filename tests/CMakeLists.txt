@@ -14,6 +14,7 @@ target_link_libraries(ligfoam_mpi_gtest_main PUBLIC GTest::gtest MPI::MPI_CXX)
 # ---- unit ---------------------------------------------------------------------------------
 add_executable(ligfoam_unit_tests
   unit/BeetstraDragTest.cpp
+  unit/DragLawTest.cpp
   unit/ParticleCellExchangeTest.cpp
   unit/ExchangeWeightsBlocksTest.cpp
   unit/CartesianMultigridTest.cpp)

@@ -268,8 +268,8 @@ void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>&
 }
 
 namespace {
-// Particles per block of the force passes: the drag of a block is one call of the vectorised
-// beetstraParticleDragCoefficients; its inputs stay in L1 (3 x 256 doubles).
+// Particles per block of the force passes: the drag of a block is one call of the drag law
+// (Beetstra's vectorised); its inputs stay in L1 (3 x 256 doubles).
 constexpr std::size_t forceBlock = 256;
 
 // The inputs of particle i's drag from alpha_s and u at x_i (the one definition both force paths
@@ -338,7 +338,7 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
             dragInputs(particles, i, phi, u, settings, solids[i - begin], slip[i - begin]);
             if constexpr (WithPressure) pressureForce(particles, i, gradP, out);
         }
-        beetstraParticleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
+        settings.law->particleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
                                          &out.dragCoefficient[begin], end - begin);
         if (gas == nullptr) continue;
         for (std::size_t i = begin; i < end; ++i) {
@@ -408,7 +408,7 @@ void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const s
             dragInputs(particles, i, phi[i], &out.fluidVelocity[3 * i], settings, solids[i - begin], slip[i - begin]);
             pressureForce(particles, i, &gradP[3 * i], out);
         }
-        beetstraParticleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
+        settings.law->particleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
                                          &out.dragCoefficient[begin], end - begin);
     }
 }

@@ -11,9 +11,11 @@
 //
 // All arrays are structure-of-arrays in SI units; vectors are x y z per entry.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "coupling/BeetstraDrag.hpp"
+#include "coupling/DragLaw.hpp"
 #include "coupling/MeshQuery.hpp"
 #include "coupling/ParticleBatch.hpp"
 
@@ -58,6 +60,7 @@ void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>&
 
 struct DragSettings {
     GasProperties gas{1.2, 1.8e-5};
+    std::shared_ptr<const DragLaw> law = std::make_shared<BeetstraDragLaw>();   // the paper's
     // The drag law sees alpha_s clipped to this (a cell can momentarily be over-packed by the
     // spread of overlapping spheres; Beetstra diverges as alpha_s -> 1).
     double maxSolidsFraction = 0.7;

@@ -4,6 +4,7 @@
 #include "Switch.H"
 #include "vectorList.H"
 
+#include "coupling/DragLaw.hpp"
 #include "dem/DemParameterTable.hpp"
 
 #include <algorithm>
@@ -207,14 +208,20 @@ Foam::couplingInput Foam::readCouplingProperties
         });
     }
     const word dragModel = dict.lookupOrDefault<word>("dragModel", "Beetstra");
-    if (dragModel != "Beetstra")
+    if (auto law = lc::makeDragLaw(dragModel))
     {
-        const std::string hint = lc::closestMatch(dragModel, {"Beetstra"});
-        problems.add([&](Ostream& os)
+        s.drag.law = std::move(law);
+    }
+    else
+    {
+        const std::string hint = lc::closestMatch(dragModel, lc::dragLawNames());
+        std::string names;
+        for (const std::string& n : lc::dragLawNames()) names += " " + n;
+        problems.add([=](Ostream& os)
         {
             os  << dict.name() << ": dragModel = " << dragModel
-                << ": must be one of: Beetstra"
-                << (hint.empty() ? "" : " (did you mean 'Beetstra'?)");
+                << ": must be one of:" << names.c_str()
+                << (hint.empty() ? "" : " (did you mean '" + hint + "'?)").c_str();
         });
     }
 

@@ -73,7 +73,7 @@ elif check == "enum":
 elif check == "dragModel":
     d = case(check)
     edit(cp(d), "dragModel            Beetstra;", "dragModel Beetstr;")
-    expect_error(d, ["dragModel = Beetstr: must be one of: Beetstra", "did you mean 'Beetstra'?"])
+    expect_error(d, ["dragModel = Beetstr: must be one of: Beetstra Gidaspow", "did you mean 'Beetstra'?"])
 elif check == "missingRestart":
     d = case(check, "fixedBed", ["--restart", os.path.join(work, "no", "such.restart")])
     # a particle count that fits the column (without packedBed.json beside it, it is the default)

@@ -1,0 +1,54 @@
+#pragma once
+// The drag laws of the coupled run, one class each behind one interface, chosen at run time by
+// name (couplingProperties dragModel; a case file's [drag] law). Every law gives the particle's
+// drag coefficient beta_p [kg/s] such that F_d = beta_p (u - v), u the interstitial gas velocity
+// at the particle and v its velocity; F_d excludes the pressure-gradient force, which the solver
+// applies separately as -V_p grad(p) (docs/physics.md §2), and the gas takes -F_d back.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "coupling/BeetstraDrag.hpp"
+
+namespace ligfoam::coupling {
+
+class DragLaw {
+public:
+    virtual ~DragLaw() = default;
+    virtual std::string_view name() const = 0;
+    // beta_p of n particles: solids fraction phi in [0, 1), slip speed |u - v| >= 0 [m/s], diameter [m].
+    virtual void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
+                                          const double* particleDiameter, const GasProperties& gas, double* beta,
+                                          std::size_t n) const = 0;
+};
+
+// Beetstra, van der Hoef & Kuipers (2007), monodisperse: coupling/BeetstraDrag.hpp (the paper's).
+class BeetstraDragLaw final : public DragLaw {
+public:
+    std::string_view name() const override { return "Beetstra"; }
+    void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
+                                  const GasProperties& gas, double* beta, std::size_t n) const override;
+};
+
+// Gidaspow (1994), Multiphase flow and fluidization, Academic Press: Ergun below eps = 0.8, Wen &
+// Yu at and above it, in the two-fluid momentum exchange K [kg/(m^3 s)] of OpenFOAM's
+// GidaspowErgunWenYu (twoPhaseEulerFoam), per particle beta_p = K V_p / phi:
+//   eps < 0.8:  K = 150 phi^2 mu / (eps d^2) + 1.75 phi rho |u - v| / d
+//   eps >= 0.8: K = 3/4 C_D phi eps rho |u - v| / d eps^-2.65,
+//               C_D = 24 / Re_s (1 + 0.15 Re_s^0.687) for Re_s < 1000, else 0.44,
+//               Re_s = eps rho d |u - v| / mu.
+// The switch makes K jump at eps = 0.8 (by 20-30 %, the law's known discontinuity).
+class GidaspowDragLaw final : public DragLaw {
+public:
+    std::string_view name() const override { return "Gidaspow"; }
+    void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
+                                  const GasProperties& gas, double* beta, std::size_t n) const override;
+};
+
+// The law of that name, or nullptr; the names, for messages.
+std::shared_ptr<const DragLaw> makeDragLaw(std::string_view name);
+const std::vector<std::string>& dragLawNames();
+
+}  // namespace ligfoam::coupling
