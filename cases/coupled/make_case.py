@@ -93,6 +93,8 @@ def main():
                     "3.333 mm)")
     ap.add_argument("--gas-density", type=float, help="rho_g [kg/m^3] (default 1.2)")
     ap.add_argument("--gas-viscosity", type=float, help="mu_g [Pa s] (default 1.8e-5)")
+    ap.add_argument("--drag-model", choices=["Beetstra", "Gidaspow"], default="Beetstra",
+                    help="the coupled run's drag law (coupling/DragLaw.hpp)")
     ap.add_argument("--sweep", help="sweep preset: comma-separated superficial velocities [m/s]")
     ap.add_argument("--hold", type=float, default=0.25, help="sweep preset: time per velocity [s]")
     ap.add_argument("--snapshot-rate", type=float)
@@ -336,7 +338,7 @@ boundaryField
         cp["particleForcesFile"] = f'"{a.particle_forces}"'
     cp["gasDensity"] = repr(a.gas_density) if a.gas_density is not None else "1.2"
     cp["gasDynamicViscosity"] = repr(a.gas_viscosity) if a.gas_viscosity is not None else "1.8e-5"
-    cp["dragModel"] = "Beetstra"
+    cp["dragModel"] = a.drag_model
     dem = {"box": {"width": f"{W!r}", "height": f"{H!r}", "thickness": f"{Z!r}"}}
     if a.restart and "positions" not in p:
         report = os.path.join(os.path.dirname(os.path.abspath(a.restart)), "packedBed.json")

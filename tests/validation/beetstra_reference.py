@@ -76,20 +76,35 @@ def layer_solids_fraction(y, d, W, H, Z, layers):
     return np.diff(below) / (W * Z * H / layers)
 
 
+def gidaspow_exchange(alpha_s, slip, d, rho=RHO_G, mu=MU_G):
+    """Gidaspow's (1994) two-fluid momentum exchange K [kg/(m^3 s)] at the interstitial slip:
+    Ergun below eps = 0.8, Wen & Yu with C_D = 24/Re_s (1 + 0.15 Re_s^0.687) (0.44 above
+    Re_s = 1000), Re_s = eps rho d |slip| / mu, at and above it."""
+    eps = 1.0 - alpha_s
+    if eps < 0.8:
+        return 150.0 * alpha_s**2 * mu / (eps * d * d) + 1.75 * alpha_s * rho * slip / d
+    res = eps * rho * d * slip / mu
+    cd = 24.0 / res * (1.0 + 0.15 * res**0.687) if res < 1000.0 else 0.44
+    return 0.75 * cd * alpha_s * eps * rho * slip / d * eps**-2.65
+
+
 def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
     """Dynamic pressure drop [Pa] of a fixed bed whose layers (H / len(alpha) thick) hold the
     solids fractions `alpha`, each taken as a uniform bed at superficial U: the closed form of the
-    law (Beetstra, or Ergun for comparison) on the measured profile, without the exchange's
-    particle-to-cell model. Ergun: -dp/dy = 150 mu U alpha^2 / (eps^3 d^2) + 1.75 rho U^2 alpha / (eps^3 d)."""
+    law on the measured profile, without the exchange's particle-to-cell model. In 1D steady
+    state eps dp/dy = -K u with u = U / eps, so -dp/dy = K(alpha_s, U / eps) U / eps^2 (Beetstra:
+    K = n beta). Ergun, for comparison: -dp/dy = 150 mu U alpha^2 / (eps^3 d^2) + 1.75 rho U^2 alpha / (eps^3 d)."""
     dy = H / len(alpha)
     total = 0.0
     for a in alpha:
         if a <= 0.0:
             continue
+        eps = 1.0 - a
         if law == "Beetstra":
             total += uniform_bed_gradient(a, U, d, rho, mu) * dy
+        elif law == "Gidaspow":
+            total += gidaspow_exchange(a, U / eps, d, rho, mu) * U / eps**2 * dy
         else:
-            eps = 1.0 - a
             total += (150.0 * mu * U * a * a / (eps**3 * d * d) + 1.75 * rho * U * U * a / (eps**3 * d)) * dy
     return total
 
