@@ -41,8 +41,9 @@ KEYS = {
     ("gas", "viscosity"): ("Pa s", 0.0, 1.0, False, "gas dynamic viscosity mu_g"),
     ("fluidization", "U_over_Umf"): ("-", 0.0, 20.0, False, "superficial velocity as a multiple of U_mf"),
     ("fluidization", "superficial_velocity"): ("m/s", 0.0, 20.0, False, "superficial gas velocity at the inlet"),
-    ("fluidization", "U_mf"): ("m/s", 0.0, 20.0, False, "minimum fluidization velocity; \"beetstra\": "
-                               "computed from the drag law at the packed bed's alpha_s"),
+    ("fluidization", "U_mf"): ("m/s", 0.0, 20.0, False, "minimum fluidization velocity; \"computed\": "
+                               "from the case's drag law at the packed bed's alpha_s"),
+    ("drag", "law"): ("word", 0, 0, False, "the coupled run's drag law (the TFM reruns: OpenFOAM's of that name; none for DiFelice)"),
     ("mesh", "cell_size"): ("m", 0.0, 1.0, False, "cubic CFD and TFM cell; W, H and Z whole multiples of it"),
     ("cfd", "time_step"): ("s", 0.0, 0.1, False, "CFD step of the coupled run, a whole number of DEM steps"),
     ("dem", "time_step"): ("s", 0.0, 1e-3, False, "DEM time step"),
@@ -56,9 +57,9 @@ KEYS = {
 }
 OPTIONAL = {("particles", "count"), ("particles", "static_bed_height"), ("particles", "static_solids_fraction"),
             ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
-            ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")}
-# Keys that also take a word: U_mf = "beetstra" computes it (minimum_fluidization.py).
-WORDS = {("fluidization", "U_mf"): ("beetstra",)}
+            ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law")}
+# Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
+WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice")}
 # Of each pair, a file gives one; the one it gives replaces the other of its base.
 EITHER = [(("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")),
           (("particles", "count"), ("particles", "static_bed_height"))]
@@ -170,6 +171,12 @@ def _read(path, chain):
             if (table, key) in WORDS and value in WORDS[(table, key)]:
                 values[(table, key)] = (value, path)
                 continue
+            if unit == "word":
+                hint = difflib.get_close_matches(str(value), WORDS[(table, key)], 1)
+                problems.append(f"{path}: [{table}] {key} = {value!r}: must be one of "
+                                f"{', '.join(repr(w) for w in WORDS[(table, key)])} ({meaning})"
+                                + (f"; did you mean {hint[0]!r}?" if hint else ""))
+                continue
             integer = (table, key) in INTEGER
             number = value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
             if integer and not isinstance(number, int):
@@ -196,9 +203,9 @@ def _read(path, chain):
 
 def load(arg):
     """The case as the stages read it (the keys below, SI units). Raises CaseError with every
-    problem. U_mf, when the file leaves it out, is None until with_packed_bed() computes it.
-    A reproduction stores this dict as its identity (launcher/reproduce.py: IDENTITY_MIGRATION
-    says what a key added since means for the reproductions stored before it)."""
+    problem. U_mf, when the file says "computed", is None until with_packed_bed() computes it.
+    A reproduction stores this dict as its identity (launcher/reproduce.py: migrated_case says
+    what a key added since means for the reproductions stored before it)."""
     path = resolve(arg)
     values = _read(path, [])
     given = {k: v for k, (v, _) in values.items()}
@@ -235,12 +242,13 @@ def load(arg):
         "wallRestitution": v("contact", "wall_restitution", v("contact", "restitution")),
         "wallFrictionAngleDeg": wall_angle, "wallFrictionCoefficient": math.tan(math.radians(wall_angle)),
         "gasDensity": v("gas", "density"), "gasViscosity": v("gas", "viscosity"),
-        "U_mf": None if v("fluidization", "U_mf") == "beetstra" else v("fluidization", "U_mf"), "U_over_Umf": v("fluidization", "U_over_Umf"),
+        "U_mf": None if v("fluidization", "U_mf") == "computed" else v("fluidization", "U_mf"), "U_over_Umf": v("fluidization", "U_over_Umf"),
         "superficialVelocity": v("fluidization", "superficial_velocity"),
         "cellSize": v("mesh", "cell_size"), "cfdTimeStep": v("cfd", "time_step"), "timeStep": v("dem", "time_step"),
         "snapshotRate": v("snapshots", "rate"), "specularity": v("tfm", "specularity"),
         "alphaMax": v("tfm", "alpha_max"), "alphaMinFriction": v("tfm", "alpha_min_friction"),
         "tfmInitialSolidsFraction": v("tfm", "initial_solids_fraction"),
+        "dragLaw": v("drag", "law", "Beetstra"),   # the paper's, when a file names none
     }
     case = _fluidization(case, path)
     problems = derived_problems(case, path)
@@ -262,15 +270,16 @@ def _fluidization(case, where):
 
 
 def with_packed_bed(case, report):
-    """The case with U_mf computed where the file leaves it out: Beetstra at the packed bed's
+    """The case with U_mf computed where the file asks for it: its drag law at the packed bed's
     bulk alpha_s (`report`: its packedBed.json). Returns (case, how U_mf was found)."""
     if case["U_mf"] is not None:
         return case, f"U_mf = {case['U_mf']:g} m/s (given)"
     phi = report["bulkSolidsFraction"]
     u_mf = minimum_fluidization.minimum_fluidization_velocity(
-        phi, case["particleDiameter"], case["particleDensity"], case["gasDensity"], case["gasViscosity"])
+        phi, case["particleDiameter"], case["particleDensity"], case["gasDensity"], case["gasViscosity"],
+        case["dragLaw"])
     return _fluidization({**case, "U_mf": u_mf}, None), \
-        f"U_mf = {u_mf:.6g} m/s (computed: Beetstra drag at the packed bed's alpha_s = {phi:.4f})"
+        f"U_mf = {u_mf:.6g} m/s (computed: {case['dragLaw']} drag at the packed bed's alpha_s = {phi:.4f})"
 
 
 def narrowed(case, width):

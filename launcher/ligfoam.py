@@ -267,6 +267,7 @@ def make_coupled_case(bed, out, end_time, restart, np_=1):
             "--cell-size", repr(bed["cellSize"]), "--delta-t", repr(bed["cfdTimeStep"]),
             "--snapshot-rate", repr(bed["snapshotRate"]),
             "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
+            "--drag-model", bed["dragLaw"],
             *dem_values(bed, "particleDiameter", "particleDensity", "normalStiffness", "tangentialStiffness",
                         "restitution", "frictionCoefficient", "wallRestitution", "wallFrictionCoefficient",
                         "timeStep")]
@@ -350,6 +351,19 @@ def tool_flags(bed, case_arg, tool):
     return [str(x) if isinstance(x, str) else repr(x) for kv in flags.items() for x in kv]
 
 
+# The TFM reruns' drag for the case's law: twoPhaseEulerFoam v1912 has Gidaspow's, and ligfoam's
+# Beetstra (foam-side/tfm); it has no Di Felice.
+TFM_DRAG = ("Beetstra", "Gidaspow")
+
+
+def tfm_drag_or_fail(bed, case_arg):
+    if bed["dragLaw"] not in TFM_DRAG:
+        fail(f"{case_where(case_arg)}: [drag] law = {bed['dragLaw']!r}: the TFM reruns (twoPhaseEulerFoam) have "
+             f"no such law, only {' and '.join(TFM_DRAG)}; `ligfoam run` takes it, the stages with TFM reruns "
+             "(tfm, pipeline, reproduce) do not")
+    return bed
+
+
 def tfm_cells(bed):
     return "x".join(str(round(length / bed["cellSize"])) for length in bed["box"])
 
@@ -371,7 +385,7 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
             "--velocity", repr(bed["superficialVelocity"]), "--restitution", repr(bed["restitution"]),
             "--wall-restitution", repr(bed["wallRestitution"]), "--friction-angle", repr(bed["frictionAngleDeg"]),
             "--specularity", repr(bed["specularity"]), "--alpha-max", repr(bed["alphaMax"]),
-            "--alpha-min-friction", repr(bed["alphaMinFriction"])]
+            "--alpha-min-friction", repr(bed["alphaMinFriction"]), "--drag", bed["dragLaw"]]
     if write_interval is not None:
         make += ["--write-interval", repr(write_interval)]
     if purge_write is not None:
@@ -641,7 +655,7 @@ def cmd_calibrate(args, extra):
 
 def cmd_tfm(args):
     name = case_label(args.case)
-    bed = bed_or_fail(args.case, args.width)
+    bed = tfm_drag_or_fail(bed_or_fail(args.case, args.width), args.case)
     if bed["U_mf"] is None:
         restart = default_restart(args.case, args.width)
         if missing_packed_bed(restart, args.case, args.width):
@@ -662,6 +676,7 @@ def cmd_compare(args, extra):
 
 def cmd_pipeline(args):
     name = case_label(args.case)
+    tfm_drag_or_fail(bed_or_fail(args.case, args.width), args.case)
     bed, restart = packed_bed_or_fail(args)
     pipeline(name, bed, fresh_dir(args.out or os.path.join(RUN, f"{name}-pipeline")),
              args.end_time, restart, args.calibrate_from, args.np or 1, args.case)

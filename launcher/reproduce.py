@@ -241,6 +241,7 @@ class Reproduction:
         self.width = self.args.width or given.get("width") or self.lf.FULL_BED_WIDTH
         self.np = self.args.np or given.get("np") or 2
         self.bed = self.lf.dem_checked_or_fail(self.lf.casefile.narrowed(self.case, self.width), self.case_arg)
+        self.lf.tfm_drag_or_fail(self.bed, self.case_arg)
         if stored is not None:
             # before packing: a command for another width must not pack a bed only to be refused
             self.refuse_other_set_up(stored["identity"], {k: v for k, v in self.identity(None).items()

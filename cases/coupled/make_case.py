@@ -93,7 +93,7 @@ def main():
                     "3.333 mm)")
     ap.add_argument("--gas-density", type=float, help="rho_g [kg/m^3] (default 1.2)")
     ap.add_argument("--gas-viscosity", type=float, help="mu_g [Pa s] (default 1.8e-5)")
-    ap.add_argument("--drag-model", choices=["Beetstra", "Gidaspow"], default="Beetstra",
+    ap.add_argument("--drag-model", choices=["Beetstra", "Gidaspow", "DiFelice"], default="Beetstra",
                     help="the coupled run's drag law (coupling/DragLaw.hpp)")
     ap.add_argument("--sweep", help="sweep preset: comma-separated superficial velocities [m/s]")
     ap.add_argument("--hold", type=float, default=0.25, help="sweep preset: time per velocity [s]")

@@ -12,7 +12,7 @@ usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 4
                     [--width W] [--height H] [--thickness Z] [--diameter D] [--particle-density RHO]
                     [--gas-density RHO] [--gas-viscosity MU] [--bed-height H0]
                     [--initial-solids-fraction A0] [--wall-restitution E] [--specularity S]
-                    [--alpha-max A] [--alpha-min-friction A]
+                    [--alpha-max A] [--alpha-min-friction A] [--drag Beetstra|Gidaspow]
 
 Every option left out keeps the template's value: the paper's bed and case 1.
 
@@ -113,6 +113,8 @@ def main():
                     "(template 0.005)")
     ap.add_argument("--alpha-max", type=float, help="kinetic theory's alphaMax (template 0.63)")
     ap.add_argument("--alpha-min-friction", type=float, help="alphaMinFriction (template 0.5)")
+    ap.add_argument("--drag", choices=["Beetstra", "Gidaspow"], help="drag law: ligfoam's Beetstra (the "
+                    "template's) or OpenFOAM's GidaspowErgunWenYu")
     ap.add_argument("--prepare", action="store_true")
     a = ap.parse_args()
 
@@ -200,6 +202,15 @@ def main():
     if a.particle_density is not None:
         set_braced(os.path.join(constant, "thermophysicalProperties.particles"), "equationOfState", "rho",
                    repr(a.particle_density))
+    if a.drag == "Gidaspow":
+        phases = os.path.join(constant, "phaseProperties")
+        with open(phases) as f:
+            text = f.read()
+        line = "        type            Beetstra;   // foam-side/tfm: Beetstra, van der Hoef & Kuipers (2007)\n"
+        if text.count(line) != 1:
+            sys.exit(f"make_case.py: expected the one Beetstra drag entry in {phases}")
+        with open(phases, "w") as f:
+            f.write(text.replace(line, "        type            GidaspowErgunWenYu;   // OpenFOAM's: Ergun / Wen & Yu\n"))
     air = os.path.join(constant, "thermophysicalProperties.air")
     if a.gas_density is not None:
         set_braced(air, "specie", "molWeight", repr(a.gas_density * GAS_CONSTANT * TEMPLATE_TEMPERATURE / TEMPLATE_PRESSURE))

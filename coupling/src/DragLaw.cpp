@@ -34,14 +34,29 @@ void GidaspowDragLaw::particleDragCoefficients(const double* solidsFraction, con
     }
 }
 
+void DiFeliceDragLaw::particleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
+                                               const double* particleDiameter, const GasProperties& gas, double* beta,
+                                               std::size_t n) const {
+    const double mu = gas.dynamicViscosity, rho = gas.density;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double eps = 1.0 - solidsFraction[i], d = particleDiameter[i];
+        const double re = eps * rho * d * slipSpeed[i] / mu;
+        const double logRe = re > 0.0 ? std::log10(re) : -HUGE_VAL;   // chi -> 3.7 as Re -> 0
+        const double chi = 3.7 - 0.65 * std::exp(-0.5 * (1.5 - logRe) * (1.5 - logRe));
+        const double c = 0.63 * std::sqrt(re) + 4.8;   // sqrt(C_D Re)
+        beta[i] = pi / 8.0 * mu * d * std::pow(eps, 1.0 - chi) * c * c;
+    }
+}
+
 std::shared_ptr<const DragLaw> makeDragLaw(std::string_view name) {
     if (name == "Beetstra") return std::make_shared<BeetstraDragLaw>();
     if (name == "Gidaspow") return std::make_shared<GidaspowDragLaw>();
+    if (name == "DiFelice") return std::make_shared<DiFeliceDragLaw>();
     return nullptr;
 }
 
 const std::vector<std::string>& dragLawNames() {
-    static const std::vector<std::string> names{"Beetstra", "Gidaspow"};
+    static const std::vector<std::string> names{"Beetstra", "Gidaspow", "DiFelice"};
     return names;
 }
 

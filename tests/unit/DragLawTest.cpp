@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace lc = ligfoam::coupling;
@@ -57,6 +58,61 @@ TEST(DragLaw, GidaspowGoesToSchillerNaumannForASingleSphere) {
     }
 }
 
+// Di Felice (1994) as printed: F_d = C_D rho pi d^2/8 (eps |u - v|)^2 eps^-chi, per unit slip.
+double diFeliceBeta(double phi, double slip) {
+    const double eps = 1.0 - phi, rho = air.density, mu = air.dynamicViscosity;
+    const double re = eps * rho * d * slip / mu;
+    const double cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
+    const double chi = 3.7 - 0.65 * std::exp(-std::pow(1.5 - std::log10(re), 2) / 2.0);
+    return cd * rho * pi * d * d / 8.0 * eps * eps * slip * std::pow(eps, -chi);
+}
+
+TEST(DragLaw, DiFeliceIsItsClosedForm) {
+    const lc::DiFeliceDragLaw law;
+    for (double phi : {0.0, 0.1, 0.3, 0.6}) {
+        for (double re : reynolds) {
+            const double slip = re * air.dynamicViscosity / (air.density * d * (1.0 - phi));  // Re as Di Felice's
+            EXPECT_NEAR(beta(law, phi, slip) / diFeliceBeta(phi, slip), 1.0, 1e-13) << "phi " << phi << ", Re " << re;
+        }
+    }
+    // Re -> 0: C_D -> 23.04 / Re (Dallavalle), chi -> 3.7: beta = 23.04 pi / 8 mu d eps^-2.7
+    EXPECT_NEAR(beta(law, 0.3, 0.0) / (23.04 * pi / 8.0 * air.dynamicViscosity * d * std::pow(0.7, -2.7)), 1.0, 1e-14);
+}
+
+// Homogeneous fluidization with the model-A drag: at superficial U the drag carries eps times the
+// buoyant weight, F_d(eps, U / eps) = eps (rho_s - rho) g V_p, and the single sphere's terminal
+// U_t has F_d(1, U_t) = (rho_s - rho) g V_p. The exponent n of U / U_t = eps^n is then the law's
+// Richardson & Zaki exponent, which Di Felice's voidage function was built to reproduce: 4.65 in
+// the viscous limit (Re_t < 0.2), 2.39 in the inertial one (Re_t > 500); +-0.1 and +-0.15
+// because the function fits these data, it does not contain them.
+double richardsonZakiExponent(const lc::DragLaw& law, double diameter, double solidsDensity, double eps) {
+    const double weight = (solidsDensity - air.density) * 9.81 * pi * diameter * diameter * diameter / 6.0;
+    auto superficialAt = [&](double voidFraction, double load) {
+        double lo = 0.0, hi = 100.0;   // the drag grows with U: bisection
+        for (int i = 0; i < 200; ++i) {
+            const double u = 0.5 * (lo + hi), phi = 1.0 - voidFraction, slip = u / voidFraction;
+            double b = 0.0;
+            law.particleDragCoefficients(&phi, &slip, &diameter, air, &b, 1);
+            (b * slip < load ? lo : hi) = u;
+        }
+        return 0.5 * (lo + hi);
+    };
+    const double ut = superficialAt(1.0, weight);
+    return std::log(superficialAt(eps, eps * weight) / ut) / std::log(eps);
+}
+
+TEST(DragLaw, DiFeliceGivesRichardsonZakisExponents) {
+    const lc::DiFeliceDragLaw law;
+    // 20 um glass in air: Re_t ~ 3e-3; 10 mm steel: Re_t ~ 1e4
+    for (double eps : {0.5, 0.7, 0.9}) {
+        const double viscous = richardsonZakiExponent(law, 20e-6, 2500.0, eps);
+        const double inertial = richardsonZakiExponent(law, 10e-3, 7800.0, eps);
+        std::printf("Di Felice at eps %.1f: n = %.3f (viscous), %.3f (inertial)\n", eps, viscous, inertial);
+        EXPECT_NEAR(viscous, 4.65, 0.1) << eps;
+        EXPECT_NEAR(inertial, 2.39, 0.15) << eps;
+    }
+}
+
 TEST(DragLaw, BeetstraIsTheBeetstraFunction) {
     const lc::BeetstraDragLaw law;
     for (double phi : {0.0, 0.2, 0.6}) {
@@ -70,6 +126,7 @@ TEST(DragLaw, BeetstraIsTheBeetstraFunction) {
 TEST(DragLaw, LawsAreChosenByName) {
     EXPECT_EQ(lc::makeDragLaw("Beetstra")->name(), "Beetstra");
     EXPECT_EQ(lc::makeDragLaw("Gidaspow")->name(), "Gidaspow");
+    EXPECT_EQ(lc::makeDragLaw("DiFelice")->name(), "DiFelice");
     EXPECT_EQ(lc::makeDragLaw("gidaspow"), nullptr);
-    EXPECT_EQ(lc::dragLawNames(), (std::vector<std::string>{"Beetstra", "Gidaspow"}));
+    EXPECT_EQ(lc::dragLawNames(), (std::vector<std::string>{"Beetstra", "Gidaspow", "DiFelice"}));
 }

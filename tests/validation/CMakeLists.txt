@@ -19,7 +19,7 @@ add_test(NAME validation.coupled.pack
 set_tests_properties(validation.coupled.pack PROPERTIES LABELS validation
   ENVIRONMENT "${_val_env}" FIXTURES_SETUP coupledColumnBed TIMEOUT 300)
 
-foreach(check fixedBed fixedBedGidaspow budget gasSources)
+foreach(check fixedBed fixedBedGidaspow fixedBedDiFelice budget gasSources)
   add_test(NAME validation.coupled.${check}
     COMMAND ${Python3_EXECUTABLE} ${_val_py} ${check} ${_val_args} --work ${_val_out}/column)
   set_tests_properties(validation.coupled.${check} PROPERTIES LABELS validation

@@ -88,6 +88,18 @@ def gidaspow_exchange(alpha_s, slip, d, rho=RHO_G, mu=MU_G):
     return 0.75 * cd * alpha_s * eps * rho * slip / d * eps**-2.65
 
 
+def di_felice_exchange(alpha_s, slip, d, rho=RHO_G, mu=MU_G):
+    """Di Felice's (1994) n F_d / slip [kg/(m^3 s)] at the interstitial slip: F_d = C_D rho pi d^2/8
+    (eps slip)^2 eps^-chi, C_D = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2),
+    Re = eps rho d slip / mu."""
+    eps = 1.0 - alpha_s
+    re = eps * rho * d * slip / mu
+    cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
+    chi = 3.7 - 0.65 * math.exp(-((1.5 - math.log10(re)) ** 2) / 2.0)
+    force = cd * rho * math.pi * d * d / 8.0 * (eps * slip) ** 2 * eps**-chi
+    return alpha_s / (math.pi / 6.0 * d**3) * force / slip
+
+
 def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
     """Dynamic pressure drop [Pa] of a fixed bed whose layers (H / len(alpha) thick) hold the
     solids fractions `alpha`, each taken as a uniform bed at superficial U: the closed form of the
@@ -104,6 +116,8 @@ def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
             total += uniform_bed_gradient(a, U, d, rho, mu) * dy
         elif law == "Gidaspow":
             total += gidaspow_exchange(a, U / eps, d, rho, mu) * U / eps**2 * dy
+        elif law == "DiFelice":
+            total += di_felice_exchange(a, U / eps, d, rho, mu) * U / eps**2 * dy
         else:
             total += (150.0 * mu * U * a * a / (eps**3 * d * d) + 1.75 * rho * U * U * a / (eps**3 * d)) * dy
     return total

@@ -6,7 +6,7 @@
 Checks (each prints its figures and PASS/FAIL with the tolerance and its reason):
   pack         pack the small bed the other checks use (ligfoam-pack-bed, --pack-bed EXE)
   fixedBed     frozen packed bed, pressure drop vs Beetstra for the measured packing, 3 velocities
-  fixedBedGidaspow  the same bed with the Gidaspow drag law, vs its closed form on the profile
+  fixedBedGidaspow, fixedBedDiFelice  the same bed with that drag law, vs its closed form on the profile
   settling     one sphere released at rest in still gas, v(t) vs the Beetstra ODE
   dragReaction the same sphere: the still gas column's pressure difference carries its drag
   terminal     one sphere at rest in gas rising at the Beetstra terminal velocity stays at rest
@@ -140,25 +140,25 @@ def check_fixed_bed(a):
     return ok
 
 
-def check_fixed_bed_gidaspow(a):
-    """The frozen bed of fixedBed with the coupled run's drag law set to Gidaspow: its pressure
-    drop against Gidaspow's closed form on the measured layer profile, at the same velocities."""
+def check_fixed_bed_law(a, law):
+    """The frozen bed of fixedBed with the coupled run's drag law set to `law`: its pressure drop
+    against that law's closed form on the measured layer profile, at the same velocities."""
     ok = True
     H, ny = 0.2, 60
     for U in (0.1, 0.3, 0.5):
-        case = make_and_run(a, "fixedBed", f"fixedBedGidaspow.U{U}", "--restart", restart(a), "--velocity", str(U),
-                            "--width", str(a.width), "--snapshot-rate", "100", "--drag-model", "Gidaspow")
+        case = make_and_run(a, "fixedBed", f"fixedBed{law}.U{U}", "--restart", restart(a), "--velocity", str(U),
+                            "--width", str(a.width), "--snapshot-rate", "100", "--drag-model", law)
         x, d = frame0(case)
         last = log_lines(case, "bedPressure")[-1]
         measured = float(last.split()[2]) - float(last.split()[4]) - ref.RHO_G * ref.G * H
         layers = ref.layer_solids_fraction(x[:, 1], d, a.width, H, 0.01, ny)
-        closed = ref.profile_pressure_drop(layers, U, D_P, H, law="Gidaspow")
+        closed = ref.profile_pressure_drop(layers, U, D_P, H, law=law)
         beetstra = ref.profile_pressure_drop(layers, U, D_P, H)
         rel = measured / closed - 1.0
-        print(f"fixedBedGidaspow U = {U} m/s: measured dp {measured:.4f} Pa, Gidaspow's closed form on the layer "
+        print(f"fixedBed{law} U = {U} m/s: measured dp {measured:.4f} Pa, {law}'s closed form on the layer "
               f"profile {closed:.4f} Pa ({100 * rel:+.3f} %); Beetstra's on it {beetstra:.4f} Pa")
         # TOL_CLOSED, as for Beetstra (the profile's own layer dependence)
-        ok &= verdict(abs(rel) < TOL_CLOSED, f"fixedBedGidaspow U = {U}: |dp / dp_closed form - 1| = {abs(rel):.2e} "
+        ok &= verdict(abs(rel) < TOL_CLOSED, f"fixedBed{law} U = {U}: |dp / dp_closed form - 1| = {abs(rel):.2e} "
                       f"< {TOL_CLOSED:g}")
     return ok
 
@@ -517,7 +517,7 @@ def check_umf_sweep(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
+    ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "fixedBedDiFelice", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
                                           "gasSources", "umfSweep"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
@@ -530,7 +530,8 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
-              "dragReaction": check_drag_reaction, "fixedBedGidaspow": check_fixed_bed_gidaspow,
+              "dragReaction": check_drag_reaction, "fixedBedGidaspow": lambda a: check_fixed_bed_law(a, "Gidaspow"),
+              "fixedBedDiFelice": lambda a: check_fixed_bed_law(a, "DiFelice"),
               "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
               "umfSweep": check_umf_sweep}
     ok = checks[a.check](a)

@@ -47,6 +47,21 @@ public:
                                   const GasProperties& gas, double* beta, std::size_t n) const override;
 };
 
+// Di Felice (1994), Int. J. Multiphase Flow 20:153: the drag of an isolated sphere at the
+// superficial slip times the voidage function eps^-chi,
+//   F_d = C_D rho pi d^2 / 8 eps^2 |u - v| (u - v) eps^-chi,   C_D = (0.63 + 4.8 / sqrt(Re))^2,
+//   chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2),              Re = eps rho d |u - v| / mu,
+// so beta_p = pi/8 mu d eps^(1 - chi) (0.63 sqrt(Re) + 4.8)^2 (finite at Re = 0). This is the
+// drag without the pressure-gradient force: at homogeneous fluidization it carries eps times
+// the buoyant weight, which gives Richardson & Zaki's U = U_t eps^n with n = chi + 1 = 4.7 in
+// the viscous limit (R-Z 4.65) and n = (chi + 1) / 2 = 2.3 in the inertial one (R-Z 2.39).
+class DiFeliceDragLaw final : public DragLaw {
+public:
+    std::string_view name() const override { return "DiFelice"; }
+    void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
+                                  const GasProperties& gas, double* beta, std::size_t n) const override;
+};
+
 // The law of that name, or nullptr; the names, for messages.
 std::shared_ptr<const DragLaw> makeDragLaw(std::string_view name);
 const std::vector<std::string>& dragLawNames();

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """A user's own bed, end to end through the `ligfoam` launcher: a case file unlike the paper's in
 every table (0.06 x 0.15 x 0.006 m, 1.5 mm spheres of 2600 kg/m³ from a 0.04 m static bed, air at
-20 °C, other restitution and friction, particle-wall values of their own, 3 mm cells, U_mf from
-the drag law), packed with `ligfoam pack-bed <file>`, then `ligfoam pipeline <file>` for 0.2 s:
+20 °C, other restitution and friction, particle-wall values of their own, 3 mm cells, the
+Gidaspow drag law and U_mf from it), packed with `ligfoam pack-bed <file>`, then `ligfoam pipeline <file>` for 0.2 s:
 coupled CFD-DEM on 2 ranks, calibration, both TFM reruns, comparison. Every stage's parameters are
 read back from what it wrote or read (packedBed.json, the coupled case and its snapshot file,
 calibration.json, the TFM case's dictionaries, compare.json), and the glue is checked:
@@ -44,7 +44,9 @@ wall_restitution = 0.8
 wall_friction_angle = 15.0
 [fluidization]
 U_over_Umf = 2.0
-U_mf = "beetstra"
+U_mf = "computed"   # from the drag law below at the packed bed's alpha_s
+[drag]
+law = "Gidaspow"
 [mesh]
 cell_size = 0.003
 [dem]
@@ -105,7 +107,7 @@ def main():
 
     # U_mf from the drag law at the packed bed's alpha_s, said so, and U = 2 U_mf at the inlet
     out = run("pipeline", case, "--np", "2", "--end-time", "0.2", "--calibrate-from", "0.05")
-    m = re.search(r"U_mf = ([0-9.e+-]+) m/s \(computed: Beetstra drag at the packed bed's alpha_s = ([0-9.]+)\)", out)
+    m = re.search(r"U_mf = ([0-9.e+-]+) m/s \(computed: Gidaspow drag at the packed bed's alpha_s = ([0-9.]+)\)", out)
     if not m:
         sys.exit(f"FAIL: the pipeline did not say how it found U_mf:\n{out[-2000:]}")
     u_mf = float(m.group(1))  # as printed, to 6 digits: the velocities below agree with 2 U_mf to 1e-5
@@ -121,6 +123,7 @@ def main():
                       ("thickness", 0.006), ("particleCount", SOLIDS_COUNT)):
         got = dictionary_values(props, key)
         expect(f"couplingProperties {key}", float(got[0]) if len(got) == 1 else got, want)
+    expect("coupled drag law", dictionary_values(props, "dragModel")[0].strip(), "Gidaspow")
     inlet = re.search(r"inlet\s*\{[^}]*uniformValue constant \(0 ([0-9.e+-]+) 0\)", open(os.path.join(coupled, "0", "U")).read())
     expect("coupled inlet velocity", float(inlet.group(1)) if inlet else None, 2.0 * u_mf, rel=1e-5)
     blocks = open(os.path.join(coupled, "system", "blockMeshDict")).read()
@@ -157,6 +160,8 @@ def main():
         # perfect gas at the template's 1e5 Pa and 289.66 K: rho = p M / (R T)
         expect(f"{variant} rho_g", 1e5 * float(dictionary_values(air, "molWeight")[0]) / (8314.47 * 289.66), 1.204)
         expect(f"{variant} mu_g", float(dictionary_values(air, "mu")[0]), 1.81e-5)
+        expect(f"{variant} drag", dictionary_values(os.path.join(constant, "phaseProperties"), "type")[1].strip(),
+               "GidaspowErgunWenYu")
         kt = os.path.join(constant, "turbulenceProperties.particles")
         expect(f"{variant} e", float(dictionary_values(kt, "e")[0]), 0.85)
         expect(f"{variant} friction angle", float(dictionary_values(kt, "phi")[0]), 20.0)
@@ -185,7 +190,7 @@ def main():
     if errors:
         sys.exit("FAIL: " + "; ".join(errors))
     print(f"OK: {SOLIDS_COUNT} spheres of 1.5 mm packed {packed['bedHeight']:.4f} m high (alpha_s "
-          f"{packed['bulkSolidsFraction']:.3f}); U_mf {u_mf:.3f} m/s from Beetstra; {len(times)} particle frames; "
+          f"{packed['bulkSolidsFraction']:.3f}); U_mf {u_mf:.3f} m/s from Gidaspow; {len(times)} particle frames; "
           f"A = {a:.4g}, B = {b:.4g}; every stage's parameters read back; report with 3 sources")
 
 

@@ -76,7 +76,9 @@ BAD = {
                                               [r"timeStep = 4e-06 s: too large .*particle-wall, restitution 0.5.*"
                                                r"must be <= 1.4"]),
     "umf_a_wrong_word": ('base = "case1"\n[fluidization]\nU_mf = "ergun"\n',
-                         [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'beetstra'"]),
+                         [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'computed'"]),
+    "unknown_drag_law": ('base = "case1"\n[drag]\nlaw = "Gidaspov"\n',
+                         [r"\[drag\] law = 'Gidaspov': must be one of 'Beetstra', 'Gidaspow', 'DiFelice' .*did you mean 'Gidaspow'\?"]),
     "count_not_an_integer": ('base = "case1"\n[particles]\ncount = 1e4\n',
                              [r"\[particles\] count = 10000.0: must be an integer in \[1, 1e\+08\]"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
@@ -121,7 +123,8 @@ def main():
     want = {"superficialVelocity": 1.3, "U_over_Umf": 1.3 / 0.62, "restitution": 0.9, "frictionAngleDeg": 20.0,
             "frictionCoefficient": math.tan(math.radians(20.0)), "timeStep": 4e-6,
             # particle-wall follows particle-particle unless given; the rest is case 1's bed
-            "wallRestitution": 0.9, "wallFrictionAngleDeg": 20.0, "box": [0.15, 0.2, 0.01], "particleCount": 69611}
+            "wallRestitution": 0.9, "wallFrictionAngleDeg": 20.0, "box": [0.15, 0.2, 0.01], "particleCount": 69611,
+            "dragLaw": "Beetstra"}
     got = {k: c[k] for k in want}
     if got != want or casefile.label(user) != "my_bed":
         errors.append(f"my_bed.toml read as {got} (label {casefile.label(user)}), expected {want}")
@@ -135,7 +138,7 @@ def main():
     count = round(0.6 * 0.06 * 0.006 * 0.04 / (math.pi / 6 * 1.5e-3 ** 3))
     if c["particleCount"] != count or c["box"] != [0.06, 0.12, 0.006]:
         errors.append(f"own_bed.toml: {c['particleCount']} particles (expected {count}), box {c['box']}")
-    text = open(own).read().replace("U_mf = 0.62\n", 'U_mf = "beetstra"\n')
+    text = open(own).read().replace("U_mf = 0.62\n", 'U_mf = "computed"\n')
     with open(own, "w") as f:
         f.write(text)
     c = casefile.load(own)
@@ -154,8 +157,24 @@ def main():
     for phi, d, rho_s in ((0.6051, 1.14e-3, 2500.0), (0.55, 1.5e-3, 2600.0), (0.62, 0.5e-3, 1500.0)):
         mine = minimum_fluidization.minimum_fluidization_velocity(phi, d, rho_s, 1.2, 1.8e-5)
         ref = beetstra_reference.minimum_fluidization_velocity(phi, d, rho_s)
-        if abs(mine / ref - 1) > 1e-7:
-            errors.append(f"U_mf at alpha_s {phi}, d {d}, rho_s {rho_s}: {mine} against the reference's {ref}")
+        gidaspow = minimum_fluidization.minimum_fluidization_velocity(phi, d, rho_s, 1.2, 1.8e-5, "Gidaspow")
+        eps = 1.0 - phi
+        weight = phi * (rho_s - 1.2) * 9.81   # the reference's exchange at U = U_mf carries the weight
+        balance = beetstra_reference.gidaspow_exchange(phi, gidaspow / eps, d) * gidaspow / eps**2 / weight
+        if abs(mine / ref - 1) > 1e-7 or abs(balance - 1) > 1e-7:
+            errors.append(f"U_mf at alpha_s {phi}, d {d}, rho_s {rho_s}: Beetstra {mine} against the reference's "
+                          f"{ref}; Gidaspow {gidaspow} carries {balance} of the weight")
+    # a law the TFM reruns lack: refused by the stages that run them, before anything runs
+    di_felice = os.path.join(work, "di_felice.toml")
+    with open(di_felice, "w") as f:
+        f.write('base = "case1"\n[drag]\nlaw = "DiFelice"\n')
+    r = subprocess.run([ligfoam, "tfm", di_felice, "--wall-bc", "jj", "--out", os.path.join(work, "di_felice-tfm"),
+                        "--dry-run"], capture_output=True, text=True)
+    if r.returncode != 1 or "[drag] law = 'DiFelice': the TFM reruns (twoPhaseEulerFoam) have no such law" not in r.stderr \
+            or os.path.exists(os.path.join(work, "di_felice-tfm")):
+        errors.append(f"ligfoam tfm with DiFelice: exit {r.returncode}: {r.stderr.strip()[:300]}")
+    if casefile.load(di_felice)["dragLaw"] != "DiFelice":
+        errors.append("di_felice.toml's drag law was not read")
     listed = subprocess.run([ligfoam, "cases"], capture_output=True, text=True).stdout
     if [line.split()[0] for line in listed.splitlines()[1:]] != ["case1", "case2", "case3", "case4", "case5"]:
         errors.append(f"ligfoam cases lists:\n{listed}")
