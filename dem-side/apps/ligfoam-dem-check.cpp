@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, double>> values;
     std::vector<std::string> problems;
     double cfdTimeStep = 0.0, snapshotRate = 0.0;  // 0: not checked
+    std::string contactModel = "hooke/stiffness";
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--where" && i + 1 < argc) {
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
         }
         if (arg == "--help" || arg == "-h") {
             std::cout << "usage: ligfoam-dem-check [--where SOURCE] [--cfd-time-step DT] [--snapshot-rate HZ] "
-                         "key=value ...\n"
+                         "[contactModel=hooke/stiffness|hertz] key=value ...\n"
                          "  --cfd-time-step: also check that the CFD step is a whole number of DEM steps\n"
                          "  --snapshot-rate: also check that the snapshot interval is a whole number of DEM steps\n"
                          "keys:\n";
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
                                          k.get(ld::DemParameters{}));
             }
             return 0;
+        }
+        if (arg.rfind("contactModel=", 0) == 0) {
+            contactModel = arg.substr(std::string("contactModel=").size());
+            continue;
         }
         const auto eq = arg.find('=');
         char* end = nullptr;
@@ -59,6 +64,7 @@ int main(int argc, char** argv) {
         values.emplace_back(arg.substr(0, eq), v);
     }
     ld::DemParameters p;
+    for (auto& msg : ld::applyContactModel(contactModel, where, p)) problems.push_back(std::move(msg));
     for (auto& msg : ld::applyDemParameters(values, where, p)) problems.push_back(std::move(msg));
     // The schedule checks of the coupled run, with the same functions the solver uses.
     if (cfdTimeStep != 0.0) {

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
     app.add_option("--particles", p.particleCount, "number of particles")->capture_default_str();
     app.add_option("--width", p.box.width, "bed width W [m]")->capture_default_str();
     std::vector<std::string> demValues;
+    std::string contactModel = "hooke/stiffness";
+    app.add_option("--contact-model", contactModel, "hooke/stiffness (the paper's) or hertz")->capture_default_str();
     app.add_option("--dem", demValues,
                    "a DEM parameter KEY=VALUE of the bed (repeatable; the keys of ligfoam-dem-check), e.g. "
                    "particleDiameter=1.5e-3 particleDensity=2600 thickness=0.006");
@@ -60,7 +62,7 @@ int main(int argc, char** argv) {
     }
     // --particles and --width are DEM keys too: the --dem values apply over them
     std::vector<std::pair<std::string, double>> values;
-    std::vector<std::string> problems;
+    std::vector<std::string> problems = ld::applyContactModel(contactModel, "ligfoam-pack-bed --contact-model", p);
     for (const auto& item : demValues) {
         const auto eq = item.find('=');
         char* end = nullptr;
@@ -166,6 +168,8 @@ int main(int argc, char** argv) {
                 // what the bed is, so that a run from it can check it is the bed of its case
                 {"particleDiameter_m", p.particleDiameter}, {"particleDensity_kg_per_m3", p.particleDensity},
                 {"normalStiffness_N_per_m", p.normalStiffness}, {"tangentialStiffness_N_per_m", p.tangentialStiffness},
+                {"contactModel", ld::contactModelName(p.contactModel)}, {"youngsModulus_Pa", p.youngsModulus},
+                {"poissonRatio", p.poissonRatio},
                 {"box_m", {p.box.width, p.box.height, p.box.thickness}}};
             std::ofstream(report) << out.dump(2) << '\n';
             std::cout << fmt::format("packed bed: height {:.4f} m, bulk alpha_s {:.4f}, {} particles, "

@@ -19,13 +19,25 @@ void appendModel(std::vector<std::string>& c, const DemParameters& p) {
     // Neighbour skin: a quarter diameter; particles here move < 1 m/s, i.e. < 1e-3 d a step.
     c.push_back(fmt::format("neighbor {:.17g} bin", 0.25 * p.particleDiameter));
     c.push_back("neigh_modify delay 0");
-    // one stiffness for every contact; the dashpot differs by m_eff (and e_w)
-    c.push_back(pairTable("kn", "kn", p.normalStiffness, p.normalStiffness));
-    c.push_back(pairTable("kt", "kt", p.tangentialStiffness, p.tangentialStiffness));
-    c.push_back(pairTable("gamman", "gamman", k.normalDampingParticle, k.normalDampingWall));
-    c.push_back(pairTable("gammat", "gammat", k.tangentialDampingParticle, k.tangentialDampingWall));
+    const bool hertz = p.contactModel == ContactModel::hertz;
+    if (hertz) {
+        // one material for particles and walls; LIGGGHTS derives the damping of each contact
+        // from e and the pair's effective mass
+        c.push_back(fmt::format("fix youngs all property/global youngsModulus peratomtype {0:.17g} {0:.17g}",
+                                p.youngsModulus));
+        c.push_back(fmt::format("fix poisson all property/global poissonsRatio peratomtype {0:.17g} {0:.17g}",
+                                p.poissonRatio));
+        c.push_back(pairTable("restitution", "coefficientRestitution", p.restitution, wallRestitution(p)));
+    } else {
+        // one stiffness for every contact; the dashpot differs by m_eff (and e_w)
+        c.push_back(pairTable("kn", "kn", p.normalStiffness, p.normalStiffness));
+        c.push_back(pairTable("kt", "kt", p.tangentialStiffness, p.tangentialStiffness));
+        c.push_back(pairTable("gamman", "gamman", k.normalDampingParticle, k.normalDampingWall));
+        c.push_back(pairTable("gammat", "gammat", k.tangentialDampingParticle, k.tangentialDampingWall));
+    }
     c.push_back(pairTable("friction", "coefficientFriction", p.frictionCoefficient, wallFrictionCoefficient(p)));
-    c.push_back("pair_style gran model hooke/stiffness tangential history");
+    const char* model = hertz ? "hertz" : "hooke/stiffness";
+    c.push_back(fmt::format("pair_style gran model {} tangential history", model));
     c.push_back("pair_coeff * *");
     c.push_back(fmt::format("timestep {:.17g}", p.timeStep));
     c.push_back(fmt::format("fix gravity all gravity {:.17g} vector 0 -1 0", p.gravity));
@@ -35,8 +47,8 @@ void appendModel(std::vector<std::string>& c, const DemParameters& p) {
         {"wallFront", "zplane", 0.0},  {"wallRear", "zplane", p.box.thickness}};
     for (const auto& w : walls) {
         c.push_back(fmt::format(
-            "fix {} all wall/gran model hooke/stiffness tangential history primitive type {} {} {:.17g}",
-            w.id, wallType, w.plane, w.at));
+            "fix {} all wall/gran model {} tangential history primitive type {} {} {:.17g}",
+            w.id, model, wallType, w.plane, w.at));
     }
     c.push_back("fix integrate all nve/sphere");
     // LIGGGHTS would drop lost particles silently (or exit() on 'error'); DemSession counts

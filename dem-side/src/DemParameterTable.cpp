@@ -34,6 +34,9 @@ const std::vector<DemParameterKey>& demParameterKeys() {
         DemParameterKey{"wallFrictionCoefficient", "1", "Coulomb mu particle-wall (default: frictionCoefficient)",
                         [](const DemParameters& p) { return wallFrictionCoefficient(p); },
                         [](DemParameters& p, double v) { p.wallFrictionCoefficient = v; }},
+        LIGFOAM_DEM_KEY("youngsModulus", youngsModulus, "Pa", "Young's modulus Y (contactModel hertz)"),
+        LIGFOAM_DEM_KEY("poissonRatio", poissonRatio, "1", "Poisson's ratio nu (contactModel hertz)"),
+        LIGFOAM_DEM_KEY("maxImpactVelocity", maxImpactVelocity, "m/s", "fastest impact the Hertz step resolves"),
         LIGFOAM_DEM_KEY("gravity", gravity, "m/s^2", "gravitational acceleration along -y"),
         LIGFOAM_DEM_KEY("timeStep", timeStep, "s", "DEM time step"),
         LIGFOAM_DEM_KEY("minStepsPerCollision", minStepsPerCollision, "1", "least DEM steps per contact"),
@@ -43,6 +46,22 @@ const std::vector<DemParameterKey>& demParameterKeys() {
     return keys;
 }
 #undef LIGFOAM_DEM_KEY
+
+const char* contactModelName(ContactModel model) {
+    return model == ContactModel::hertz ? "hertz" : "hooke/stiffness";
+}
+
+std::vector<std::string> applyContactModel(const std::string& name, const std::string& where, DemParameters& p) {
+    for (ContactModel m : {ContactModel::hookeStiffness, ContactModel::hertz}) {
+        if (name == contactModelName(m)) {
+            p.contactModel = m;
+            return {};
+        }
+    }
+    const std::string hint = coupling::closestMatch(name, {"hooke/stiffness", "hertz"});
+    return {fmt::format("{}: contactModel = {}: must be one of: hooke/stiffness hertz{}", where, name,
+                        hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))};
+}
 
 std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::string, double>>& values,
                                             const std::string& where, DemParameters& p) {

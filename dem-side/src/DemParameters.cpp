@@ -34,6 +34,13 @@ double dampedCollisionTime(double stiffness, double effectiveMass, double dampin
     return pi / (omega0 * std::sqrt(1.0 - dampingRatio * dampingRatio));
 }
 
+double hertzCollisionTime(double effectiveMass, double effectiveRadius, double youngsModulus, double poissonRatio,
+                          double impactVelocity) {
+    const double yEff = youngsModulus / (2.0 * (1.0 - poissonRatio * poissonRatio));
+    // 2.868 = 2 * 1.4716 (the half-period integral of the Hertz oscillator, Johnson eq. 11.47)
+    return 2.868 * std::pow(effectiveMass * effectiveMass / (effectiveRadius * yEff * yEff * impactVelocity), 0.2);
+}
+
 ContactCoefficients contactCoefficients(const DemParameters& p) {
     ContactCoefficients c{};
     c.particleMass = sphereMass(p.particleDiameter, p.particleDensity);
@@ -45,8 +52,14 @@ ContactCoefficients contactCoefficients(const DemParameters& p) {
     c.normalDampingWall = massNormalisedDamping(p.normalStiffness, mWall, c.dampingRatioWall);
     c.tangentialDampingParticle = massNormalisedDamping(p.tangentialStiffness, mPair, c.dampingRatio);
     c.tangentialDampingWall = massNormalisedDamping(p.tangentialStiffness, mWall, c.dampingRatioWall);
-    c.collisionTimeParticle = dampedCollisionTime(p.normalStiffness, mPair, c.dampingRatio);
-    c.collisionTimeWall = dampedCollisionTime(p.normalStiffness, mWall, c.dampingRatioWall);
+    if (p.contactModel == ContactModel::hertz) {
+        const double r = 0.5 * p.particleDiameter;   // R_eff: R/2 between equal spheres, R on a wall
+        c.collisionTimeParticle = hertzCollisionTime(mPair, 0.5 * r, p.youngsModulus, p.poissonRatio, p.maxImpactVelocity);
+        c.collisionTimeWall = hertzCollisionTime(mWall, r, p.youngsModulus, p.poissonRatio, p.maxImpactVelocity);
+    } else {
+        c.collisionTimeParticle = dampedCollisionTime(p.normalStiffness, mPair, c.dampingRatio);
+        c.collisionTimeWall = dampedCollisionTime(p.normalStiffness, mWall, c.dampingRatioWall);
+    }
     return c;
 }
 
@@ -86,6 +99,12 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
         require(muw >= 0, "wallFrictionCoefficient", muw, "must be >= 0 (tan of the friction angle)");
     }
     require(p.gravity >= 0, "gravity", p.gravity, "must be >= 0 m/s^2 (it acts along -y)");
+    const bool hertz = p.contactModel == ContactModel::hertz;
+    if (hertz) {
+        require(p.youngsModulus > 0, "youngsModulus", p.youngsModulus, "must be > 0 Pa");
+        require(p.poissonRatio >= 0 && p.poissonRatio < 0.5, "poissonRatio", p.poissonRatio, "must be in [0, 0.5)");
+        require(p.maxImpactVelocity > 0, "maxImpactVelocity", p.maxImpactVelocity, "must be > 0 m/s");
+    }
     require(p.minStepsPerCollision >= 10, "minStepsPerCollision", p.minStepsPerCollision,
             "must be >= 10");
     require(p.stepsPerDampingRatio >= 0, "stepsPerDampingRatio", p.stepsPerDampingRatio, "must be >= 0");
@@ -95,6 +114,8 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     const bool contactValid = p.particleDiameter > 0 && p.particleDensity > 0 && p.normalStiffness > 0 &&
                               p.tangentialStiffness > 0 && p.restitution > 0 && p.restitution <= 1 &&
                               ew > 0 && ew <= 1 &&
+                              (!hertz || (p.youngsModulus > 0 && p.poissonRatio >= 0 && p.poissonRatio < 0.5 &&
+                                          p.maxImpactVelocity > 0)) &&
                               p.minStepsPerCollision >= 10 && p.stepsPerDampingRatio >= 0 && p.timeStep > 0;
     if (!contactValid) return problems;
 

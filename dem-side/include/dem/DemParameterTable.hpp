@@ -23,6 +23,11 @@ const std::vector<DemParameterKey>& demParameterKeys();
 // Applies `values` over `p` (its defaults stay for keys not given). Returns every problem:
 // unknown keys (with a "did you mean") and non-integral counts and seeds, which are not applied,
 // followed by checkDemParameters() of the result.
+// The contact law by name ("hooke/stiffness", "hertz") into p.contactModel; the problem, with a
+// hint, if the name is not one of them. Apply it before the numbers: their checks depend on it.
+std::vector<std::string> applyContactModel(const std::string& name, const std::string& where, DemParameters& p);
+const char* contactModelName(ContactModel model);
+
 std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::string, double>>& values,
                                             const std::string& where, DemParameters& p);
 

@@ -20,13 +20,24 @@ struct BedBox {
     double thickness = 0.01;  // Z, z [m]
 };
 
+// The contact law: the paper's linear spring-dashpot (LIGGGHTS hooke/stiffness, k_n and k_t
+// given), or Hertz-Mindlin (LIGGGHTS hertz: stiffnesses from Young's modulus and Poisson's ratio
+// and the overlap, damping from the restitution with each pair's effective mass).
+enum class ContactModel { hookeStiffness, hertz };
+
 struct DemParameters {
     BedBox box;
+    ContactModel contactModel = ContactModel::hookeStiffness;
     std::int64_t particleCount = 69611;
     double particleDiameter = 1.14e-3;        // [m]
     double particleDensity = 2500.0;          // [kg/m^3]
     double normalStiffness = 1000.0;          // k_n [N/m]
     double tangentialStiffness = 500.0;       // k_t [N/m]
+    // Hertz-Mindlin only: the material of particles and walls alike, and the fastest impact the
+    // step must resolve (the Hertz contact is shorter the faster the impact).
+    double youngsModulus = 5e6;               // Y [Pa]
+    double poissonRatio = 0.45;               // nu
+    double maxImpactVelocity = 1.0;           // [m/s]
     double restitution = 0.9;                 // e, particle-particle
     double frictionCoefficient = 0.57735026918962573;  // mu = tan(30 deg), particle-particle
     std::optional<double> wallRestitution;          // e_w, particle-wall; unset: restitution
@@ -54,8 +65,8 @@ struct ContactCoefficients {
     double normalDampingWall;          // gamman, particle-wall [1/s]
     double tangentialDampingParticle;  // gammat, particle-particle [1/s]
     double tangentialDampingWall;      // gammat, particle-wall [1/s]
-    double collisionTimeParticle;      // damped contact duration, particle-particle [s]
-    double collisionTimeWall;          // damped contact duration, particle-wall [s]
+    double collisionTimeParticle;      // contact duration, particle-particle [s] (Hertz: at maxImpactVelocity)
+    double collisionTimeWall;          // contact duration, particle-wall [s]
 };
 
 double sphereMass(double diameter, double density);
@@ -72,6 +83,11 @@ double massNormalisedDamping(double stiffness, double effectiveMass, double damp
 
 // Damped contact duration pi / (omega0 sqrt(1 - zeta^2)), omega0 = sqrt(k / m_eff).
 double dampedCollisionTime(double stiffness, double effectiveMass, double dampingRatio);
+
+// Elastic Hertz contact duration at impact speed v: 2.868 (m_eff^2 / (R_eff Y_eff^2 v))^(1/5),
+// Y_eff = Y / (2 (1 - nu^2)) for two bodies of one material (Johnson, Contact Mechanics, §11.4).
+double hertzCollisionTime(double effectiveMass, double effectiveRadius, double youngsModulus, double poissonRatio,
+                          double impactVelocity);
 
 // Tangential damping: the paper gives none. We give the tangential spring the damping ratio of
 // the normal one (gammat = 2 zeta sqrt(k_t / m_eff)), so both springs dissipate alike.

@@ -137,6 +137,17 @@ void readDemParameters
                 }
             }
         }
+        else if (key == "contactModel")
+        {
+            for
+            (
+                const std::string& problem
+              : ld::applyContactModel(dict.get<word>(key), std::string(dict.name()), p)
+            )
+            {
+                problems.add(problem);
+            }
+        }
         else if (isBoxLength)
         {
             problems.add

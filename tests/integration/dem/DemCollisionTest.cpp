@@ -101,6 +101,58 @@ TEST(DemCollision, ParticleWallRestitution05) {
     EXPECT_NEAR(particleWallRestitution(collisionParameters(0.5), "pw_e0.5"), 0.5, 0.005);
 }
 
+// Hertz-Mindlin (LIGGGHTS hertz), at the largest step the rule admits, to one digit: 6e-6 s for
+// e = 0.9 (24 steps of the 1 m/s particle-particle contact), 1e-6 s for e = 0.5 (450 zeta steps).
+ld::DemParameters hertzParameters(double restitution) {
+    auto p = collisionParameters(restitution);
+    p.contactModel = ld::ContactModel::hertz;
+    const double dtMax = ld::maximumTimeStep(p);
+    const double unit = std::pow(10.0, std::floor(std::log10(dtMax)));
+    p.timeStep = std::floor(dtMax / unit) * unit;
+    return p;
+}
+
+TEST(DemCollision, HertzParticleParticleRestitution09) {
+    EXPECT_NEAR(particleParticleRestitution(hertzParameters(0.9), "hertz_pp_e0.9"), 0.9, 0.005);
+}
+TEST(DemCollision, HertzParticleParticleRestitution05) {
+    EXPECT_NEAR(particleParticleRestitution(hertzParameters(0.5), "hertz_pp_e0.5"), 0.5, 0.005);
+}
+TEST(DemCollision, HertzParticleWallRestitution09) {
+    EXPECT_NEAR(particleWallRestitution(hertzParameters(0.9), "hertz_pw_e0.9"), 0.9, 0.005);
+}
+TEST(DemCollision, HertzParticleWallRestitution05) {
+    EXPECT_NEAR(particleWallRestitution(hertzParameters(0.5), "hertz_pw_e0.5"), 0.5, 0.005);
+}
+
+// The Hertz contact lasts 2.868 (m_eff^2 / (R_eff Y_eff^2 v))^(1/5) (elastic; e = 0.99 here):
+// head-on at 1 m/s, stepped at 1e-7 s (1450 steps per contact), counted while the spheres
+// overlap. 1 %: the constant is 2.868 to three digits and the small damping lengthens it by
+// ~0.1 %.
+TEST(DemCollision, HertzContactLastsTheClosedFormTime) {
+    auto p = collisionParameters(0.99);
+    p.contactModel = ld::ContactModel::hertz;
+    p.timeStep = 1e-7;
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog("hertz_duration"));
+    const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.0712, 0.1, 0.005};   // 0.06 mm apart
+    const double v1[3] = {0.5, 0, 0}, v2[3] = {-0.5, 0, 0};
+    addParticle(*dem, 1, x1, v1, p);
+    addParticle(*dem, 2, x2, v2, p);
+    dem->setExpectedParticleCount(2);
+    int steps = 0;
+    for (int i = 0; i < 5000; ++i) {
+        dem->run(1, i == 0);
+        const ParticleBatch b = particles(*dem);
+        const double gap = b.position[3] - b.position[0] - p.particleDiameter;
+        if (gap < 0) ++steps;
+        else if (steps > 0) break;
+    }
+    const ld::ContactCoefficients c = ld::contactCoefficients(p);   // at maxImpactVelocity = 1 m/s
+    std::printf("hertz: contact %d steps = %.6e s, closed form %.6e s\n", steps, steps * p.timeStep,
+                c.collisionTimeParticle);
+    EXPECT_NEAR(steps * p.timeStep / c.collisionTimeParticle, 1.0, 0.01);
+}
+
 // A wall restitution of its own: each contact kind gets its own e, the other kind keeps its own.
 TEST(DemCollision, WallRestitutionDiffersFromTheParticleOne) {
     auto p = collisionParameters(0.9);
