@@ -108,6 +108,40 @@ TEST(DemParameters, WallValuesDefaultToTheParticleOnesAndOtherwiseSetTheWallCont
               "wall: wallRestitution = 1.5: must be in (0, 1] (a linear dashpot cannot give e = 0)");
 }
 
+TEST(DemParameters, HertzStepComesFromTheHertzContactTime) {
+    ld::DemParameters p;
+    p.contactModel = ld::ContactModel::hertz;
+    // Johnson (Contact Mechanics, eq. 11.47): t = 2.87 (m*^2 / (R* E*^2 V))^(1/5), E* = E / (2 (1 - nu^2))
+    const double m = ld::sphereMass(p.particleDiameter, p.particleDensity);
+    const double eStar = p.youngsModulus / (2.0 * (1.0 - p.poissonRatio * p.poissonRatio));
+    const double tPair = 2.868 * std::pow(std::pow(0.5 * m, 2) / (0.25 * p.particleDiameter * eStar * eStar * 1.0), 0.2);
+    const ld::ContactCoefficients c = ld::contactCoefficients(p);
+    EXPECT_NEAR(c.collisionTimeParticle / tPair, 1.0, 1e-14);
+    EXPECT_NEAR(ld::maximumTimeStep(p), tPair / 24.0, 1e-18);   // e = 0.9: 450 zeta = 15 < 24
+    p.maxImpactVelocity = 32.0;   // 32^(1/5) = 2: half the contact time
+    EXPECT_NEAR(ld::contactCoefficients(p).collisionTimeParticle / tPair, 0.5, 1e-14);
+    p.youngsModulus = -1;
+    p.poissonRatio = 0.5;
+    const auto problems = ld::checkDemParameters(p, "hertz");
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0], "hertz: youngsModulus = -1: must be > 0 Pa");
+    EXPECT_EQ(problems[1], "hertz: poissonRatio = 0.5: must be in [0, 0.5)");
+}
+
+TEST(BedScript, HertzTakesTheMaterialAndTheRestitution) {
+    ld::DemParameters p;
+    p.contactModel = ld::ContactModel::hertz;
+    p.wallRestitution = 0.7;
+    const auto c = ld::bedSetupCommands(p);
+    const auto has = [&](const std::string& s) { return std::find(c.begin(), c.end(), s) != c.end(); };
+    EXPECT_TRUE(has("pair_style gran model hertz tangential history"));
+    EXPECT_TRUE(has("fix youngs all property/global youngsModulus peratomtype 5000000 5000000"));
+    EXPECT_TRUE(has("fix restitution all property/global coefficientRestitution peratomtypepair 2 "
+                    "0.90000000000000002 0.69999999999999996 0.69999999999999996 0.69999999999999996"));
+    EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("model hertz") != std::string::npos; }), 7);
+    EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("gamman") != std::string::npos; }), 0);
+}
+
 TEST(DemParameters, TooManyParticlesForTheBoxIsRejected) {
     ld::DemParameters p;
     p.box.height = 0.03;
@@ -149,6 +183,16 @@ TEST(DemParameterTable, KeyProblemsAndRangeProblemsAreReportedTogether) {
     const auto problems = ld::applyDemParameters({{"kn", 3}, {"frictionCoefficient", -1}}, "case", p);
     ASSERT_EQ(problems.size(), 2u);
     EXPECT_EQ(problems[1], "case: frictionCoefficient = -1: must be >= 0 (tan of the friction angle)");
+}
+
+TEST(DemParameterTable, ContactModelsByNameWithAHint) {
+    ld::DemParameters p;
+    EXPECT_TRUE(ld::applyContactModel("hertz", "case", p).empty());
+    EXPECT_EQ(p.contactModel, ld::ContactModel::hertz);
+    const auto problems = ld::applyContactModel("herz", "case", p);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], "case: contactModel = herz: must be one of: hooke/stiffness hertz (did you mean 'hertz'?)");
+    EXPECT_EQ(p.contactModel, ld::ContactModel::hertz);   // unchanged
 }
 
 TEST(DemParameterTable, ValuesAreAppliedThenRangeChecked) {
