@@ -29,6 +29,10 @@ KEYS = {
     ("particles", "static_bed_height"): ("m", 0.0, 10.0, False, "static bed height (instead of count)"),
     ("particles", "static_solids_fraction"): ("-", 0.3, 0.74, True, "alpha_s of the static bed of "
                                               "static_bed_height (the count follows from both)"),
+    ("contact", "model"): ("word", 0, 0, False, "contact law (without it hooke/stiffness, the paper's)"),
+    ("contact", "youngs_modulus"): ("Pa", 0.0, 1e12, False, "Young's modulus, particles and walls (hertz)"),
+    ("contact", "poisson_ratio"): ("-", 0.0, 0.5, True, "Poisson's ratio, particles and walls (hertz)"),
+    ("contact", "max_impact_velocity"): ("m/s", 0.0, 100.0, False, "fastest impact the DEM step resolves (hertz)"),
     ("contact", "normal_stiffness"): ("N/m", 0.0, 1e9, False, "linear spring k_n, every contact"),
     ("contact", "tangential_stiffness"): ("N/m", 0.0, 1e9, False, "linear spring k_t, every contact"),
     ("contact", "restitution"): ("-", 0.0, 1.0, False, "coefficient of restitution, particle-particle"),
@@ -57,9 +61,14 @@ KEYS = {
 }
 OPTIONAL = {("particles", "count"), ("particles", "static_bed_height"), ("particles", "static_solids_fraction"),
             ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
-            ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law")}
+            ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law"),
+            ("contact", "model"), ("contact", "youngs_modulus"), ("contact", "poisson_ratio"),
+            ("contact", "max_impact_velocity")}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
-WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice")}
+WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice"),
+         ("contact", "model"): ("hooke/stiffness", "hertz")}
+# What the Hertz law needs in [contact]
+HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")
 # Of each pair, a file gives one; the one it gives replaces the other of its base.
 EITHER = [(("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")),
           (("particles", "count"), ("particles", "static_bed_height"))]
@@ -216,6 +225,9 @@ def load(arg):
     for pair in EITHER:
         if not any(k in given for k in pair):
             problems.append(f"{path}: [{pair[0][0]}] needs {pair[0][1]} or {pair[1][1]} (nor in its base)")
+    if given.get(("contact", "model")) == "hertz":
+        problems += [f"{path}: [contact] {k} missing (nor in its base): model = \"hertz\" needs it ({KEYS[('contact', k)][4]})"
+                     for k in HERTZ_KEYS if ("contact", k) not in given]
     if ("particles", "static_bed_height") in given and ("particles", "static_solids_fraction") not in given:
         problems.append(f"{path}: [particles] static_bed_height needs static_solids_fraction (the count is "
                         "their product's volume over the sphere's)")
@@ -249,6 +261,9 @@ def load(arg):
         "alphaMax": v("tfm", "alpha_max"), "alphaMinFriction": v("tfm", "alpha_min_friction"),
         "tfmInitialSolidsFraction": v("tfm", "initial_solids_fraction"),
         "dragLaw": v("drag", "law", "Beetstra"),   # the paper's, when a file names none
+        "contactModel": v("contact", "model", "hooke/stiffness"),   # the paper's likewise
+        "youngsModulus": v("contact", "youngs_modulus"), "poissonRatio": v("contact", "poisson_ratio"),
+        "maxImpactVelocity": v("contact", "max_impact_velocity"),
     }
     case = _fluidization(case, path)
     problems = derived_problems(case, path)

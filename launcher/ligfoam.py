@@ -210,11 +210,15 @@ def end_time_of(case_dir):
 
 # ---- the steps --------------------------------------------------------------------------------
 
+HERTZ_KEYS = ("youngsModulus", "poissonRatio", "maxImpactVelocity")
+
+
 def dem_values(bed, *keys):
-    """`--dem KEY=VALUE` pairs of the case's DEM parameters (the keys of ligfoam-dem-check)."""
+    """`--dem KEY=VALUE` pairs of the case's DEM parameters (the keys of ligfoam-dem-check); with
+    the Hertz law also its material and impact speed."""
     names = {"width": bed["box"][0], "height": bed["box"][1], "thickness": bed["box"][2]}
     out = []
-    for key in keys:
+    for key in keys + (HERTZ_KEYS if bed["contactModel"] == "hertz" else ()):
         out += ["--dem", f"{key}={names.get(key, bed.get(key))!r}"]
     return out
 
@@ -233,7 +237,7 @@ def pack_bed(out, np_, bed, packed_for, extra=()):
         say(f"removing {partial}, left by an earlier packing that did not finish")
         shutil.rmtree(partial)
     cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", partial, "--particles", str(bed["particleCount"]),
-           *dem_values(bed, *BED_KEYS), *extra]
+           "--contact-model", bed["contactModel"], *dem_values(bed, *BED_KEYS), *extra]
     W, H, Z = bed["box"]
     say(f"packing {bed['particleCount']} spheres of {bed['particleDiameter'] * 1e3:g} mm into a {W:g} x {H:g} x {Z:g} m "
         f"bed ({np_} ranks)")
@@ -267,7 +271,7 @@ def make_coupled_case(bed, out, end_time, restart, np_=1):
             "--cell-size", repr(bed["cellSize"]), "--delta-t", repr(bed["cfdTimeStep"]),
             "--snapshot-rate", repr(bed["snapshotRate"]),
             "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
-            "--drag-model", bed["dragLaw"],
+            "--drag-model", bed["dragLaw"], "--contact-model", bed["contactModel"],
             *dem_values(bed, "particleDiameter", "particleDensity", "normalStiffness", "tangentialStiffness",
                         "restitution", "frictionCoefficient", "wallRestitution", "wallFrictionCoefficient",
                         "timeStep")]
@@ -505,7 +509,7 @@ def case_where(case_arg):
 def dem_problems(bed, case_arg):
     """The DEM's own rules on the case (ligfoam-dem-check: the step against both collision times,
     the box, the CFD step and the snapshot interval in whole DEM steps), one line per problem."""
-    values = [v for v in dem_values(bed, *DEM_KEYS) if v != "--dem"]
+    values = [f"contactModel={bed['contactModel']}"] + [v for v in dem_values(bed, *DEM_KEYS) if v != "--dem"]
     r = subprocess.run([DEM_CHECK, "--where", case_where(case_arg), "--cfd-time-step", repr(bed["cfdTimeStep"]),
                         "--snapshot-rate", repr(bed["snapshotRate"]), *values], capture_output=True, text=True)
     problems = [line for line in r.stderr.splitlines() if line.strip()]
@@ -584,12 +588,19 @@ def missing_packed_bed(restart, case_arg, width):
 
 def packed_bed_record(bed):
     """What packedBed.json records of a bed (ligfoam-pack-bed's keys)."""
-    return {"particles": bed["particleCount"], "particleDiameter_m": bed["particleDiameter"],
-            "particleDensity_kg_per_m3": bed["particleDensity"], "box_m": list(bed["box"]),
-            "normalStiffness_N_per_m": bed["normalStiffness"], "tangentialStiffness_N_per_m": bed["tangentialStiffness"]}
+    record = {"particles": bed["particleCount"], "particleDiameter_m": bed["particleDiameter"],
+              "particleDensity_kg_per_m3": bed["particleDensity"], "box_m": list(bed["box"]),
+              "contactModel": bed["contactModel"]}
+    if bed["contactModel"] == "hertz":
+        record.update(youngsModulus_Pa=bed["youngsModulus"], poissonRatio=bed["poissonRatio"])
+    else:
+        record.update(normalStiffness_N_per_m=bed["normalStiffness"], tangentialStiffness_N_per_m=bed["tangentialStiffness"])
+    return record
 
 
 def same_values(have, want):
+    if isinstance(want, str) or isinstance(have, str):
+        return have == want
     have, want = (x if isinstance(x, list) else [x] for x in (have, want))
     return len(have) == len(want) and all(abs(a - b) <= 1e-9 * max(1.0, abs(b)) for a, b in zip(have, want))
 

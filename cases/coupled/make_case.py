@@ -93,6 +93,8 @@ def main():
                     "3.333 mm)")
     ap.add_argument("--gas-density", type=float, help="rho_g [kg/m^3] (default 1.2)")
     ap.add_argument("--gas-viscosity", type=float, help="mu_g [Pa s] (default 1.8e-5)")
+    ap.add_argument("--contact-model", choices=["hooke/stiffness", "hertz"], default="hooke/stiffness",
+                    help="the DEM contact law (the hertz material: --dem youngsModulus=... poissonRatio=...)")
     ap.add_argument("--drag-model", choices=["Beetstra", "Gidaspow", "DiFelice"], default="Beetstra",
                     help="the coupled run's drag law (coupling/DragLaw.hpp)")
     ap.add_argument("--sweep", help="sweep preset: comma-separated superficial velocities [m/s]")
@@ -356,6 +358,8 @@ boundaryField
         if not sep or not key or key == "box":
             sys.exit(f"make_case.py: --dem {item!r}: expected KEY=NUMBER")
         dem[key] = repr(float(value))
+    if a.contact_model != "hooke/stiffness":
+        dem["contactModel"] = a.contact_model
     cp["dem"] = dem
     foam_file(f"{out}/constant/couplingProperties", pr, "dictionary", "couplingProperties",
               "\n// Every key: foam-side/solvers/ligfoamCoupledFoam/couplingPropertiesReader.H\n" + dict_text(cp))

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """A user's own bed, end to end through the `ligfoam` launcher: a case file unlike the paper's in
 every table (0.06 x 0.15 x 0.006 m, 1.5 mm spheres of 2600 kg/m³ from a 0.04 m static bed, air at
-20 °C, other restitution and friction, particle-wall values of their own, 3 mm cells, the
-Gidaspow drag law and U_mf from it), packed with `ligfoam pack-bed <file>`, then `ligfoam pipeline <file>` for 0.2 s:
+20 °C, Hertz-Mindlin contact, other restitution and friction, particle-wall values of their
+own, 3 mm cells, the Gidaspow drag law and U_mf from it), packed with `ligfoam pack-bed <file>`, then `ligfoam pipeline <file>` for 0.2 s:
 coupled CFD-DEM on 2 ranks, calibration, both TFM reruns, comparison. Every stage's parameters are
 read back from what it wrote or read (packedBed.json, the coupled case and its snapshot file,
 calibration.json, the TFM case's dictionaries, compare.json), and the glue is checked:
@@ -38,6 +38,10 @@ static_solids_fraction = 0.6
 density = 1.204      # air at 20 C
 viscosity = 1.81e-5
 [contact]
+model = "hertz"
+youngs_modulus = 5e6
+poisson_ratio = 0.3
+max_impact_velocity = 1.0
 restitution = 0.85
 friction_angle = 20.0
 wall_restitution = 0.8
@@ -92,6 +96,8 @@ def main():
     packed = json.load(open(os.path.join(packed_dir, "packedBed.json")))
     expect("packed particles", packed["particles"], SOLIDS_COUNT)
     expect("packed for", packed.get("packedFor"), case)
+    expect("packed contact model", packed.get("contactModel"), "hertz")
+    expect("packed Young's modulus", packed.get("youngsModulus_Pa"), 5e6)
     expect("packed particle diameter", packed["particleDiameter_m"], 1.5e-3)
     expect("packed particle density", packed["particleDensity_kg_per_m3"], 2600.0)
     for got, want in zip(packed["box_m"], (0.06, 0.15, 0.006)):
@@ -120,10 +126,12 @@ def main():
                       ("frictionCoefficient", math.tan(math.radians(20))), ("wallRestitution", 0.8),
                       ("wallFrictionCoefficient", math.tan(math.radians(15))), ("timeStep", 5e-6),
                       ("gasDensity", 1.204), ("gasDynamicViscosity", 1.81e-5), ("width", 0.06), ("height", 0.15),
-                      ("thickness", 0.006), ("particleCount", SOLIDS_COUNT)):
+                      ("thickness", 0.006), ("particleCount", SOLIDS_COUNT), ("youngsModulus", 5e6),
+                      ("poissonRatio", 0.3), ("maxImpactVelocity", 1.0)):
         got = dictionary_values(props, key)
         expect(f"couplingProperties {key}", float(got[0]) if len(got) == 1 else got, want)
     expect("coupled drag law", dictionary_values(props, "dragModel")[0].strip(), "Gidaspow")
+    expect("coupled contact model", dictionary_values(props, "contactModel")[0].strip(), "hertz")
     inlet = re.search(r"inlet\s*\{[^}]*uniformValue constant \(0 ([0-9.e+-]+) 0\)", open(os.path.join(coupled, "0", "U")).read())
     expect("coupled inlet velocity", float(inlet.group(1)) if inlet else None, 2.0 * u_mf, rel=1e-5)
     blocks = open(os.path.join(coupled, "system", "blockMeshDict")).read()

@@ -75,6 +75,13 @@ BAD = {
     "wall_restitution_needs_a_shorter_step": ('base = "case1"\n[contact]\nwall_restitution = 0.5\n',
                                               [r"timeStep = 4e-06 s: too large .*particle-wall, restitution 0.5.*"
                                                r"must be <= 1.4"]),
+    "hertz_without_its_material": ('base = "case1"\n[contact]\nmodel = "hertz"\nyoungs_modulus = 1e7\n',
+                                   [r"\[contact\] poisson_ratio missing .*model = \"hertz\" needs it",
+                                    r"\[contact\] max_impact_velocity missing"]),
+    "hertz_step_too_large": ('base = "case1"\n[contact]\nmodel = "hertz"\nyoungs_modulus = 1e9\npoisson_ratio = 0.3\n'
+                             'max_impact_velocity = 1.0\n',
+                             [r"timeStep = 4e-06 s: too large for the collision times 1.842e-05 s \(particle-particle, "
+                              r"restitution 0.9\) and 2.116e-05 s"]),
     "umf_a_wrong_word": ('base = "case1"\n[fluidization]\nU_mf = "ergun"\n',
                          [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'computed'"]),
     "unknown_drag_law": ('base = "case1"\n[drag]\nlaw = "Gidaspov"\n',
