@@ -573,7 +573,7 @@ def solver_check(bed, restart):
 def cmd_pack_bed(args, extra):
     out = args.output or os.path.dirname(default_restart(args.case, args.width))
     bed = dem_checked_or_fail(bed_or_fail(args.case, args.width), args.case)
-    pack_bed(fresh_dir(out), args.np, bed, case_where(args.case), extra)
+    pack_bed(fresh_dir(out), args.np, bed, casefile.resolve(args.case), extra)
 
 
 def missing_packed_bed(restart, case_arg, width):
@@ -702,7 +702,7 @@ def cmd_demo(args):
     if os.path.isfile(restart):
         say(f"reusing the demo's packed bed {restart}")
     else:
-        pack_bed(os.path.dirname(restart), 2, bed, case_where(DEMO["case"]))
+        pack_bed(os.path.dirname(restart), 2, bed, casefile.resolve(DEMO["case"]))
     report = pipeline(DEMO["case"], with_velocity(bed, restart), top, DEMO["endTime"], restart,
                       DEMO["calibrateFrom"], DEMO["np"])
     say(f"demo done in {time.time() - t0:.0f} s; open {report} (figures beside it)")

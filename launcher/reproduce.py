@@ -295,7 +295,7 @@ class Reproduction:
             return restart
         say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")
         t0 = time.time()
-        lf.pack_bed(os.path.dirname(restart), self.np, self.bed, lf.case_where(self.case_arg))
+        lf.pack_bed(os.path.dirname(restart), self.np, self.bed, lf.casefile.resolve(self.case_arg))
         say(f"packed bed: done in {hms(time.time() - t0)}")
         return restart
 
