@@ -1,5 +1,9 @@
 #include "particleCoupling.H"
 
+#include <nlohmann/json.hpp>
+
+#include "dem/DemParameterTable.hpp"
+
 #include "cartesianMeshQuery.H"
 #include "coupledCaseChecks.H"
 #include "OSspecific.H"
@@ -410,22 +414,26 @@ Foam::particleCoupling::particleCoupling
     if (s.snapshotRate > 0)
     {
         const fileName file(inCase(s.snapshotFile));
-        const std::string caseJson = fmt::format
-        (
-            "{{\"solver\": \"ligfoamCoupledFoam\", \"case\": \"{}\", "
-            "\"frozenParticles\": {}, \"cfdTimeStep\": {:.17g}, "
-            "\"demTimeStep\": {:.17g}, \"particleCount\": {}, "
-            "\"restitution\": {:.17g}, \"frictionCoefficient\": {:.17g}, "
-            "\"wallRestitution\": {:.17g}, \"wallFrictionCoefficient\": {:.17g}, "
-            "\"particleDiameter\": {:.17g}, \"particleDensity\": {:.17g}, "
-            "\"gasDensity\": {:.17g}, \"gasDynamicViscosity\": {:.17g}}}",
-            std::string(mesh.time().globalPath()),
-            s.frozenParticles ? "true" : "false", schedule_.cfdTimeStep,
-            schedule_.demTimeStep, nParticles(), input_.dem.restitution,
-            input_.dem.frictionCoefficient, ld::wallRestitution(input_.dem),
-            ld::wallFrictionCoefficient(input_.dem), input_.dem.particleDiameter,
-            input_.dem.particleDensity, s.drag.gas.density, s.drag.gas.dynamicViscosity
-        );
+        // what the snapshots are of, for the readers' provenance
+        const std::string caseJson = nlohmann::json
+        {
+            {"solver", "ligfoamCoupledFoam"},
+            {"case", std::string(mesh.time().globalPath())},
+            {"frozenParticles", bool(s.frozenParticles)},
+            {"cfdTimeStep", schedule_.cfdTimeStep},
+            {"demTimeStep", schedule_.demTimeStep},
+            {"particleCount", nParticles()},
+            {"contactModel", ld::contactModelName(input_.dem.contactModel)},
+            {"restitution", input_.dem.restitution},
+            {"frictionCoefficient", input_.dem.frictionCoefficient},
+            {"wallRestitution", ld::wallRestitution(input_.dem)},
+            {"wallFrictionCoefficient", ld::wallFrictionCoefficient(input_.dem)},
+            {"particleDiameter", input_.dem.particleDiameter},
+            {"particleDensity", input_.dem.particleDensity},
+            {"gasDensity", s.drag.gas.density},
+            {"gasDynamicViscosity", s.drag.gas.dynamicViscosity},
+            {"dragModel", std::string(s.drag.law->name())}
+        }.dump();
         try
         {
             if (resume_)
