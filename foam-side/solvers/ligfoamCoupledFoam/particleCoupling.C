@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -673,7 +674,11 @@ void Foam::particleCoupling::advanceParticles
 
     // Momentum budget: sum of drag on the particles and of the gas sources
     // -(K u - S) V over the cells, with the same beta, v and weights.
-    double budget[7] = {0, 0, 0, 0, 0, 0, 0};
+    // (one array, summed over the ranks at once; the names are views into it)
+    std::array<double, 7> sums{};
+    double* const particleDrag = &sums[0];   // sum_i F_d,i [N]
+    double* const gasSource = &sums[3];      // sum_c -(K u - S)_c V_c [N]
+    double& sumOfMagnitudes = sums[6];       // sum_i |F_d,i|: the scale of the residual
     for (std::size_t i = 0; i < n; ++i)
     {
         double magF2 = 0;
@@ -682,32 +687,35 @@ void Foam::particleCoupling::advanceParticles
             const double f =
                 forces_.dragCoefficient[i]
                *(forces_.fluidVelocity[3*i + d] - particles_.velocity[3*i + d]);
-            budget[d] += f;
+            particleDrag[d] += f;
             magF2 += f*f;
         }
-        budget[6] += std::sqrt(magF2);
+        sumOfMagnitudes += std::sqrt(magF2);
     }
     forAll(U, celli)
     {
         const double v = query_.cellVolume(celli);
         for (direction d = 0; d < 3; ++d)
         {
-            budget[3 + d] -=
+            gasSource[d] -=
                 (gas_.implicitCoefficient[celli]*U[celli][d]
                - gas_.explicitSource[3*celli + d])*v;
         }
     }
-    sumOverRanks(comm_, budget, 7);
+    sumOverRanks(comm_, sums.data(), int(sums.size()));
     const double residual = std::sqrt
     (
-        sqr(budget[0] + budget[3]) + sqr(budget[1] + budget[4])
-      + sqr(budget[2] + budget[5])
+        sqr(particleDrag[0] + gasSource[0])
+      + sqr(particleDrag[1] + gasSource[1])
+      + sqr(particleDrag[2] + gasSource[2])
     );
+    const double scale = sumOfMagnitudes;
     Info<< setprecision(16) << "momentumBudget particles ("
-        << budget[0] << ' ' << budget[1] << ' ' << budget[2] << ") gas ("
-        << budget[3] << ' ' << budget[4] << ' ' << budget[5]
-        << ") sumOfMagnitudes " << budget[6] << " relativeResidual "
-        << (budget[6] > 0 ? residual/budget[6] : residual)
+        << particleDrag[0] << ' ' << particleDrag[1] << ' '
+        << particleDrag[2] << ") gas (" << gasSource[0] << ' '
+        << gasSource[1] << ' ' << gasSource[2]
+        << ") sumOfMagnitudes " << scale << " relativeResidual "
+        << (scale > 0 ? residual/scale : residual)
         << setprecision(6) << nl;
     exchangeSeconds_ += secondsSince(start);
 
