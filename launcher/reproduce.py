@@ -579,13 +579,25 @@ class Reproduction:
         return {k: report[k] for k in ("particles", "bedHeight") if k in report}
 
 
-def paper_findings(root):
-    """analysis/scripts/paper_findings.py as a module (the rules that decide each finding)."""
-    spec = importlib.util.spec_from_file_location("paper_findings",
-                                                  os.path.join(root, "analysis", "scripts", "paper_findings.py"))
+ROOT_OF_SCRIPTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def analysis_script(root, name):
+    """analysis/scripts/<name>.py as a module."""
+    spec = importlib.util.spec_from_file_location(name, os.path.join(root, "analysis", "scripts", name + ".py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def compare_json(root):
+    """analysis/scripts/compare_json.py: compare.json of this version or an earlier one."""
+    return analysis_script(root, "compare_json")
+
+
+def paper_findings(root):
+    """analysis/scripts/paper_findings.py: the rules that decide each finding."""
+    return analysis_script(root, "paper_findings")
 
 
 # ---- the figures of an exported reproduction, from its files alone ----------------------------
@@ -622,7 +634,9 @@ def summary_block(dest):
         with open(path) as f:
             return json.load(f)
 
-    st, cal, cmp_ = load("reproduce.json"), load("calibration", "calibration.json"), load("compare", "compare.json")
+    compare_path = os.path.join(dest, "compare", "compare.json")
+    st, cal = load("reproduce.json"), load("calibration", "calibration.json")
+    cmp_ = compare_json(ROOT_OF_SCRIPTS).load(compare_path) if os.path.isfile(compare_path) else None
     ident, plan, stages = st["identity"], st["plan"], st["stages"]
     packed = ident["packedBed"].get("report") or {}
     rows = [("case", f"{ident['case']} ({case_summary(ident['caseParameters'])})"),

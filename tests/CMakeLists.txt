@@ -187,6 +187,12 @@ if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
             ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline/my_bed-pipeline
             ${CMAKE_CURRENT_SOURCE_DIR}/regression/pipeline_reference.json)
   set_tests_properties(regression.userBedPipeline PROPERTIES LABELS regression FIXTURES_REQUIRED userBedPipeline)
+  # compare.json of an earlier version (snake_case keys) reads as this one's
+  add_test(NAME compare.oldKeyStyleReads
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/compare/compare_json_compat.py ${PROJECT_SOURCE_DIR}
+            ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline/my_bed-pipeline/compare/compare.json
+            ${LIGFOAM_TEST_OUTPUT_DIR}/compare-old-keys)
+  set_tests_properties(compare.oldKeyStyleReads PROPERTIES LABELS unit FIXTURES_REQUIRED userBedPipeline)
   # `ligfoam reproduce` on a 0.01 m bed: stages in order, killed and continued, extended, refusals,
   # the export and the results check on it (about 5 min)
   add_test(NAME launcher.reproduceGlue

@@ -30,6 +30,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_json  # noqa: E402  (beside this script)
+
 OUTER, MIDDLE = 0.15, 0.30  # fractions of the width
 SIGN_BAND = (0.20, 0.30)
 WALL_EXCESS = 0.02
@@ -40,6 +43,8 @@ def load(folder, *parts):
     path = os.path.join(folder, *parts)
     if not os.path.isfile(path):
         return None
+    if parts[-1] == "compare.json":
+        return compare_json.load(path)   # of this version or an earlier one
     with open(path) as f:
         return json.load(f)
 

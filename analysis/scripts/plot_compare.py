@@ -2,7 +2,6 @@
 """Figures 4-6 of the DEM/TFM comparison from ligfoam-compare's compare.json (Debian's
 matplotlib, Agg). Writes fig4_alpha_map.png, fig5_holdup_velocity.png, fig6_bubbles.png beside
 the JSON. usage: plot_compare.py compare.json"""
-import json
 import os
 import sys
 
@@ -10,6 +9,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_json  # noqa: E402  (beside this script)
 
 STYLE = {"DEM": ("k", "o"), "TFM new BC": ("tab:blue", "s"), "TFM JJ": ("tab:red", "^")}
 
@@ -24,8 +26,7 @@ def centres(edges):
 
 
 def main(path):
-    with open(path) as f:
-        r = json.load(f)
+    r = compare_json.load(path)
     out = os.path.dirname(os.path.abspath(path))
     sources = r["sources"]
     n = len(sources)

@@ -214,9 +214,9 @@ std::string Foam::functionObjects::fieldSnapshots::makeCaseJson
     j["source"] = "TFM";
     j["solver"] =
         time_.controlDict().lookupOrDefault<word>("application", "unknown");
-    j["case_name"] = std::string(time_.globalCaseName());
-    j["alpha_field"] = std::string(alphaName_);
-    j["velocity_field"] = std::string(UName_);
+    j["caseName"] = std::string(time_.globalCaseName());
+    j["alphaField"] = std::string(alphaName_);
+    j["velocityField"] = std::string(UName_);
 
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
     nlohmann::json patches = nlohmann::json::object();
@@ -226,7 +226,7 @@ std::string Foam::functionObjects::fieldSnapshots::makeCaseJson
         patches[std::string(mesh_.boundary()[patchi].name())] =
             std::string(U.boundaryField()[patchi].type());
     }
-    j["velocity_patch_types"] = patches;
+    j["velocityPatchTypes"] = patches;
 
     if (dict.found("caseInfo"))
     {
