@@ -17,8 +17,8 @@ SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 # (table, key): (unit, low, high, low included, meaning[, int]): every key a stage reads from the
-# case file. All are required (directly or through `base`) except those in OPTIONAL: case1.toml
-# writes out the paper's bed, so no value of a run is a silent default of this file.
+# case file. All are required (directly or through `base`) except those in OPTIONAL, whose
+# meaning says what holds without them; case1.toml writes out the paper's bed.
 KEYS = {
     ("bed", "width"): ("m", 0.0, 5.0, False, "bed width W (x)"),
     ("bed", "height"): ("m", 0.0, 10.0, False, "bed (box) height H (y, gravity along -y)"),
@@ -31,7 +31,7 @@ KEYS = {
                                               "static_bed_height (the count follows from both)"),
     ("contact", "model"): ("word", 0, 0, False, "contact law (without it hooke/stiffness, the paper's)"),
     ("contact", "youngs_modulus"): ("Pa", 0.0, 1e12, False, "Young's modulus, particles and walls (hertz)"),
-    ("contact", "poisson_ratio"): ("-", 0.0, 0.5, True, "Poisson's ratio, particles and walls (hertz)"),
+    ("contact", "poisson_ratio"): ("-", 0.0, 0.4999, True, "Poisson's ratio, particles and walls (hertz)"),
     ("contact", "max_impact_velocity"): ("m/s", 0.0, 100.0, False, "fastest impact the DEM step resolves (hertz)"),
     ("contact", "normal_stiffness"): ("N/m", 0.0, 1e9, False, "linear spring k_n, every contact"),
     ("contact", "tangential_stiffness"): ("N/m", 0.0, 1e9, False, "linear spring k_t, every contact"),

@@ -476,7 +476,7 @@ def bed_or_fail(case_arg, width=None):
 
 
 def with_velocity(bed, restart):
-    """`bed` with its U_mf: the case's, or Beetstra's at the packed bed's alpha_s (said so)."""
+    """`bed` with its U_mf: the case's, or its drag law's at the packed bed's alpha_s (said so)."""
     if bed["U_mf"] is not None:
         return bed
     with open(os.path.join(os.path.dirname(restart), "packedBed.json")) as f:

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <vector>
 
+#include "dem/DemParameterTable.hpp"
 #include "dem/DemSession.hpp"
 #include "dem/SnapshotWriter.hpp"
 
@@ -36,10 +37,15 @@ int main(int argc, char** argv) {
                  "coupled run's last ones, frozen) instead of zero, so the bed moves as it did there");
     app.add_option("--chunk", chunk, "run the timed steps in runs of this many DEM steps, as the coupled "
                    "solver does once per CFD step (0: one run)")->capture_default_str();
+    std::string contactModel = "hooke/stiffness";
+    app.add_option("--contact-model", contactModel, "hooke/stiffness (case 1's) or hertz (Y 5 MPa, nu 0.45)")
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     int code = 0;
     try {
         ligfoam::dem::DemParameters p;  // case 1
+        const auto problems = ligfoam::dem::applyContactModel(contactModel, "--contact-model", p);
+        if (!problems.empty()) throw std::invalid_argument(problems.front());
         std::filesystem::create_directories(work);
         auto dem = ligfoam::dem::DemSession::restartedBed(MPI_COMM_WORLD, p, "bench", restart,
                                                           work / fmt::format("log.np{}", size));
