@@ -209,5 +209,5 @@ endif()
 # ---- the committed reproductions (results/paper): files, keys, provenance, the README's figures
 add_test(NAME results.committed
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.py
-          ${PROJECT_SOURCE_DIR}/results/paper --allow-empty)
+          ${PROJECT_SOURCE_DIR}/results/paper)
 set_tests_properties(results.committed PROPERTIES LABELS results)
