@@ -83,7 +83,7 @@ def main():
         if list(attrs["grid_cells"]) != [NX, NY, NZ]:
             failures.append(f"grid_cells {attrs['grid_cells']}")
         case_json = json.loads(attrs["case"])
-        if case_json.get("variant") != "newBC" or case_json["velocity_patch_types"].get("frontWall") != \
+        if case_json.get("variant") != "newBC" or case_json["velocityPatchTypes"].get("frontWall") != \
                 "calibratedParticleSlip":
             failures.append(f"case JSON {case_json}")
         units = json.loads(attrs["units"])
