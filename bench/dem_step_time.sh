@@ -3,7 +3,8 @@
 # (hooke/stiffness) and with Hertz-Mindlin, and the cost of one HDF5 snapshot, in one run, side
 # by side. Needs the packed bed (ligfoam pack-bed) and a built tree. Both laws step at case 1's
 # 4e-6 s, so the ratio is the cost of the law per step (Hertz at its own step rule would differ).
-# Reference seen on an idle machine of this kind (hooke/stiffness): 13.3 ms per step on 1 rank, 6.5 ms on 2.
+# Seen on this machine (2 cores, the full bed, 300 steps): hooke/stiffness 15.3 ms per step on 1 rank and
+# 8.2 on 2; hertz 18.6 and 9.0, i.e. 1.21 and 1.10 times hooke.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${LIGFOAM_BUILD_DIR:-$root/build}
