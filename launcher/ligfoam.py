@@ -477,10 +477,11 @@ def bed_or_fail(case_arg, width=None):
 
 def with_velocity(bed, restart):
     """`bed` with its U_mf: the case's, or its drag law's at the packed bed's alpha_s (said so)."""
-    if bed["U_mf"] is not None:
-        return bed
-    with open(os.path.join(os.path.dirname(restart), "packedBed.json")) as f:
-        bed, how = casefile.with_packed_bed(bed, json.load(f))
+    report = {}
+    if bed["U_mf"] is None:
+        with open(os.path.join(os.path.dirname(restart), "packedBed.json")) as f:
+            report = json.load(f)
+    bed, how = casefile.with_packed_bed(bed, report)
     say(f"{how}: superficial velocity {bed['superficialVelocity']:.4g} m/s")
     return bed
 
