@@ -24,6 +24,8 @@ packages=(
   libcli11-dev libfmt-dev libspdlog-dev
   # figures and HDF5 from Python (Debian's, used with /usr/bin/python3)
   python3 python3-numpy python3-h5py python3-matplotlib
+  # ParaView's readers, to test that the particle snapshots' XDMF opens in them (pvbatch)
+  paraview python3-paraview
 )
 
 [ -r /etc/debian_version ] || fail "this script targets Debian 12; /etc/debian_version not found"

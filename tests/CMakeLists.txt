@@ -187,6 +187,14 @@ if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
             ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline/my_bed-pipeline
             ${CMAKE_CURRENT_SOURCE_DIR}/regression/pipeline_reference.json)
   set_tests_properties(regression.userBedPipeline PROPERTIES LABELS regression FIXTURES_REQUIRED userBedPipeline)
+  # the particle snapshots' XDMF sidecar in ParaView's XDMF Reader (Debian's paraview, pvbatch)
+  find_program(PVBATCH pvbatch)
+  if(PVBATCH)
+    add_test(NAME snapshots.xdmfInParaView
+      COMMAND ${PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/integration/xdmf/paraview_readers.py
+              ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-pipeline/my_bed-pipeline/coupled/particles.xdmf)
+    set_tests_properties(snapshots.xdmfInParaView PROPERTIES LABELS integration FIXTURES_REQUIRED userBedPipeline)
+  endif()
   # compare.json of an earlier version (snake_case keys) reads as this one's
   add_test(NAME compare.oldKeyStyleReads
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/compare/compare_json_compat.py ${PROJECT_SOURCE_DIR}
