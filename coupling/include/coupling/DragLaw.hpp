@@ -39,7 +39,7 @@ public:
 //   eps >= 0.8: K = 3/4 C_D phi eps rho |u - v| / d eps^-2.65,
 //               C_D = 24 / Re_s (1 + 0.15 Re_s^0.687) for Re_s < 1000, else 0.44,
 //               Re_s = eps rho d |u - v| / mu.
-// The switch makes K jump at eps = 0.8 (by 20-30 %, the law's known discontinuity).
+// K jumps at the switch, the law's known discontinuity (docs/physics.md §2).
 class GidaspowDragLaw final : public DragLaw {
 public:
     std::string_view name() const override { return "Gidaspow"; }
