@@ -8,9 +8,10 @@ tests/integration/launcher/pipeline_smoke.py, 0.2 s) against committed reference
 `check` compares each number with its reference within the tolerance stored beside it. The
 numbers are bit for bit the same from run to run on one machine; a change of the code's floating
 point order, or another CPU's libm, starts a chaotic divergence. `reference` measures how far such
-a divergence carries each number in 0.2 s: it runs the pipeline three times, the case as it is and
-with its restitution moved by 1e-12 and by 2e-12 (relative), and stores each number's value with
-the tolerance max(5 x the spread of the three, 1e-9 x |value|). A result outside it is a change
+a divergence carries each number in 0.2 s: it runs the pipeline five times, the case as it is and
+with its restitution moved by 1e-12 ... 4e-12 (relative), and stores each number's value with the
+tolerance max(5 x the spread of the five, 1e-9 x |value|). (Three runs were too few: a fourth
+fell outside 5 x their spread.) A result outside it is a change
 of behaviour, which a new reference must explain in its commit.
 """
 import json
@@ -87,15 +88,19 @@ def run_pipeline(ligfoam, work, name, restitution_scale):
 
 def make_reference(ligfoam, work, path):
     # the packing is part of the perturbed run: the restitution acts from the pouring on
-    runs = [run_pipeline(ligfoam, work, f"run{i}", 1.0 + s) for i, s in enumerate((0.0, 1e-12, 2e-12))]
+    runs = [run_pipeline(ligfoam, work, f"run{i}", 1.0 + s) for i, s in enumerate((0.0, 1e-12, 2e-12, 3e-12, 4e-12))]
+    write_reference(runs, path)
+
+
+def write_reference(runs, path):
     reference = {"about": "tests/regression/pipeline_regression.py: the user's bed of pipeline_smoke.py, 0.2 s; "
-                          "tolerance = max(5 x the spread of 3 runs whose restitution differs by 1e-12, "
-                          "1e-9 x |value|)", "numbers": {}}
+                          f"tolerance = max(5 x the spread of {len(runs)} runs whose restitution differs by 1e-12 "
+                          "steps, 1e-9 x |value|)", "numbers": {}}
     for key, value in runs[0].items():
         values = [r[key] for r in runs]
         spread = max(values) - min(values)
         reference["numbers"][key] = {"value": value, "tolerance": max(SPREAD_FACTOR * spread, FLOOR * abs(value)),
-                                     "spreadOfThreeRuns": spread}
+                                     "spreadOfRuns": spread}
         print(f"{key}: {value:.9g}, spread {spread:.2e}")
     with open(path, "w") as f:
         json.dump(reference, f, indent=1)
