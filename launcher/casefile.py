@@ -265,14 +265,14 @@ def load(arg):
         "youngsModulus": v("contact", "youngs_modulus"), "poissonRatio": v("contact", "poisson_ratio"),
         "maxImpactVelocity": v("contact", "max_impact_velocity"),
     }
-    case = _fluidization(case, path)
+    case = _fluidization(case)
     problems = derived_problems(case, path)
     if problems:
         raise CaseError("\n".join(problems))
     return case
 
 
-def _fluidization(case, where):
+def _fluidization(case):
     """Fill in whichever of the velocity, U/U_mf and U_mf follows from the others."""
     case = dict(case)
     u_mf, ratio, u = case["U_mf"], case["U_over_Umf"], case["superficialVelocity"]
@@ -293,7 +293,7 @@ def with_packed_bed(case, report):
     u_mf = minimum_fluidization.minimum_fluidization_velocity(
         phi, case["particleDiameter"], case["particleDensity"], case["gasDensity"], case["gasViscosity"],
         case["dragLaw"])
-    return _fluidization({**case, "U_mf": u_mf}, None), \
+    return _fluidization({**case, "U_mf": u_mf}), \
         f"U_mf = {u_mf:.6g} m/s (computed: {case['dragLaw']} drag at the packed bed's alpha_s = {phi:.4f})"
 
 

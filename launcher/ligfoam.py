@@ -641,10 +641,12 @@ def packed_bed_or_fail(args):
     """The packed bed a run of args.case starts from, checked against the case's bed."""
     bed = dem_checked_or_fail(bed_or_fail(args.case, args.width), args.case)
     restart = args.restart or default_restart(args.case, args.width)
-    if missing_packed_bed(restart, args.case, args.width):
-        fail(missing_packed_bed(restart, args.case, args.width))
-    if packed_bed_problems(restart, bed):
-        fail("the packed bed is not this run's:\n" + "\n".join(packed_bed_problems(restart, bed)))
+    missing = missing_packed_bed(restart, args.case, args.width)
+    if missing:
+        fail(missing)
+    problems = packed_bed_problems(restart, bed)
+    if problems:
+        fail("the packed bed is not this run's:\n" + "\n".join(problems))
     return with_velocity(bed, restart), restart
 
 
@@ -670,9 +672,9 @@ def cmd_tfm(args):
     bed = tfm_drag_or_fail(bed_or_fail(args.case, args.width), args.case)
     if bed["U_mf"] is None:
         restart = default_restart(args.case, args.width)
-        if missing_packed_bed(restart, args.case, args.width):
-            fail(f"{args.case} gives no U_mf: it is computed at the packed bed's alpha_s, and there is "
-                 f"{missing_packed_bed(restart, args.case, args.width)[3:]}")
+        missing = missing_packed_bed(restart, args.case, args.width)
+        if missing:
+            fail(f"{args.case} gives no U_mf: it is computed at the packed bed's alpha_s, and there is {missing[3:]}")
         bed = with_velocity(bed, restart)
     out = fresh_dir(args.out or os.path.join(RUN, f"{name}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
     solver = tfm_case(bed, out, args.wall_bc, args.end_time, args.np)

@@ -136,10 +136,12 @@ def main():
                                 ("--bed-height", a.bed_height, 0.0, 10.0),
                                 ("--initial-solids-fraction", a.initial_solids_fraction, 0.0, 0.74),
                                 ("--wall-restitution", a.wall_restitution, 0.0, 1.0),
-                                ("--specularity", a.specularity, -1e-300, 1.0), ("--alpha-max", a.alpha_max, 0.3, 0.74),
+                                ("--alpha-max", a.alpha_max, 0.3, 0.74),
                                 ("--alpha-min-friction", a.alpha_min_friction, 0.0, 0.74)):
         if value is not None and not lo < value <= hi:
-            sys.exit(f"make_case.py: {name} {value}: must be in ({max(lo, 0):g}, {hi:g}]")
+            sys.exit(f"make_case.py: {name} {value}: must be in ({lo:g}, {hi:g}]")
+    if a.specularity is not None and not 0 <= a.specularity <= 1:   # 0 is a free-slip wall
+        sys.exit(f"make_case.py: --specularity {a.specularity}: must be in [0, 1]")
     if a.bed_height is not None and a.bed_height >= (a.height or 0.2):
         sys.exit(f"make_case.py: --bed-height {a.bed_height}: must be below the box height {a.height or 0.2} m")
 

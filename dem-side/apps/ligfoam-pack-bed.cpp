@@ -78,11 +78,7 @@ int main(int argc, char** argv) {
     const bool stepGiven = std::any_of(values.begin(), values.end(), [](const auto& kv) { return kv.first == "timeStep"; });
     if (!stepGiven) values.emplace_back("timeStep", 1e-12);  // admissible for any bed; replaced below
     for (auto& problem : ld::applyDemParameters(values, "ligfoam-pack-bed --dem", p)) problems.push_back(problem);
-    if (!stepGiven && problems.empty()) {
-        const double dtMax = ld::maximumTimeStep(p);
-        const double unit = std::pow(10.0, std::floor(std::log10(dtMax)));
-        p.timeStep = std::floor(dtMax / unit) * unit;
-    }
+    if (!stepGiven && problems.empty()) p.timeStep = ld::roundMaximumTimeStep(p);
     if (!problems.empty()) {
         if (rank == 0) {
             for (const auto& problem : problems) std::cerr << "ligfoam-pack-bed: " << problem << '\n';

@@ -71,6 +71,12 @@ double maximumTimeStep(const DemParameters& p) {
     return std::fmin(limit(c.collisionTimeParticle, c.dampingRatio), limit(c.collisionTimeWall, c.dampingRatioWall));
 }
 
+double roundMaximumTimeStep(const DemParameters& p) {
+    const double dtMax = maximumTimeStep(p);
+    const double unit = std::pow(10.0, std::floor(std::log10(dtMax)));
+    return std::floor(dtMax / unit) * unit;
+}
+
 std::vector<std::string> checkDemParameters(const DemParameters& p, const std::string& where) {
     std::vector<std::string> problems;
     auto require = [&](bool ok, const char* key, double given, const char* allowed) {

@@ -76,6 +76,8 @@ def run_pipeline(ligfoam, work, name, restitution_scale):
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
     case = os.path.join(folder, "bed.toml")
+    if pipeline_smoke.CASE.count("restitution = 0.85\n") != 1:
+        sys.exit("FAIL: pipeline_smoke.CASE has no one 'restitution = 0.85' line to perturb")
     with open(case, "w") as f:
         f.write(pipeline_smoke.CASE.replace("restitution = 0.85\n", f"restitution = {0.85 * restitution_scale!r}\n"))
     env = dict(os.environ, LIGFOAM_RUN_DIR=folder)

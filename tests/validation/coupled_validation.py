@@ -99,17 +99,28 @@ def restart(a):
     return r
 
 
+FIXED_BED_H, FIXED_BED_LAYERS = 0.2, 60   # the fixedBed preset's column
+
+
+def frozen_bed(a, name, U, *extra):
+    """Run the fixedBed preset at superficial U: the particles (centres x, diameters d), the
+    dynamic pressure drop [Pa] of its last two steps, and the layers' exact solids fractions."""
+    H = FIXED_BED_H
+    case = make_and_run(a, "fixedBed", name, "--restart", restart(a), "--velocity", str(U),
+                        "--width", str(a.width), "--snapshot-rate", "100", *extra)
+    x, d = frame0(case)
+    dps = [float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * H
+           for l in log_lines(case, "bedPressure")[-2:]]
+    return x, d, dps, ref.layer_solids_fraction(x[:, 1], d, a.width, H, 0.01, FIXED_BED_LAYERS)
+
+
 def check_fixed_bed(a):
     ok = True
-    H, ny = 0.2, 60
+    H, ny = FIXED_BED_H, FIXED_BED_LAYERS
     # U_mf of this packing, to show that the three velocities are below it
     for U in (0.1, 0.3, 0.5):
-        case = make_and_run(a, "fixedBed", f"fixedBed.U{U}", "--restart", restart(a), "--velocity", str(U),
-                            "--width", str(a.width), "--snapshot-rate", "100")
-        x, d = frame0(case)
+        x, d, dps, layers = frozen_bed(a, f"fixedBed.U{U}", U)
         predicted, alpha = ref.fixed_bed_pressure_drop(x[:, 1], d, U, a.width, H, 0.01, ny)
-        last = log_lines(case, "bedPressure")[-2:]
-        dps = [float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * H for l in last]
         measured = dps[-1]
         bulk = float(np.mean(alpha[2:int(0.7 * np.argmax(alpha < 0.3))]))
         umf = ref.minimum_fluidization_velocity(bulk, D_P, RHO_S)
@@ -117,7 +128,6 @@ def check_fixed_bed(a):
         uniform = ref.uniform_bed_gradient(bulk, U, D_P) * height
         rel = measured / predicted - 1.0
         # the closed form on the measured layer profile, apart from the exchange's model (and Ergun)
-        layers = ref.layer_solids_fraction(x[:, 1], d, a.width, H, 0.01, ny)
         closed = ref.profile_pressure_drop(layers, U, D_P, H)
         ergun = ref.profile_pressure_drop(layers, U, D_P, H, law="Ergun")
         rel_closed = measured / closed - 1.0
@@ -144,14 +154,10 @@ def check_fixed_bed_law(a, law):
     """The frozen bed of fixedBed with the coupled run's drag law set to `law`: its pressure drop
     against that law's closed form on the measured layer profile, at the same velocities."""
     ok = True
-    H, ny = 0.2, 60
+    H = FIXED_BED_H
     for U in (0.1, 0.3, 0.5):
-        case = make_and_run(a, "fixedBed", f"fixedBed{law}.U{U}", "--restart", restart(a), "--velocity", str(U),
-                            "--width", str(a.width), "--snapshot-rate", "100", "--drag-model", law)
-        x, d = frame0(case)
-        last = log_lines(case, "bedPressure")[-1]
-        measured = float(last.split()[2]) - float(last.split()[4]) - ref.RHO_G * ref.G * H
-        layers = ref.layer_solids_fraction(x[:, 1], d, a.width, H, 0.01, ny)
+        _, _, dps, layers = frozen_bed(a, f"fixedBed{law}.U{U}", U, "--drag-model", law)
+        measured = dps[-1]
         closed = ref.profile_pressure_drop(layers, U, D_P, H, law=law)
         beetstra = ref.profile_pressure_drop(layers, U, D_P, H)
         rel = measured / closed - 1.0

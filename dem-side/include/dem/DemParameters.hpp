@@ -97,6 +97,10 @@ ContactCoefficients contactCoefficients(const DemParameters& p);
 // stepsPerDampingRatio zeta) of the two contact kinds (the wall's t_c is longer, its zeta may be larger).
 double maximumTimeStep(const DemParameters& p);
 
+// maximumTimeStep rounded down to one significant digit (4e-6 s for the paper's bed): the step
+// ligfoam-pack-bed takes when none is given.
+double roundMaximumTimeStep(const DemParameters& p);
+
 // Every problem with `p`, each as "<where>: <key> = <given>: <what is allowed>"; empty if none.
 // `where` names the source (a file, a case). Nothing reaches LIGGGHTS unless this is empty.
 std::vector<std::string> checkDemParameters(const DemParameters& p, const std::string& where);

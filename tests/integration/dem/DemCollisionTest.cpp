@@ -106,9 +106,7 @@ TEST(DemCollision, ParticleWallRestitution05) {
 ld::DemParameters hertzParameters(double restitution) {
     auto p = collisionParameters(restitution);
     p.contactModel = ld::ContactModel::hertz;
-    const double dtMax = ld::maximumTimeStep(p);
-    const double unit = std::pow(10.0, std::floor(std::log10(dtMax)));
-    p.timeStep = std::floor(dtMax / unit) * unit;
+    p.timeStep = ld::roundMaximumTimeStep(p);
     return p;
 }
 

@@ -118,6 +118,7 @@ TEST(DemParameters, HertzStepComesFromTheHertzContactTime) {
     const ld::ContactCoefficients c = ld::contactCoefficients(p);
     EXPECT_NEAR(c.collisionTimeParticle / tPair, 1.0, 1e-14);
     EXPECT_NEAR(ld::maximumTimeStep(p), tPair / 24.0, 1e-18);   // e = 0.9: 450 zeta = 15 < 24
+    EXPECT_DOUBLE_EQ(ld::roundMaximumTimeStep(p), 6e-6);        // 6.06e-6 s, to one digit
     p.maxImpactVelocity = 32.0;   // 32^(1/5) = 2: half the contact time
     EXPECT_NEAR(ld::contactCoefficients(p).collisionTimeParticle / tPair, 0.5, 1e-14);
     p.youngsModulus = -1;
