@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,17 +25,52 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
     if (!out || !(out << text)) throw CompareError(fmt::format("cannot write '{}'", path.string()));
 }
 
+// The options that decide a source's metrics: all but the two windows, which each source states.
+nlohmann::json analysisOptions(nlohmann::json options) {
+    options.erase("fieldWindow");
+    options.erase("bubbleWindow");
+    return options;
+}
+
+// --reuse: the sources of an earlier compare.json, if it was analysed with these options.
+std::vector<SourceMetrics> reusedSources(const std::string& path, const CompareOptions& options) {
+    std::ifstream in(path);
+    const nlohmann::json earlier = nlohmann::json::parse(in, nullptr, false);
+    if (!in || earlier.is_discarded() || !earlier.contains("sources") || !earlier.contains("options")) {
+        throw CompareError(fmt::format("--reuse {}: not a compare.json of ligfoam-compare", path));
+    }
+    const nlohmann::json theirs = analysisOptions(earlier["options"]), mine = analysisOptions(options.toJson());
+    if (theirs != mine) {
+        std::string differ;
+        for (const auto& [key, value] : mine.items()) {
+            if (!theirs.contains(key) || theirs[key] != value) {
+                differ += fmt::format("{}{} {} (here {})", differ.empty() ? "" : ", ", key,
+                                      theirs.contains(key) ? theirs[key].dump() : "missing", value.dump());
+            }
+        }
+        throw CompareError(fmt::format("--reuse {}: its sources were analysed with other options ({}); give the "
+                                       "same options, or analyse the source again", path, differ));
+    }
+    std::vector<SourceMetrics> sources;
+    for (const auto& j : earlier["sources"]) sources.push_back(sourceFromJson(j));
+    return sources;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"ligfoam-compare: DEM and TFM solids hold-up, velocity profiles, convection cells and bubbles"};
     std::string dem, tfmNew, tfmJJ, outputDir = ".";
+    std::vector<std::string> reuse;
     std::vector<double> fieldWindow, bubbleWindow, demWindow, tfmWindow;
     bool noFigures = false;
     CompareOptions o;
     app.add_option("--dem", dem, "DEM particle snapshots (ligfoam-particles HDF5)");
     app.add_option("--tfm-new", tfmNew, "TFM field snapshots, new BC (ligfoam-fields HDF5)");
     app.add_option("--tfm-jj", tfmJJ, "TFM field snapshots, Johnson & Jackson BC");
+    app.add_option("--reuse", reuse,
+                   "compare.json of an earlier comparison: each of its sources (DEM, TFM new BC, TFM JJ) not given "
+                   "above joins this one as analysed then (same options required; windows as they were)");
     app.add_option("-o,--output-dir", outputDir, "folder for compare.json, *.csv, fig*.png, report.md")->capture_default_str();
     app.add_option("--field-window", fieldWindow, "START END [s] of the alpha_s/velocity averages (default: all frames)")
         ->expected(2);
@@ -63,8 +99,8 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     try {
-        if (dem.empty() && tfmNew.empty() && tfmJJ.empty()) {
-            throw CompareError("no source: give at least one of --dem, --tfm-new, --tfm-jj");
+        if (dem.empty() && tfmNew.empty() && tfmJJ.empty() && reuse.empty()) {
+            throw CompareError("no source: give at least one of --dem, --tfm-new, --tfm-jj, --reuse");
         }
         if (fieldWindow.size() == 2) o.fieldWindow = TimeWindow{fieldWindow[0], fieldWindow[1]};
         if (bubbleWindow.size() == 2) o.bubbleWindow = TimeWindow{bubbleWindow[0], bubbleWindow[1]};
@@ -96,6 +132,22 @@ int main(int argc, char** argv) {
             sources.push_back(analyseTfm(FieldSnapshotReader(tfmJJ), tfmOptions));
             sources.back().label = "TFM JJ";
         }
+        for (const std::string& path : reuse) {
+            for (SourceMetrics& m : reusedSources(path, o)) {
+                const bool given = std::any_of(sources.begin(), sources.end(),
+                                               [&m](const SourceMetrics& s) { return s.label == m.label; });
+                if (!given) {
+                    std::cout << fmt::format("{}: reused from {} ({} field frames, t = {:.2f} .. {:.2f} s)\n", m.label,
+                                             path, m.fieldFrames, m.fieldFirst, m.fieldLast);
+                    sources.push_back(std::move(m));
+                }
+            }
+        }
+        const auto rank = [](const SourceMetrics& m) {   // the DEM first: the others' reference
+            return m.label == "DEM" ? 0 : m.label == "TFM new BC" ? 1 : 2;
+        };
+        std::stable_sort(sources.begin(), sources.end(),
+                         [&rank](const SourceMetrics& a, const SourceMetrics& b) { return rank(a) < rank(b); });
         CompareProvenance p;
         p.codeVersion = LIGFOAM_CODE_VERSION;
         for (int i = 0; i < argc; ++i) p.commandLine += (i ? " " : "") + std::string(argv[i]);

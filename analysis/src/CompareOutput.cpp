@@ -83,6 +83,75 @@ nlohmann::json sourceJson(const SourceMetrics& m) {
                          {"riseVelocityByDiameter", binsJson(m.riseVelocityByDiameter)}}}};
 }
 
+namespace {
+
+// null (a NaN written out) reads back as NaN
+double readNumber(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+std::vector<double> readNumbers(const nlohmann::json& a) {
+    std::vector<double> v;
+    for (const auto& x : a) v.push_back(readNumber(x));
+    return v;
+}
+
+BinStatistics readBins(const nlohmann::json& j) {
+    return {readNumbers(j.at("edges")), readNumbers(j.at("mean")), readNumbers(j.at("std")),
+            j.at("count").get<std::vector<long>>()};
+}
+
+}  // namespace
+
+SourceMetrics sourceFromJson(const nlohmann::json& j) {
+    SourceMetrics m;
+    try {
+        m.label = j.at("label").get<std::string>();
+        m.path = j.at("path").get<std::string>();
+        m.caseJson = j.at("case").is_string() ? j.at("case").get<std::string>() : j.at("case").dump();
+        const auto& g = j.at("grid");
+        m.grid = {g.at("nx").get<int>(), g.at("ny").get<int>(), g.at("dx_m").get<double>(), g.at("dy_m").get<double>()};
+        const auto& fw = j.at("fieldWindowUsed");
+        m.fieldFrames = fw.at("frames").get<std::size_t>();
+        m.fieldFirst = fw.at("first_s").get<double>();
+        m.fieldLast = fw.at("last_s").get<double>();
+        const auto& bw = j.at("bubbleWindowUsed");
+        m.bubbleFrames = bw.at("frames").get<std::size_t>();
+        m.bubbleFirst = bw.at("first_s").get<double>();
+        m.bubbleLast = bw.at("last_s").get<double>();
+        const auto& map = j.at("map");
+        m.meanSolidsFraction = readNumbers(map.at("alpha_s"));
+        m.meanVelocityX = readNumbers(map.at("velocityX_m_per_s"));
+        m.meanVelocityY = readNumbers(map.at("velocityY_m_per_s"));
+        const auto& h = j.at("holdup");
+        m.holdUp = readNumbers(h.at("alpha_s"));
+        m.surfaceHeight = readNumber(h.at("surfaceHeight_m"));
+        m.solidsHeight = readNumber(h.at("solidsHeight_m"));
+        const auto& p = j.at("velocityProfile");
+        m.profileRow = p.at("row").get<int>();
+        m.profileHeight = p.at("height_m").get<double>();
+        m.profileVelocityY = readNumbers(p.at("velocityY_m_per_s"));
+        m.convectionCells = p.at("convectionCells").get<int>();
+        const auto& b = j.at("bubbles");
+        m.bubbleCount = b.at("count").get<long>();
+        m.meanDiameter = readNumber(b.at("meanDiameter_m"));
+        m.stdDiameter = readNumber(b.at("stdDiameter_m"));
+        m.diameterByHeight = readBins(b.at("diameterByHeight"));
+        m.trackCount = b.at("tracks").get<long>();
+        m.meanRiseVelocity = readNumber(b.at("meanRiseVelocity_m_per_s"));
+        m.riseCoefficient = readNumber(b.at("riseCoefficient"));
+        m.riseVelocityByDiameter = readBins(b.at("riseVelocityByDiameter"));
+    } catch (const nlohmann::json::exception& e) {
+        throw CompareError(fmt::format("source '{}': {}", m.label.empty() ? "?" : m.label, e.what()));
+    }
+    const std::size_t cells = m.grid.cells();
+    if (m.meanSolidsFraction.size() != cells || m.meanVelocityX.size() != cells || m.meanVelocityY.size() != cells
+        || m.holdUp.size() != static_cast<std::size_t>(m.grid.ny)
+        || m.profileVelocityY.size() != static_cast<std::size_t>(m.grid.nx)) {
+        throw CompareError(fmt::format("source '{}': its map, hold-up or profile does not have the sizes of its "
+                                       "{} x {} grid", m.label, m.grid.nx, m.grid.ny));
+    }
+    return m;
+}
+
 nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const CompareOptions& options,
                            const CompareProvenance& provenance) {
     nlohmann::json j;

@@ -17,6 +17,9 @@ struct CompareProvenance {
 };
 
 nlohmann::json sourceJson(const SourceMetrics& m);
+// The inverse of sourceJson (NaN written as null reads back as NaN); CompareError names the
+// source and the missing or mistyped key, or the array whose size does not fit its grid.
+SourceMetrics sourceFromJson(const nlohmann::json& source);
 
 // sources[0] is the reference when its label is "DEM".
 nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const CompareOptions& options,

@@ -3,7 +3,8 @@
 add_executable(ligfoam_compare_tests
   BedMetricsTest.cpp
   PlaneFieldsTest.cpp
-  FieldSnapshotTest.cpp)
+  FieldSnapshotTest.cpp
+  CompareJsonTest.cpp)
 target_link_libraries(ligfoam_compare_tests PRIVATE ligfoam::analysis ligfoam::analysis_testing GTest::gtest_main
                       PkgConfig::HDF5MPI ligfoam::warnings)
 target_compile_definitions(ligfoam_compare_tests PRIVATE

@@ -132,12 +132,14 @@ TEST(FieldSnapshotReader, ErrorsNameTheFileAndWhat) {
     }
 }
 
-TEST(CompareCommand, DemAndTwoTfmSourcesGiveJsonCsvFiguresAndReport) {
-    const std::string dir = outDir + "/cli";
-    std::filesystem::remove_all(dir);
+namespace {
+
+// Synthetic sources in `dir`: new.h5 and jj.h5 (TFM new BC: 2 convection cells, down at the walls;
+// JJ: 4; both with a rising 2 cm bubble) and dem.h5 (a lattice in the lower 3 cm, rising at 0.1 m/s
+// in the middle third).
+void writeSyntheticSources(const std::string& dir) {
     std::vector<double> times;
     for (int k = 0; k < 10; ++k) times.push_back(0.02 * k);
-    // TFM new BC: 2 convection cells (down at the walls); JJ: 4; both with a rising 2 cm bubble
     auto alpha = [](std::size_t k, int ix, int iy, int) {
         const double x = (ix + 0.5) * 0.15 / 45, y = (iy + 0.5) * 0.2 / 60;
         if (y > 0.08) return 0.0;
@@ -166,6 +168,31 @@ TEST(CompareCommand, DemAndTwoTfmSourcesGiveJsonCsvFiguresAndReport) {
             w.append(f);
         }
     }
+}
+
+std::string compareCommand(const std::string& dir, const std::string& sources, const std::string& out) {
+    return std::string(LIGFOAM_COMPARE_EXE) + " " + sources + " --profile-height 0.015 --no-figures -o " + dir + "/" +
+           out + " > " + dir + "/" + out + ".txt 2>&1";
+}
+
+nlohmann::json readJson(const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+}  // namespace
+
+TEST(CompareCommand, DemAndTwoTfmSourcesGiveJsonCsvFiguresAndReport) {
+    const std::string dir = outDir + "/cli";
+    std::filesystem::remove_all(dir);
+    writeSyntheticSources(dir);
     const std::string cmd = std::string(LIGFOAM_COMPARE_EXE) + " --dem " + dir + "/dem.h5 --tfm-new " + dir +
                             "/new.h5 --tfm-jj " + dir + "/jj.h5 --profile-height 0.015 -o " + dir + " > " + dir +
                             "/stdout.txt 2>&1";
@@ -194,4 +221,34 @@ TEST(CompareCommand, DemAndTwoTfmSourcesGiveJsonCsvFiguresAndReport) {
     const std::string md = buffer.str();
     EXPECT_NE(md.find("- convection cells: 4 (DEM 2)"), std::string::npos) << md;
     EXPECT_NE(md.find("![fig6_bubbles.png](fig6_bubbles.png)"), std::string::npos);
+}
+
+// The TFM sources analysed alone, then joined to the DEM with --reuse, give what one comparison of
+// all three gives: the reused metrics and the differences from the DEM equal, to the last bit.
+TEST(CompareCommand, ReusedSourcesJoinAsAnalysedThen) {
+    const std::string dir = outDir + "/reuse";
+    std::filesystem::remove_all(dir);
+    writeSyntheticSources(dir);
+    const std::string all = "--dem " + dir + "/dem.h5 --tfm-new " + dir + "/new.h5 --tfm-jj " + dir + "/jj.h5";
+    ASSERT_EQ(std::system(compareCommand(dir, all, "all").c_str()), 0);
+    ASSERT_EQ(std::system(compareCommand(dir, "--tfm-new " + dir + "/new.h5 --tfm-jj " + dir + "/jj.h5", "tfm").c_str()), 0);
+    ASSERT_EQ(std::system(compareCommand(dir, "--reuse " + dir + "/tfm/compare.json --dem " + dir + "/dem.h5",
+                                         "joined").c_str()), 0);
+    const nlohmann::json one = readJson(dir + "/all/compare.json"), joined = readJson(dir + "/joined/compare.json");
+    ASSERT_EQ(joined["sources"].size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(joined["sources"][i], one["sources"][i]) << "source " << i << " (" << one["sources"][i]["label"] << ")";
+    }
+    EXPECT_EQ(joined["differences"], one["differences"]);
+    EXPECT_NE(readText(dir + "/joined.txt").find("TFM JJ: reused from"), std::string::npos);
+
+    // analysed with another profile height: refused, naming the option and both values
+    const std::string other = std::string(LIGFOAM_COMPARE_EXE) + " --reuse " + dir + "/tfm/compare.json --dem " + dir +
+                              "/dem.h5 --profile-height 0.02 --no-figures -o " + dir + "/other > " + dir +
+                              "/other.txt 2>&1";
+    EXPECT_NE(std::system(other.c_str()), 0);
+    const std::string message = readText(dir + "/other.txt");
+    EXPECT_NE(message.find("analysed with other options (profileHeight_m 0.015 (here 0.02))"), std::string::npos)
+        << message;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/other/compare.json"));
 }
