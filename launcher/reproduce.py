@@ -16,6 +16,13 @@ packed bed's SHA-256) and what each stage was made from; a command that would mi
 reproductions in one folder is refused, and a stage whose inputs changed (a longer coupled run, a
 new calibration) is redone, its old folder kept beside it as <stage>.superseded-<n>. Later end
 times extend a finished reproduction; earlier ones are refused.
+
+--from-export DIR starts a reproduction from an export (e.g. results/paper/<case> of the repository,
+on a machine where the runs behind it are gone): its calibration is taken as done, and so is its
+coupled run, whose snapshots are not in an export. The TFM reruns run from that calibration, with
+no packing and no coupled run; the comparison needs the DEM's snapshots, so before it the coupled
+run is run again here and recalibrated. The new-BC rerun is kept if that gives the same A, B and Z
+(bitwise: the same build, ranks and resumes), and redone otherwise.
 """
 import fcntl
 import glob
@@ -28,6 +35,7 @@ import shutil
 import subprocess
 import sys
 import time
+import uuid
 
 SCHEMA = "ligfoam-reproduce"
 VERSION = 1
@@ -100,6 +108,14 @@ def migrated_case(lf, stored):
                 "wallFrictionAngleDeg": stored.get("frictionAngleDeg"),
                 "wallFrictionCoefficient": stored.get("frictionCoefficient")}
     return {**{k: v for k, v in implicit.items() if k not in stored}, **stored}
+
+
+def wall_coefficients(path):
+    """A wallCalibration file's A, B and Z as written: what the new-BC rerun is made from (its
+    comment lines name the snapshots it came from, which an export rewrites)."""
+    with open(path) as f:
+        text = f.read()
+    return {k: m.group(1) for k in ("A", "B", "Z") for m in [re.search(rf"^{k}\s+(\S+?)\s*;", text, re.M)] if m}
 
 
 def set_aside(path, why):
@@ -176,6 +192,8 @@ class Reproduction:
 
     def refuse_other_set_up(self, stored, ident):
         stored = {**stored, "caseParameters": migrated_case(self.lf, stored.get("caseParameters"))}
+        if "packedBed" in stored:  # an export adds the bed's height and count beside its SHA-256
+            stored["packedBed"] = {"sha256": stored["packedBed"].get("sha256")}
         diff = [k for k in ident if stored.get(k) != ident[k]]
         if diff:
             raise Refused(f"{self.top} holds a reproduction of another set-up (it differs in: {', '.join(diff)}; "
@@ -246,8 +264,12 @@ class Reproduction:
             # before packing: a command for another width must not pack a bed only to be refused
             self.refuse_other_set_up(stored["identity"], {k: v for k, v in self.identity(None).items()
                                                           if k != "packedBed"})
-        restart = self.packed_bed()
-        ident = self.identity(restart)
+        # a coupled run done where an export was made needs no packed bed until it is run again here
+        deferred = stored is not None and stored["stages"].get("coupled", {}).get("elsewhere") \
+            and self.bed["U_mf"] is not None
+        restart = None if deferred else self.packed_bed()
+        ident = self.identity(restart) if restart else \
+            {**self.identity(None), "packedBed": {"sha256": stored["identity"]["packedBed"]["sha256"]}}
         if stored is not None:
             self.refuse_other_set_up(stored["identity"], ident)
             self.state = stored
@@ -258,6 +280,68 @@ class Reproduction:
         self.save()
         self.restart = restart
         self.bed = self.lf.with_velocity(self.bed, restart)
+
+    def seed(self, export_dir):
+        """--from-export: this new folder gets the export's state and its calibration (and
+        comparison, if it has one). Refused, with nothing written, unless the export is a
+        reproduction's and of this command's set-up."""
+        src = os.path.join(export_dir, "reproduce.json")
+        if not os.path.isfile(src):
+            raise Refused(f"--from-export {export_dir}: no reproduce.json there (`ligfoam reproduce --export DIR` "
+                          "writes one)")
+        if os.path.isdir(self.top) and os.listdir(self.top):
+            raise Refused(f"--from-export: {self.top} is not empty; give a new folder with --out")
+        with open(src) as f:
+            state = json.load(f)
+        if state.get("schema") != SCHEMA:
+            raise Refused(f"--from-export: {src} is not a reproduction state file (schema {state.get('schema')!r})")
+        st = state["stages"]
+        wall = os.path.join(export_dir, "calibration", "wallCalibration")
+        if "calibration" not in st or "completedTo" not in st.get("coupled", {}) or not os.path.isfile(wall):
+            raise Refused(f"--from-export {export_dir}: it holds no finished coupled run and calibration "
+                          "(calibration/wallCalibration and their records in reproduce.json)")
+        stored = state["identity"]
+        self.refuse_other_set_up(stored, {"case": self.case_name, "caseParameters": self.case,
+                                          "width": self.args.width or stored.get("width"),
+                                          "np": self.args.np or stored.get("np")})
+        os.makedirs(self.top, exist_ok=True)
+        for stage in ("calibration", "compare"):
+            if os.path.isdir(os.path.join(export_dir, stage)):
+                shutil.copytree(os.path.join(export_dir, stage), os.path.join(self.top, stage))
+        coupled = st["coupled"]
+        coupled["elsewhere"] = True   # its snapshots and checkpoints stayed where it ran
+        coupled.setdefault("run", "exported-" + sha256(src)[:12])
+        st["calibration"]["inputs"]["coupledRun"] = coupled["run"]
+        # the export rewrote the file's paths: the TFM rerun takes its A, B, Z, not its SHA-256
+        st["calibration"]["wallCalibrationSha256"] = sha256(os.path.join(self.top, "calibration", "wallCalibration"))
+        for variant in ("newBC", "JJ"):
+            if "compare" in st:
+                st[f"tfm-{variant}"]["elsewhere"] = True
+            else:   # not compared yet: their fields, which the comparison needs, are not exported
+                st.pop(f"tfm-{variant}", None)
+        state["seededFrom"] = {"export": export_dir, "at": time.strftime("%Y-%m-%d %H:%M:%S")}
+        self.state = state
+        self.save()
+        say(f"seeded {self.top} from {export_dir}: calibration A, B of {state['identity']['case']} kept; the coupled "
+            f"run (t = 0 .. {coupled['completedTo']:g} s) is run again here only when the comparison needs it")
+
+    def redo_coupled(self):
+        """Run the coupled stage of a seeded reproduction again here, from the packed bed the
+        export's run started from (refused if this machine packs another)."""
+        if self.restart is None:
+            restart = self.packed_bed()
+            want = self.state["identity"]["packedBed"]["sha256"]
+            if sha256(restart) != want:
+                raise Refused(f"the packed bed {restart} (SHA-256 {sha256(restart)[:12]}...) is not the one the "
+                              f"exported coupled run started from ({want[:12]}...): this machine packs another bed, "
+                              "so the export's calibration cannot be continued here; start a reproduction of its "
+                              "own (a new --out, without --from-export)")
+            self.restart = restart
+        old = self.state["stages"]["coupled"]
+        previous = {k: v for k, v in old.items() if k not in ("elsewhere", "previous")}
+        self.state["stages"]["coupled"] = {"segments": [], "previous": previous}
+        self.save()
+        self.coupled()
 
     # ---- ETA -----------------------------------------------------------------------------------
 
@@ -276,6 +360,8 @@ class Reproduction:
         if STAGES.index(after) < STAGES.index("coupled"):
             done = st.get("coupled", {}).get("completedTo", 0.0)
             left += max(plan["coupledEndTime"] - done, 0) * self.rate("coupled", PLANNING_COUPLED)
+        if st.get("coupled", {}).get("elsewhere") and "compare" not in st:   # run again before the comparison
+            left += plan["coupledEndTime"] * self.rate("coupled", PLANNING_COUPLED)
         if STAGES.index(after) < STAGES.index("tfm"):
             done = min(st.get(f"tfm-{v}", {}).get("completedTo", 0.0) for v in ("newBC", "JJ"))
             rate = max(self.rate("tfm-newBC", PLANNING_TFM), self.rate("tfm-JJ", PLANNING_TFM))
@@ -303,6 +389,14 @@ class Reproduction:
         lf, plan = self.lf, self.state["plan"]
         rec = self.state["stages"].setdefault("coupled", {"segments": []})
         out, end = os.path.join(self.top, "coupled"), plan["coupledEndTime"]
+        if rec.get("elsewhere"):
+            if rec["completedTo"] >= end - EPS:
+                say(f"coupled: done to t = {rec['completedTo']:g} s where the export was made (its snapshots are "
+                    "not here; it runs again here before the comparison)")
+                return
+            say(f"coupled: to extend it to t = {end:g} s it runs again here (its checkpoint is not in the export)")
+            self.redo_coupled()
+            return
         if rec.get("completedTo", -1.0) >= end - EPS:
             say(f"coupled: done to t = {rec['completedTo']:g} s")
             return
@@ -315,6 +409,7 @@ class Reproduction:
             shutil.rmtree(partial, ignore_errors=True)
             lf.make_coupled_case(self.bed, partial, end, self.restart, self.np)
             os.rename(partial, out)
+            rec["run"] = uuid.uuid4().hex[:12]   # what its calibration was made from
             cmd, log, t_from = lf.solver_command(self.np), "log.ligfoamCoupledFoam", 0.0
         else:
             with open(manifest) as f:
@@ -404,6 +499,8 @@ class Reproduction:
             options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "options": [x for kv in sorted(options.items()) for x in kv]}
+        if st["coupled"].get("run"):  # absent in states written before runs had one
+            inputs["coupledRun"] = st["coupled"]["run"]
         self.migrate_calibration_inputs(inputs)
         partial = self.short_stage("calibration", inputs, "calibration.json")
         if partial is None:
@@ -428,8 +525,11 @@ class Reproduction:
         running = []
         for variant in ("newBC", "JJ"):
             out = os.path.join(self.top, f"tfm-{variant}")
-            inputs = {"wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"]} if variant == "newBC" else {}
+            inputs = {"wallCalibration": wall_coefficients(wall_bc["newBC"])} if variant == "newBC" else {}
             rec = st.get(f"tfm-{variant}")
+            if rec is not None and rec.get("inputs", {}).get("wallCalibrationSha256") == \
+                    st["calibration"]["wallCalibrationSha256"]:
+                rec["inputs"] = inputs   # stored before the coefficients were: the same file, so the same
             if rec is not None and rec.get("inputs") != inputs:
                 if os.path.exists(out):
                     say(f"tfm-{variant}: the calibration changed; the old run moved to {set_aside(out, 'superseded')}")
@@ -496,6 +596,12 @@ class Reproduction:
 
     def compare(self):
         lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        if st["coupled"].get("elsewhere") and "compare" not in st:
+            say("compare: it needs the DEM's particle snapshots, which the export does not hold: the coupled run "
+                "runs again here, then its calibration (the new-BC rerun is kept if A, B and Z come out the same)")
+            self.redo_coupled()
+            self.calibration()
+            self.tfm()
         out = os.path.join(self.top, "compare")
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
@@ -557,7 +663,8 @@ class Reproduction:
                     with open(target, "w", encoding="utf-8") as f:
                         f.write(text)
         state = json.loads(json.dumps(self.state))
-        state["identity"]["packedBed"]["report"] = self.packed_bed_report()
+        state["identity"]["packedBed"]["report"] = self.packed_bed_report() or \
+            state["identity"]["packedBed"].get("report")   # a seeded one's, if not packed here
         with open(os.path.join(dest, "reproduce.json"), "w") as f:
             json.dump(state, f, indent=1)
             f.write("\n")
@@ -729,6 +836,9 @@ def add_arguments(p, lf):
     p.add_argument("--block-frames", type=lf.FRAMES, help="bootstrap block of the calibration [frames] (default: "
                    "the case file's [calibration] block_frames)")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
+    p.add_argument("--from-export", metavar="DIR", help="start a new reproduction folder from an export (e.g. "
+                   "results/paper/<case>): its calibration is kept and the TFM reruns run from it; the coupled run "
+                   "is run again here only before the comparison")
     p.add_argument("--export", metavar="DIR", help="only copy the small results of the stages done so far "
                    "(calibration, comparison, figures, reproduce.json) into DIR with relative paths, and write "
                    "the figures block of DIR/README.md; runs nothing, so it may be used while a reproduction runs")
@@ -742,6 +852,8 @@ def main(lf, args):
         if args.export:
             r.export(os.path.abspath(args.export))
             return
+        if args.from_export:
+            r.seed(os.path.abspath(args.from_export))
         r.start()
         r.run(args.until)
     except Refused as e:

@@ -11,7 +11,10 @@
   4. what must be refused: another rank count, an earlier end time, a folder that is not a
      reproduction, a second command while the first still runs;
   5. --export (while the folder is locked: it only reads), and the committed-results check on
-     what it wrote: it passes, and fails once a figure the README states is changed.
+     what it wrote: it passes, and fails once a figure the README states is changed;
+  6. --from-export: the TFM reruns of a new folder from an export's calibration, no coupled run;
+     then the comparison, before which the coupled run runs again and is recalibrated: the new-BC
+     rerun is kept if A, B and Z come out the same, and redone otherwise; the JJ rerun is kept.
 
 usage: reproduce_glue.py <build/bin/ligfoam> <work dir> <check_results.py>
 """
@@ -173,10 +176,64 @@ def main():
     check(r.returncode != 0 and "README" in r.stdout + r.stderr,
           f"check_results passed a README whose frame count was changed:\n{r.stdout}\n{r.stderr}")
 
+    # 6. --from-export: an export taken after the calibration (as while the TFM reruns run) seeds a
+    #    new folder on "another machine": the TFM reruns run from its calibration with no coupled
+    #    run; the comparison then runs the coupled run again here and recalibrates
+    early = os.path.join(work, "results-early", "glue_case")
+    shutil.copytree(dest, early)
+    shutil.rmtree(os.path.join(early, "compare"))
+    os.remove(os.path.join(early, "findings.md"))
+    with open(os.path.join(early, "reproduce.json")) as f:
+        exported = json.load(f)
+    for stage in ("compare", "tfm-newBC", "tfm-JJ"):
+        exported["stages"].pop(stage)
+    with open(os.path.join(early, "reproduce.json"), "w") as f:
+        json.dump(exported, f)
+    seeded = os.path.join(work, "seeded")
+    r = run("reproduce", case_file, "--from-export", early, "--out", seeded, "--until", "tfm")
+    s = state_of(seeded)
+    check(not os.path.exists(os.path.join(seeded, "coupled")), "a seeded reproduction ran the coupled stage before the TFM")
+    check(all(s["stages"][f"tfm-{v}"].get("completedTo") == 0.4 for v in ("newBC", "JJ")),
+          f"seeded TFM reruns: {[s['stages'].get(f'tfm-{v}') for v in ('newBC', 'JJ')]}")
+    check(coefficients(os.path.join(seeded, "tfm-newBC", "constant", "wallCalibration"))
+          == coefficients(os.path.join(early, "calibration", "wallCalibration")),
+          "the seeded new-BC rerun does not use the export's A, B, Z")
+    r = run("reproduce", case_file, "--out", seeded)
+    s = state_of(seeded)
+    with h5py.File(os.path.join(seeded, "coupled", "particles.h5"), "r") as f:
+        t = f["frames/time"][:]
+    check(len(t) == 16 and s["stages"]["coupled"]["previous"]["completedTo"] == 0.3,
+          f"the coupled run again: {len(t)} frames, record {s['stages']['coupled']}")
+    check(os.path.isdir(os.path.join(seeded, "calibration.superseded-1")), "the seeded calibration was not redone")
+    # the export's run was resumed once (0.2 s) and this one is not: bitwise equal only if a resume is
+    same = coefficients(os.path.join(seeded, "calibration", "wallCalibration")) == \
+        coefficients(os.path.join(early, "calibration", "wallCalibration"))
+    redone = os.path.exists(os.path.join(seeded, "tfm-newBC.superseded-1"))
+    print(f"the coupled run again here: A, B, Z {'the same' if same else 'not the same'}; "
+          f"new-BC rerun {'redone' if redone else 'kept'}", flush=True)
+    check(same != redone, f"A, B, Z the same: {same}, yet the new-BC rerun redone: {redone}")
+    check(coefficients(os.path.join(seeded, "tfm-newBC", "constant", "wallCalibration"))
+          == coefficients(os.path.join(seeded, "calibration", "wallCalibration")),
+          "the compared new-BC rerun is not the one of the calibration here")
+    check(not os.path.exists(os.path.join(seeded, "tfm-JJ.superseded-1")), "the JJ rerun was redone")
+    check(os.path.isfile(os.path.join(seeded, "compare", "report.md")), "no compare/report.md in the seeded folder")
+    r = run("reproduce", case_file, "--from-export", early, "--out", seeded, expect_ok=False)
+    check(r.returncode != 0 and "is not empty" in r.stderr, f"seeding a used folder: {r.stderr[-300:]!r}")
+
     if errors:
         sys.exit(f"FAIL: {len(errors)} check(s) failed")
     print("OK: coupled alone, killed and continued TFM, extension (reproduce and run --resume), refusals, export "
-          "and its check")
+          "and its check, a reproduction seeded from an export")
+
+
+def state_of(folder):
+    with open(os.path.join(folder, "reproduce.json")) as f:
+        return json.load(f)
+
+
+def coefficients(wall_calibration):
+    with open(wall_calibration) as f:
+        return re.findall(r"^([ABZ])\s+(\S+);", f.read(), re.M)
 
 
 def newest_time(case):
