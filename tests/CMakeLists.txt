@@ -162,6 +162,11 @@ add_test(NAME launcher.caseFiles
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/case_files.py ${_ligfoam}
           ${PROJECT_SOURCE_DIR} ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-case-files)
 set_tests_properties(launcher.caseFiles PROPERTIES LABELS unit)
+# The launcher's argument handling in-process: types, pass-through options, defaults, the packed-bed check.
+add_test(NAME launcher.cliArguments
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/cli_arguments.py ${PROJECT_SOURCE_DIR}
+          ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-cli-arguments)
+set_tests_properties(launcher.cliArguments PROPERTIES LABELS unit)
 # A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
 add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"

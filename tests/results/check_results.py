@@ -9,7 +9,7 @@ For every folder with a reproduce.json under the given root:
   - every commit the stages were run with is in this repository's history (a '-dirty' suffix
     says the tree had uncommitted changes then);
   - the figures block of README.md is the one its files give (frames, particles, A, B, wall
-    times: launcher/reproduce.py summary_block), and so is findings.md, the paper's findings next
+    times: launcher/ligfoam/reproduce.py summary_block), and so is findings.md, the paper's findings next
     to ours (analysis/scripts/paper_findings.py), so the prose cannot claim other numbers;
   - no absolute paths in the text files, and at most 10 MB in all.
 
@@ -25,7 +25,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "launcher"))
-import reproduce  # noqa: E402
+from ligfoam import reproduce  # noqa: E402  (launcher/ligfoam/reproduce.py)
 
 # by the stage that writes them; an export holds the stages its reproduce.json says are done
 REQUIRED = {

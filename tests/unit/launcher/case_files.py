@@ -2,7 +2,7 @@
 """Case files as a user writes them: each bad file is refused by `ligfoam check <file>` with exit
 status 1 and a message that names the file, the key, the value and what is allowed (never a
 traceback); every problem of a file at once; and a user's file that starts from a shipped case
-gives the values it should (launcher/casefile.py, read in-process for those).
+gives the values it should (launcher/ligfoam/casefile.py, read in-process for those).
 
 usage: case_files.py <build/bin/ligfoam> <source dir> <work dir>
 """
@@ -122,7 +122,7 @@ def main():
 
     # a valid user file starting from a shipped case: the velocity form replaces the base's
     sys.path.insert(0, os.path.join(source, "launcher"))
-    import casefile
+    from ligfoam import casefile
     user = os.path.join(work, "my_bed.toml")
     with open(user, "w") as f:
         f.write('base = "case1"\n[fluidization]\nsuperficial_velocity = 1.3\n[contact]\nfriction_angle = 20\n')
@@ -160,7 +160,7 @@ def main():
     # apart from it): the same Beetstra balance, so to the bisections' 1e-9
     sys.path.insert(0, os.path.join(source, "tests", "validation"))
     import beetstra_reference
-    import minimum_fluidization
+    from ligfoam import minimum_fluidization
     for phi, d, rho_s in ((0.6051, 1.14e-3, 2500.0), (0.55, 1.5e-3, 2600.0), (0.62, 0.5e-3, 1500.0)):
         mine = minimum_fluidization.minimum_fluidization_velocity(phi, d, rho_s, 1.2, 1.8e-5)
         ref = beetstra_reference.minimum_fluidization_velocity(phi, d, rho_s)

@@ -11,9 +11,9 @@ import os
 import re
 import tomllib
 
-import minimum_fluidization
+from . import minimum_fluidization
 
-SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases")
+SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "cases")
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 # (table, key): (unit, low, high, low included, meaning[, int]): every key a stage reads from the
@@ -213,7 +213,7 @@ def _read(path, chain):
 def load(arg):
     """The case as the stages read it (the keys below, SI units). Raises CaseError with every
     problem. U_mf, when the file says "computed", is None until with_packed_bed() computes it.
-    A reproduction stores this dict as its identity (launcher/reproduce.py: migrated_case says
+    A reproduction stores this dict as its identity (launcher/ligfoam/reproduce.py: migrated_case says
     what a key added since means for the reproductions stored before it)."""
     path = resolve(arg)
     values = _read(path, [])

@@ -37,6 +37,17 @@ import sys
 import time
 import uuid
 
+from . import casefile
+from .calibration import calibrate, tool_flags
+from .cases import case_label, case_or_fail, dem_checked_or_fail, tfm_drag_or_fail, with_velocity
+from .comparison import compare
+from .console import (END_TIME, FRAMES, RANKS, START, WIDTH, cpu_seconds_in_log, fail, last_time_in_log,
+                      progress_run, run_checked, set_end_time, start_logged)
+from .coupled import make_coupled_case, solver_command
+from .packed_bed import default_restart, pack_bed, packed_bed_problems
+from .paths import BUILD, FULL_BED_WIDTH, ROOT, RUN
+from .tfm import tfm_case
+
 SCHEMA = "ligfoam-reproduce"
 VERSION = 1
 STAGES = ("packed bed", "coupled", "calibration", "tfm", "compare")
@@ -98,13 +109,13 @@ def pairs(flags):
     return list(zip(flags[::2], flags[1::2]))
 
 
-def migrated_case(lf, stored):
+def migrated_case(stored):
     """A case's parameters stored by an older ligfoam, in the current form: the keys added since
     are what that code used without a key, the paper's bed (cases/case1.toml) with particle-wall
     contact = particle-particle."""
     if stored is None:
         return None
-    implicit = {**lf.case_or_fail("case1"), "wallRestitution": stored.get("restitution"),
+    implicit = {**case_or_fail("case1"), "wallRestitution": stored.get("restitution"),
                 "wallFrictionAngleDeg": stored.get("frictionAngleDeg"),
                 "wallFrictionCoefficient": stored.get("frictionCoefficient")}
     return {**{k: v for k, v in implicit.items() if k not in stored}, **stored}
@@ -174,11 +185,10 @@ def next_log(case_dir, base):
 class Reproduction:
     """One reproduction folder: its state file, its lock and its stages."""
 
-    def __init__(self, lf, top, case_name, args):
-        self.lf = lf  # the launcher module: the stages' commands
+    def __init__(self, top, case_name, args):
         self.top = os.path.abspath(top)
-        self.case_name = lf.case_label(case_name)   # a shipped name, or a case file's name
-        self.case = lf.case_or_fail(case_name)
+        self.case_name = case_label(case_name)   # a shipped name, or a case file's name
+        self.case = case_or_fail(case_name)
         self.case_arg = case_name
         self.args = args
         self.state_path = os.path.join(self.top, "reproduce.json")
@@ -191,7 +201,7 @@ class Reproduction:
                 "packedBed": {"sha256": sha256(restart) if restart else None}}
 
     def refuse_other_set_up(self, stored, ident):
-        stored = {**stored, "caseParameters": migrated_case(self.lf, stored.get("caseParameters"))}
+        stored = {**stored, "caseParameters": migrated_case(stored.get("caseParameters"))}
         if "packedBed" in stored:  # an export adds the bed's height and count beside its SHA-256
             stored["packedBed"] = {"sha256": stored["packedBed"].get("sha256")}
         diff = [k for k in ident if stored.get(k) != ident[k]]
@@ -256,10 +266,10 @@ class Reproduction:
         self.lock()
         # width and ranks: as given, else as stored (so the bare command continues), else the paper's
         given = stored["identity"] if stored else {}
-        self.width = self.args.width or given.get("width") or self.lf.FULL_BED_WIDTH
+        self.width = self.args.width or given.get("width") or FULL_BED_WIDTH
         self.np = self.args.np or given.get("np") or 2
-        self.bed = self.lf.dem_checked_or_fail(self.lf.casefile.narrowed(self.case, self.width), self.case_arg)
-        self.lf.tfm_drag_or_fail(self.bed, self.case_arg)
+        self.bed = dem_checked_or_fail(casefile.narrowed(self.case, self.width), self.case_arg)
+        tfm_drag_or_fail(self.bed, self.case_arg)
         if stored is not None:
             # before packing: a command for another width must not pack a bed only to be refused
             self.refuse_other_set_up(stored["identity"], {k: v for k, v in self.identity(None).items()
@@ -279,7 +289,7 @@ class Reproduction:
         self.state["plan"] = self.plan(stored["plan"] if stored else None)
         self.save()
         self.restart = restart
-        self.bed = self.lf.with_velocity(self.bed, restart)
+        self.bed = with_velocity(self.bed, restart)
 
     def seed(self, export_dir):
         """--from-export: this new folder gets the export's state and its calibration (and
@@ -346,7 +356,7 @@ class Reproduction:
     # ---- ETA -----------------------------------------------------------------------------------
 
     def scale(self):
-        return self.width / self.lf.FULL_BED_WIDTH
+        return self.width / FULL_BED_WIDTH
 
     def rate(self, stage, planning):
         segs = self.state["stages"].get(stage, {}).get("segments", [])
@@ -371,22 +381,21 @@ class Reproduction:
     # ---- the stages ------------------------------------------------------------------------------
 
     def packed_bed(self):
-        lf = self.lf
-        restart = lf.default_restart(self.case_arg, self.width)
+        restart = default_restart(self.case_arg, self.width)
         if os.path.isfile(restart):
-            problems = lf.packed_bed_problems(restart, self.bed)
+            problems = packed_bed_problems(restart, self.bed)
             if problems:
                 raise Refused("the packed bed is not this reproduction's:\n" + "\n".join(problems))
             say(f"packed bed: {restart} (existing)")
             return restart
         say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")
         t0 = time.time()
-        lf.pack_bed(os.path.dirname(restart), self.np, self.bed, lf.casefile.resolve(self.case_arg))
+        pack_bed(os.path.dirname(restart), self.np, self.bed, casefile.resolve(self.case_arg))
         say(f"packed bed: done in {hms(time.time() - t0)}")
         return restart
 
     def coupled(self):
-        lf, plan = self.lf, self.state["plan"]
+        plan = self.state["plan"]
         rec = self.state["stages"].setdefault("coupled", {"segments": []})
         out, end = os.path.join(self.top, "coupled"), plan["coupledEndTime"]
         if rec.get("elsewhere"):
@@ -407,20 +416,20 @@ class Reproduction:
         if not os.path.isdir(out):
             partial = out + ".partial"
             shutil.rmtree(partial, ignore_errors=True)
-            lf.make_coupled_case(self.bed, partial, end, self.restart, self.np)
+            make_coupled_case(self.bed, partial, end, self.restart, self.np)
             os.rename(partial, out)
             rec["run"] = uuid.uuid4().hex[:12]   # what its calibration was made from
-            cmd, log, t_from = lf.solver_command(self.np), "log.ligfoamCoupledFoam", 0.0
+            cmd, log, t_from = solver_command(self.np), "log.ligfoamCoupledFoam", 0.0
         else:
             with open(manifest) as f:
                 c = json.load(f)
             t_from = float(c["time"])
-            lf.set_end_time(out, end)
-            cmd, log = lf.solver_command(c["nProcs"], "-resume"), next_log(out, "log.ligfoamCoupledFoam")
+            set_end_time(out, end)
+            cmd, log = solver_command(c["nProcs"], "-resume"), next_log(out, "log.ligfoamCoupledFoam")
         say(f"coupled: t = {t_from:g} -> {end:g} s on {self.np} rank(s); after it about "
             f"{hms(self.remaining('coupled'))} of TFM reruns")
         segment = self.open_segment(rec, t_from, log, out)
-        wall = lf.progress_run(cmd, out, log, end, "coupled CFD-DEM", pass_fds=(self.lock_file.fileno(),),
+        wall = progress_run(cmd, out, log, end, "coupled CFD-DEM", pass_fds=(self.lock_file.fileno(),),
                                eta_after=self.remaining("coupled"),
                                on_progress=lambda sim, wall: self.advance(segment, sim, wall))
         self.close_segment(segment, end, wall)
@@ -439,7 +448,7 @@ class Reproduction:
                 s.setdefault("dir", os.path.relpath(case_dir, self.top))
                 self.read_cpu(s)
         segment = {"from": t_from, "to": t_from, "wallSeconds": 0.0, "solverCpuSeconds": 0.0, "log": log,
-                   "code": code_version(self.lf.ROOT), "open": True, "saved": 0.0,
+                   "code": code_version(ROOT), "open": True, "saved": 0.0,
                    "dir": os.path.relpath(case_dir, self.top)}
         rec["segments"].append(segment)
         self.save()
@@ -459,7 +468,7 @@ class Reproduction:
         self.read_cpu(segment)
 
     def read_cpu(self, segment):
-        cpu = self.lf.cpu_seconds_in_log(os.path.join(self.top, segment["dir"], segment["log"]))
+        cpu = cpu_seconds_in_log(os.path.join(self.top, segment["dir"], segment["log"]))
         if cpu is not None:
             segment["solverCpuSeconds"] = cpu
 
@@ -485,16 +494,16 @@ class Reproduction:
         if rec is None or rec.get("inputs") == inputs:
             return
         old = rec["inputs"].get("options", [])
-        derived, mine = dict(pairs(self.lf.tool_flags(self.bed, None, "calibration"))), dict(pairs(inputs["options"]))
+        derived, mine = dict(pairs(tool_flags(self.bed, None, "calibration"))), dict(pairs(inputs["options"]))
         kept = [x for k, v in pairs(old) if not (k not in mine and derived.get(k) == v) for x in (k, v)]
         if {**rec["inputs"], "options": kept} == inputs:
             rec["inputs"] = dict(inputs)
             self.save()
 
     def calibration(self):
-        lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        plan, st = self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
-        options = dict(pairs(lf.casefile.tool_options(self.case_arg, "calibration")))
+        options = dict(pairs(casefile.tool_options(self.case_arg, "calibration")))
         if plan["blockFrames"] is not None:
             options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
@@ -507,19 +516,19 @@ class Reproduction:
             return
         t0 = time.time()
         say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
-        flags = dict(pairs(lf.tool_flags(self.bed, self.case_arg, "calibration")), **options)
+        flags = dict(pairs(tool_flags(self.bed, self.case_arg, "calibration")), **options)
         flags = [x for kv in flags.items() for x in kv]
-        lf.calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, flags, plan["startUp"])
-        lf.run_checked([sys.executable, os.path.join(lf.ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
+        calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, flags, plan["startUp"])
+        run_checked([sys.executable, os.path.join(ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
                         "-o", os.path.join(partial, "figures"), "--labels", self.case_name], "calibration figures")
         os.rename(partial, out)
         st["calibration"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1),
-                             "code": code_version(lf.ROOT),
+                             "code": code_version(ROOT),
                              "wallCalibrationSha256": sha256(os.path.join(out, "wallCalibration"))}
         self.save()
 
     def tfm(self):
-        lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        plan, st = self.state["plan"], self.state["stages"]
         end = plan["tfmEndTime"]
         wall_bc = {"newBC": os.path.join(self.top, "calibration", "wallCalibration"), "JJ": "jj"}
         running = []
@@ -543,11 +552,11 @@ class Reproduction:
             if not os.path.isdir(out):
                 partial = out + ".partial"
                 shutil.rmtree(partial, ignore_errors=True)
-                cmd = lf.tfm_case(self.bed, partial, wall_bc[variant], end, 1,
+                cmd = tfm_case(self.bed, partial, wall_bc[variant], end, 1,
                                   write_interval=0.1, purge_write=3, resumable=True)
                 os.rename(partial, out)
             else:
-                lf.set_end_time(out, end)
+                set_end_time(out, end)
                 cmd = ["twoPhaseEulerFoam"]
                 aside = drop_incomplete_newest(out)
                 if aside:
@@ -556,7 +565,7 @@ class Reproduction:
             log = next_log(out, "log.twoPhaseEulerFoam")
             segment = self.open_segment(rec, t_from, log, out)
             running.append((variant, out, segment, t_from, log,
-                            lf.start_logged(cmd, out, log, pass_fds=(self.lock_file.fileno(),))))
+                            start_logged(cmd, out, log, pass_fds=(self.lock_file.fileno(),))))
             say(f"tfm-{variant}: t = {t_from:g} -> {end:g} s (one core)")
         if not running:
             return
@@ -574,7 +583,7 @@ class Reproduction:
             parts = []
             slowest = 0.0
             for variant, out, segment, t_from, log, p in running:
-                t = lf.last_time_in_log(os.path.join(out, log)) or t_from
+                t = last_time_in_log(os.path.join(out, log)) or t_from
                 if variant not in finished:
                     self.advance(segment, t, time.time() - t0)
                 rate = (time.time() - t0) / (t - t_from) if t > t_from else None
@@ -595,7 +604,7 @@ class Reproduction:
             raise Refused("twoPhaseEulerFoam failed: " + "; ".join(failed))
 
     def compare(self):
-        lf, plan, st = self.lf, self.state["plan"], self.state["stages"]
+        plan, st = self.state["plan"], self.state["stages"]
         if st["coupled"].get("elsewhere") and "compare" not in st:
             say("compare: it needs the DEM's particle snapshots, which the export does not hold: the coupled run "
                 "runs again here, then its calibration (the new-BC rerun is kept if A, B and Z come out the same)")
@@ -606,19 +615,19 @@ class Reproduction:
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
                   "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"],
-                  "options": lf.casefile.tool_options(self.case_arg, "compare")}
+                  "options": casefile.tool_options(self.case_arg, "compare")}
         partial = self.short_stage("compare", inputs, "report.md")
         if partial is None:
             return
         t0 = time.time()
         top = self.top
-        lf.compare(os.path.join(top, "coupled", "particles.h5"), os.path.join(top, "tfm-newBC", "fieldSnapshots.h5"),
+        compare(os.path.join(top, "coupled", "particles.h5"), os.path.join(top, "tfm-newBC", "fieldSnapshots.h5"),
                    os.path.join(top, "tfm-JJ", "fieldSnapshots.h5"), partial, None,
                    ["--dem-window", repr(plan["startUp"]), repr(inputs["coupledTo"]),
                     "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"])),
-                    *lf.tool_flags(self.bed, self.case_arg, "compare")])
+                    *tool_flags(self.bed, self.case_arg, "compare")])
         os.rename(partial, out)
-        st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(lf.ROOT)}
+        st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(ROOT)}
         self.save()
 
     def run(self, until):
@@ -644,8 +653,8 @@ class Reproduction:
             raise Refused(f"--export: {self.top} is not a reproduction (no reproduce.json)")
         if "calibration" not in self.state["stages"]:
             raise Refused(f"--export: {self.top} has no calibration yet; an export holds at least the calibration")
-        replacements = [(self.top + os.sep, ""), (self.top, "."), (self.lf.BUILD + os.sep, "<build>/"),
-                        (self.lf.ROOT + os.sep, "<source>/"), (self.lf.RUN + os.sep, "<run dir>/")]
+        replacements = [(self.top + os.sep, ""), (self.top, "."), (BUILD + os.sep, "<build>/"),
+                        (ROOT + os.sep, "<source>/"), (RUN + os.sep, "<run dir>/")]
         os.makedirs(dest, exist_ok=True)
         for stage, patterns in EXPORT.items():
             for pattern in patterns:
@@ -669,7 +678,7 @@ class Reproduction:
             json.dump(state, f, indent=1)
             f.write("\n")
         if "compare" in self.state["stages"]:   # before the README, whose block links it
-            findings = paper_findings(self.lf.ROOT)
+            findings = paper_findings(ROOT)
             with open(os.path.join(dest, "findings.md"), "w", encoding="utf-8") as f:
                 f.write(findings.markdown(findings.findings(dest)))
         write_summary(dest, self.case_name)
@@ -677,7 +686,7 @@ class Reproduction:
             + ("; findings.md: the paper's findings next to ours" if "compare" in self.state["stages"] else "") + ")")
 
     def packed_bed_report(self):
-        path = os.path.join(os.path.dirname(self.lf.default_restart(self.case_arg, self.state["identity"]["width"])),
+        path = os.path.join(os.path.dirname(default_restart(self.case_arg, self.state["identity"]["width"])),
                             "packedBed.json")
         if not os.path.isfile(path):
             return None
@@ -686,7 +695,6 @@ class Reproduction:
         return {k: report[k] for k in ("particles", "bedHeight") if k in report}
 
 
-ROOT_OF_SCRIPTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def analysis_script(root, name):
@@ -743,7 +751,7 @@ def summary_block(dest):
 
     compare_path = os.path.join(dest, "compare", "compare.json")
     st, cal = load("reproduce.json"), load("calibration", "calibration.json")
-    cmp_ = compare_json(ROOT_OF_SCRIPTS).load(compare_path) if os.path.isfile(compare_path) else None
+    cmp_ = compare_json(ROOT).load(compare_path) if os.path.isfile(compare_path) else None
     ident, plan, stages = st["identity"], st["plan"], st["stages"]
     packed = ident["packedBed"].get("report") or {}
     rows = [("case", f"{ident['case']} ({case_summary(ident['caseParameters'])})"),
@@ -819,21 +827,21 @@ def write_summary(dest, case_name):
         f.write(text)
 
 
-def add_arguments(p, lf):
-    """The options of `ligfoam reproduce`, checked by the launcher's argparse types (lf)."""
+def add_arguments(p):
+    """The options of `ligfoam reproduce`, checked by the launcher's argparse types."""
     p.add_argument("case", help="a shipped case (ligfoam cases lists them) or the path of a .toml case file")
     p.add_argument("--out", help="reproduction folder (default <run dir>/paper/<case>); the same folder continues it")
-    p.add_argument("--np", type=lf.RANKS, help="MPI ranks of the packing and the coupled run (default 2)")
-    p.add_argument("--width", type=lf.WIDTH, help="bed width [m] (default 0.15: the paper's bed)")
-    p.add_argument("--start-up", type=lf.START, help=f"DEM start-up left out of the calibration and comparison [s] "
+    p.add_argument("--np", type=RANKS, help="MPI ranks of the packing and the coupled run (default 2)")
+    p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15: the paper's bed)")
+    p.add_argument("--start-up", type=START, help=f"DEM start-up left out of the calibration and comparison [s] "
                    f"(default {PAPER_PLAN['startUp']:g})")
-    p.add_argument("--coupled-end-time", type=lf.END_TIME, help=f"end of the coupled run [s] (default "
+    p.add_argument("--coupled-end-time", type=END_TIME, help=f"end of the coupled run [s] (default "
                    f"{PAPER_PLAN['coupledEndTime']:g}: the paper's 10 s of data)")
-    p.add_argument("--tfm-discard", type=lf.START, help=f"TFM start-up left out of the comparison [s] (default "
+    p.add_argument("--tfm-discard", type=START, help=f"TFM start-up left out of the comparison [s] (default "
                    f"{PAPER_PLAN['tfmDiscard']:g})")
-    p.add_argument("--tfm-end-time", type=lf.END_TIME, help=f"end of the TFM reruns [s] (default "
+    p.add_argument("--tfm-end-time", type=END_TIME, help=f"end of the TFM reruns [s] (default "
                    f"{PAPER_PLAN['tfmEndTime']:g}: the paper's 55 s of averages)")
-    p.add_argument("--block-frames", type=lf.FRAMES, help="bootstrap block of the calibration [frames] (default: "
+    p.add_argument("--block-frames", type=FRAMES, help="bootstrap block of the calibration [frames] (default: "
                    "the case file's [calibration] block_frames)")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
     p.add_argument("--from-export", metavar="DIR", help="start a new reproduction folder from an export (e.g. "
@@ -844,10 +852,10 @@ def add_arguments(p, lf):
                    "the figures block of DIR/README.md; runs nothing, so it may be used while a reproduction runs")
 
 
-def main(lf, args):
-    name = lf.case_label(args.case)
-    top = args.out or os.path.join(lf.RUN, "paper", name)
-    r = Reproduction(lf, top, args.case, args)
+def main(args):
+    name = case_label(args.case)
+    top = args.out or os.path.join(RUN, "paper", name)
+    r = Reproduction(top, args.case, args)
     try:
         if args.export:
             r.export(os.path.abspath(args.export))
@@ -857,4 +865,4 @@ def main(lf, args):
         r.start()
         r.run(args.until)
     except Refused as e:
-        lf.fail(f"reproduce {args.case}: {e}")
+        fail(f"reproduce {args.case}: {e}")

@@ -1,0 +1,40 @@
+"""The wall-BC calibration (ligfoam-calibrate) and the options the case gives it and the comparison."""
+import os
+
+from . import casefile
+from .console import fail, run_checked, say
+from .paths import CALIBRATE
+
+
+def first_frame_at(snapshots, t):
+    import h5py  # Debian's python3-h5py; here only, so that the other commands start without it
+    with h5py.File(snapshots, "r") as f:
+        times = f["frames/time"][:]
+    for i, ti in enumerate(times):
+        if ti >= t - 1e-9:
+            return i
+    fail(f"{snapshots}: no frame at or after t = {t} s")
+
+
+def calibrate(snapshots, out, flags, first_time=None):
+    cmd = [CALIBRATE, snapshots, "-o", out, *flags]
+    if first_time:
+        cmd += ["--first-frame", str(first_frame_at(snapshots, first_time))]
+    output = run_checked(cmd, "calibration").strip()
+    say("calibration: " + (output.splitlines()[-1] if output else f"written to {out}"))
+    return os.path.join(out, "wallCalibration")
+
+
+def tool_flags(bed, case_arg, tool):
+    """ligfoam-calibrate's ("calibration") or ligfoam-compare's ("compare") flags for a case: what
+    follows from the bed (cell, diameter, restitution, TFM closures), then its case file's own
+    [calibration] or [compare] keys, which win."""
+    if tool == "calibration":
+        flags = {"--cell-size": bed["cellSize"], "--particle-diameter": bed["particleDiameter"],
+                 "--restitution": bed["restitution"], "--specularity": bed["specularity"],
+                 "--alpha-max": bed["alphaMax"], "--alpha-min-friction": bed["alphaMinFriction"]}
+    else:
+        flags = {"--cell-size": bed["cellSize"]}
+    own = casefile.tool_options(case_arg, tool) if case_arg else []
+    flags.update(zip(own[::2], own[1::2]))
+    return [str(x) if isinstance(x, str) else repr(x) for kv in flags.items() for x in kv]

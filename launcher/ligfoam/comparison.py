@@ -1,0 +1,17 @@
+"""The DEM/TFM comparison (ligfoam-compare): figures 4-6 and the report."""
+import os
+
+from .console import run_checked, say
+from .paths import COMPARE
+
+
+def compare(dem, tfm_new, tfm_jj, out, windows=None, extra=()):
+    cmd = [COMPARE, "-o", out]
+    for flag, path in (("--dem", dem), ("--tfm-new", tfm_new), ("--tfm-jj", tfm_jj)):
+        if path:
+            cmd += [flag, path]
+    if windows:
+        cmd += ["--field-window", *map(repr, windows), "--bubble-window", *map(repr, windows)]
+    run_checked([*cmd, *extra], "comparison")
+    say(f"comparison: report {os.path.join(out, 'report.md')}")
+    return os.path.join(out, "report.md")
