@@ -26,13 +26,6 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-# The template's air is a perfect gas at these (0.orig/p, 0.orig/T.air); its density is set
-# through the molar mass: M = rho R T / p.
-TEMPLATE_PRESSURE = 1e5      # Pa
-TEMPLATE_TEMPERATURE = 289.66  # K
-GAS_CONSTANT = 8314.47       # J/(kmol K)
-
-
 def set_entry(path, key, value):
     """Replace the value of a top-level `key value;` line (the key must be there once)."""
     with open(path) as f:
@@ -103,7 +96,7 @@ def main():
     ap.add_argument("--thickness", type=float, help="bed thickness Z [m] (template 0.01)")
     ap.add_argument("--diameter", type=float, help="particle diameter [m] (template 1.14e-3)")
     ap.add_argument("--particle-density", type=float, help="solids density [kg/m^3] (template 2500)")
-    ap.add_argument("--gas-density", type=float, help="gas density [kg/m^3] at 1e5 Pa (template 1.2)")
+    ap.add_argument("--gas-density", type=float, help="gas density [kg/m^3] (template 1.2; constant)")
     ap.add_argument("--gas-viscosity", type=float, help="gas dynamic viscosity [Pa s] (template 1.8e-5)")
     ap.add_argument("--bed-height", type=float, help="height of the initial bed [m] (template 0.06)")
     ap.add_argument("--initial-solids-fraction", type=float, help="alpha_s of the initial bed (template 0.6)")
@@ -215,7 +208,7 @@ def main():
             f.write(text.replace(line, "        type            GidaspowErgunWenYu;   // OpenFOAM's: Ergun / Wen & Yu\n"))
     air = os.path.join(constant, "thermophysicalProperties.air")
     if a.gas_density is not None:
-        set_braced(air, "specie", "molWeight", repr(a.gas_density * GAS_CONSTANT * TEMPLATE_TEMPERATURE / TEMPLATE_PRESSURE))
+        set_braced(air, "equationOfState", "rho", repr(a.gas_density))
     if a.gas_viscosity is not None:
         set_braced(air, "transport", "mu", repr(a.gas_viscosity))
     if a.bed_height is not None or a.initial_solids_fraction is not None:

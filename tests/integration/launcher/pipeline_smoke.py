@@ -165,8 +165,7 @@ def main():
         expect(f"{variant} rho_s", float(dictionary_values(os.path.join(constant, "thermophysicalProperties.particles"),
                                                           "rho")[0]), 2600.0)
         air = os.path.join(constant, "thermophysicalProperties.air")
-        # perfect gas at the template's 1e5 Pa and 289.66 K: rho = p M / (R T)
-        expect(f"{variant} rho_g", 1e5 * float(dictionary_values(air, "molWeight")[0]) / (8314.47 * 289.66), 1.204)
+        expect(f"{variant} rho_g", float(dictionary_values(air, "rho")[0]), 1.204)
         expect(f"{variant} mu_g", float(dictionary_values(air, "mu")[0]), 1.81e-5)
         expect(f"{variant} drag", dictionary_values(os.path.join(constant, "phaseProperties"), "type")[1].strip(),
                "GidaspowErgunWenYu")
