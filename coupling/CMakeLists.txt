@@ -8,6 +8,7 @@ add_library(ligfoam_coupling
   src/CartesianMultigrid.cpp
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
+  src/VoidFraction.cpp
   src/UnitBallBatch.cpp
   src/NarrowSphereBlock.cpp
   src/CouplingSchedule.cpp

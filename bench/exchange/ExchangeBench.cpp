@@ -34,7 +34,7 @@
 #include <cmath>
 #include <random>
 
-#include "coupling/ParticleCellExchange.hpp"
+#include "coupling/ParticleCellExchangeReference.hpp"
 
 namespace lc = ligfoam::coupling;
 

@@ -1,4 +1,5 @@
 #include "coupling/ParticleCellExchange.hpp"
+#include "coupling/ParticleCellExchangeReference.hpp"
 
 #include "NarrowSphereBlock.hpp"
 
@@ -172,67 +173,75 @@ void computeExchangeWeightsSphereBySphere(const MeshQuery& mesh, const ParticleB
     out.finish();
 }
 
-void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
-                              std::vector<double>& solidsFraction) {
-    const auto cells = static_cast<std::size_t>(mesh.localCellCount());
-    solidsFraction.assign(cells, 0.0);
-    for (std::size_t i = 0; i < w.particleCount(); ++i) {
-        const double volume = sphereVolume(0.5 * particles.diameter[i]);
-        for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
-            solidsFraction[static_cast<std::size_t>(w.cell[e])] += w.weight[e] * volume;
+namespace {
+
+// The one accumulation of the exchange: particle i's scalar s_i into scalar[c] and, with
+// `vector`, (w_ic s_i) v_i into vector[3c..3c+2], over its weights in their order. Every sum of
+// cells (solids volume and velocity with s = V_p, K_c and S_c with s = beta) is this loop, so
+// the fused and the separate passes add the same terms in the same order: bit for bit.
+inline void deposit(const ExchangeWeights& w, std::size_t i, double s, const double* v, double* scalar,
+                    double* vector) {
+    for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
+        const auto c = static_cast<std::size_t>(w.cell[e]);
+        const double share = w.weight[e] * s;
+        scalar[c] += share;
+        if (vector != nullptr) {
+            for (int k = 0; k < 3; ++k) vector[3 * c + k] += share * v[k];
         }
     }
-    for (std::size_t c = 0; c < cells; ++c) {
-        solidsFraction[c] /= mesh.cellVolume(static_cast<std::int64_t>(c));
+}
+
+// Σ_i w_ic V_p,i into solidsVolume and, with `velocity`, Σ_i w_ic V_p,i v_i into it (both resized).
+void depositSolids(const ExchangeWeights& w, const ParticleBatch& particles, std::size_t cells,
+                   std::vector<double>& solidsVolume, std::vector<double>* velocity) {
+    solidsVolume.assign(cells, 0.0);
+    if (velocity != nullptr) velocity->assign(3 * cells, 0.0);
+    for (std::size_t i = 0; i < w.particleCount(); ++i) {
+        deposit(w, i, sphereVolume(0.5 * particles.diameter[i]), &particles.velocity[3 * i], solidsVolume.data(),
+                velocity != nullptr ? velocity->data() : nullptr);
     }
+}
+
+// Per cell: a volume sum -> per volume (`components` values per cell).
+void divideByCellVolumes(const MeshQuery& mesh, std::vector<double>& field, int components) {
+    const std::size_t cells = field.size() / static_cast<std::size_t>(components);
+    for (std::size_t c = 0; c < cells; ++c) {
+        const double v = mesh.cellVolume(static_cast<std::int64_t>(c));
+        for (int k = 0; k < components; ++k) field[components * c + k] /= v;
+    }
+}
+
+// The solids-weighted sums -> mean velocities (cells without solids keep 0).
+void divideBySolidsVolume(const std::vector<double>& solidsVolume, std::vector<double>& velocity) {
+    for (std::size_t c = 0; c < solidsVolume.size(); ++c) {
+        if (solidsVolume[c] > 0.0) {
+            for (int k = 0; k < 3; ++k) velocity[3 * c + k] /= solidsVolume[c];
+        }
+    }
+}
+
+}  // namespace
+
+void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
+                              std::vector<double>& solidsFraction) {
+    depositSolids(w, particles, static_cast<std::size_t>(mesh.localCellCount()), solidsFraction, nullptr);
+    divideByCellVolumes(mesh, solidsFraction, 1);
 }
 
 void accumulateParticleVelocity(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
                                 std::vector<double>& particleVelocity) {
-    const auto cells = static_cast<std::size_t>(mesh.localCellCount());
-    std::vector<double> solidsVolume(cells, 0.0);
-    particleVelocity.assign(3 * cells, 0.0);
-    for (std::size_t i = 0; i < w.particleCount(); ++i) {
-        const double volume = sphereVolume(0.5 * particles.diameter[i]);
-        for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
-            const auto c = static_cast<std::size_t>(w.cell[e]);
-            const double share = w.weight[e] * volume;
-            solidsVolume[c] += share;
-            for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] += share * particles.velocity[3 * i + k];
-        }
-    }
-    for (std::size_t c = 0; c < cells; ++c) {
-        if (solidsVolume[c] > 0.0) {
-            for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] /= solidsVolume[c];
-        }
-    }
+    std::vector<double> solidsVolume;
+    depositSolids(w, particles, static_cast<std::size_t>(mesh.localCellCount()), solidsVolume, &particleVelocity);
+    divideBySolidsVolume(solidsVolume, particleVelocity);
 }
 
 void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const ParticleBatch& particles,
                                          const MeshQuery& mesh, std::vector<double>& solidsFraction,
                                          std::vector<double>& particleVelocity) {
-    // solidsFraction holds the solids volume Σ w V_p until the end: the sum both separate
-    // functions form, in their order, so both results are theirs bit for bit.
-    const auto cells = static_cast<std::size_t>(mesh.localCellCount());
-    solidsFraction.assign(cells, 0.0);
-    particleVelocity.assign(3 * cells, 0.0);
-    for (std::size_t i = 0; i < w.particleCount(); ++i) {
-        const double volume = sphereVolume(0.5 * particles.diameter[i]);
-        const double* v = &particles.velocity[3 * i];
-        for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
-            const auto c = static_cast<std::size_t>(w.cell[e]);
-            const double share = w.weight[e] * volume;
-            solidsFraction[c] += share;
-            for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] += share * v[k];
-        }
-    }
-    for (std::size_t c = 0; c < cells; ++c) {
-        const double solidsVolume = solidsFraction[c];
-        if (solidsVolume > 0.0) {
-            for (int k = 0; k < 3; ++k) particleVelocity[3 * c + k] /= solidsVolume;
-        }
-        solidsFraction[c] = solidsVolume / mesh.cellVolume(static_cast<std::int64_t>(c));
-    }
+    // solidsFraction holds the solids volume until the velocities are divided by it
+    depositSolids(w, particles, static_cast<std::size_t>(mesh.localCellCount()), solidsFraction, &particleVelocity);
+    divideBySolidsVolume(solidsFraction, particleVelocity);
+    divideByCellVolumes(mesh, solidsFraction, 1);
 }
 
 namespace {
@@ -342,24 +351,15 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
                                          &out.dragCoefficient[begin], end - begin);
         if (gas == nullptr) continue;
         for (std::size_t i = begin; i < end; ++i) {
-            const double beta = out.dragCoefficient[i];
-            for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
-                const auto c = static_cast<std::size_t>(w.cell[e]);
-                gas->implicitCoefficient[c] += w.weight[e] * beta;
-                for (int k = 0; k < 3; ++k) {
-                    gas->explicitSource[3 * c + k] += w.weight[e] * beta * particles.velocity[3 * i + k];
-                }
-            }
+            deposit(w, i, out.dragCoefficient[i], &particles.velocity[3 * i], gas->implicitCoefficient.data(),
+                    gas->explicitSource.data());
         }
     }
 }
 
 void divideByCellVolumes(const MeshQuery& mesh, GasMomentumExchange& out) {
-    for (std::size_t c = 0; c < out.implicitCoefficient.size(); ++c) {
-        const double v = mesh.cellVolume(static_cast<std::int64_t>(c));
-        out.implicitCoefficient[c] /= v;
-        for (int k = 0; k < 3; ++k) out.explicitSource[3 * c + k] /= v;
-    }
+    divideByCellVolumes(mesh, out.implicitCoefficient, 1);
+    divideByCellVolumes(mesh, out.explicitSource, 3);
 }
 }  // namespace
 
@@ -420,18 +420,10 @@ void accumulateGasMomentumExchange(const ExchangeWeights& w, const ParticleBatch
     out.implicitCoefficient.assign(cells, 0.0);
     out.explicitSource.assign(3 * cells, 0.0);
     for (std::size_t i = 0; i < w.particleCount(); ++i) {
-        const double beta = forces.dragCoefficient[i];
-        for (std::size_t e = w.first[i]; e < w.first[i + 1]; ++e) {
-            const auto c = static_cast<std::size_t>(w.cell[e]);
-            out.implicitCoefficient[c] += w.weight[e] * beta;
-            for (int k = 0; k < 3; ++k) out.explicitSource[3 * c + k] += w.weight[e] * beta * particles.velocity[3 * i + k];
-        }
+        deposit(w, i, forces.dragCoefficient[i], &particles.velocity[3 * i], out.implicitCoefficient.data(),
+                out.explicitSource.data());
     }
-    for (std::size_t c = 0; c < cells; ++c) {
-        const double v = mesh.cellVolume(static_cast<std::int64_t>(c));
-        out.implicitCoefficient[c] /= v;
-        for (int k = 0; k < 3; ++k) out.explicitSource[3 * c + k] /= v;
-    }
+    divideByCellVolumes(mesh, out);
 }
 
 }  // namespace ligfoam::coupling

@@ -3,6 +3,7 @@
 // every rank: solids fraction, gas momentum exchange and per-particle forces agree to 1e-10
 // relative (the bound; the sums differ only in the order of their terms).
 #include "coupling/DistributedExchange.hpp"
+#include "coupling/ParticleCellExchangeReference.hpp"
 
 #include <gtest/gtest.h>
 #include <mpi.h>

@@ -4,7 +4,7 @@
 // entries bit for bit, in every instruction-set variant the CPU has, for any particle count
 // (partial blocks), with spheres on faces, edges, corners and walls, on a rank's part of the
 // mesh, mixed with spheres wider than the cells, and under OpenFOAM's FPE traps.
-#include "coupling/ParticleCellExchange.hpp"
+#include "coupling/ParticleCellExchangeReference.hpp"
 #include "coupling/UnitBallBatch.hpp"
 
 #include "BedParticles.hpp"

@@ -2,7 +2,7 @@
 // are conserved to round-off, for random particles on the bed's 45 x 60 x 3 grid that straddle
 // cell faces, edges, corners and the domain walls.
 #include "coupling/CouplingSchedule.hpp"
-#include "coupling/ParticleCellExchange.hpp"
+#include "coupling/ParticleCellExchangeReference.hpp"
 
 #include "BedParticles.hpp"
 

@@ -9,7 +9,9 @@
 //   K_c = Σ_i w_ic beta_i / V_c,  S_c = Σ_i w_ic beta_i v_i / V_c
 //   gas momentum source per volume  -(K_c u_c - S_c),  and Σ_c (K_c u_c - S_c) V_c = Σ_i F_d,i.
 //
-// All arrays are structure-of-arrays in SI units; vectors are x y z per entry.
+// All arrays are structure-of-arrays in SI units; vectors are x y z per entry. The solver's calls
+// are here; the separate passes they are checked against, bit for bit, are in
+// ParticleCellExchangeReference.hpp (tests and benchmarks only).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -34,22 +36,12 @@ ExchangeWeights computeExchangeWeights(const MeshQuery& mesh, const ParticleBatc
 // the next saves the allocation and the first-touch page faults of ~4 MB per 70,000 particles.
 // On a GridMeshQuery, the spheres a block at a time (their narrow-sphere work vectorised across
 // them, the wedges and corners by the lane kernels of UnitBallBatch.hpp): the weights of the
-// sphere-by-sphere path below bit for bit, in every instruction-set variant.
+// sphere-by-sphere reference bit for bit, in every instruction-set variant.
 void computeExchangeWeights(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& out);
-// The same one sphere at a time (GridMeshQuery::narrowSphereWeights, or the mesh's
-// sphereOverlapsInDomain): the blocks' reference (tests, bench/exchange).
-void computeExchangeWeightsSphereBySphere(const MeshQuery& mesh, const ParticleBatch& particles, ExchangeWeights& out);
 
-// alpha_s per local cell (resized to the local cell count).
-void accumulateSolidsFraction(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
-                              std::vector<double>& solidsFraction);
-
-// Solids-volume-weighted mean particle velocity per local cell (0 where a cell holds no solids).
-void accumulateParticleVelocity(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
-                                std::vector<double>& particleVelocity);
-
-// Both of the above in one pass over the weights (the solver's call), each bit for bit as the
-// separate function gives it.
+// alpha_s per local cell (Σ_i w_ic V_p,i / V_c), and the solids-volume-weighted mean particle
+// velocity per local cell (0 where a cell holds no solids), both resized to the local cell count:
+// one pass over the weights, each bit for bit as its separate reference pass gives it.
 void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const ParticleBatch& particles,
                                          const MeshQuery& mesh, std::vector<double>& solidsFraction,
                                          std::vector<double>& particleVelocity);
@@ -72,17 +64,10 @@ struct ParticleFluidForces {
     std::vector<double> pressureForce;    // -V_p grad p(x_i) [N], 3 per particle
 };
 
-// Drag coefficients, fluid velocities and pressure-gradient forces of this rank's particles from
-// the cell fields (alpha_s, gas velocity, pressure gradient [Pa/m]).
-void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& particles,
-                                const std::vector<double>& cellSolidsFraction,
-                                const std::vector<double>& cellGasVelocity,
-                                const std::vector<double>& cellPressureGradient, const DragSettings& settings,
-                                ParticleFluidForces& out);
-
-// The second half of computeParticleFluidForces: forces from fields already interpolated to
-// the particles (alpha_s, gas velocity, pressure gradient at x_i). The distributed exchange
-// calls it on the particle's owner once the partial interpolations of all ranks are summed.
+// Drag coefficients, fluid velocities and pressure-gradient forces from fields already
+// interpolated to the particles (alpha_s, gas velocity, pressure gradient at x_i). The
+// distributed exchange calls it on the particle's owner once the partial interpolations of all
+// ranks are summed.
 void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& solidsFraction,
                                          std::vector<double> fluidVelocity, const std::vector<double>& pressureGradient,
                                          const DragSettings& settings, ParticleFluidForces& out);
@@ -92,22 +77,15 @@ struct GasMomentumExchange {
     std::vector<double> explicitSource;       // S_c [N/m^3], 3 per cell
 };
 
+// K_c and S_c of the particles' drag coefficients (the distributed exchange, on the CFD ranks).
 void accumulateGasMomentumExchange(const ExchangeWeights& w, const ParticleBatch& particles,
                                    const ParticleFluidForces& forces, const MeshQuery& mesh,
                                    GasMomentumExchange& out);
 
-// computeParticleFluidForces and accumulateGasMomentumExchange in one pass over the weights (the
-// serial solver's call), each result bit for bit as the separate functions give it.
-void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
-                                              const std::vector<double>& cellSolidsFraction,
-                                              const std::vector<double>& cellGasVelocity,
-                                              const std::vector<double>& cellPressureGradient,
-                                              const DragSettings& settings, const MeshQuery& mesh,
-                                              ParticleFluidForces& forces, GasMomentumExchange& gas);
-
-// The same without the pressure force (forces.pressureForce is left as it was; beta, u and K, S
-// bit for bit as above): the serial solver before its gas step, which sets the particles'
-// pressure force from the new gas fields after it.
+// beta_i and u(x_i) of this rank's particles and the gas's K_c and S_c, in one pass over the
+// weights (forces.pressureForce is left as it was; each bit for bit as the reference passes give
+// it): the serial solver before its gas step, which sets the particles' pressure force from the
+// new gas fields after it.
 void computeDragAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
                                const std::vector<double>& cellSolidsFraction,
                                const std::vector<double>& cellGasVelocity, const DragSettings& settings,

@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "coupling/SphereBoxVolume.hpp"
+#include "coupling/VoidFraction.hpp"
 #include "dem/DemSession.hpp"
 #include "dem/SnapshotWriter.hpp"
 
@@ -587,19 +588,21 @@ Foam::label Foam::particleCoupling::updateGasSources
     dumpForces();
 
     const double rhoGas = s.drag.gas.density;
-    label nBounded = 0;
+    std::vector<double> cellVoidFraction;
+    label nBounded = label
+    (
+        lc::voidFractionFromSolids
+        (
+            cellSolidsFraction_, s.minVoidFraction, cellVoidFraction
+        )
+    );
     scalarField& eps = voidfraction.primitiveFieldRef();
     vectorField& us = Us.primitiveFieldRef();
     scalarField& ksl = Ksl.primitiveFieldRef();
     vectorField& sd = dragSource.primitiveFieldRef();
     forAll(eps, celli)
     {
-        const double e = 1.0 - cellSolidsFraction_[celli];
-        if (e < s.minVoidFraction)
-        {
-            ++nBounded;
-        }
-        eps[celli] = std::max(e, s.minVoidFraction);
+        eps[celli] = cellVoidFraction[celli];
         ksl[celli] = gas_.implicitCoefficient[celli]/rhoGas;
         for (direction d = 0; d < 3; ++d)
         {
