@@ -1,7 +1,7 @@
 // New gas fields -> forces on the particles; the DEM advances one CFD step.
 p = rhoGas*(p_rgh + gh);
 gradP = rhoGas*(meshReconstruct(fvc::snGrad(p_rgh)*mesh.magSf()) + g);
-particles.advanceParticles(U, gradP);
+coupling.advanceParticles(U, gradP);
 if (inletPatch >= 0 && outletPatch >= 0)
 {
     const scalarField& pIn = p.boundaryField()[inletPatch];

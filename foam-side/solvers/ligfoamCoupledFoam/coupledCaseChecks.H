@@ -3,6 +3,8 @@ Function
     Foam::checkCoupledCase and the checks it is made of
 
 Description
+    Foam::checkGasAfterStep: the run-time guard on the gas after each step.
+
     The checks of a coupled case that need no LIGGGHTS: the mesh is a uniform
     Cartesian grid coinciding with the DEM box, deltaT is a whole number of
     DEM steps, the snapshot period a whole number of CFD steps, and the
@@ -76,6 +78,20 @@ void checkCoupledCase
     const couplingInput& input,
     const scalar cfdTimeStep,
     const bool resuming
+);
+
+//- After a CFD step, before LIGGGHTS sees the gas and before anything of the
+//  step is written: U and p_rgh finite, and the interstitial Courant number
+//  0.5 sum_f |phi_f| dt / (eps V) at most maxCourant in every cell. Otherwise
+//  a FatalError on every rank naming the step, the time and a cell (the last
+//  checkpoint stays intact).
+void checkGasAfterStep
+(
+    const volVectorField& U,
+    const volScalarField& p_rgh,
+    const surfaceScalarField& phi,
+    const volScalarField& voidfraction,
+    const scalar maxCourant
 );
 
 } // End namespace Foam

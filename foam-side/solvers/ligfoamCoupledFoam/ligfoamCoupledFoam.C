@@ -113,6 +113,16 @@ int main(int argc, char *argv[])
 
     #include "createFields.H"
 
+    if (args.found("check-only"))
+    {
+        checkCoupledCase(mesh, couplingIn, runTime.deltaTValue(), bool(resume));
+        Info<< "ligfoamCoupledFoam -check-only: no problems (couplingProperties,"
+            << " fields, mesh, time steps, restart file)\n" << endl;
+        return 0;
+    }
+
+    #include "createCoupling.H"
+
     const auto wallStart = std::chrono::steady_clock::now();
 
     Info<< "\nStarting time loop\n" << endl;
@@ -139,27 +149,30 @@ int main(int argc, char *argv[])
 
         // Before LIGGGHTS sees the new gas fields, and before anything of
         // this step is written: a bad step never replaces the last checkpoint.
-        #include "checkGasFields.H"
+        checkGasAfterStep
+        (
+            U, p_rgh, phi, voidfraction, couplingIn.settings.maxCourant
+        );
 
         #include "advanceParticles.H"
 
         const auto writeStart = std::chrono::steady_clock::now();
         runTime.write();
-        particles.addWriteSeconds
+        coupling.addWriteSeconds
         (
             std::chrono::duration<double>
             (
                 std::chrono::steady_clock::now() - writeStart
             ).count()
         );
-        if (runTime.writeTime() && particles.checkpointDue())
+        if (runTime.writeTime() && coupling.checkpointDue())
         {
-            particles.writeCheckpoint();
+            coupling.writeCheckpoint();
         }
         runTime.printExecutionTime(Info);
     }
 
-    particles.printTimings
+    coupling.printTimings
     (
         std::chrono::duration<double>
         (

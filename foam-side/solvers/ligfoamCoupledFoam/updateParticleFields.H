@@ -1,7 +1,7 @@
 // Particles at the start of the step -> void fraction (its old-time level is
 // the previous step's), particle velocity and the drag of the gas equation.
 {
-    const label nBounded = particles.updateGasSources
+    const label nBounded = coupling.updateGasSources
     (
         U, gradP, voidfraction, Us, Ksl, dragSource
     );
