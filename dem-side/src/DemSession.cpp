@@ -95,6 +95,27 @@ std::unique_ptr<DemSession> DemSession::restartedBed(MPI_Comm comm, const DemPar
 
 void DemSession::command(const std::string& line) { impl_->lmp->input->one(line.c_str()); }
 
+void DemSession::addParticles(const std::vector<coupling::Point3>& centres, double diameter, double density) {
+    const double* lo = impl_->lmp->domain->boxlo;
+    const double* hi = impl_->lmp->domain->boxhi;
+    for (std::size_t k = 0; k < centres.size(); ++k) {
+        const coupling::Point3& x = centres[k];
+        for (int a = 0; a < 3; ++a) {
+            if (!(x[a] >= lo[a] && x[a] <= hi[a])) {
+                throw DemInputError(fmt::format(
+                    "DEM: particle {} of {} at ({:.6g} {:.6g} {:.6g}) m lies outside the box ({:g} {:g} {:g}) .. "
+                    "({:g} {:g} {:g}) m; no particle was added",
+                    k + 1, centres.size(), x[0], x[1], x[2], lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]));
+            }
+        }
+    }
+    std::int64_t id = globalParticleCount();
+    for (const coupling::Point3& x : centres) {
+        command(fmt::format("create_atoms 1 single {:.17g} {:.17g} {:.17g} units box", x[0], x[1], x[2]));
+        command(fmt::format("set atom {} diameter {:.17g} density {:.17g}", ++id, diameter, density));
+    }
+}
+
 void DemSession::run(std::int64_t steps, bool setup) {
     if (steps < 0) {
         throw std::invalid_argument("DemSession::run: negative step count " + std::to_string(steps));

@@ -57,6 +57,12 @@ public:
     // One LIGGGHTS input command, verbatim (unchecked: only for commands this code generated).
     void command(const std::string& line);
 
+    // Spheres of `diameter` [m] and `density` [kg/m^3] at the `centres` [m] (LIGGGHTS'
+    // create_atoms, ids after the bed's count: 1..n in an empty bed). A centre outside the box
+    // (LIGGGHTS would create nothing there, silently) is a DemInputError naming it; nothing is
+    // created then.
+    void addParticles(const std::vector<coupling::Point3>& centres, double diameter, double density);
+
     // Advance `steps` DEM steps. `setup` runs LIGGGHTS' setup ("pre yes"): required for the
     // first run and after any fix/unfix, otherwise nothing moves; it costs 0.1-0.2 s on the
     // full bed, so the coupling loop runs without it. Throws ParticleLossError if the global

@@ -95,21 +95,11 @@ void Foam::particleCoupling::openDem()
             (
                 comm_, input_.dem, where, std::string(log)
             );
-            label id = 0;
-            for (const lc::Point3& x : s.particlePositions)
-            {
-                ++id;
-                dem_->command(fmt::format
-                (
-                    "create_atoms 1 single {:.17g} {:.17g} {:.17g} units box",
-                    x[0], x[1], x[2]
-                ));
-                dem_->command(fmt::format
-                (
-                    "set atom {} diameter {:.17g} density {:.17g}",
-                    id, input_.dem.particleDiameter, input_.dem.particleDensity
-                ));
-            }
+            dem_->addParticles
+            (
+                s.particlePositions, input_.dem.particleDiameter,
+                input_.dem.particleDensity
+            );
             dem_->setExpectedParticleCount(dem_->globalParticleCount());
         }
     }

@@ -148,3 +148,31 @@ TEST(DemSession, FluidForceAcceleratesAParticleAsPrescribed) {
     const double expected = (force / beta + uf) * (1.0 - std::exp(-beta * t / m));
     EXPECT_NEAR(b.velocity[0], expected, 1e-6 * expected);
 }
+
+// The coupled solver's list of particles: created where given with the diameter and density
+// given, ids 1..n; a centre outside the box refused before LIGGGHTS sees any.
+TEST(DemSession, AddedParticlesAreWhereGivenAndOutsideOnesRefused) {
+    auto p = smallBed();
+    p.gravity = 0;
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", outputPath("add.log"));
+    try {
+        dem->addParticles({{0.075, 0.1, 0.005}, {0.075, 0.1, 0.02}}, 1.14e-3, 2500.0);
+        FAIL() << "no DemInputError for a centre at z = 0.02 m in a 0.01 m thick box";
+    } catch (const ld::DemInputError& e) {
+        EXPECT_NE(std::string(e.what()).find("particle 2 of 2 at (0.075 0.1 0.02) m lies outside the box"),
+                  std::string::npos) << e.what();
+    }
+    EXPECT_EQ(dem->globalParticleCount(), 0);
+    dem->addParticles({{0.03, 0.05, 0.005}, {0.09, 0.12, 0.004}}, 1.5e-3, 2600.0);
+    dem->run(0, true);
+    ligfoam::coupling::ParticleBatch b;
+    dem->readLocalParticles(b);
+    ASSERT_EQ(b.size(), 2u);
+    std::map<std::int64_t, std::size_t> at;
+    for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
+    ASSERT_EQ(at.count(1), 1u);
+    ASSERT_EQ(at.count(2), 1u);
+    EXPECT_DOUBLE_EQ(b.position[3 * at[1] + 0], 0.03);
+    EXPECT_DOUBLE_EQ(b.position[3 * at[2] + 1], 0.12);
+    EXPECT_DOUBLE_EQ(b.diameter[at[2]], 1.5e-3);
+}
