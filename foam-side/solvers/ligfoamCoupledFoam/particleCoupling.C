@@ -1,4 +1,5 @@
 #include "particleCoupling.H"
+#include "momentumBudget.H"
 
 #include <nlohmann/json.hpp>
 
@@ -314,7 +315,7 @@ void Foam::particleCoupling::writeCheckpoint()
     demSetupDone_ = false;
     Info<< "Coupling: checkpoint at t = " << runTime.timeName() << " ("
         << restart << ")" << nl;
-    checkpointSeconds_ += secondsSince(start);
+    timings_.checkpoints += secondsSince(start);
 }
 
 
@@ -328,7 +329,7 @@ void Foam::particleCoupling::writeSnapshot()
     lc::ParticleBatch batch;
     dem_->readLocalParticles(batch);
     snapshots_->writeFrame(particleTime(), dem_->step(), batch);
-    outputSeconds_ += secondsSince(start);
+    timings_.output += secondsSince(start);
 }
 
 
@@ -370,13 +371,7 @@ Foam::particleCoupling::particleCoupling
     demStepsAtStart_(std::llround(startTime_/schedule_.demTimeStep)),
     demStepsDone_(0),
     demSetupDone_(false),
-    lastCheckpointTime_(startTime_),
-    exchangeSeconds_(0),
-    demSeconds_(0),
-    outputSeconds_(0),
-    writeSeconds_(0),
-    checkpointSeconds_(0),
-    steps_(0)
+    lastCheckpointTime_(startTime_)
 {
     checkCoupledCase(mesh, input, cfdTimeStep, bool(resume_));
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
@@ -614,7 +609,7 @@ Foam::label Foam::particleCoupling::updateGasSources
         << ' ' << sums[6]/n << ") boundedCells " << nBounded
         << setprecision(6) << nl;
 
-    exchangeSeconds_ += secondsSince(start);
+    timings_.exchange += secondsSince(start);
     return nBounded;
 }
 
@@ -665,13 +660,9 @@ void Foam::particleCoupling::advanceParticles
         }
     }
 
-    // Momentum budget: sum of drag on the particles and of the gas sources
-    // -(K u - S) V over the cells, with the same beta, v and weights.
-    // (one array, summed over the ranks at once; the names are views into it)
-    std::array<double, 7> sums{};
-    double* const particleDrag = &sums[0];   // sum_i F_d,i [N]
-    double* const gasSource = &sums[3];      // sum_c -(K u - S)_c V_c [N]
-    double& sumOfMagnitudes = sums[6];       // sum_i |F_d,i|: the scale of the residual
+    // The drag's momentum budget (momentumBudget.H): the particles' drag and
+    // the gas sources, from the same beta, v and weights.
+    momentumBudget budget;
     for (std::size_t i = 0; i < n; ++i)
     {
         double magF2 = 0;
@@ -680,39 +671,26 @@ void Foam::particleCoupling::advanceParticles
             const double f =
                 forces_.dragCoefficient[i]
                *(forces_.fluidVelocity[3*i + d] - particles_.velocity[3*i + d]);
-            particleDrag[d] += f;
+            budget.particleDrag[d] += f;
             magF2 += f*f;
         }
-        sumOfMagnitudes += std::sqrt(magF2);
+        budget.sumOfMagnitudes += std::sqrt(magF2);
     }
     forAll(U, celli)
     {
         const double v = query_.cellVolume(celli);
         for (direction d = 0; d < 3; ++d)
         {
-            gasSource[d] -=
+            budget.gasSource[d] -=
                 (gas_.implicitCoefficient[celli]*U[celli][d]
                - gas_.explicitSource[3*celli + d])*v;
         }
     }
-    sumOverRanks(comm_, sums.data(), int(sums.size()));
-    const double residual = std::sqrt
-    (
-        sqr(particleDrag[0] + gasSource[0])
-      + sqr(particleDrag[1] + gasSource[1])
-      + sqr(particleDrag[2] + gasSource[2])
-    );
-    const double scale = sumOfMagnitudes;
-    Info<< setprecision(16) << "momentumBudget particles ("
-        << particleDrag[0] << ' ' << particleDrag[1] << ' '
-        << particleDrag[2] << ") gas (" << gasSource[0] << ' '
-        << gasSource[1] << ' ' << gasSource[2]
-        << ") sumOfMagnitudes " << scale << " relativeResidual "
-        << (scale > 0 ? residual/scale : residual)
-        << setprecision(6) << nl;
-    exchangeSeconds_ += secondsSince(start);
+    budget.sumOverRanks(comm_);
+    budget.print(Info);
+    timings_.exchange += secondsSince(start);
 
-    ++steps_;
+    ++timings_.steps;
     if (input_.settings.frozenParticles)
     {
         demStepsDone_ += schedule_.demStepsPerCfdStep;
@@ -737,8 +715,8 @@ void Foam::particleCoupling::advanceParticles
                 const Clock::time_point setup = Clock::now();
                 dem_->run(0, true);
                 const double seconds = secondsSince(setup);
-                checkpointSeconds_ += seconds;
-                demSeconds_ -= seconds;
+                timings_.checkpoints += seconds;
+                timings_.dem -= seconds;
             }
             dem_->run(schedule_.demStepsPerCfdStep, false);
         }
@@ -749,7 +727,7 @@ void Foam::particleCoupling::advanceParticles
         }
         demSetupDone_ = true;
         demStepsDone_ += schedule_.demStepsPerCfdStep;
-        demSeconds_ += secondsSince(start);
+        timings_.dem += secondsSince(start);
     }
     // On the absolute DEM step count since t = 0, so a resumed run keeps the
     // schedule of the uninterrupted one.
@@ -769,17 +747,7 @@ void Foam::particleCoupling::printTimings
     const scalar totalSeconds
 ) const
 {
-    const scalar steps = max(scalar(steps_), scalar(1));
-    const scalar cfd =
-        totalSeconds - exchangeSeconds_ - demSeconds_ - outputSeconds_
-      - writeSeconds_ - checkpointSeconds_;
-    Info<< "timing per CFD step [ms] over " << steps_ << " steps: total "
-        << 1e3*totalSeconds/steps << " cfd " << 1e3*cfd/steps
-        << " dem " << 1e3*demSeconds_/steps << " exchange "
-        << 1e3*exchangeSeconds_/steps << " output "
-        << 1e3*outputSeconds_/steps << " writes "
-        << 1e3*writeSeconds_/steps << " checkpoints "
-        << 1e3*checkpointSeconds_/steps << nl;
+    timings_.print(Info, totalSeconds);
 }
 
 // ************************************************************************* //

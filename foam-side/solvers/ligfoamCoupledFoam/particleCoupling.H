@@ -56,6 +56,7 @@ SourceFiles
 #include "coupling/ParticleCellExchange.hpp"
 #include "coupledCheckpoint.H"
 #include "couplingPropertiesReader.H"
+#include "couplingTimings.H"
 
 namespace ligfoam
 {
@@ -111,12 +112,8 @@ class particleCoupling
         //  checkpointInterval
         double lastCheckpointTime_;
 
-        // Wall time [s] per phase, summed over the run: output = particle
-        // snapshots, writes = field writes, checkpoints = checkpoints with the
-        // LIGGGHTS set-ups each checkpoint (and the start) entails
-        double exchangeSeconds_, demSeconds_, outputSeconds_, writeSeconds_,
-            checkpointSeconds_;
-        label steps_;
+        //- Wall time per phase, summed over the run
+        couplingTimings timings_;
 
 
     // Private Member Functions
@@ -190,7 +187,7 @@ public:
 
         //- Counts `seconds` of field writing (the solver times
         //  runTime.write()).
-        void addWriteSeconds(const double seconds) { writeSeconds_ += seconds; }
+        void addWriteSeconds(const double seconds) { timings_.writes += seconds; }
 
         //- Wall-time split per CFD step, printed at the end of the run.
         void printTimings(const scalar totalSeconds) const;
