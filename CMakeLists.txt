@@ -47,6 +47,7 @@ endif()
 
 # ---- the parts (dependencies point one way: foam-side -> coupling <- dem-side) ---------------
 add_subdirectory(coupling)
+add_subdirectory(numerics)   # the pressure preconditioner's multigrid
 add_subdirectory(analysis)
 add_subdirectory(dem-side)   # its LIGGGHTS target only if LIGFOAM_WITH_LIGGGHTS
 if(LIGFOAM_WITH_OPENFOAM)

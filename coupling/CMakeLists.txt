@@ -5,7 +5,6 @@ add_library(ligfoam_coupling
   src/DragLaw.cpp
   src/SphereBoxVolume.cpp
   src/CartesianGrid.cpp
-  src/CartesianMultigrid.cpp
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
   src/VoidFraction.cpp

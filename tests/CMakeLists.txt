@@ -19,7 +19,7 @@ add_executable(ligfoam_unit_tests
   unit/ExchangeWeightsBlocksTest.cpp
   unit/CartesianMultigridTest.cpp
   unit/VoidFractionTest.cpp)
-target_link_libraries(ligfoam_unit_tests PRIVATE ligfoam::coupling GTest::gtest_main ligfoam::warnings)
+target_link_libraries(ligfoam_unit_tests PRIVATE ligfoam::coupling ligfoam::numerics GTest::gtest_main ligfoam::warnings)
 gtest_discover_tests(ligfoam_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # ---- static (labelled unit: cheap, no third-party code runs) -------------------------------

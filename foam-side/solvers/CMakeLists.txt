@@ -25,4 +25,4 @@ openfoam_target(ligfoamCoupledFoam
   INCLUDES src/finiteVolume src/meshTools
   LIBS finiteVolume meshTools)
 target_link_libraries(ligfoamCoupledFoam PRIVATE
-  ligfoam::coupling ligfoam::dem ligfoam::dem_output MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json ligfoam::warnings)
+  ligfoam::coupling ligfoam::numerics ligfoam::dem ligfoam::dem_output MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json ligfoam::warnings)

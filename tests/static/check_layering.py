@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Layering test: coupling/ and analysis/ use neither OpenFOAM nor LIGGGHTS.
+"""Layering test: coupling/, analysis/ and numerics/ use neither OpenFOAM nor LIGGGHTS.
 
 Two checks, each of which fails with the file and line at fault:
- 1. no file under coupling/ or analysis/ includes a header that OpenFOAM (any .H of the v1912
+ 1. no file under coupling/, analysis/ or numerics/ includes a header that OpenFOAM (any .H of the v1912
     source tree, or a <...lnInclude...> path) or LIGGGHTS (any header of /usr/include/liggghts)
     provides, unless the project itself has a file of that name in the same folder tree;
- 2. in compile_commands.json, no translation unit under coupling/, analysis/ or tests/unit/
+ 2. in compile_commands.json, no translation unit under coupling/, analysis/, numerics/ or tests/unit/
     sees an OpenFOAM or LIGGGHTS include path (the unit targets build without them).
 
 usage: check_layering.py <source dir> <compile_commands.json> <liggghts include dir> [openfoam src]
@@ -20,7 +20,7 @@ import tempfile
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 # LIGGGHTS ships error.h and memory.h, names the C library has too: <error.h> is the system's.
 SYSTEM_DIRS = ("/usr/include", "/usr/include/x86_64-linux-gnu")
-GUARDED = ("coupling", "analysis")
+GUARDED = ("coupling", "analysis", "numerics")
 
 
 def third_party_headers(liggghts_dir, openfoam_src):
@@ -117,7 +117,7 @@ def main(argv):
     problems = run(source_dir, db, liggghts_dir, openfoam_src)
     if problems:
         sys.exit("FAIL: layering broken:\n  " + "\n  ".join(problems))
-    print("OK: coupling/ and analysis/ include no OpenFOAM or LIGGGHTS header; "
+    print("OK: coupling/, analysis/ and numerics/ include no OpenFOAM or LIGGGHTS header; "
           "unit targets compile without their include paths")
 
 

@@ -2,7 +2,7 @@
 // (foam-side cartesianMGPreconditioner). Conjugate gradients need it symmetric and definite;
 // on a grid small enough for the coarsest level alone it is the exact inverse; with it CG
 // reaches the pressure equation's tolerances in a few iterations on bed-like operators.
-#include "coupling/CartesianMultigrid.hpp"
+#include "numerics/CartesianMultigrid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace lc = ligfoam::coupling;
+namespace ln = ligfoam::numerics;
 
 namespace {
 
@@ -21,8 +21,8 @@ namespace {
 // cells), A_pp = -sum of its faces, a fixed value on the top face (y = ny) with the cell's Dp;
 // negative definite. `lowerBed` scales Dp below y = ny / 2 (a packed bed's eps^2 rAU is ~4 times
 // lower than the freeboard's), `noise` multiplies each cell's by exp(noise (u - 1/2)).
-void fillPressureLike(lc::CartesianMultigrid& mg, double lowerBed, double noise, unsigned seed) {
-    lc::CartesianStencil& s = mg.stencil();
+void fillPressureLike(ln::CartesianMultigrid& mg, double lowerBed, double noise, unsigned seed) {
+    ln::CartesianStencil& s = mg.stencil();
     const auto n = s.cells;
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -73,7 +73,7 @@ double sumMag(const std::vector<double>& a) {
 
 // Preconditioned CG as OpenFOAM's PCG does it (the solver the V-cycle serves): iterations to
 // reduce sum |b - A x| by `reduction` from x = 0, or -1 after 200.
-int pcgIterations(lc::CartesianMultigrid& mg, const std::vector<double>& b, std::vector<double>& x,
+int pcgIterations(ln::CartesianMultigrid& mg, const std::vector<double>& b, std::vector<double>& x,
                   double reduction) {
     const std::size_t n = b.size();
     x.assign(n, 0.0);
@@ -100,7 +100,7 @@ int pcgIterations(lc::CartesianMultigrid& mg, const std::vector<double>& b, std:
 
 TEST(CartesianMultigrid, CoarsestLevelAloneIsTheExactInverse) {
     // 5 x 4 x 3 = 60 cells: the one level is solved by the dense LDL^T, so M^-1 = A^-1.
-    lc::CartesianMultigrid mg({5, 4, 3});
+    ln::CartesianMultigrid mg({5, 4, 3});
     ASSERT_EQ(mg.levels(), 1);
     fillPressureLike(mg, 0.25, 1.0, 1);
     const auto r = randomVector(60, 2);
@@ -118,7 +118,7 @@ TEST(CartesianMultigrid, VcycleIsSymmetricAndDefiniteOnTheBedGrid) {
     // (forward smoothing before the coarse correction mirrors backward smoothing after it,
     // restriction is the prolongation's transpose), and <M^-1 a, a> < 0 for this negative
     // definite A.
-    lc::CartesianMultigrid mg({45, 60, 3});
+    ln::CartesianMultigrid mg({45, 60, 3});
     EXPECT_EQ(mg.levels(), 4);   // 45 x 60 x 3, 23 x 30 x 2, 12 x 15 x 1, 6 x 8 x 1 (48 cells)
     fillPressureLike(mg, 0.25, 1.0, 3);
     const std::size_t n = 45 * 60 * 3;
@@ -137,7 +137,7 @@ TEST(CartesianMultigrid, VcycleIsSymmetricAndDefiniteOnTheBedGrid) {
 TEST(CartesianMultigrid, CgSolvesAManufacturedSolutionInFewIterations) {
     // x* given, b = A x*: CG with the V-cycle back to x* (the stencil, multiply and the levels
     // agree); iterations bounded where unpreconditioned CG on this grid takes hundreds.
-    lc::CartesianMultigrid mg({45, 60, 3});
+    ln::CartesianMultigrid mg({45, 60, 3});
     struct Operator { double lowerBed, noise; int maxIterations; };
     // bed-like (12 measured), a 100-fold bed contrast (12), random contrast up to e^8 (33):
     // bounds with some room, a regression in the preconditioner's quality fails them
@@ -159,7 +159,7 @@ TEST(CartesianMultigrid, CgSolvesAManufacturedSolutionInFewIterations) {
 
 TEST(CartesianMultigrid, OddCountsAndSingleCellAxesCoarsen) {
     // 7 x 1 x 129: the single-cell axis stays one, odd counts keep their last aggregate of one
-    lc::CartesianMultigrid mg({7, 1, 129});
+    ln::CartesianMultigrid mg({7, 1, 129});
     EXPECT_GT(mg.levels(), 1);
     fillPressureLike(mg, 0.5, 0.5, 7);
     const auto exact = randomVector(7 * 129, 8);
@@ -171,15 +171,15 @@ TEST(CartesianMultigrid, OddCountsAndSingleCellAxesCoarsen) {
 
 TEST(CartesianMultigrid, BadGridsAndSingularOperatorsAreErrors) {
     try {
-        lc::CartesianMultigrid({45, 0, 3});
+        ln::CartesianMultigrid({45, 0, 3});
         FAIL() << "no error for 0 cells";
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("0 cells along axis 1"), std::string::npos) << e.what();
     }
     // a closed box (no fixed value anywhere): the laplacian is singular (constants in its null
     // space), and so is its coarsest level
-    lc::CartesianMultigrid mg({4, 4, 2});
-    lc::CartesianStencil& s = mg.stencil();
+    ln::CartesianMultigrid mg({4, 4, 2});
+    ln::CartesianStencil& s = mg.stencil();
     std::fill(s.diag.begin(), s.diag.end(), 0.0);
     const std::size_t stride[3] = {1, 4, 16};
     for (int k = 0; k < 2; ++k)

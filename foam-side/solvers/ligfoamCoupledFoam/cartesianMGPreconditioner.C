@@ -61,7 +61,7 @@ Foam::cartesianMGLevels::cartesianMGLevels(const fvMesh& mesh)
     const ligfoam::coupling::GridMeshQuery query(cartesianMeshQuery(mesh));
     const ligfoam::coupling::CartesianGrid& grid = query.grid();
     const std::vector<std::int64_t>& localCell = query.localCellMap();
-    multigrid_ = std::make_unique<ligfoam::coupling::CartesianMultigrid>
+    multigrid_ = std::make_unique<ligfoam::numerics::CartesianMultigrid>
     (
         std::array<int, 3>
         {
@@ -145,7 +145,7 @@ void Foam::cartesianMGLevels::load(const lduMatrix& matrix)
             << " (cartesianMG is for the symmetric pressure equation)"
             << exit(FatalError);
     }
-    ligfoam::coupling::CartesianStencil& s = multigrid_->stencil();
+    ligfoam::numerics::CartesianStencil& s = multigrid_->stencil();
     const scalarField& diag = matrix.diag();
     forAll(diag, celli)
     {

@@ -4,7 +4,7 @@ Class
 
 Description
     Preconditioner for PCG: one structured multigrid V-cycle
-    (ligfoam::coupling::CartesianMultigrid) on the solver's uniform Cartesian
+    (ligfoam::numerics::CartesianMultigrid) on the solver's uniform Cartesian
     grid, for the symmetric pressure equation of ligfoamCoupledFoam.
 
     OpenFOAM's GAMG spends ~0.35 ms per V-cycle on the 8100 cells of the full
@@ -40,7 +40,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "MeshObject.H"
 
-#include "coupling/CartesianMultigrid.hpp"
+#include "numerics/CartesianMultigrid.hpp"
 
 #include <memory>
 #include <vector>
@@ -67,7 +67,7 @@ class cartesianMGLevels
     std::vector<int> faceAxis_;
 
     //- The levels and work arrays (reused from solve to solve)
-    std::unique_ptr<ligfoam::coupling::CartesianMultigrid> multigrid_;
+    std::unique_ptr<ligfoam::numerics::CartesianMultigrid> multigrid_;
 
     //- Cell-ordered residual and correction in grid order
     std::vector<double> r_, z_;

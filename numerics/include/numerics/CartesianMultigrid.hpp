@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ligfoam::coupling {
+namespace ligfoam::numerics {
 
 // The operator on nx * ny * nz cells, linear index i + nx (j + ny k): diag[c] = A_cc and
 // upper[a][c] = A_{c, c + e_a} = A_{c + e_a, c} (unused, and ignored, on the upper face of axis a).
@@ -68,4 +68,4 @@ private:
     std::vector<double> coarsestWork_;     // its right-hand side and solution
 };
 
-}  // namespace ligfoam::coupling
+}  // namespace ligfoam::numerics

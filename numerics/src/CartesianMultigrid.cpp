@@ -1,11 +1,11 @@
-#include "coupling/CartesianMultigrid.hpp"
+#include "numerics/CartesianMultigrid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace ligfoam::coupling {
+namespace ligfoam::numerics {
 
 namespace {
 // The coarsest level is solved exactly by a dense LDL^T: at most this many cells (48 on the bed's
@@ -268,4 +268,4 @@ void CartesianMultigrid::precondition(const double* r, double* z) {
     forEachCell(l.n, [&](int i, int j, int k) { z[c++] = l.x[l.index(i, j, k)]; });
 }
 
-}  // namespace ligfoam::coupling
+}  // namespace ligfoam::numerics
