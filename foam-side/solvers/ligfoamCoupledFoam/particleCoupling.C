@@ -23,7 +23,6 @@
 #include "coupling/SphereBoxVolume.hpp"
 #include "coupling/VoidFraction.hpp"
 #include "dem/DemSession.hpp"
-#include "dem/SnapshotWriter.hpp"
 
 namespace lc = ligfoam::coupling;
 namespace ld = ligfoam::dem;
@@ -328,7 +327,7 @@ void Foam::particleCoupling::writeSnapshot()
     const Clock::time_point start = Clock::now();
     lc::ParticleBatch batch;
     dem_->readLocalParticles(batch);
-    snapshots_->writeFrame(particleTime(), dem_->step(), batch);
+    snapshots_->write(particleTime(), dem_->step(), batch);
     timings_.output += secondsSince(start);
 }
 
@@ -421,35 +420,16 @@ Foam::particleCoupling::particleCoupling
             {"gasDynamicViscosity", s.drag.gas.dynamicViscosity},
             {"dragModel", std::string(s.drag.law->name())}
         }.dump();
-        try
-        {
-            if (resume_)
+        snapshots_ = std::make_unique<particleSnapshots>
+        (
+            comm_, file, demStepsPerSnapshot_, caseJson,
+            std::array<double, 3>
             {
-                snapshots_ = std::make_unique<ld::SnapshotWriter>
-                (
-                    comm_, std::string(file),
-                    ld::SnapshotWriter::Resume{resume_->snapshotFrames}
-                );
-            }
-            else
-            {
-                snapshots_ = std::make_unique<ld::SnapshotWriter>
-                (
-                    comm_, std::string(file), caseJson,
-                    std::array<double, 3>
-                    {
-                        input_.dem.box.width, input_.dem.box.height,
-                        input_.dem.box.thickness
-                    }
-                );
-            }
-        }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction
-                << "particle snapshots " << file << ": " << e.what()
-                << exit(FatalError);
-        }
+                input_.dem.box.width, input_.dem.box.height,
+                input_.dem.box.thickness
+            },
+            resume_ ? resume_->snapshotFrames : -1
+        );
         Info<< "Coupling: particle snapshots every "
             << label(demStepsPerSnapshot_) << " DEM steps to " << file;
         if (resume_)
@@ -731,11 +711,7 @@ void Foam::particleCoupling::advanceParticles
     }
     // On the absolute DEM step count since t = 0, so a resumed run keeps the
     // schedule of the uninterrupted one.
-    if
-    (
-        demStepsPerSnapshot_ > 0
-     && (demStepsAtStart_ + demStepsDone_) % demStepsPerSnapshot_ == 0
-    )
+    if (snapshots_ && snapshots_->dueAt(demStepsAtStart_ + demStepsDone_))
     {
         writeSnapshot();
     }

@@ -57,13 +57,13 @@ SourceFiles
 #include "coupledCheckpoint.H"
 #include "couplingPropertiesReader.H"
 #include "couplingTimings.H"
+#include "particleSnapshots.H"
 
 namespace ligfoam
 {
 namespace dem
 {
 class DemSession;
-class SnapshotWriter;
 }
 }
 
@@ -82,7 +82,8 @@ class particleCoupling
         MPI_Comm comm_;
         ::ligfoam::coupling::GridMeshQuery query_;
         std::unique_ptr<::ligfoam::dem::DemSession> dem_;
-        std::unique_ptr<::ligfoam::dem::SnapshotWriter> snapshots_;
+        //- Only if couplingProperties snapshotRate > 0
+        std::unique_ptr<particleSnapshots> snapshots_;
         //- Only in parallel runs
         std::unique_ptr<::ligfoam::coupling::DistributedExchange> exchange_;
         //- Diagnostic per-particle forces (particleForcesFile), or null
