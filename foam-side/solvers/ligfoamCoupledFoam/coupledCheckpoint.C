@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -99,5 +100,54 @@ void Foam::resumableTime::resumeAt(const coupledCheckpoint& c)
         ((value() - startTime_) + 0.5*deltaT_)/writeInterval_
     );
 }
+
+Foam::checkpointSchedule::checkpointSchedule
+(
+    const double interval,
+    const double startTime,
+    const coupledCheckpoint* resume
+)
+:
+    interval_(interval),
+    lastTime_(startTime)
+{
+    if (resume)
+    {
+        kept_.push_back(resume->demRestart);
+    }
+}
+
+
+bool Foam::checkpointSchedule::due(const Time& runTime) const
+{
+    // Half a step of margin against the round-off of the accumulated time
+    const double halfStep = 0.5*runTime.deltaTValue();
+    const double t = runTime.value();
+    const bool last = t > runTime.endTime().value() - halfStep;
+    if (interval_ <= 0 || last)
+    {
+        return true;
+    }
+    return
+        std::floor((t + halfStep)/interval_)
+      > std::floor((lastTime_ + halfStep)/interval_);
+}
+
+
+std::vector<std::string> Foam::checkpointSchedule::keep
+(
+    const std::string& restart
+)
+{
+    kept_.push_back(restart);
+    std::vector<std::string> dropped;
+    while (kept_.size() > 2)
+    {
+        dropped.push_back(kept_.front());
+        kept_.pop_front();
+    }
+    return dropped;
+}
+
 
 // ************************************************************************* //

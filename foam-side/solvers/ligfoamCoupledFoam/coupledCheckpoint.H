@@ -9,7 +9,7 @@ Description
     A checkpoint is taken at field writes (controlDict writeInterval): at
     every one with couplingProperties checkpointInterval 0, else at the first
     write at or past each multiple of checkpointInterval, and at the last
-    step (particleCoupling::checkpointDue):
+    step (checkpointSchedule::due):
       - the gas: the OpenFOAM time directory itself (U, p_rgh, phi and
         voidfraction, which at that moment holds the previous step's void
         fraction: the old-time level the next step needs);
@@ -38,8 +38,11 @@ SourceFiles
 
 #include "Time.H"
 
+#include <deque>
+
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace Foam
 {
@@ -65,6 +68,46 @@ coupledCheckpoint readLatestCheckpoint(const Time& runTime);
 
 //- Master only: writes latest.json atomically (temporary file, rename).
 void writeLatestCheckpoint(const Time& runTime, const coupledCheckpoint& c);
+
+
+//- When checkpoints are taken, and which DEM restarts are kept (the two
+//  newest: latest.json names the newer, the older covers a stop while the
+//  newer is written).
+class checkpointSchedule
+{
+    // Private data
+
+        //- couplingProperties checkpointInterval [s] (0: at every write)
+        const double interval_;
+        //- Time [s] of the last checkpoint, or of the start (fresh or
+        //  resumed)
+        double lastTime_;
+        //- DEM restarts of the checkpoints kept (master)
+        std::deque<std::string> kept_;
+
+public:
+
+        //- From `startTime`, or from the checkpoint `resume` (if not null),
+        //  whose restart is then the first kept
+        checkpointSchedule
+        (
+            const double interval,
+            const double startTime,
+            const coupledCheckpoint* resume
+        );
+
+        //- Whether this time's field write takes a checkpoint: every write
+        //  (interval 0), the first write at or past the next multiple of the
+        //  interval (on t from 0, so a resumed run keeps the schedule), and
+        //  the last step's write.
+        bool due(const Time& runTime) const;
+
+        //- A checkpoint is being taken at `t` (every rank)
+        void taken(const double t) { lastTime_ = t; }
+
+        //- Master: `restart` was written; the restarts no longer kept
+        std::vector<std::string> keep(const std::string& restart);
+};
 
 
 //- Time with one addition: continuing at a checkpoint. The write schedule

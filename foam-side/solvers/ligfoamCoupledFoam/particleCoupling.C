@@ -245,19 +245,7 @@ double Foam::particleCoupling::particleTime() const
 
 bool Foam::particleCoupling::checkpointDue() const
 {
-    const Time& runTime = mesh_.time();
-    const double interval = input_.settings.checkpointInterval;
-    // Half a step of margin against the round-off of the accumulated time
-    const double halfStep = 0.5*runTime.deltaTValue();
-    const double t = runTime.value();
-    const bool last = t > runTime.endTime().value() - halfStep;
-    if (interval <= 0 || last)
-    {
-        return true;
-    }
-    return
-        std::floor((t + halfStep)/interval)
-      > std::floor((lastCheckpointTime_ + halfStep)/interval);
+    return checkpoints_.due(mesh_.time());
 }
 
 
@@ -265,7 +253,7 @@ void Foam::particleCoupling::writeCheckpoint()
 {
     const Clock::time_point start = Clock::now();
     const Time& runTime = mesh_.time();
-    lastCheckpointTime_ = runTime.value();
+    checkpoints_.taken(runTime.value());
     const fileName dir(checkpointDirectory(runTime));
     if (Pstream::master() && !isDir(dir) && !mkDir(dir))
     {
@@ -294,11 +282,9 @@ void Foam::particleCoupling::writeCheckpoint()
         c.snapshotFrames = snapshots_ ? snapshots_->frameCount() : 0;
         c.nProcs = Pstream::nProcs();
         writeLatestCheckpoint(runTime, c);
-        restarts_.push_back(restart);
-        while (restarts_.size() > 2)
+        for (const std::string& old : checkpoints_.keep(restart))
         {
-            rm(dir/restarts_.front());
-            restarts_.pop_front();
+            rm(dir/old);
         }
     }
     // The resumed run starts LIGGGHTS afresh: a set-up (neighbour lists, the
@@ -370,15 +356,13 @@ Foam::particleCoupling::particleCoupling
     demStepsAtStart_(std::llround(startTime_/schedule_.demTimeStep)),
     demStepsDone_(0),
     demSetupDone_(false),
-    lastCheckpointTime_(startTime_)
+    checkpoints_
+    (
+        input.settings.checkpointInterval, startTime_, resume_.get()
+    )
 {
     checkCoupledCase(mesh, input, cfdTimeStep, bool(resume_));
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
-    if (resume_)
-    {
-        restarts_.push_back(resume_->demRestart);
-    }
-
     demStepsPerSnapshot_ = checkedSnapshotSteps(input_.settings, schedule_);
     const lc::CouplingSettings& s = input_.settings;
 

@@ -95,8 +95,6 @@ class particleCoupling
         const std::int64_t demStepsAtStart_;
         //- DEM steps done by this run
         std::int64_t demStepsDone_;
-        //- DEM restarts of the checkpoints kept (master)
-        std::deque<std::string> restarts_;
         bool demSetupDone_;
 
         ::ligfoam::coupling::ParticleBatch particles_;
@@ -108,10 +106,8 @@ class particleCoupling
         //  particles, kept so the storage is reused
         std::vector<double> cellRecords_, atParticles_;
 
-        //- Time [s] of the last checkpoint, or of the start (fresh or
-        //  resumed): the next is due at a write past the next multiple of
-        //  checkpointInterval
-        double lastCheckpointTime_;
+        //- When checkpoints are due, the DEM restarts kept
+        checkpointSchedule checkpoints_;
 
         //- Wall time per phase, summed over the run
         couplingTimings timings_;
@@ -176,10 +172,8 @@ public:
             const volVectorField& gradP
         );
 
-        //- Whether this time's field write takes a checkpoint: every write
-        //  (checkpointInterval 0), the first write at or past the next
-        //  multiple of checkpointInterval (on t from 0, so a resumed run
-        //  keeps the schedule), and the last step's write.
+        //- Whether this time's field write takes a checkpoint
+        //  (checkpointSchedule::due)
         bool checkpointDue() const;
 
         //- The particle and coupling half of a checkpoint, after the
