@@ -329,7 +329,9 @@ class Reproduction:
                 st[f"tfm-{variant}"]["elsewhere"] = True
             else:   # not compared yet: their fields, which the comparison needs, are not exported
                 st.pop(f"tfm-{variant}", None)
-        state["seededFrom"] = {"export": export_dir, "at": time.strftime("%Y-%m-%d %H:%M:%S")}
+        # relative to this folder: an export of this reproduction holds no absolute path
+        state["seededFrom"] = {"export": os.path.relpath(export_dir, self.top),
+                               "at": time.strftime("%Y-%m-%d %H:%M:%S")}
         self.state = state
         self.save()
         say(f"seeded {self.top} from {export_dir}: calibration A, B of {state['identity']['case']} kept; the coupled "
@@ -674,9 +676,11 @@ class Reproduction:
         state = json.loads(json.dumps(self.state))
         state["identity"]["packedBed"]["report"] = self.packed_bed_report() or \
             state["identity"]["packedBed"].get("report")   # a seeded one's, if not packed here
+        text = json.dumps(state, indent=1) + "\n"
+        for old, new in replacements:   # e.g. the export a seeded one started from
+            text = text.replace(old, new)
         with open(os.path.join(dest, "reproduce.json"), "w") as f:
-            json.dump(state, f, indent=1)
-            f.write("\n")
+            f.write(text)
         if "compare" in self.state["stages"]:   # before the README, whose block links it
             findings = paper_findings(ROOT)
             with open(os.path.join(dest, "findings.md"), "w", encoding="utf-8") as f:

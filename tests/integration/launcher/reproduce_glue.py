@@ -219,6 +219,11 @@ def main():
     check(os.path.isfile(os.path.join(seeded, "compare", "report.md")), "no compare/report.md in the seeded folder")
     r = run("reproduce", case_file, "--from-export", early, "--out", seeded, expect_ok=False)
     check(r.returncode != 0 and "is not empty" in r.stderr, f"seeding a used folder: {r.stderr[-300:]!r}")
+    # the seeded reproduction exports as any other: the committed-results check passes on it
+    again = os.path.join(work, "results-seeded", "paper", "glue_case")
+    run("reproduce", case_file, "--out", seeded, "--export", again)
+    r = subprocess.run([sys.executable, checker, os.path.dirname(again)], capture_output=True, text=True)
+    check(r.returncode == 0, f"check_results on the seeded reproduction's export failed:\n{r.stdout}\n{r.stderr}")
 
     if errors:
         sys.exit(f"FAIL: {len(errors)} check(s) failed")
