@@ -8,6 +8,7 @@ add_library(ligfoam_coupling
   src/MeshQuery.cpp
   src/ParticleCellExchange.cpp
   src/VoidFraction.cpp
+  src/MinimumFluidization.cpp
   src/UnitBallBatch.cpp
   src/NarrowSphereBlock.cpp
   src/CouplingSchedule.cpp
@@ -24,3 +25,7 @@ set_source_files_properties(src/UnitBallBatch.cpp src/NarrowSphereBlock.cpp src/
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ligfoam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ligfoam_coupling PUBLIC MPI::MPI_CXX PRIVATE fmt::fmt ligfoam::warnings)
+
+# U_mf of a drag law at a packing, for the launcher (case files with U_mf = "computed")
+add_executable(ligfoam-umf apps/ligfoam-umf.cpp)
+target_link_libraries(ligfoam-umf PRIVATE ligfoam::coupling CLI11::CLI11 fmt::fmt ligfoam::warnings)

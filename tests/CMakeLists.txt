@@ -18,7 +18,8 @@ add_executable(ligfoam_unit_tests
   unit/ParticleCellExchangeTest.cpp
   unit/ExchangeWeightsBlocksTest.cpp
   unit/CartesianMultigridTest.cpp
-  unit/VoidFractionTest.cpp)
+  unit/VoidFractionTest.cpp
+  unit/MinimumFluidizationTest.cpp)
 target_link_libraries(ligfoam_unit_tests PRIVATE ligfoam::coupling ligfoam::numerics GTest::gtest_main ligfoam::warnings)
 gtest_discover_tests(ligfoam_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -43,7 +43,10 @@ def with_velocity(bed, restart):
     if bed["U_mf"] is None:
         with open(os.path.join(os.path.dirname(restart), "packedBed.json")) as f:
             report = json.load(f)
-    bed, how = casefile.with_packed_bed(bed, report)
+    try:
+        bed, how = casefile.with_packed_bed(bed, report)
+    except RuntimeError as e:   # ligfoam-umf could not compute it
+        fail(f"U_mf of the case: {e}")
     say(f"{how}: superficial velocity {bed['superficialVelocity']:.4g} m/s")
     return bed
 

@@ -156,8 +156,9 @@ def main():
     flags = casefile.tool_options(user, "calibration")
     if flags[flags.index("--slabs") + 1] != "6" or flags[flags.index("--block-frames") + 1] != "25":
         errors.append(f"my_bed.toml's calibration flags (from case 1) {flags}")
-    # the launcher's U_mf against the coupled-solver validation's reference (tests/validation, written
-    # apart from it): the same Beetstra balance, so to the bisections' 1e-9
+    # the launcher's U_mf (ligfoam-umf: the coupled run's laws) against the coupled-solver validation's
+    # reference (tests/validation, written apart from it) and Di Felice's form written here: the same
+    # balances, so to the bisections' 1e-9
     sys.path.insert(0, os.path.join(source, "tests", "validation"))
     import beetstra_reference
     from ligfoam import minimum_fluidization
@@ -168,9 +169,16 @@ def main():
         eps = 1.0 - phi
         weight = phi * (rho_s - 1.2) * 9.81   # the reference's exchange at U = U_mf carries the weight
         balance = beetstra_reference.gidaspow_exchange(phi, gidaspow / eps, d) * gidaspow / eps**2 / weight
-        if abs(mine / ref - 1) > 1e-7 or abs(balance - 1) > 1e-7:
+        # Di Felice's drag, written here from his paper's form (not the code's): n beta_p U / eps^2
+        di_felice = minimum_fluidization.minimum_fluidization_velocity(phi, d, rho_s, 1.2, 1.8e-5, "DiFelice")
+        reynolds = 1.2 * d * di_felice / 1.8e-5
+        chi = 3.7 - 0.65 * math.exp(-0.5 * (1.5 - math.log10(reynolds)) ** 2)
+        beta = math.pi / 8 * 1.8e-5 * d * eps ** (1 - chi) * (0.63 * math.sqrt(reynolds) + 4.8) ** 2
+        di_felice_balance = phi / (math.pi / 6 * d**3) * beta * di_felice / eps**2 / weight
+        if abs(mine / ref - 1) > 1e-7 or abs(balance - 1) > 1e-7 or abs(di_felice_balance - 1) > 1e-7:
             errors.append(f"U_mf at alpha_s {phi}, d {d}, rho_s {rho_s}: Beetstra {mine} against the reference's "
-                          f"{ref}; Gidaspow {gidaspow} carries {balance} of the weight")
+                          f"{ref}; Gidaspow {gidaspow} carries {balance} of the weight, Di Felice {di_felice} "
+                          f"{di_felice_balance}")
     # a law the TFM reruns lack: refused by the stages that run them, before anything runs
     di_felice = os.path.join(work, "di_felice.toml")
     with open(di_felice, "w") as f:
