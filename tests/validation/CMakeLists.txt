@@ -43,3 +43,10 @@ add_test(NAME validation.coupled.umfSweep
   COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep ${_val_args} --work ${_val_out}/sweep --width 0.02)
 set_tests_properties(validation.coupled.umfSweep PROPERTIES LABELS "validation;slow"
   ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledSweepBed TIMEOUT 7200)
+# the same sweep with the other drag laws, each against its own U_mf (the reference's law)
+foreach(law Gidaspow DiFelice)
+  add_test(NAME validation.coupled.umfSweep${law}
+    COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep${law} ${_val_args} --work ${_val_out}/sweep --width 0.02)
+  set_tests_properties(validation.coupled.umfSweep${law} PROPERTIES LABELS "validation;slow"
+    ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledSweepBed TIMEOUT 7200)
+endforeach()

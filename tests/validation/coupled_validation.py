@@ -13,6 +13,7 @@ Checks (each prints its figures and PASS/FAIL with the tolerance and its reason)
   hydrostatic  a neutrally buoyant sphere at rest in a still gas column stays at rest
   budget       sum of drag on particles + sum of gas sources = 0, every step of a fluidizing run
   umfSweep     stepped velocity sweep up and down: U_mf and plateau vs Beetstra (slow)
+  umfSweepGidaspow, umfSweepDiFelice  the same sweep with that drag law, vs its U_mf (slow)
 """
 import argparse
 import json
@@ -434,14 +435,29 @@ def check_gas_sources(a):
                         f"gasSources: the staggerings {worst_implicit:.1e} and {worst_substeps:.1e} < 1e-2 of the drag")
 
 
-def check_umf_sweep(a):
+def law_umf(alpha_s, law):
+    """U_mf of `law` at alpha_s from the reference's own drag (beetstra_reference.py, written apart
+    from the code): the uniform bed's drag gradient carries the buoyant weight."""
+    if law == "Beetstra":
+        return ref.minimum_fluidization_velocity(alpha_s, D_P, RHO_S)
+    exchange = ref.gidaspow_exchange if law == "Gidaspow" else ref.di_felice_exchange
+    eps, target = 1.0 - alpha_s, alpha_s * (RHO_S - ref.RHO_G) * ref.G
+    lo, hi = 1e-6, 10.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if exchange(alpha_s, mid / eps, D_P) * mid / eps**2 < target else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def check_umf_sweep(a, law="Beetstra"):
     # Up and down around U_mf (~0.6 m/s): three fixed-bed points, three fluidized ones.
     up = [0.15, 0.3, 0.45, 0.55, 0.65, 0.75, 0.9, 1.05]
     speeds = up + up[-2::-1]
     hold = a.hold
-    case = make_and_run(a, "sweep", "umfSweep", "--restart", restart(a), "--width", str(a.width),
+    name = "umfSweep" + ("" if law == "Beetstra" else law)
+    case = make_and_run(a, "sweep", name, "--restart", restart(a), "--width", str(a.width),
                         "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary",
-                        "--snapshot-rate", str(1.0 / hold))
+                        "--snapshot-rate", str(1.0 / hold), *(["--drag-model", law] if law != "Beetstra" else []))
     dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
                    for l in log_lines(case, "bedPressure")])
     tp = np.arange(1, len(dp) + 1) * 1e-4
@@ -481,17 +497,17 @@ def check_umf_sweep(a):
     plateau = float(np.mean([p for u, p in down if u >= 0.75]))
     umf = crossing(down)
     umf_up = crossing(list(zip(speeds[:len(up)], means[:len(up)])))
-    umf_pred = ref.minimum_fluidization_velocity(bulk_down, D_P, RHO_S)
-    umf_pred_up = ref.minimum_fluidization_velocity(bulk_up, D_P, RHO_S)
-    print("umfSweep: U [m/s] -> dp [Pa] (mean over the second half of each hold):")
+    umf_pred = law_umf(bulk_down, law)
+    umf_pred_up = law_umf(bulk_up, law)
+    print(f"{name}: U [m/s] -> dp [Pa] (mean over the second half of each hold):")
     for u, p in zip(speeds, means):
         print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight)")
-    print(f"umfSweep: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
-    print(f"umfSweep: down branch U_mf {umf:.4f} m/s, Beetstra at its packing (alpha_s {bulk_down:.4f} at the "
+    print(f"{name}: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
+    print(f"{name}: down branch U_mf {umf:.4f} m/s, {law} at its packing (alpha_s {bulk_down:.4f} at the "
           f"end) {umf_pred:.4f} m/s ({umf / umf_pred - 1:+.2%})")
-    print(f"umfSweep: up branch U_mf {umf_up:.4f} m/s, Beetstra at its packing (alpha_s {bulk_up:.4f} at the "
+    print(f"{name}: up branch U_mf {umf_up:.4f} m/s, {law} at its packing (alpha_s {bulk_up:.4f} at the "
           f"start) {umf_pred_up:.4f} m/s ({umf_up / umf_pred_up - 1:+.2%})")
-    with open(os.path.join(a.work, "umfSweep.json"), "w") as f:
+    with open(os.path.join(a.work, name + ".json"), "w") as f:
         json.dump({"speeds": speeds, "dp": means, "weight": weight, "plateau": plateau, "umf": umf,
                    "umfBeetstra": umf_pred, "bulkSolidsFractionEnd": bulk_down,
                    "umfUp": umf_up, "umfBeetstraUp": umf_pred_up, "bulkSolidsFractionStart": bulk_up}, f, indent=1)
@@ -503,28 +519,28 @@ def check_umf_sweep(a):
         ax.plot(speeds[:len(up)], means[:len(up)], "o-", label="up")
         ax.plot(speeds[len(up) - 1:], means[len(up) - 1:], "s--", label="down")
         ax.axhline(weight, color="k", lw=0.8, label="bed weight / area")
-        ax.axvline(umf_pred, color="r", lw=0.8, label=f"Beetstra U_mf, end packing {umf_pred:.3f} m/s")
-        ax.axvline(umf_pred_up, color="r", ls=":", lw=0.8, label=f"Beetstra U_mf, start packing {umf_pred_up:.3f} m/s")
+        ax.axvline(umf_pred, color="r", lw=0.8, label=f"{law} U_mf, end packing {umf_pred:.3f} m/s")
+        ax.axvline(umf_pred_up, color="r", ls=":", lw=0.8, label=f"{law} U_mf, start packing {umf_pred_up:.3f} m/s")
         ax.set_xlabel("superficial velocity U [m/s]")
         ax.set_ylabel("bed pressure drop [Pa]")
         ax.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.work, "umfSweep.png"), dpi=120)
-        print(f"umfSweep: figure {os.path.join(a.work, 'umfSweep.png')}")
+        fig.savefig(os.path.join(a.work, name + ".png"), dpi=120)
+        print(f"{name}: figure {os.path.join(a.work, name + '.png')}")
     except ImportError:
         pass
     # 5 % on U_mf and 3 % on the plateau: the issue's tolerances (U_mf: the quadratic through the
     # three fixed-bed points of the down branch meets the plateau; plateau: wall friction and the
     # bed's fluctuations, averaged over the second half of each hold).
-    ok = verdict(abs(umf / umf_pred - 1) < 0.05, "umfSweep: down branch |U_mf / U_mf,Beetstra - 1| < 0.05")
-    ok &= verdict(abs(umf_up / umf_pred_up - 1) < 0.05, "umfSweep: up branch |U_mf / U_mf,Beetstra - 1| < 0.05")
-    return ok & verdict(abs(plateau / weight - 1) < 0.03, "umfSweep: |plateau / weight - 1| < 0.03")
+    ok = verdict(abs(umf / umf_pred - 1) < 0.05, f"{name}: down branch |U_mf / U_mf,{law} - 1| < 0.05")
+    ok &= verdict(abs(umf_up / umf_pred_up - 1) < 0.05, f"{name}: up branch |U_mf / U_mf,{law} - 1| < 0.05")
+    return ok & verdict(abs(plateau / weight - 1) < 0.03, f"{name}: |plateau / weight - 1| < 0.03")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "fixedBedDiFelice", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
-                                          "gasSources", "umfSweep"])
+                                          "gasSources", "umfSweep", "umfSweepGidaspow", "umfSweepDiFelice"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
     ap.add_argument("--blockmesh")
@@ -539,7 +555,8 @@ def main():
               "dragReaction": check_drag_reaction, "fixedBedGidaspow": lambda a: check_fixed_bed_law(a, "Gidaspow"),
               "fixedBedDiFelice": lambda a: check_fixed_bed_law(a, "DiFelice"),
               "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
-              "umfSweep": check_umf_sweep}
+              "umfSweep": check_umf_sweep, "umfSweepGidaspow": lambda a: check_umf_sweep(a, "Gidaspow"),
+              "umfSweepDiFelice": lambda a: check_umf_sweep(a, "DiFelice")}
     ok = checks[a.check](a)
     sys.exit(0 if ok else 1)
 
