@@ -163,12 +163,13 @@ ligfoam_expect_test(launcher.run.otherPackedBed EXIT 1
 add_test(NAME launcher.caseFiles
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/case_files.py ${_ligfoam}
           ${PROJECT_SOURCE_DIR} ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-case-files)
-set_tests_properties(launcher.caseFiles PROPERTIES LABELS unit)
+# (in-process: the package finds ligfoam-umf in this build, wherever it is)
+set_tests_properties(launcher.caseFiles PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # The launcher's argument handling in-process: types, pass-through options, defaults, the packed-bed check.
 add_test(NAME launcher.cliArguments
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/cli_arguments.py ${PROJECT_SOURCE_DIR}
           ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-cli-arguments)
-set_tests_properties(launcher.cliArguments PROPERTIES LABELS unit)
+set_tests_properties(launcher.cliArguments PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
 add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"
