@@ -46,7 +46,7 @@ from .console import (END_TIME, FRAMES, RANKS, START, WIDTH, cpu_seconds_in_log,
 from .coupled import make_coupled_case, solver_command
 from .packed_bed import default_restart, pack_bed, packed_bed_problems
 from .paths import BUILD, FULL_BED_WIDTH, ROOT, RUN
-from .tfm import tfm_case
+from .tfm import tfm_case, wall_coefficients
 
 SCHEMA = "ligfoam-reproduce"
 VERSION = 1
@@ -119,14 +119,6 @@ def migrated_case(stored):
                 "wallFrictionAngleDeg": stored.get("frictionAngleDeg"),
                 "wallFrictionCoefficient": stored.get("frictionCoefficient")}
     return {**{k: v for k, v in implicit.items() if k not in stored}, **stored}
-
-
-def wall_coefficients(path):
-    """A wallCalibration file's A, B and Z as written: what the new-BC rerun is made from (its
-    comment lines name the snapshots it came from, which an export rewrites)."""
-    with open(path) as f:
-        text = f.read()
-    return {k: m.group(1) for k in ("A", "B", "Z") for m in [re.search(rf"^{k}\s+(\S+?)\s*;", text, re.M)] if m}
 
 
 def set_aside(path, why):
@@ -342,9 +334,9 @@ class Reproduction:
         export's run started from (refused if this machine packs another)."""
         if self.restart is None:
             restart = self.packed_bed()
-            want = self.state["identity"]["packedBed"]["sha256"]
-            if sha256(restart) != want:
-                raise Refused(f"the packed bed {restart} (SHA-256 {sha256(restart)[:12]}...) is not the one the "
+            want, have = self.state["identity"]["packedBed"]["sha256"], sha256(restart)
+            if have != want:
+                raise Refused(f"the packed bed {restart} (SHA-256 {have[:12]}...) is not the one the "
                               f"exported coupled run started from ({want[:12]}...): this machine packs another bed, "
                               "so the export's calibration cannot be continued here; start a reproduction of its "
                               "own (a new --out, without --from-export)")

@@ -11,6 +11,15 @@ from .console import fail, mpi_env, run_checked, say
 from .paths import BUILD, ROOT
 
 
+def wall_coefficients(path):
+    """A wallCalibration file's numeric A, B and Z entries as written (those it has): what the
+    new-BC rerun is made from. Its comment lines name the snapshots it came from, which an export
+    rewrites, so a rerun's inputs are these, not the file's SHA-256."""
+    with open(path, errors="replace") as f:
+        text = f.read()
+    return {k: m.group(1) for k in ("A", "B", "Z") for m in [re.search(rf"^{k}\s+([-+0-9.eE]+)\s*;", text, re.M)] if m}
+
+
 def tfm_cells(bed):
     return "x".join(str(round(length / bed["cellSize"])) for length in bed["box"])
 
@@ -45,9 +54,7 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
         if not os.path.isfile(wall_bc):
             fail(f"--wall-bc {wall_bc!r}: no such calibration file (give the wallCalibration include "
                  "file written by ligfoam calibrate, or 'jj')")
-        with open(wall_bc, errors="replace") as f:
-            text = f.read()
-        missing = [k for k in ("A", "B", "Z") if not re.search(rf"^{k}\s+[-+0-9.eE]+\s*;", text, re.M)]
+        missing = [k for k in ("A", "B", "Z") if k not in wall_coefficients(wall_bc)]
         if missing:
             fail(f"--wall-bc {wall_bc}: no numeric {', '.join(missing)} entr{'y' if len(missing) == 1 else 'ies'} "
                  "(a wallCalibration file of ligfoam calibrate holds 'A <number>;', 'B <number>;' and "

@@ -46,7 +46,6 @@ SourceFiles
 #include <mpi.h>
 
 #include <chrono>
-#include <deque>
 #include <fstream>
 #include <memory>
 
