@@ -51,6 +51,8 @@ KEYS = {
     ("mesh", "cell_size"): ("m", 0.0, 1.0, False, "cubic CFD and TFM cell; W, H and Z whole multiples of it"),
     ("cfd", "time_step"): ("s", 0.0, 0.1, False, "CFD step of the coupled run, a whole number of DEM steps"),
     ("dem", "time_step"): ("s", 0.0, 1e-3, False, "DEM time step"),
+    ("dem", "steps_per_damping_ratio"): ("-", 0.0, 1e4, True, "DEM steps per contact per unit damping ratio "
+                                         "the step must give (default 450)"),
     ("snapshots", "rate"): ("Hz", 0.0, 10000.0, False, "particle snapshots (coupled) and field frames (TFM)"),
     ("tfm", "specularity"): ("-", 0.0, 1.0, True, "Johnson & Jackson specularity (side walls; front and "
                              "rear walls of the JJ rerun)"),
@@ -63,7 +65,7 @@ OPTIONAL = {("particles", "count"), ("particles", "static_bed_height"), ("partic
             ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
             ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law"),
             ("contact", "model"), ("contact", "youngs_modulus"), ("contact", "poisson_ratio"),
-            ("contact", "max_impact_velocity")}
+            ("contact", "max_impact_velocity"), ("dem", "steps_per_damping_ratio")}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
 WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice"),
          ("contact", "model"): ("hooke/stiffness", "hertz")}
@@ -257,6 +259,8 @@ def load(arg):
         "U_mf": None if v("fluidization", "U_mf") == "computed" else v("fluidization", "U_mf"), "U_over_Umf": v("fluidization", "U_over_Umf"),
         "superficialVelocity": v("fluidization", "superficial_velocity"),
         "cellSize": v("mesh", "cell_size"), "cfdTimeStep": v("cfd", "time_step"), "timeStep": v("dem", "time_step"),
+        # the DEM's step rule (DemParameters::stepsPerDampingRatio); 450 keeps every contact's e within 0.005
+        "stepsPerDampingRatio": v("dem", "steps_per_damping_ratio", 450.0),
         "snapshotRate": v("snapshots", "rate"), "specularity": v("tfm", "specularity"),
         "alphaMax": v("tfm", "alpha_max"), "alphaMinFriction": v("tfm", "alpha_min_friction"),
         "tfmInitialSolidsFraction": v("tfm", "initial_solids_fraction"),

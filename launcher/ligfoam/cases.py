@@ -67,7 +67,7 @@ def dem_values(bed, *keys):
 BED_KEYS = ("width", "height", "thickness", "particleDiameter", "particleDensity", "normalStiffness",
             "tangentialStiffness")
 DEM_KEYS = BED_KEYS + ("particleCount", "restitution", "frictionCoefficient", "wallRestitution",
-                       "wallFrictionCoefficient", "timeStep")
+                       "wallFrictionCoefficient", "timeStep", "stepsPerDampingRatio")
 
 
 def dem_problems(bed, case_arg):

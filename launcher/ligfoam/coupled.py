@@ -30,7 +30,7 @@ def make_coupled_case(bed, out, end_time, restart, np_=1):
             "--drag-model", bed["dragLaw"], "--contact-model", bed["contactModel"],
             *dem_values(bed, "particleDiameter", "particleDensity", "normalStiffness", "tangentialStiffness",
                         "restitution", "frictionCoefficient", "wallRestitution", "wallFrictionCoefficient",
-                        "timeStep")]
+                        "timeStep", "stepsPerDampingRatio")]
     if end_time:
         make += ["--end-time", repr(end_time)]
     run_checked(make, "making the coupled case")

@@ -56,9 +56,11 @@ ParticleBatch particles(const ld::DemSession& dem) {
     return sorted;
 }
 
-double particleParticleRestitution(const ld::DemParameters& p, const std::string& log) {
+// `phase` in [0, 1) moves the second sphere by that fraction of one step's closing distance, so
+// the contact starts at another point between two steps.
+double particleParticleRestitution(const ld::DemParameters& p, const std::string& log, double phase = 0.0) {
     auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(log));
-    const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.08, 0.1, 0.005};
+    const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.08 + phase * 1.0 * p.timeStep, 0.1, 0.005};
     const double v1[3] = {0.5, 0, 0}, v2[3] = {-0.5, 0, 0};
     addParticle(*dem, 1, x1, v1, p);
     addParticle(*dem, 2, x2, v2, p);
@@ -71,9 +73,9 @@ double particleParticleRestitution(const ld::DemParameters& p, const std::string
     return measured;
 }
 
-double particleWallRestitution(const ld::DemParameters& p, const std::string& log) {
+double particleWallRestitution(const ld::DemParameters& p, const std::string& log, double phase = 0.0) {
     auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(log));
-    const double x[3] = {0.002, 0.1, 0.005}, v[3] = {-0.5, 0, 0};
+    const double x[3] = {0.002 + phase * 0.5 * p.timeStep, 0.1, 0.005}, v[3] = {-0.5, 0, 0};
     addParticle(*dem, 1, x, v, p);
     dem->setExpectedParticleCount(1);
     dem->run(static_cast<std::int64_t>(0.008 / p.timeStep), true);  // contact after 2.9 ms, 0.14 ms long
@@ -189,4 +191,34 @@ TEST(DemCollision, SlidingWallImpactFollowsTheWallFriction) {
     auto p = collisionParameters(0.9);
     p.wallFrictionCoefficient = 0.2;
     expectCoulombSlidingOnTheFrontWall(p, "oblique_muw0.2");
+}
+
+// Case 3 (e = 0.5) at 2e-6 s, twice the step the rule gives, beside 1e-6 s: the restitution
+// over eight contact phases (where the contact starts between two steps). A bed's collisions
+// start at every phase, so its effective e is the mean over phases; single contacts scatter
+// about it. Bands: the mean within the 0.005, each contact within 0.01 (2.5 % of the
+// 0.4 between case 3's e and case 1's). docs/physics.md quotes the table this prints.
+TEST(DemCollision, Case3StepOf2e6KeepsTheRestitutionOverContactPhases) {
+    for (const double dt : {1e-6, 2e-6}) {
+        auto p = collisionParameters(0.5);
+        p.timeStep = dt;
+        p.stepsPerDampingRatio = 200;  // admits 2e-6 s (50 steps per particle-particle contact)
+        double sumPp = 0, sumPw = 0, worstPp = 0, worstPw = 0;
+        constexpr int phases = 8;
+        for (int k = 0; k < phases; ++k) {
+            const double phase = static_cast<double>(k) / phases;
+            const double pp = particleParticleRestitution(p, fmt::format("case3_pp_{:g}_{}", dt, k), phase);
+            const double pw = particleWallRestitution(p, fmt::format("case3_pw_{:g}_{}", dt, k), phase);
+            sumPp += pp;
+            sumPw += pw;
+            worstPp = std::max(worstPp, std::fabs(pp - 0.5));
+            worstPw = std::max(worstPw, std::fabs(pw - 0.5));
+        }
+        std::printf("case 3, dt %g s: mean e over %d phases particle-particle %.5f, particle-wall %.5f; "
+                    "worst |e - 0.5| %.5f, %.5f\n", dt, phases, sumPp / phases, sumPw / phases, worstPp, worstPw);
+        EXPECT_NEAR(sumPp / phases, 0.5, 0.005);
+        EXPECT_NEAR(sumPw / phases, 0.5, 0.005);
+        EXPECT_LE(worstPp, 0.01);
+        EXPECT_LE(worstPw, 0.01);
+    }
 }
