@@ -227,3 +227,9 @@ add_test(NAME results.committed
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.py
           ${PROJECT_SOURCE_DIR}/results/paper)
 set_tests_properties(results.committed PROPERTIES LABELS results)
+
+# figure 3 across the cases (analysis/scripts/figure3.py): its three rules on synthetic exports
+add_test(NAME analysis.figure3Rules
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/figure3_rules.py ${PROJECT_SOURCE_DIR}
+          ${LIGFOAM_TEST_OUTPUT_DIR}/figure3-rules)
+set_tests_properties(analysis.figure3Rules PROPERTIES LABELS unit)

@@ -680,6 +680,13 @@ class Reproduction:
         write_summary(dest, self.case_name)
         say(f"exported to {dest} (README.md: its figures block rewritten, the rest kept"
             + ("; findings.md: the paper's findings next to ours" if "compare" in self.state["stages"] else "") + ")")
+        figure3 = analysis_script(ROOT, "figure3")
+        parent = os.path.dirname(dest)
+        # once a second case is beside case 1 (an export of case 1 alone has no figure 3)
+        beside = figure3.load_cases(parent) if os.path.basename(dest) in figure3.CASES else {}
+        if "case1" in beside and len(beside) > 1:
+            written = figure3.draw(parent, os.path.join(parent, "figure3"))
+            say(f"figure 3 of the cases beside it redrawn: {', '.join(os.path.relpath(w, parent) for w in written)}")
 
     def packed_bed_report(self):
         path = os.path.join(os.path.dirname(default_restart(self.case_arg, self.state["identity"]["width"])),

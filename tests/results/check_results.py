@@ -12,6 +12,8 @@ For every folder with a reproduce.json under the given root:
     times: launcher/ligfoam/reproduce.py summary_block), and so is findings.md, the paper's findings next
     to ours (analysis/scripts/paper_findings.py), so the prose cannot claim other numbers;
   - no absolute paths in the text files, and at most 10 MB in all.
+And results/paper/figure3, if there: its figures and figure3.json, and its findings.md the table
+that analysis/scripts/figure3.py gives from the case folders beside it.
 
 usage: check_results.py <results/paper> [--allow-empty]
 Exit 1 with one line per problem. Needs only the Python standard library and git.
@@ -35,6 +37,7 @@ REQUIRED = {
     "compare": ("compare/compare.json", "compare/report.md", "compare/fig4_alpha_map.png",
                 "compare/fig5_holdup_velocity.png", "compare/fig6_bubbles.png"),
 }
+FIGURE3 = ("figure3_AB.png", "figure2ab_hwZ.png", "figure3.json", "findings.md")
 CALIBRATION_KEYS = ("A", "B", "standardErrorA", "standardErrorB", "zeroCrossingAlpha", "frames", "bins", "bootstrap")
 ABSOLUTE = re.compile(r"(?<![\w.<])/(?:root|home|tmp|work|usr/local|var/tmp)/")
 MAX_BYTES = 10 * 1024 * 1024
@@ -114,6 +117,27 @@ def check_folder(path):
     return problems
 
 
+def check_figure3(path):
+    """results/paper/figure3: its files, and findings.md the table the case folders beside it give."""
+    problems = [f"missing {n}" for n in FIGURE3 if not os.path.isfile(os.path.join(path, n))]
+    if problems:
+        return problems
+    for name in FIGURE3:
+        with open(os.path.join(path, name), "rb") as f:
+            if name.endswith(".png") and not f.read(8) == b"\x89PNG\r\n\x1a\n":
+                problems.append(f"{name}: not a PNG")
+    figure3 = reproduce.analysis_script(ROOT, "figure3")
+    cases = figure3.load_cases(os.path.dirname(path))
+    with open(os.path.join(path, "figure3.json")) as f:
+        stored = sorted(json.load(f).get("cases", {}))
+    if stored != sorted(cases):
+        problems.append(f"figure3.json: cases {stored}, but the folders beside it hold {sorted(cases)}; export again")
+    have = open(os.path.join(path, "findings.md"), encoding="utf-8").read()
+    if have != figure3.markdown(cases, figure3.findings(cases)):
+        problems.append("findings.md: not the table the case folders give (analysis/scripts/figure3.py); export again")
+    return problems
+
+
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     if len(args) != 1:
@@ -125,6 +149,12 @@ def main():
         print(f"check_results: no reproduction under {top}")
         sys.exit(0 if "--allow-empty" in sys.argv else 1)
     failed = 0
+    if os.path.isdir(os.path.join(top, "figure3")):
+        problems = check_figure3(os.path.join(top, "figure3"))
+        for p in problems:
+            print(f"{top}/figure3: {p}")
+        failed += bool(problems)
+        print(f"{top}/figure3: {'FAILED' if problems else 'ok'}")
     for folder in folders:
         problems = check_folder(folder)
         for p in problems:

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""analysis/scripts/figure3.py on synthetic exports: each of the three rules turns with the numbers
+it is stated on, a missing case gives "n/a", and the files are written.
+
+usage: figure3_rules.py <source root> <work dir>
+
+The exports are copies of the committed case-1 export (results/paper/case1) with A, B, their
+intervals and the case parameters replaced by chosen values.
+"""
+import importlib.util
+import json
+import math
+import os
+import shutil
+import sys
+
+root, work = sys.argv[1], sys.argv[2]
+spec = importlib.util.spec_from_file_location("figure3", os.path.join(root, "analysis", "scripts", "figure3.py"))
+figure3 = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(figure3)
+failures = []
+
+
+def check(what, good):
+    print(f"{'PASS' if good else 'FAIL'} {what}")
+    if not good:
+        failures.append(what)
+
+
+def export(top, name, A, B, half, **params):
+    """A copy of case 1's export as <top>/<name> with A and B, +-half intervals and `params`."""
+    dest = os.path.join(top, name)
+    src = os.path.join(root, "results", "paper", "case1")
+    os.makedirs(os.path.join(dest, "calibration"), exist_ok=True)
+    shutil.copy(os.path.join(src, "calibration", "bins.csv"), os.path.join(dest, "calibration"))
+    with open(os.path.join(src, "calibration", "calibration.json")) as f:
+        cal = json.load(f)
+    cal.update(A=A, B=B, zeroCrossingAlpha=math.exp(-B / A) if A > 0 else None)
+    cal["bootstrap"].update(A=[A - half, A + half], B=[B - half, B + half])
+    with open(os.path.join(dest, "calibration", "calibration.json"), "w") as f:
+        json.dump(cal, f)
+    with open(os.path.join(src, "reproduce.json")) as f:
+        state = json.load(f)
+    state["identity"]["caseParameters"].update(params)
+    with open(os.path.join(dest, "reproduce.json"), "w") as f:
+        json.dump(state, f)
+
+
+def verdicts(top):
+    cases = figure3.load_cases(top)
+    return [v for _, _, v in figure3.findings(cases)], cases
+
+
+def fresh(name):
+    top = os.path.join(work, name)
+    shutil.rmtree(top, ignore_errors=True)
+    os.makedirs(top)
+    return top
+
+
+base = dict(restitution=0.9, frictionCoefficient=0.577, U_over_Umf=2.0)
+# the paper's picture: friction moves A and B most; case 2 crosses zero at 0.50 and is small;
+# the three velocities agree within their intervals
+top = fresh("paper-like")
+export(top, "case1", 0.93, 1.43, 0.03, **base)
+export(top, "case2", 0.20, 0.1386, 0.03, **{**base, "frictionCoefficient": 0.1})   # alpha_0 = 0.50
+export(top, "case3", 0.88, 1.40, 0.03, **{**base, "restitution": 0.5})
+export(top, "case4", 0.95, 1.44, 0.03, **{**base, "U_over_Umf": 1.75})
+export(top, "case5", 0.91, 1.42, 0.03, **{**base, "U_over_Umf": 2.25})
+v, cases = verdicts(top)
+check(f"paper-like exports: verdicts {v} are agrees x3", v == ["agrees"] * 3)
+sys.argv = ["figure3.py", top]
+figure3.main()
+
+# restitution moving A more than friction does turns rule 1, though B still says friction
+export(top, "case3", 0.10, 1.40, 0.03, **{**base, "restitution": 0.5})
+v, _ = verdicts(top)
+check(f"restitution moves A by 0.83 (friction 0.73) and B by 0.03 (friction 1.29): rule 1 {v[0]} (it needs both)",
+      v[0] == "disagrees")
+export(top, "case3", 0.10, 0.50, 0.03, **{**base, "restitution": 0.5})
+v, _ = verdicts(top)
+check(f"restitution moves A by 0.83 and B by 0.93 (friction 0.73, 1.29): rule 1 {v[0]}", v[0] == "disagrees")
+
+# case 2 crossing zero at 0.30 fails the band, though small
+export(top, "case2", 0.20, 0.2408, 0.03, **{**base, "frictionCoefficient": 0.1})      # alpha_0 = 0.30
+v, _ = verdicts(top)
+check(f"case 2 crossing at 0.30: rule 2 {v[1]!r}", v[1] == "partly: the magnitude only")
+# case 2 as large as case 1 but crossing at 0.5 fails the magnitude
+export(top, "case2", 1.0, 0.6931, 0.03, **{**base, "frictionCoefficient": 0.1})       # alpha_0 = 0.50
+v, _ = verdicts(top)
+check(f"case 2 with case 1's magnitude, crossing at 0.50: rule 2 {v[1]!r}", v[1] == "partly: the zero crossing only")
+
+# case 5's A outside case 1's and case 4's intervals turns rule 3, naming the pairs
+export(top, "case5", 1.10, 1.42, 0.03, **{**base, "U_over_Umf": 2.25})
+cases = {n: figure3.load_case(os.path.join(top, n)) for n in figure3.CASES}
+rows = figure3.findings(cases)
+check(f"case 5's A 0.17 above case 1's: rule 3 {rows[2][2]} ({rows[2][1]})",
+      rows[2][2] == "disagrees" and "case1-case5" in rows[2][1] and "case4-case5" in rows[2][1])
+
+# the mean |h_w Z| against its closed form: the integral of A ln x + B is A (x ln x - x) + B x
+c = {"A": 0.93, "B": 1.43}
+zero = math.exp(-c["B"] / c["A"])
+F = lambda x: c["A"] * (x * math.log(x) - x) + c["B"] * x   # noqa: E731
+exact = (-(F(zero) - F(0.1)) + (F(0.6) - F(zero))) / 0.5
+got = figure3.mean_magnitude(c, 0.1, 0.6)
+check(f"mean |h_w Z| over 0.1-0.6: {got:.6f} against the closed form {exact:.6f} (1e-3: the trapezoid's "
+      "error where the kink at alpha_0 falls between points)", abs(got - exact) <= 1e-3 * exact)
+
+# only case 1 and 4: every rule n/a; the script writes its files
+top = fresh("partial")
+export(top, "case1", 0.93, 1.43, 0.03, **base)
+export(top, "case4", 0.95, 1.44, 0.03, **{**base, "U_over_Umf": 1.75})
+v, _ = verdicts(top)
+check(f"cases 1 and 4 only: verdicts {v}", v == ["n/a"] * 3)
+out = os.path.join(top, "figure3")
+sys.argv = ["figure3.py", top]
+figure3.main()
+for name in ("figure3_AB.png", "figure2ab_hwZ.png"):
+    with open(os.path.join(out, name), "rb") as f:
+        check(f"{name} is a PNG", f.read(8) == b"\x89PNG\r\n\x1a\n")
+text = open(os.path.join(out, "findings.md"), encoding="utf-8").read()
+check("findings.md lists case 2 as not run yet and the rules as n/a",
+      "| case2 | not run yet |" in text and text.count("| n/a |") == 3)
+sys.exit(1 if failures else 0)
