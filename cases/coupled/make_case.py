@@ -21,6 +21,7 @@ The output directory must not exist (runs never overwrite anything).
 import argparse
 import json
 import os
+import re
 import sys
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -115,6 +116,9 @@ def main():
     ap.add_argument("--particle-forces", metavar="FILE",
                     help="diagnostic: per-particle beta and drag of every step to FILE.<rank>")
     ap.add_argument("--binary", action="store_true", help="binary field output")
+    ap.add_argument("--pressure-tolerance", type=float, metavar="TOL",
+                    help="every p_rgh solve to this tolerance, relTol 0 (for comparisons across rank "
+                         "counts, where the default 1e-3 of the first corrector would dominate)")
     ap.add_argument("--relative-restart", action="store_true",
                     help="write the restart path relative to the case (the committed template)")
     a = ap.parse_args()
@@ -167,7 +171,7 @@ def main():
         p["endTime"] = t
         inletU = f"uniformValue table ( {' '.join(rows)} );"
     else:
-        inletU = f"uniformValue constant (0 {p['velocity']:.9g} 0);"
+        inletU = f"uniformValue constant (0 {p['velocity']!r} 0);"
 
     out = a.output
     pr = a.preset
@@ -244,6 +248,11 @@ snGradSchemes   { default orthogonal; }
     // make_case.py --np N > 1 writes GAMG): on the full bed of case 1 about 10 iterations per CFD
     // step, 2.1 ms, where GAMG took 12.8 V-cycles, 4.8 ms (docs/coupled-solver.md, Cost).
     p_rgh      { solver PCG; preconditioner cartesianMG; tolerance 1e-10; relTol 0.001; }"""
+    final = "p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }"
+    if a.pressure_tolerance is not None:
+        pressureSolver = re.sub(r"tolerance [^;]*; relTol [^;]*;", f"tolerance {a.pressure_tolerance:g}; relTol 0;",
+                                pressureSolver)
+        final = f"p_rghFinal {{ $p_rgh; }}   // --pressure-tolerance {a.pressure_tolerance:g}"
     foam_file(f"{out}/system/fvSolution", pr, "dictionary", "fvSolution", """
 solvers
 {
@@ -255,7 +264,7 @@ solvers
     // frozen full bed the continuity error per step goes from 1.3e-12 to 9.8e-11 of the volume
     // and the bed pressure moves by 6e-9 relative (docs/coupled-solver.md, Cost).
     """ + pressureSolver + """
-    p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }
+    """ + final + """
     // U (solved only with momentumPredictor yes, see PIMPLE below): 3-4 sweeps reach 1e-12 on
     // the bed; 4 sweeps per residual check instead of 1 save up to 3 residual evaluations.
     U          { solver smoothSolver; smoother symGaussSeidel; nSweeps 4; tolerance 1e-12; relTol 0; }

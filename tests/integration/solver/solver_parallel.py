@@ -17,16 +17,13 @@ Checks:
             Us), and each particle's beta and drag equal the serial ones to 1e-10 relative (they
             differ only by the summation order of the partial sums over ranks; the later gas
             fields also carry the linear solvers' tolerance, so they are not compared bitwise).
-  dynamic   a 10-step fluidizing run on 2 ranks: every particle present once in every snapshot
-            frame, the momentum budget (sum of particle drag + sum of gas sources) zero to 1e-12
-            of the drag magnitudes every step, each particle's position and velocity and each
-            cell's U, p_rgh, voidfraction, Ksl and dragSource against the serial run's
-            (GAS_TOLERANCE, PARTICLE_TOLERANCE say why), and the mean particle velocity of the serial run
-            reproduced (to 1e-6 of its magnitude: the final pressure solve of each step
-            converges to 1e-8, the first PISO corrector's to 1e-3 relative, whose remainder,
-            different for the serial solver (PCG with cartesianMG) and the 2-rank one (GAMG),
-            reaches the second corrector through U: about 1e-7 after 10 steps; 250 DEM steps do
-            not amplify that to 1e-6).
+  dynamic   a 20-step fluidizing run on 2 ranks, every pressure solve to 1e-12: every particle
+            present once in every snapshot frame, the momentum budget (sum of particle drag + sum
+            of gas sources) zero to 1e-12 of the drag magnitudes every step, the mean particle
+            velocity of the serial run reproduced to 1e-6, and each particle's position and
+            velocity and each cell's U, p_rgh, voidfraction, Ksl and dragSource against the
+            serial run's within a bound from round-off growth measured beside it
+            (DYNAMIC_STEPS says how).
   pressureSolver  make_case.py writes the serial pressure solver (PCG, preconditioner
             cartesianMG) for 1 rank and GAMG for 2; cartesianMG on a decomposed case stops before
             the first step with an error that names the processor patches and GAMG.
@@ -43,14 +40,19 @@ import numpy as np
 
 DT = 1e-4
 FIRST_STEP = "0.0001"
-# Per cell and per particle after 10 steps, 1 rank against 2. The runs differ by their pressure
-# solvers (PCG with cartesianMG on 1 rank, GAMG on 2), equal only to their tolerances (the first
-# corrector's 1e-3 relative): measured 9.3e-6 of p_rgh's cell values, 2.0e-6 of U's, 3.3e-5 of
-# the largest particle speed. The contacts of the packed bed amplify the particles' difference
-# about 7-fold per 10 steps (2.4e-4 at 20 steps), so the comparison stays at 10 steps; the
-# limits are 3 times the measured: a bound from the solvers, not from round-off.
-GAS_TOLERANCE = 3e-5
-PARTICLE_TOLERANCE = 1e-4
+# The dynamic check's tolerance comes from round-off growth, measured in the same test: a second
+# serial run whose inlet velocity differs by TWIN_PERTURBATION (relative; the pressure solves'
+# tolerance, PRESSURE_TOLERANCE, so the two runs' solves may differ by as much every step)
+# diverges from the first as round-off does once two runs differ at all (the packed bed's
+# contacts amplify it). The 2-rank run differs from the serial one from its first exchange on
+# (sums over ranks in another order) and again every step; with each step's difference no larger
+# than the twin's and grown no faster, after n steps it is at most n times the twin's divergence.
+# Measured at 20 steps: the 2-rank run sits at 0.4-1.7 times the twin's, and an inlet 1e-9 off
+# (a real error 1000 times the twin's) exceeds the bound in the particles, Ksl and dragSource.
+DYNAMIC_STEPS = 20
+PRESSURE_TOLERANCE = "1e-12"
+TWIN_PERTURBATION = 1e-12
+BED_VELOCITY = 1.24   # m/s: the bed preset's inlet (cases/coupled/make_case.py)
 
 
 def run(cmd, cwd, log):
@@ -60,13 +62,14 @@ def run(cmd, cwd, log):
         sys.exit(f"FAIL: {' '.join(cmd)} exited with {r.returncode}:\n" + open(os.path.join(cwd, log)).read()[-3000:])
 
 
-def coupled_run(a, name, np_, axis="x", frozen=False, steps=1, snapshot_rate=0.0, reconstruct=FIRST_STEP):
+def coupled_run(a, name, np_, axis="x", frozen=False, steps=1, snapshot_rate=0.0, reconstruct=FIRST_STEP,
+                extra=()):
     case = os.path.join(a.work, name)
     shutil.rmtree(case, ignore_errors=True)
     cmd = [sys.executable, a.make_case, "bed", case, "--restart", a.restart, "--width", "0.01",
            "--end-time", f"{steps * DT:.6g}", "--write-interval", f"{DT:g}", "--binary",
            "--snapshot-rate", f"{snapshot_rate:g}", "--particle-forces", "forces.txt",
-           "--np", str(np_), "--decompose", axis]
+           "--np", str(np_), "--decompose", axis, *extra]
     if frozen:
         cmd.append("--frozen")
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
@@ -175,12 +178,36 @@ def last_frame(case):
     return {int(i): np.concatenate([xi, vi]) for i, xi, vi in zip(ids, x, v)}
 
 
+def particle_differences(ref, other):
+    """Per particle after the last step, matched by id: max |dx| / d_p and max |dv| / max |v|."""
+    p1, p2 = last_frame(ref), last_frame(other)
+    if sorted(p1) != sorted(p2):
+        return np.inf, np.inf
+    dx = max(np.linalg.norm(p2[i][:3] - p1[i][:3]) for i in p1) / 1.14e-3
+    vmax = max(np.linalg.norm(p1[i][3:]) for i in p1)
+    return dx, max(np.linalg.norm(p2[i][3:] - p1[i][3:]) for i in p1) / vmax
+
+
+def field_difference(ref, other, time, field):
+    """Cell by cell, each cell against its own magnitude (floored at 1e-3 of the field's largest,
+    where a component passes through zero)."""
+    f1, f2 = internal_field(ref, time, field), internal_field(other, time, field)
+    if f1.shape != f2.shape:
+        return np.inf
+    mag1 = np.linalg.norm(f1, axis=1)
+    floor = 1e-3 * mag1.max() if mag1.max() > 0 else 1.0
+    return np.max(np.linalg.norm(f2 - f1, axis=1) / np.maximum(mag1, floor))
+
+
 def check_dynamic(a):
     import h5py
-    steps = 10
+    steps = DYNAMIC_STEPS
     last = f"{steps * DT:.6g}"
-    serial = coupled_run(a, "dynamic.np1", 1, steps=steps, snapshot_rate=1 / DT)
-    case = coupled_run(a, "dynamic.np2", 2, steps=steps, snapshot_rate=1 / DT, reconstruct=last)
+    tight = ["--pressure-tolerance", PRESSURE_TOLERANCE]
+    serial = coupled_run(a, "dynamic.np1", 1, steps=steps, snapshot_rate=1 / DT, extra=tight)
+    twin = coupled_run(a, "dynamic.np1.twin", 1, steps=steps, snapshot_rate=1 / DT,
+                       extra=tight + ["--velocity", repr(BED_VELOCITY * (1 + TWIN_PERTURBATION))])
+    case = coupled_run(a, "dynamic.np2", 2, steps=steps, snapshot_rate=1 / DT, reconstruct=last, extra=tight)
     ok = True
 
     with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
@@ -212,33 +239,20 @@ def check_dynamic(a):
     print(f"{'PASS' if good else 'FAIL'} 2 ranks reproduce the serial mean particle velocity: max difference "
           f"{diff:.3e} of its largest magnitude {scale:.4g} m/s (limit 1e-6)")
 
-    # Per particle after the last step, matched by id: position against the particle diameter,
-    # velocity against the largest particle speed (PARTICLE_TOLERANCE).
-    p1, p2 = last_frame(serial), last_frame(case)
-    same_ids = sorted(p1) == sorted(p2)
-    dx = max(np.linalg.norm(p2[i][:3] - p1[i][:3]) for i in p1) / 1.14e-3 if same_ids else np.inf
-    vmax = max(np.linalg.norm(p1[i][3:]) for i in p1)
-    dv = max(np.linalg.norm(p2[i][3:] - p1[i][3:]) for i in p1) / vmax if same_ids else np.inf
-    good = same_ids and dx <= PARTICLE_TOLERANCE and dv <= PARTICLE_TOLERANCE
-    ok &= good
-    print(f"{'PASS' if good else 'FAIL'} per particle at t = {last} s ({len(p1)} particles, ids "
-          f"{'the same' if same_ids else 'differ'}): max |dx| / d_p = {dx:.3e}, max |dv| / max |v| = {dv:.3e} "
-          f"(limit {PARTICLE_TOLERANCE:g})")
-    # The gas fields cell by cell, each cell against its own magnitude (floored at 1e-3 of the
-    # field's largest, where a component passes through zero).
-    for field in ("U", "p_rgh", "voidfraction", "Ksl", "dragSource"):
-        f1, f2 = internal_field(serial, last, field), internal_field(case, last, field)
-        if f1.shape != f2.shape:
-            ok = False
-            print(f"FAIL {field}: {f1.shape} vs {f2.shape} values")
-            continue
-        mag1 = np.linalg.norm(f1, axis=1)
-        floor = 1e-3 * mag1.max() if mag1.max() > 0 else 1.0
-        worst = np.max(np.linalg.norm(f2 - f1, axis=1) / np.maximum(mag1, floor))
-        good = worst <= GAS_TOLERANCE
+    # Against n times the twin's divergence (DYNAMIC_STEPS says why); a twin that did not
+    # diverge at all would make the bound meaningless, so it must have.
+    pairs = list(zip(("particle |dx| / d_p", "particle |dv| / max |v|"),
+                     particle_differences(serial, twin), particle_differences(serial, case)))
+    pairs += [(f"{field} per cell", field_difference(serial, twin, last, field),
+               field_difference(serial, case, last, field))
+              for field in ("U", "p_rgh", "voidfraction", "Ksl", "dragSource")]
+    for what, envelope, got in pairs:
+        limit = steps * envelope
+        good = 0 < envelope < np.inf and got <= limit
         ok &= good
-        print(f"{'PASS' if good else 'FAIL'} {field} at t = {last} s, cell by cell: max |difference| / "
-              f"max(|serial|, {floor:.3g}) = {worst:.3e} (limit {GAS_TOLERANCE:g})")
+        print(f"{'PASS' if good else 'FAIL'} {what} at t = {last} s: 2 ranks {got:.3e} against the serial run; "
+              f"the twin (inlet x (1 + {TWIN_PERTURBATION:g})) {envelope:.3e}; limit {steps} x twin = {limit:.3e} "
+              f"(ratio {got / envelope if envelope > 0 else np.inf:.2f})")
     return ok
 
 
