@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
             // insert/pack places spheres at random without overlap: it stalls near a solids
             // fraction of 0.29 in the region it may use (the box inset by a radius). A quarter
             // leaves room: 0.165 m for the full bed, 0.184 m for a 0.01 m wide one.
-            const double r = 0.5 * p.particleDiameter;
+            const double r = 0.5 * ld::largestDiameter(p);
             const double solids = ld::packedSolidsFraction(p, 1.0) * p.box.width * p.box.thickness;
             fillHeight = std::min(p.box.height - r,
                                   r + solids / (0.25 * (p.box.width - 2 * r) * (p.box.thickness - 2 * r)));
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
         const double wallSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         if (rank == 0) {
-            const nlohmann::json out = {
+            nlohmann::json out = {
                 {"particles", inserted}, {"fillHeight", fillHeight}, {"fillFriction", fillFriction},
                 {"restitution", p.restitution}, {"timeStep", p.timeStep}, {"settledTime", dem->simulatedTime()},
                 {"settledMeanSpeed", packing.meanSpeed}, {"settledMaxSpeed", packing.maxSpeed},
@@ -167,6 +167,19 @@ int main(int argc, char** argv) {
                 {"contactModel", ld::contactModelName(p.contactModel)}, {"youngsModulus_Pa", p.youngsModulus},
                 {"poissonRatio", p.poissonRatio},
                 {"box_m", {p.box.width, p.box.height, p.box.thickness}}};
+            if (!p.sizeClasses.empty()) {
+                // the distribution asked for, what was inserted, and the composition by height
+                nlohmann::json classes = nlohmann::json::array();
+                const auto numbers = ld::numberFractions(p);
+                for (std::size_t k = 0; k < p.sizeClasses.size(); ++k) {
+                    classes.push_back({{"diameter_m", p.sizeClasses[k].diameter},
+                                       {"massFraction", p.sizeClasses[k].massFraction},
+                                       {"expectedNumberFraction", numbers[k]},
+                                       {"particles", packing.classCounts[k]},
+                                       {"solidsFractionProfile", packing.classSolidsFraction[k]}});
+                }
+                out["sizeClasses"] = classes;
+            }
             std::ofstream(report) << out.dump(2) << '\n';
             std::cout << fmt::format("packed bed: height {:.4f} m, bulk alpha_s {:.4f}, {} particles, "
                                      "settled at t = {:.3f} s in {:.0f} s wall; {}\n",

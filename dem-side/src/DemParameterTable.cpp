@@ -14,6 +14,31 @@ namespace {
         key, unit, text, [](const DemParameters& p) { return static_cast<double>(p.member); }, \
             [](DemParameters& p, double v) { p.member = static_cast<decltype(p.member)>(v); } \
     }
+// sizeClass<K+1>Diameter and sizeClass<K+1>MassFraction: setting either makes the class exist
+// (classes before it exist too, as zeros until given, so a gap is reported by the range check).
+template <std::size_t K>
+double classDiameter(const DemParameters& p) { return K < p.sizeClasses.size() ? p.sizeClasses[K].diameter : 0.0; }
+template <std::size_t K>
+double classMassFraction(const DemParameters& p) {
+    return K < p.sizeClasses.size() ? p.sizeClasses[K].massFraction : 0.0;
+}
+template <std::size_t K>
+SizeClass& sizeClass(DemParameters& p) {
+    if (p.sizeClasses.size() <= K) p.sizeClasses.resize(K + 1, SizeClass{0.0, 0.0});
+    return p.sizeClasses[K];
+}
+template <std::size_t K>
+void setClassDiameter(DemParameters& p, double v) { sizeClass<K>(p).diameter = v; }
+template <std::size_t K>
+void setClassMassFraction(DemParameters& p, double v) { sizeClass<K>(p).massFraction = v; }
+
+#define LIGFOAM_SIZE_CLASS_KEYS(k)                                                                     \
+    DemParameterKey{"sizeClass" #k "Diameter", "m", "diameter of size class " #k " (a distribution)", \
+                    classDiameter<k - 1>, setClassDiameter<k - 1>},                                    \
+        DemParameterKey {                                                                              \
+        "sizeClass" #k "MassFraction", "1", "share of the solids mass in size class " #k,              \
+            classMassFraction<k - 1>, setClassMassFraction<k - 1>                                      \
+    }
 }  // namespace
 
 const std::vector<DemParameterKey>& demParameterKeys() {
@@ -42,10 +67,15 @@ const std::vector<DemParameterKey>& demParameterKeys() {
         LIGFOAM_DEM_KEY("minStepsPerCollision", minStepsPerCollision, "1", "least DEM steps per contact"),
         LIGFOAM_DEM_KEY("stepsPerDampingRatio", stepsPerDampingRatio, "1", "DEM steps per contact per unit zeta"),
         LIGFOAM_DEM_KEY("randomSeed", randomSeed, "1", "LIGGGHTS seed (prime > 10000)"),
+        LIGFOAM_SIZE_CLASS_KEYS(1), LIGFOAM_SIZE_CLASS_KEYS(2), LIGFOAM_SIZE_CLASS_KEYS(3),
+        LIGFOAM_SIZE_CLASS_KEYS(4), LIGFOAM_SIZE_CLASS_KEYS(5), LIGFOAM_SIZE_CLASS_KEYS(6),
+        LIGFOAM_SIZE_CLASS_KEYS(7), LIGFOAM_SIZE_CLASS_KEYS(8),
     };
+    static_assert(maxSizeClasses == 8, "one LIGFOAM_SIZE_CLASS_KEYS per class");
     return keys;
 }
 #undef LIGFOAM_DEM_KEY
+#undef LIGFOAM_SIZE_CLASS_KEYS
 
 const char* contactModelName(ContactModel model) {
     return model == ContactModel::hertz ? "hertz" : "hooke/stiffness";

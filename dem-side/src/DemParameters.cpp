@@ -41,25 +41,101 @@ double hertzCollisionTime(double effectiveMass, double effectiveRadius, double y
     return 2.868 * std::pow(effectiveMass * effectiveMass / (effectiveRadius * yEff * yEff * impactVelocity), 0.2);
 }
 
-ContactCoefficients contactCoefficients(const DemParameters& p) {
-    ContactCoefficients c{};
-    c.particleMass = sphereMass(p.particleDiameter, p.particleDensity);
-    c.dampingRatio = dampingRatioFromRestitution(p.restitution);
-    c.dampingRatioWall = dampingRatioFromRestitution(wallRestitution(p));
-    const double mPair = 0.5 * c.particleMass;  // two equal spheres
-    const double mWall = c.particleMass;         // a sphere against an immovable wall
-    c.normalDampingParticle = massNormalisedDamping(p.normalStiffness, mPair, c.dampingRatio);
-    c.normalDampingWall = massNormalisedDamping(p.normalStiffness, mWall, c.dampingRatioWall);
-    c.tangentialDampingParticle = massNormalisedDamping(p.tangentialStiffness, mPair, c.dampingRatio);
-    c.tangentialDampingWall = massNormalisedDamping(p.tangentialStiffness, mWall, c.dampingRatioWall);
-    if (p.contactModel == ContactModel::hertz) {
-        const double r = 0.5 * p.particleDiameter;   // R_eff: R/2 between equal spheres, R on a wall
-        c.collisionTimeParticle = hertzCollisionTime(mPair, 0.5 * r, p.youngsModulus, p.poissonRatio, p.maxImpactVelocity);
-        c.collisionTimeWall = hertzCollisionTime(mWall, r, p.youngsModulus, p.poissonRatio, p.maxImpactVelocity);
-    } else {
-        c.collisionTimeParticle = dampedCollisionTime(p.normalStiffness, mPair, c.dampingRatio);
-        c.collisionTimeWall = dampedCollisionTime(p.normalStiffness, mWall, c.dampingRatioWall);
+std::vector<SizeClass> sizeClassesInForce(const DemParameters& p) {
+    if (p.sizeClasses.empty()) return {SizeClass{p.particleDiameter, 1.0}};
+    return p.sizeClasses;
+}
+
+std::vector<double> numberFractions(const DemParameters& p) {
+    const auto classes = sizeClassesInForce(p);
+    std::vector<double> n;
+    double sum = 0.0;
+    for (const auto& c : classes) {
+        n.push_back(c.massFraction / (c.diameter * c.diameter * c.diameter));
+        sum += n.back();
     }
+    for (double& v : n) v /= sum;
+    return n;
+}
+
+double meanParticleVolume(const DemParameters& p) {
+    const auto classes = sizeClassesInForce(p);
+    const auto n = numberFractions(p);
+    double v = 0.0;
+    for (std::size_t k = 0; k < classes.size(); ++k) v += n[k] * pi * std::pow(classes[k].diameter, 3) / 6.0;
+    return v;
+}
+
+double smallestDiameter(const DemParameters& p) {
+    double d = HUGE_VAL;
+    for (const auto& c : sizeClassesInForce(p)) d = std::fmin(d, c.diameter);
+    return d;
+}
+
+double largestDiameter(const DemParameters& p) {
+    double d = 0.0;
+    for (const auto& c : sizeClassesInForce(p)) d = std::fmax(d, c.diameter);
+    return d;
+}
+
+double sauterMeanDiameter(const DemParameters& p) {
+    double s = 0.0;
+    for (const auto& c : sizeClassesInForce(p)) s += c.massFraction / c.diameter;
+    return 1.0 / s;
+}
+
+std::size_t sizeClassOf(const DemParameters& p, double diameter) {
+    const auto classes = sizeClassesInForce(p);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < classes.size(); ++k) {
+        if (std::fabs(std::log(diameter / classes[k].diameter)) < std::fabs(std::log(diameter / classes[best].diameter))) {
+            best = k;
+        }
+    }
+    return best;
+}
+
+int wallAtomType(const DemParameters& p) { return static_cast<int>(sizeClassesInForce(p).size()) + 1; }
+
+PairContact pairContact(const DemParameters& p, std::size_t i, std::optional<std::size_t> j) {
+    const auto classes = sizeClassesInForce(p);
+    const double mi = sphereMass(classes.at(i).diameter, p.particleDensity);
+    const double ri = 0.5 * classes[i].diameter;
+    double mEff = mi, rEff = ri;   // against an immovable, flat wall
+    if (j) {
+        const double mj = sphereMass(classes.at(*j).diameter, p.particleDensity);
+        const double rj = 0.5 * classes[*j].diameter;
+        mEff = mi * mj / (mi + mj);
+        rEff = ri * rj / (ri + rj);
+    }
+    PairContact c{};
+    c.effectiveMass = mEff;
+    c.dampingRatio = dampingRatioFromRestitution(j ? p.restitution : wallRestitution(p));
+    c.normalDamping = massNormalisedDamping(p.normalStiffness, mEff, c.dampingRatio);
+    c.tangentialDamping = massNormalisedDamping(p.tangentialStiffness, mEff, c.dampingRatio);
+    c.collisionTime = p.contactModel == ContactModel::hertz
+                          ? hertzCollisionTime(mEff, rEff, p.youngsModulus, p.poissonRatio, p.maxImpactVelocity)
+                          : dampedCollisionTime(p.normalStiffness, mEff, c.dampingRatio);
+    return c;
+}
+
+ContactCoefficients contactCoefficients(const DemParameters& p) {
+    const auto classes = sizeClassesInForce(p);
+    std::size_t small = 0;
+    for (std::size_t k = 1; k < classes.size(); ++k) {
+        if (classes[k].diameter < classes[small].diameter) small = k;
+    }
+    const PairContact pair = pairContact(p, small, small), wall = pairContact(p, small, std::nullopt);
+    ContactCoefficients c{};
+    c.particleMass = sphereMass(classes[small].diameter, p.particleDensity);
+    c.dampingRatio = pair.dampingRatio;
+    c.dampingRatioWall = wall.dampingRatio;
+    c.normalDampingParticle = pair.normalDamping;
+    c.normalDampingWall = wall.normalDamping;
+    c.tangentialDampingParticle = pair.tangentialDamping;
+    c.tangentialDampingWall = wall.tangentialDamping;
+    c.collisionTimeParticle = pair.collisionTime;
+    c.collisionTimeWall = wall.collisionTime;
     return c;
 }
 
@@ -86,10 +162,34 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     require(p.box.height > 0, "box.height", p.box.height, "must be > 0 m");
     require(p.box.thickness > 0, "box.thickness", p.box.thickness, "must be > 0 m");
     require(p.particleCount >= 1, "particleCount", static_cast<double>(p.particleCount), "must be >= 1");
-    require(p.particleDiameter > 0, "particleDiameter", p.particleDiameter, "must be > 0 m");
     const double smallestSide = std::fmin(p.box.width, std::fmin(p.box.height, p.box.thickness));
-    require(!(p.particleDiameter > 0) || p.particleDiameter < smallestSide, "particleDiameter",
-            p.particleDiameter, "must be smaller than the smallest box side");
+    bool classesValid = true;
+    if (p.sizeClasses.empty()) {
+        require(p.particleDiameter > 0, "particleDiameter", p.particleDiameter, "must be > 0 m");
+        require(!(p.particleDiameter > 0) || p.particleDiameter < smallestSide, "particleDiameter",
+                p.particleDiameter, "must be smaller than the smallest box side");
+        classesValid = p.particleDiameter > 0;
+    } else {
+        double sum = 0.0;
+        for (std::size_t k = 0; k < p.sizeClasses.size(); ++k) {
+            const auto& c = p.sizeClasses[k];
+            const std::string d = fmt::format("sizeClass{}Diameter", k + 1), w = fmt::format("sizeClass{}MassFraction", k + 1);
+            require(c.diameter > 0, d.c_str(), c.diameter, "must be > 0 m (classes are numbered from 1 without gaps)");
+            require(!(c.diameter > 0) || c.diameter < smallestSide, d.c_str(), c.diameter,
+                    "must be smaller than the smallest box side");
+            require(c.massFraction > 0 && c.massFraction <= 1, w.c_str(), c.massFraction,
+                    "must be in (0, 1] (classes are numbered from 1 without gaps)");
+            classesValid &= c.diameter > 0 && c.massFraction > 0;
+            sum += c.massFraction;
+        }
+        require(p.sizeClasses.size() >= 2, "sizeClass2Diameter", 0.0,
+                "a size distribution needs at least two classes (one class: particleDiameter)");
+        if (std::fabs(sum - 1.0) > 1e-9) {
+            problems.push_back(fmt::format("{}: sizeClass1MassFraction ... sizeClass{}MassFraction sum to {:.12g}: "
+                                           "must sum to 1", where, p.sizeClasses.size(), sum));
+        }
+        classesValid &= p.sizeClasses.size() >= 2;
+    }
     require(p.particleDensity > 0, "particleDensity", p.particleDensity, "must be > 0 kg/m^3");
     require(p.normalStiffness > 0, "normalStiffness", p.normalStiffness, "must be > 0 N/m");
     require(p.tangentialStiffness > 0, "tangentialStiffness", p.tangentialStiffness, "must be > 0 N/m");
@@ -117,7 +217,7 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     require(p.timeStep > 0, "timeStep", p.timeStep, "must be > 0 s");
     require(p.randomSeed > 10000, "randomSeed", p.randomSeed, "must be a prime > 10000 (LIGGGHTS)");
     // The collision time needs valid diameter, density, stiffness and restitution.
-    const bool contactValid = p.particleDiameter > 0 && p.particleDensity > 0 && p.normalStiffness > 0 &&
+    const bool contactValid = classesValid && p.particleDensity > 0 && p.normalStiffness > 0 &&
                               p.tangentialStiffness > 0 && p.restitution > 0 && p.restitution <= 1 &&
                               ew > 0 && ew <= 1 &&
                               (!hertz || (p.youngsModulus > 0 && p.poissonRatio >= 0 && p.poissonRatio < 0.5 &&
@@ -135,8 +235,7 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
     }
     if (!(p.box.width > 0 && p.box.height > 0 && p.box.thickness > 0 && p.particleCount >= 1)) return problems;
     const double bedVolume = p.box.width * p.box.height * p.box.thickness;
-    const double solidsVolume = static_cast<double>(p.particleCount) * pi *
-                                std::pow(p.particleDiameter, 3) / 6.0;
+    const double solidsVolume = static_cast<double>(p.particleCount) * meanParticleVolume(p);
     if (solidsVolume > 0.64 * bedVolume) {
         problems.push_back(fmt::format(
             "{}: particleCount = {}: {:.4g} m^3 of spheres cannot fit in the {:.4g} m^3 box "
@@ -146,8 +245,7 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
 }
 
 double packedSolidsFraction(const DemParameters& p, double bedHeight) {
-    const double solidsVolume = static_cast<double>(p.particleCount) * pi *
-                                std::pow(p.particleDiameter, 3) / 6.0;
+    const double solidsVolume = static_cast<double>(p.particleCount) * meanParticleVolume(p);
     return solidsVolume / (p.box.width * bedHeight * p.box.thickness);
 }
 

@@ -3,6 +3,7 @@
 // height with the exact sphere-slab volume, bulk solids fraction and static bed height.
 #include <mpi.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "coupling/ParticleBatch.hpp"
@@ -17,6 +18,10 @@ struct PackingReport {
     double bedHeight;                   // V_solids / (W Z alpha_bulk) [m]
     double highestParticleTop;          // max(y + d/2) [m]
     double meanSpeed, maxSpeed;         // [m/s]
+    // per size class (sizeClassesInForce order): its spheres' solids fraction per slab (summing
+    // over the classes to solidsFraction), and its particle count
+    std::vector<std::vector<double>> classSolidsFraction;
+    std::vector<std::int64_t> classCounts;
 };
 
 // Collective over `comm` (each rank passes its local particles).

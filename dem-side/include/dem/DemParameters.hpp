@@ -7,6 +7,7 @@
 // stiffness for every contact; restitution and friction particle-wall = particle-particle unless
 // the wall values are given. The dashpot is derived from the restitution coefficient for each
 // contact kind, because the effective mass differs: m/2 between two equal spheres, m against a wall.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,11 +26,23 @@ struct BedBox {
 // and the overlap, damping from the restitution with each pair's effective mass).
 enum class ContactModel { hookeStiffness, hertz };
 
+// One class of a discrete size distribution: its diameter and its share of the solids mass.
+struct SizeClass {
+    double diameter;      // [m]
+    double massFraction;  // of the solids mass, in (0, 1]
+};
+
+// The most classes a bed may have (the DEM keys sizeClass1Diameter ... sizeClass8MassFraction).
+inline constexpr std::size_t maxSizeClasses = 8;
+
 struct DemParameters {
     BedBox box;
     ContactModel contactModel = ContactModel::hookeStiffness;
     std::int64_t particleCount = 69611;
-    double particleDiameter = 1.14e-3;        // [m]
+    double particleDiameter = 1.14e-3;        // [m]; with sizeClasses, unused
+    // A discrete size distribution of at least two classes, mass fractions summing to 1; empty:
+    // every sphere has particleDiameter. Class k is LIGGGHTS atom type k + 1, the walls the next.
+    std::vector<SizeClass> sizeClasses;
     double particleDensity = 2500.0;          // [kg/m^3]
     double normalStiffness = 1000.0;          // k_n [N/m]
     double tangentialStiffness = 500.0;       // k_t [N/m]
@@ -54,6 +67,40 @@ struct DemParameters {
     double stepsPerDampingRatio = 450.0;
     std::uint32_t randomSeed = 15485863;      // LIGGGHTS wants a prime > 10000
 };
+
+// The classes in force: sizeClasses, or the one class {particleDiameter, 1}.
+std::vector<SizeClass> sizeClassesInForce(const DemParameters& p);
+
+// Each class's share of the particle count: (w_k / d_k^3) / sum_j (w_j / d_j^3), one density.
+std::vector<double> numberFractions(const DemParameters& p);
+
+// The mean sphere volume over the count [m^3] (pi d^3 / 6 for one class).
+double meanParticleVolume(const DemParameters& p);
+
+double smallestDiameter(const DemParameters& p);
+double largestDiameter(const DemParameters& p);
+
+// Sauter mean d_32 = sum n d^3 / sum n d^2 = 1 / sum_k (w_k / d_k): the diameter of the sphere
+// with the bed's volume-to-surface ratio (the single diameter a TFM or U_mf estimate takes).
+double sauterMeanDiameter(const DemParameters& p);
+
+// The class of a sphere of `diameter`: the one whose diameter is nearest (relative).
+std::size_t sizeClassOf(const DemParameters& p, double diameter);
+
+// LIGGGHTS atom types: class k is k + 1; the walls' material is the next after the last class.
+int wallAtomType(const DemParameters& p);
+
+// The contact of class i with class j, or with a wall (j empty): effective mass, damping ratio,
+// LIGGGHTS' mass-normalised dashpots and the contact duration. The dashpot of each pair comes
+// from its own effective mass, so every pair has the restitution it is given.
+struct PairContact {
+    double effectiveMass;      // m_i m_j / (m_i + m_j), or m_i against a wall [kg]
+    double dampingRatio;       // zeta of e (particle-particle) or e_w (particle-wall)
+    double normalDamping;      // gamman [1/s]
+    double tangentialDamping;  // gammat [1/s]
+    double collisionTime;      // [s] (Hertz: at maxImpactVelocity)
+};
+PairContact pairContact(const DemParameters& p, std::size_t i, std::optional<std::size_t> j);
 
 // Spring-dashpot coefficients in LIGGGHTS' convention (gamman, gammat are multiplied by the
 // effective mass: F_n = k_n delta + gamman m_eff v_n).
@@ -91,6 +138,8 @@ double hertzCollisionTime(double effectiveMass, double effectiveRadius, double y
 
 // Tangential damping: the paper gives none. We give the tangential spring the damping ratio of
 // the normal one (gammat = 2 zeta sqrt(k_t / m_eff)), so both springs dissipate alike.
+// Of the smallest class (the only one of a monodisperse bed): its contacts are the shortest,
+// with another of its size and with a wall, so they decide the time step.
 ContactCoefficients contactCoefficients(const DemParameters& p);
 
 // The largest admissible DEM step [s]: the shorter of t_c / max(minStepsPerCollision,

@@ -31,10 +31,13 @@ ld::DemParameters collisionParameters(double restitution) {
     return p;
 }
 
-void addParticle(ld::DemSession& dem, int id, const double x[3], const double v[3], const ld::DemParameters& p) {
-    dem.command(fmt::format("create_atoms 1 single {} {} {} units box", x[0], x[1], x[2]));
+// A sphere of the bed's diameter, or of size class `sizeClass` (atom type sizeClass + 1).
+void addParticle(ld::DemSession& dem, int id, const double x[3], const double v[3], const ld::DemParameters& p,
+                 std::size_t sizeClass = 0) {
+    const double d = ld::sizeClassesInForce(p).at(sizeClass).diameter;
+    dem.command(fmt::format("create_atoms {} single {} {} {} units box", sizeClass + 1, x[0], x[1], x[2]));
     dem.command(fmt::format("set atom {} diameter {:.17g} density {:.17g} vx {} vy {} vz {}", id,
-                            p.particleDiameter, p.particleDensity, v[0], v[1], v[2]));
+                            d, p.particleDensity, v[0], v[1], v[2]));
 }
 
 // Particles sorted by id.
@@ -220,5 +223,46 @@ TEST(DemCollision, Case3StepOf2e6KeepsTheRestitutionOverContactPhases) {
         EXPECT_NEAR(sumPw / phases, 0.5, 0.005);
         EXPECT_LE(worstPp, 0.01);
         EXPECT_LE(worstPw, 0.01);
+    }
+}
+
+// A bidisperse bed (1.14 and 2.28 mm, eight times the mass): each pair's dashpot comes from its
+// own effective mass, so small-small, small-large, large-large and each against a wall rebound
+// with e = 0.9 (e_w = 0.7 here), head-on, within the issue's +-0.005. The step is the one the
+// small spheres' wall contact needs (e_w = 0.7: 2e-6 s); the large ones' contacts are longer.
+TEST(DemCollision, EveryPairOfABidisperseBedHasItsRestitution) {
+    auto p = collisionParameters(0.9);
+    p.sizeClasses = {{1.14e-3, 0.5}, {2.28e-3, 0.5}};
+    p.wallRestitution = 0.7;
+    p.timeStep = 2e-6;
+    const double dLarge = 2.28e-3;
+    for (const auto& [a, b] : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 1}}) {
+        auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(fmt::format("bi_pp_{}{}", a, b)));
+        const double gap = 0.01 + 0.5 * (a + b) * (dLarge - 1.14e-3);  // the same 8.86 mm to contact
+        const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.07 + gap, 0.1, 0.005};
+        const double v1[3] = {0.5, 0, 0}, v2[3] = {-0.5, 0, 0};
+        addParticle(*dem, 1, x1, v1, p, a);
+        addParticle(*dem, 2, x2, v2, p, b);
+        // LIGGGHTS wants atom type 1 present ("Atom types must start from 1"): a small sphere at rest, far off
+        const double far[3] = {0.03, 0.15, 0.005}, rest[3] = {0, 0, 0};
+        addParticle(*dem, 3, far, rest, p, 0);
+        dem->setExpectedParticleCount(3);
+        dem->run(static_cast<std::int64_t>(0.016 / p.timeStep), true);
+        const ParticleBatch q = particles(*dem);
+        const double e = (q.velocity[3] - q.velocity[0]) / (v1[0] - v2[0]);
+        std::printf("bidisperse: classes %d-%d, measured e %.5f\n", a + 1, b + 1, e);
+        EXPECT_NEAR(e, 0.9, 0.005) << a << b;
+    }
+    for (const int k : {0, 1}) {
+        auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(fmt::format("bi_pw_{}", k)));
+        const double x[3] = {0.002 + k * 0.5 * (dLarge - 1.14e-3), 0.1, 0.005}, v[3] = {-0.5, 0, 0};
+        addParticle(*dem, 1, x, v, p, k);
+        const double far[3] = {0.1, 0.15, 0.005}, rest[3] = {0, 0, 0};
+        addParticle(*dem, 2, far, rest, p, 0);
+        dem->setExpectedParticleCount(2);
+        dem->run(static_cast<std::int64_t>(0.008 / p.timeStep), true);
+        const double e = -particles(*dem).velocity[0] / v[0];
+        std::printf("bidisperse: class %d against a wall, measured e_w %.5f\n", k + 1, e);
+        EXPECT_NEAR(e, 0.7, 0.005) << k;
     }
 }

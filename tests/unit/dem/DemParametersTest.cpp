@@ -213,3 +213,116 @@ TEST(DemParameterTable, ValuesAreAppliedThenRangeChecked) {
         EXPECT_EQ(k.get(q), k.get(ld::DemParameters{})) << k.name;
     }
 }
+
+// ---- size distributions -------------------------------------------------------------------
+
+namespace {
+// 1.14 mm and 2.28 mm glass, half the mass each: eight small spheres to one large one.
+ld::DemParameters bidisperse() {
+    ld::DemParameters p;
+    p.sizeClasses = {{1.14e-3, 0.5}, {2.28e-3, 0.5}};
+    p.particleCount = 20000;
+    return p;
+}
+}  // namespace
+
+TEST(SizeClasses, NumberFractionsMeanVolumeAndSauterDiameterInClosedForm) {
+    const ld::DemParameters p = bidisperse();
+    const auto n = ld::numberFractions(p);
+    ASSERT_EQ(n.size(), 2u);
+    EXPECT_NEAR(n[0], 8.0 / 9.0, 1e-15);   // equal masses, volume ratio 8
+    EXPECT_NEAR(n[1], 1.0 / 9.0, 1e-15);
+    const double v = M_PI / 6.0 * std::pow(1.14e-3, 3);
+    EXPECT_NEAR(ld::meanParticleVolume(p) / (8.0 / 9.0 * v + 1.0 / 9.0 * 8.0 * v), 1.0, 1e-14);
+    // d_32 = 1 / (0.5 / d + 0.5 / 2d) = 4d/3
+    EXPECT_NEAR(ld::sauterMeanDiameter(p) / (4.0 / 3.0 * 1.14e-3), 1.0, 1e-14);
+    EXPECT_EQ(ld::smallestDiameter(p), 1.14e-3);
+    EXPECT_EQ(ld::largestDiameter(p), 2.28e-3);
+    EXPECT_EQ(ld::wallAtomType(p), 3);
+    EXPECT_EQ(ld::sizeClassOf(p, 1.2e-3), 0u);
+    EXPECT_EQ(ld::sizeClassOf(p, 2.2e-3), 1u);
+    // a monodisperse bed is the one class of particleDiameter
+    const ld::DemParameters mono;
+    EXPECT_EQ(ld::numberFractions(mono), std::vector<double>{1.0});
+    EXPECT_EQ(ld::sauterMeanDiameter(mono), mono.particleDiameter);
+    EXPECT_EQ(ld::wallAtomType(mono), 2);
+}
+
+// Each pair's dashpot from its own effective mass: gamma_ij = 2 zeta sqrt(k / m_eff,ij), so the
+// closed-form restitution of every pair is e (and e_w against a wall).
+TEST(SizeClasses, EveryPairsDashpotGivesItsRestitution) {
+    ld::DemParameters p = bidisperse();
+    p.wallRestitution = 0.7;
+    const double ms = ld::sphereMass(1.14e-3, p.particleDensity), ml = 8.0 * ms;
+    const struct { std::size_t i; std::optional<std::size_t> j; double mEff; double e; } pairs[] = {
+        {0, 0, ms / 2, 0.9}, {0, 1, ms * ml / (ms + ml), 0.9}, {1, 0, ms * ml / (ms + ml), 0.9},
+        {1, 1, ml / 2, 0.9}, {0, std::nullopt, ms, 0.7}, {1, std::nullopt, ml, 0.7}};
+    for (const auto& c : pairs) {
+        const ld::PairContact k = ld::pairContact(p, c.i, c.j);
+        EXPECT_NEAR(k.effectiveMass / c.mEff, 1.0, 1e-14);
+        // the linear spring-dashpot's restitution exp(-pi zeta / sqrt(1 - zeta^2)), zeta = gamma / (2 omega0)
+        const double zeta = k.normalDamping / (2.0 * std::sqrt(p.normalStiffness / c.mEff));
+        EXPECT_NEAR(std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)), c.e, 1e-14) << c.i;
+        EXPECT_NEAR(k.collisionTime / (M_PI / std::sqrt(p.normalStiffness / c.mEff * (1 - zeta * zeta))), 1.0, 1e-14);
+    }
+}
+
+TEST(SizeClasses, TheSmallestClassDecidesTheStep) {
+    ld::DemParameters p = bidisperse();
+    ld::DemParameters small;   // monodisperse of the small spheres
+    EXPECT_EQ(ld::maximumTimeStep(p), ld::maximumTimeStep(small));
+    p.sizeClasses[0].diameter = 0.57e-3;   // half the size: t_c / 2^1.5
+    EXPECT_NEAR(ld::maximumTimeStep(p) / ld::maximumTimeStep(small), 1.0 / std::pow(2.0, 1.5), 1e-14);
+    EXPECT_NE(ld::checkDemParameters(p, "bi")[0].find("timeStep = 4e-06 s: too large"), std::string::npos);
+}
+
+TEST(SizeClasses, BadDistributionsAreReportedWithTheKey) {
+    ld::DemParameters p = bidisperse();
+    p.sizeClasses[1].massFraction = 0.4;
+    auto problems = ld::checkDemParameters(p, "bed.toml");
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], "bed.toml: sizeClass1MassFraction ... sizeClass2MassFraction sum to 0.9: must sum to 1");
+    // a gap: class 3 given without class 2
+    p = bidisperse();
+    EXPECT_TRUE(ld::applyDemParameters({{"sizeClass3Diameter", 1e-3}, {"sizeClass3MassFraction", 0.2}}, "b", p).size() > 0);
+    ld::DemParameters q;
+    problems = ld::applyDemParameters({{"sizeClass1Diameter", 1e-3}, {"sizeClass1MassFraction", 0.5},
+                                       {"sizeClass3Diameter", 2e-3}, {"sizeClass3MassFraction", 0.5}}, "b", q);
+    ASSERT_GE(problems.size(), 2u);
+    EXPECT_EQ(problems[0], "b: sizeClass2Diameter = 0: must be > 0 m (classes are numbered from 1 without gaps)");
+    EXPECT_EQ(problems[1], "b: sizeClass2MassFraction = 0: must be in (0, 1] (classes are numbered from 1 without gaps)");
+    // one class is not a distribution
+    ld::DemParameters one;
+    problems = ld::applyDemParameters({{"sizeClass1Diameter", 1e-3}, {"sizeClass1MassFraction", 1.0}}, "b", one);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], "b: sizeClass2Diameter = 0: a size distribution needs at least two classes (one class: "
+                           "particleDiameter)");
+    // the keys set the classes
+    ld::DemParameters r;
+    EXPECT_TRUE(ld::applyDemParameters({{"sizeClass1Diameter", 1.14e-3}, {"sizeClass1MassFraction", 0.5},
+                                        {"sizeClass2Diameter", 2.28e-3}, {"sizeClass2MassFraction", 0.5},
+                                        {"particleCount", 20000}}, "b", r).empty());
+    ASSERT_EQ(r.sizeClasses.size(), 2u);
+    EXPECT_EQ(r.sizeClasses[1].diameter, 2.28e-3);
+}
+
+TEST(BedScript, ADistributionGetsATypePerClassAndPairTablesOverThem) {
+    const ld::DemParameters p = bidisperse();
+    const auto c = ld::bedSetupCommands(p);
+    const auto has = [&](const std::string& s) { return std::find(c.begin(), c.end(), s) != c.end(); };
+    EXPECT_TRUE(has("create_box 3 bedBox"));
+    const auto g = [&](std::size_t i, std::optional<std::size_t> j) { return ld::pairContact(p, i, j).normalDamping; };
+    // rows: class 1, class 2, wall; the wall-wall entry repeats class 1's wall value
+    EXPECT_TRUE(has(fmt::format("fix gamman all property/global gamman peratomtypepair 3 {:.17g} {:.17g} {:.17g} "
+                                "{:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}",
+                                g(0, 0), g(0, 1), g(0, std::nullopt), g(1, 0), g(1, 1), g(1, std::nullopt),
+                                g(0, std::nullopt), g(1, std::nullopt), g(0, std::nullopt))));
+    EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("primitive type 3 ") != std::string::npos; }), 6);
+    EXPECT_TRUE(has(fmt::format("neighbor {:.17g} bin", 0.25 * 2.28e-3)));   // a quarter of the largest diameter
+    const auto fill = ld::fillCommands(p, 0.1);
+    ASSERT_EQ(fill.size(), 5u);
+    EXPECT_NE(fill[0].find("particleTemplate1 all particletemplate/sphere 15485863 atom_type 1"), std::string::npos) << fill[0];
+    EXPECT_NE(fill[1].find("particleTemplate2 all particletemplate/sphere 15485867 atom_type 2"), std::string::npos) << fill[1];
+    EXPECT_EQ(fill[2], "fix particleDistribution all particledistribution/discrete 32452843 2 particleTemplate1 0.5 "
+                       "particleTemplate2 0.5");
+}
