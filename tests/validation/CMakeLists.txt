@@ -50,3 +50,10 @@ foreach(law Gidaspow DiFelice)
   set_tests_properties(validation.coupled.umfSweep${law} PROPERTIES LABELS "validation;slow"
     ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledSweepBed TIMEOUT 7200)
 endforeach()
+
+# A bidisperse packed bed (1.14 and 2.28 mm, half the mass each; ~25 s): class counts, the
+# classes' profiles against the bed's, and its composition by height, reported.
+add_test(NAME validation.dem.bidispersePacking
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bidisperse_packing.py
+          --pack-bed $<TARGET_FILE:ligfoam-pack-bed> --work ${_val_out}/bidisperse)
+set_tests_properties(validation.dem.bidispersePacking PROPERTIES LABELS validation TIMEOUT 300)
