@@ -23,7 +23,11 @@ KEYS = {
     ("bed", "width"): ("m", 0.0, 5.0, False, "bed width W (x)"),
     ("bed", "height"): ("m", 0.0, 10.0, False, "bed (box) height H (y, gravity along -y)"),
     ("bed", "thickness"): ("m", 0.0, 1.0, False, "bed thickness Z (z), between the front and rear walls"),
-    ("particles", "diameter"): ("m", 0.0, 0.1, False, "sphere diameter d_p"),
+    ("particles", "diameter"): ("m", 0.0, 0.1, False, "sphere diameter d_p (or diameters)"),
+    ("particles", "diameters"): ("m", 0.0, 0.1, False, "the diameters of a discrete size distribution, "
+                                 "2 to 8 classes (instead of diameter; with mass_fractions)"),
+    ("particles", "mass_fractions"): ("-", 0.0, 1.0, True, "each class's share of the solids mass, "
+                                      "summing to 1 (with diameters)"),
     ("particles", "density"): ("kg/m^3", 0.0, 25000.0, False, "solids density rho_s"),
     ("particles", "count"): ("-", 1, 10**8, True, "number of spheres", int),
     ("particles", "static_bed_height"): ("m", 0.0, 10.0, False, "static bed height (instead of count)"),
@@ -61,11 +65,14 @@ KEYS = {
     ("tfm", "initial_solids_fraction"): ("-", 0.0, 0.74, False, "alpha_s of the TFM's initial bed (its "
                                          "height holds the DEM's solids volume)"),
 }
-OPTIONAL = {("particles", "count"), ("particles", "static_bed_height"), ("particles", "static_solids_fraction"),
+OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles", "mass_fractions"),
+            ("particles", "count"), ("particles", "static_bed_height"), ("particles", "static_solids_fraction"),
             ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
             ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law"),
             ("contact", "model"), ("contact", "youngs_modulus"), ("contact", "poisson_ratio"),
             ("contact", "max_impact_velocity"), ("dem", "steps_per_damping_ratio")}
+# Keys that take a list of numbers (each in the key's range), and how many
+LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
 WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice"),
          ("contact", "model"): ("hooke/stiffness", "hertz")}
@@ -73,7 +80,8 @@ WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", 
 HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")
 # Of each pair, a file gives one; the one it gives replaces the other of its base.
 EITHER = [(("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")),
-          (("particles", "count"), ("particles", "static_bed_height"))]
+          (("particles", "count"), ("particles", "static_bed_height")),
+          (("particles", "diameter"), ("particles", "diameters"))]
 # Options of the calibration (ligfoam-calibrate) and the comparison (ligfoam-compare): optional,
 # each passed as its flag; a key left out keeps the tool's default (docs/calibration.md).
 TOOL_KEYS = {
@@ -188,6 +196,18 @@ def _read(path, chain):
                                 f"{', '.join(repr(w) for w in WORDS[(table, key)])} ({meaning})"
                                 + (f"; did you mean {hint[0]!r}?" if hint else ""))
                 continue
+            if (table, key) in LISTS:
+                fewest, most = LISTS[(table, key)]
+                good = isinstance(value, list) and fewest <= len(value) <= most and all(
+                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                    and ((lo <= x) if closed else (lo < x)) and x <= hi for x in value)
+                if not good:
+                    problems.append(f"{path}: [{table}] {key} = {value!r}: must be a list of {fewest} to {most} "
+                                    f"numbers, each in {'[' if closed else '('}{lo:g}, {hi:g}]"
+                                    f"{'' if unit == '-' else ' ' + unit} ({meaning})")
+                    continue
+                values[(table, key)] = ([float(x) for x in value], path)
+                continue
             integer = (table, key) in INTEGER
             number = value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
             if integer and not isinstance(number, int):
@@ -230,6 +250,17 @@ def load(arg):
     if given.get(("contact", "model")) == "hertz":
         problems += [f"{path}: [contact] {k} missing (nor in its base): model = \"hertz\" needs it ({KEYS[('contact', k)][4]})"
                      for k in HERTZ_KEYS if ("contact", k) not in given]
+    diameters, fractions = given.get(("particles", "diameters")), given.get(("particles", "mass_fractions"))
+    if (diameters is None) != (fractions is None):
+        problems.append(f"{path}: [particles] diameters and mass_fractions go together; "
+                        f"{'mass_fractions' if fractions is None else 'diameters'} missing (nor in its base)")
+    elif diameters is not None:
+        if len(diameters) != len(fractions):
+            problems.append(f"{path}: [particles] diameters has {len(diameters)} classes, mass_fractions "
+                            f"{len(fractions)}: one fraction per diameter")
+        elif abs(sum(fractions) - 1.0) > 1e-9:
+            problems.append(f"{path}: [particles] mass_fractions = {fractions}: sum to {sum(fractions):.12g}; "
+                            "must sum to 1")
     if ("particles", "static_bed_height") in given and ("particles", "static_solids_fraction") not in given:
         problems.append(f"{path}: [particles] static_bed_height needs static_solids_fraction (the count is "
                         "their product's volume over the sphere's)")
@@ -242,13 +273,17 @@ def load(arg):
         return given.get((table, key), default)
 
     box = [v("bed", "width"), v("bed", "height"), v("bed", "thickness")]
-    particle_volume = math.pi / 6.0 * v("particles", "diameter") ** 3
+    classes = [list(c) for c in zip(diameters, fractions)] if diameters is not None else None
+    # a distribution's one diameter, where a stage takes one (TFM, U_mf, mesh check): the Sauter mean
+    diameter = 1.0 / sum(w / d for d, w in classes) if classes else v("particles", "diameter")
+    particle_volume = mean_particle_volume({"sizeClasses": classes, "particleDiameter": diameter})
     count = v("particles", "count") or round(v("particles", "static_solids_fraction") * box[0] * box[2]
                                              * v("particles", "static_bed_height") / particle_volume)
     angle = v("contact", "friction_angle")
     wall_angle = v("contact", "wall_friction_angle", angle)
     case = {
-        "box": box, "particleDiameter": v("particles", "diameter"), "particleDensity": v("particles", "density"),
+        "box": box, "particleDiameter": diameter, "sizeClasses": classes,
+        "particleDensity": v("particles", "density"),
         "particleCount": count,
         "normalStiffness": v("contact", "normal_stiffness"), "tangentialStiffness": v("contact", "tangential_stiffness"),
         "restitution": v("contact", "restitution"), "frictionAngleDeg": angle,
@@ -274,6 +309,14 @@ def load(arg):
     if problems:
         raise CaseError("\n".join(problems))
     return case
+
+
+def mean_particle_volume(case):
+    """The mean sphere volume over the count [m^3]: pi d^3 / 6, or over a distribution's classes
+    with number fractions (w_k / d_k^3) / sum_j (w_j / d_j^3)."""
+    classes = case.get("sizeClasses") or [[case["particleDiameter"], 1.0]]
+    numbers = [w / d ** 3 for d, w in classes]
+    return sum(n * math.pi / 6.0 * d ** 3 for n, (d, _) in zip(numbers, classes)) / sum(numbers)
 
 
 def _fluidization(case):
@@ -324,14 +367,15 @@ def derived_problems(case, where):
         if not whole(length / cell):
             problems.append(f"{where}: [mesh] cell_size = {cell:g} m: the bed {axis} {length:g} m is "
                             f"{length / cell:.4g} cells; it must be a whole number of cells")
-    if cell < case["particleDiameter"]:
+    largest = max(d for d, _ in case.get("sizeClasses") or [[case["particleDiameter"], 1.0]])
+    if cell < largest:
         problems.append(f"{where}: [mesh] cell_size = {cell:g} m: smaller than the particle diameter "
-                        f"{case['particleDiameter']:g} m (the void fraction of a cell needs several particles)")
+                        f"{largest:g} m (the void fraction of a cell needs several particles)")
     if not whole(case["cfdTimeStep"] / case["timeStep"]):
         problems.append(f"{where}: [cfd] time_step = {case['cfdTimeStep']:g} s: must be a whole number of DEM steps "
                         f"({case['timeStep']:g} s); it is {case['cfdTimeStep'] / case['timeStep']:.4g}")
     W, H, Z = case["box"]
-    solids = case["particleCount"] * math.pi / 6.0 * case["particleDiameter"] ** 3
+    solids = case["particleCount"] * mean_particle_volume(case)
     tfm_bed = solids / (case["tfmInitialSolidsFraction"] * W * Z)
     if tfm_bed >= H:
         problems.append(f"{where}: [particles]: {case['particleCount']} spheres make a bed {tfm_bed:.4g} m high at "

@@ -56,11 +56,13 @@ HERTZ_KEYS = ("youngsModulus", "poissonRatio", "maxImpactVelocity")
 
 def dem_values(bed, *keys):
     """`--dem KEY=VALUE` pairs of the case's DEM parameters (the keys of ligfoam-dem-check); with
-    the Hertz law also its material and impact speed."""
+    the Hertz law also its material and impact speed, with a size distribution its classes."""
     names = {"width": bed["box"][0], "height": bed["box"][1], "thickness": bed["box"][2]}
     out = []
     for key in keys + (HERTZ_KEYS if bed["contactModel"] == "hertz" else ()):
         out += ["--dem", f"{key}={names.get(key, bed.get(key))!r}"]
+    for k, (d, w) in enumerate(bed.get("sizeClasses") or (), start=1):   # a size distribution
+        out += ["--dem", f"sizeClass{k}Diameter={d!r}", "--dem", f"sizeClass{k}MassFraction={w!r}"]
     return out
 
 

@@ -44,6 +44,8 @@ def packed_bed_record(bed):
     record = {"particles": bed["particleCount"], "particleDiameter_m": bed["particleDiameter"],
               "particleDensity_kg_per_m3": bed["particleDensity"], "box_m": list(bed["box"]),
               "contactModel": bed["contactModel"]}
+    if bed.get("sizeClasses"):
+        record["sizeClasses"] = [list(c) for c in bed["sizeClasses"]]
     if bed["contactModel"] == "hertz":
         record.update(youngsModulus_Pa=bed["youngsModulus"], poissonRatio=bed["poissonRatio"])
     else:
@@ -54,8 +56,11 @@ def packed_bed_record(bed):
 def same_values(have, want):
     if isinstance(want, str) or isinstance(have, str):
         return have == want
+    if have is None or want is None:
+        return have is want
     have, want = (x if isinstance(x, list) else [x] for x in (have, want))
-    return len(have) == len(want) and all(abs(a - b) <= 1e-9 * max(1.0, abs(b)) for a, b in zip(have, want))
+    return len(have) == len(want) and all(same_values(a, b) if isinstance(b, list) or isinstance(a, list)
+                                          else abs(a - b) <= 1e-9 * max(1.0, abs(b)) for a, b in zip(have, want))
 
 
 def packed_bed_problems(restart, bed):
@@ -68,7 +73,17 @@ def packed_bed_problems(restart, bed):
     with open(report) as f:
         packed = json.load(f)
     problems = []
-    for key, want in packed_bed_record(bed).items():
+    if "sizeClasses" in packed:   # as the record has them: [diameter, mass fraction] per class
+        packed["sizeClasses"] = [[c["diameter_m"], c["massFraction"]] for c in packed["sizeClasses"]]
+    record = packed_bed_record(bed)
+    if "sizeClasses" in packed and "sizeClasses" not in record:
+        problems.append(f"{report}: sizeClasses = {packed['sizeClasses']}, but this case's bed is monodisperse "
+                        f"({bed['particleDiameter']:g} m)")
+    for key, want in record.items():
+        if key == "sizeClasses" and key not in packed:
+            problems.append(f"{report}: a monodisperse packing (of {packed.get('particleDiameter_m')} m), but this "
+                            f"case's bed has the size classes {want}")
+            continue
         if key not in packed and key != "particles":
             continue  # packed before the bed's provenance was recorded: the count still is
         if not same_values(packed.get(key), want):

@@ -1,12 +1,12 @@
 """The TFM reruns (twoPhaseEulerFoam): a case of a bed with the calibrated or the Johnson & Jackson
 front/rear walls (cases/tfm/make_case.py), its field snapshots, and runs side by side."""
-import math
 import os
 import re
 import subprocess
 import sys
 import time
 
+from . import casefile
 from .console import fail, mpi_env, run_checked, say
 from .paths import BUILD, ROOT
 
@@ -30,7 +30,7 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
     alpha_s holding the DEM's solids volume. Returns its solver command. `resumable`: it restarts
     from its newest time directory, and its field snapshots continue their file."""
     W, H, Z = bed["box"]
-    solids = bed["particleCount"] * math.pi / 6.0 * bed["particleDiameter"] ** 3
+    solids = bed["particleCount"] * casefile.mean_particle_volume(bed)
     a0 = bed["tfmInitialSolidsFraction"]
     make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
             "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare",

@@ -385,7 +385,7 @@ Foam::particleCoupling::particleCoupling
     {
         const fileName file(inCase(s.snapshotFile));
         // what the snapshots are of, for the readers' provenance
-        const std::string caseJson = nlohmann::json
+        nlohmann::json provenance
         {
             {"solver", "ligfoamCoupledFoam"},
             {"case", std::string(mesh.time().globalPath())},
@@ -403,7 +403,16 @@ Foam::particleCoupling::particleCoupling
             {"gasDensity", s.drag.gas.density},
             {"gasDynamicViscosity", s.drag.gas.dynamicViscosity},
             {"dragModel", std::string(s.drag.law->name())}
-        }.dump();
+        };
+        if (!input_.dem.sizeClasses.empty())
+        {
+            // a distribution: [diameter, mass fraction] per class (particleDiameter is unused)
+            for (const auto& c : input_.dem.sizeClasses)
+            {
+                provenance["sizeClasses"].push_back({c.diameter, c.massFraction});
+            }
+        }
+        const std::string caseJson = provenance.dump();
         snapshots_ = std::make_unique<particleSnapshots>
         (
             comm_, file, demStepsPerSnapshot_, caseJson,

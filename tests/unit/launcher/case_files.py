@@ -88,6 +88,25 @@ BAD = {
                          [r"\[drag\] law = 'Gidaspov': must be one of 'Beetstra', 'Gidaspow', 'DiFelice' .*did you mean 'Gidaspow'\?"]),
     "count_not_an_integer": ('base = "case1"\n[particles]\ncount = 1e4\n',
                              [r"\[particles\] count = 10000.0: must be an integer in \[1, 1e\+08\]"]),
+    "diameter_and_diameters": ('base = "case1"\n[particles]\ndiameter = 1e-3\ndiameters = [1e-3, 2e-3]\n'
+                               'mass_fractions = [0.5, 0.5]\n',
+                               [r"\[particles\] gives both diameter and diameters; give one"]),
+    "diameters_not_numbers": ('base = "case1"\n[particles]\ndiameters = [1e-3, "large"]\nmass_fractions = [0.5, 0.5]\n',
+                              [r"\[particles\] diameters = \[0.001, 'large'\]: must be a list of 2 to 8 numbers, "
+                               r"each in \(0, 0.1\] m"]),
+    "diameters_without_fractions": ('base = "case1"\n[particles]\ndiameters = [1e-3, 2e-3]\n',
+                                    [r"diameters and mass_fractions go together; mass_fractions missing"]),
+    "fractions_not_summing_to_one": ('base = "case1"\n[particles]\ndiameters = [1e-3, 2e-3]\n'
+                                     'mass_fractions = [0.5, 0.4]\n',
+                                     [r"mass_fractions = \[0.5, 0.4\]: sum to 0.9; must sum to 1"]),
+    "a_fraction_per_diameter": ('base = "case1"\n[particles]\ndiameters = [1e-3, 2e-3]\n'
+                                'mass_fractions = [0.5, 0.25, 0.25]\n',
+                                [r"diameters has 2 classes, mass_fractions 3: one fraction per diameter"]),
+    # 9.788e-5 s x (0.5 / 1.14)^1.5: the small spheres' contact decides
+    "small_class_needs_a_shorter_step": ('base = "case1"\n[particles]\ndiameters = [0.5e-3, 1.14e-3]\n'
+                                         'mass_fractions = [0.2, 0.8]\n',
+                                         [r"timeStep = 4e-06 s: too large for the collision times 2.843e-05 s "
+                                          r"\(particle-particle"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
                               [r"restitution = 2: must", r"friction_angle = -1: must",
                                r"unknown key 'timestep' .*did you mean 'time_step'"]),
@@ -179,6 +198,23 @@ def main():
             errors.append(f"U_mf at alpha_s {phi}, d {d}, rho_s {rho_s}: Beetstra {mine} against the reference's "
                           f"{ref}; Gidaspow {gidaspow} carries {balance} of the weight, Di Felice {di_felice} "
                           f"{di_felice_balance}")
+    # a size distribution: the classes, their Sauter mean as the one diameter, the count from the
+    # mean sphere volume (number fractions w / d^3)
+    dist = os.path.join(work, "bidisperse.toml")
+    with open(dist, "w") as f:
+        f.write('base = "case1"\n[particles]\ndiameters = [1.14e-3, 2.28e-3]\nmass_fractions = [0.5, 0.5]\n'
+                'static_bed_height = 0.06\nstatic_solids_fraction = 0.6\n')
+    c = casefile.load(dist)
+    v_small = math.pi / 6 * 1.14e-3 ** 3
+    count = round(0.6 * 0.15 * 0.01 * 0.06 / (8 / 9 * v_small + 1 / 9 * 8 * v_small))
+    if c["sizeClasses"] != [[1.14e-3, 0.5], [2.28e-3, 0.5]] or abs(c["particleDiameter"] / (4 / 3 * 1.14e-3) - 1) > 1e-14 \
+            or c["particleCount"] != count:
+        errors.append(f"bidisperse.toml: classes {c['sizeClasses']}, d {c['particleDiameter']} (Sauter 1.52e-3), "
+                      f"{c['particleCount']} particles (expected {count})")
+    from ligfoam import cases
+    flags = cases.dem_values(c, "particleDiameter")
+    if "sizeClass2Diameter=0.00228" not in flags or "sizeClass2MassFraction=0.5" not in flags:
+        errors.append(f"bidisperse.toml's DEM flags {flags}")
     # a law the TFM reruns lack: refused by the stages that run them, before anything runs
     di_felice = os.path.join(work, "di_felice.toml")
     with open(di_felice, "w") as f:
