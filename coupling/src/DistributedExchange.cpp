@@ -54,6 +54,7 @@ DistributedExchange::DistributedExchange(MPI_Comm comm, const MeshQuery& localMe
     int size = 1, rank = 0;
     MPI_Comm_size(comm_, &size);
     MPI_Comm_rank(comm_, &rank);
+    rank_ = rank;
     AxisAlignedBox demReach = demBox;
     for (int k = 0; k < 3; ++k) {
         demReach.lower[k] -= reach;
@@ -90,26 +91,29 @@ DistributedExchange::~DistributedExchange() {
 // One neighbourhood all-to-all of `perItem` doubles per item: counts are items per neighbour.
 void DistributedExchange::neighbourExchange(const std::vector<double>& send, int perItem, std::vector<double>& recv,
                                             const std::vector<int>& sendItems, const std::vector<int>& recvItems,
-                                            MPI_Comm graph) {
+                                            const std::vector<int>& destinations, MPI_Comm graph) {
     const auto sc = scaled(sendItems, perItem), rc = scaled(recvItems, perItem);
     const auto sd = displacements(sendItems, perItem), rd = displacements(recvItems, perItem);
     recv.resize(static_cast<std::size_t>(std::accumulate(rc.begin(), rc.end(), 0)));
     MPI_Neighbor_alltoallv(send.data(), sc.data(), sd.data(), MPI_DOUBLE, recv.data(), rc.data(), rd.data(),
                            MPI_DOUBLE, graph);
-    doublesSent_ += static_cast<long long>(send.size());
+    traffic_.doublesSent += static_cast<long long>(send.size());
+    for (std::size_t m = 0; m < destinations.size(); ++m) {
+        if (destinations[m] != rank_) traffic_.offRankDoublesSent += sc[m];
+    }
 }
 
 void DistributedExchange::forward(const std::vector<double>& send, int perItem, std::vector<double>& recv) {
-    neighbourExchange(send, perItem, recv, sendCounts_, recvCounts_, toCfd_);
+    neighbourExchange(send, perItem, recv, sendCounts_, recvCounts_, cfdRanks_, toCfd_);
 }
 
 void DistributedExchange::backward(const std::vector<double>& send, int perItem, std::vector<double>& recv) {
-    neighbourExchange(send, perItem, recv, recvCounts_, sendCounts_, toOwner_);
+    neighbourExchange(send, perItem, recv, recvCounts_, sendCounts_, ownerRanks_, toOwner_);
 }
 
 void DistributedExchange::route(const ParticleBatch& particles) {
     owner_ = &particles;
-    doublesSent_ = 0;
+    traffic_ = ExchangeTraffic{};
     const std::size_t n = particles.size();
     sendCounts_.assign(cfdRanks_.size(), 0);
     // (neighbour, particle) of every copy, in particle order; grouped by neighbour below
@@ -144,6 +148,10 @@ void DistributedExchange::route(const ParticleBatch& particles) {
     for (std::size_t m = 1; m < cfdRanks_.size(); ++m) next[m] = next[m - 1] + sendCounts_[m - 1];
     sendIndex_.resize(outgoing.size());
     for (const auto& [m, i] : outgoing) sendIndex_[next[static_cast<std::size_t>(m)]++] = i;
+    traffic_.copiesSent = static_cast<long long>(outgoing.size());
+    for (std::size_t m = 0; m < cfdRanks_.size(); ++m) {
+        if (cfdRanks_[m] != rank_) traffic_.offRankCopiesSent += sendCounts_[m];
+    }
     std::vector<double>& records = recordScratch_;
     records.resize(particleRecord * sendIndex_.size());
     for (std::size_t c = 0; c < sendIndex_.size(); ++c) {

@@ -23,6 +23,13 @@
 
 namespace ligfoam::coupling {
 
+// What one rank sent in one coupling step (route() to route()): particle copies routed to CFD
+// ranks, and doubles in all messages; "off-rank" leaves out the copies a rank sends itself.
+struct ExchangeTraffic {
+    long long copiesSent = 0, offRankCopiesSent = 0;
+    long long doublesSent = 0, offRankDoublesSent = 0;
+};
+
 class DistributedExchange {
 public:
     // Collective. `cfdBox`: the bounding box of this rank's CFD cells; `demBox`: this rank's DEM
@@ -55,13 +62,15 @@ public:
     // solver calls it after the gas step, for the new gas velocity and pressure gradient.
     void interpolateToOwners(const std::vector<double>& cellField, int components, std::vector<double>& ownerField);
 
-    // Traffic of the last step on this rank [doubles sent] and neighbour counts, for the docs.
-    long long doublesSent() const { return doublesSent_; }
+    // Traffic of the last step on this rank, and neighbour counts, for the docs.
+    const ExchangeTraffic& traffic() const { return traffic_; }
+    long long doublesSent() const { return traffic_.doublesSent; }
     int cfdNeighbours() const { return static_cast<int>(cfdRanks_.size()); }
 
 private:
     void neighbourExchange(const std::vector<double>& send, int perItem, std::vector<double>& recv,
-                           const std::vector<int>& sendItems, const std::vector<int>& recvItems, MPI_Comm graph);
+                           const std::vector<int>& sendItems, const std::vector<int>& recvItems,
+                           const std::vector<int>& destinations, MPI_Comm graph);
     void forward(const std::vector<double>& send, int perItem, std::vector<double>& recv);   // owner -> CFD
     void backward(const std::vector<double>& send, int perItem, std::vector<double>& recv);  // CFD -> owner
 
@@ -84,7 +93,8 @@ private:
     ParticleBatch routed_;
     ExchangeWeights weights_;
     std::size_t ownerParticles_ = 0;
-    long long doublesSent_ = 0;
+    ExchangeTraffic traffic_;
+    int rank_ = 0;
 };
 
 }  // namespace ligfoam::coupling

@@ -17,7 +17,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <string>
 #include <stdexcept>
 
 #include "coupling/SphereBoxVolume.hpp"
@@ -615,6 +617,11 @@ void Foam::particleCoupling::advanceParticles
     if (exchange_)
     {
         exchange_->interpolateToOwners(cellRecords, 6, atParticles);
+        const lc::ExchangeTraffic& t = exchange_->traffic();
+        traffic_.copiesSent += t.copiesSent;
+        traffic_.offRankCopiesSent += t.offRankCopiesSent;
+        traffic_.doublesSent += t.doublesSent;
+        traffic_.offRankDoublesSent += t.offRankDoublesSent;
     }
     else
     {
@@ -717,6 +724,34 @@ void Foam::particleCoupling::printTimings
 ) const
 {
     timings_.print(Info, totalSeconds);
+    if (exchange_)
+    {
+        // each rank its own line: the traffic model of docs/parallel-exchange.md, measured
+        const double n = std::max(1.0, double(timings_.steps));
+        Pout<< "exchange traffic per coupling step: "
+            << traffic_.copiesSent/n << " particle copies routed ("
+            << traffic_.offRankCopiesSent/n << " off-rank) of "
+            << label(particles_.size()) << " DEM particles; "
+            << 8*traffic_.doublesSent/n << " bytes sent ("
+            << 8*traffic_.offRankDoublesSent/n << " off-rank); peak memory "
+            << peakMemoryMB() << " MB" << endl;
+    }
+}
+
+
+double Foam::particleCoupling::peakMemoryMB()
+{
+    // VmHWM: the resident set's high-water mark (Linux)
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+    {
+        if (line.rfind("VmHWM:", 0) == 0)
+        {
+            return std::stod(line.substr(6))/1024.0;
+        }
+    }
+    return -1;
 }
 
 // ************************************************************************* //

@@ -110,6 +110,8 @@ class particleCoupling
 
         //- Wall time per phase, summed over the run
         couplingTimings timings_;
+        //- Exchange traffic of this rank, summed over the steps
+        ::ligfoam::coupling::ExchangeTraffic traffic_;
 
 
     // Private Member Functions
@@ -185,6 +187,9 @@ public:
 
         //- Wall-time split per CFD step, printed at the end of the run.
         void printTimings(const scalar totalSeconds) const;
+
+        //- This process's peak resident memory [MB] (VmHWM), -1 if unknown
+        static double peakMemoryMB();
 
         const couplingInput& input() const { return input_; }
         label nParticles() const;
