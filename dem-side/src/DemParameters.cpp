@@ -184,6 +184,9 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
         }
         require(p.sizeClasses.size() >= 2, "sizeClass2Diameter", 0.0,
                 "a size distribution needs at least two classes (one class: particleDiameter)");
+        if (p.sizeClasses.size() > maxSizeClasses) {
+            problems.push_back(fmt::format("{}: {} size classes: at most {}", where, p.sizeClasses.size(), maxSizeClasses));
+        }
         if (std::fabs(sum - 1.0) > 1e-9) {
             problems.push_back(fmt::format("{}: sizeClass1MassFraction ... sizeClass{}MassFraction sum to {:.12g}: "
                                            "must sum to 1", where, p.sizeClasses.size(), sum));
