@@ -21,7 +21,6 @@ The output directory must not exist (runs never overwrite anything).
 import argparse
 import json
 import os
-import re
 import sys
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -238,21 +237,21 @@ snGradSchemes   { default orthogonal; }
     # The pressure solver: in a serial run PCG with one structured multigrid V-cycle per
     # iteration (cartesianMG, foam-side cartesianMGPreconditioner.H), which works on the grid's
     # arrays; decomposed, GAMG (cartesianMG needs one uncoupled block).
+    # --pressure-tolerance: every solve to that tolerance, the final one included
+    first = (f"tolerance {a.pressure_tolerance:g}; relTol 0;" if a.pressure_tolerance is not None
+             else "tolerance 1e-10; relTol 0.001;")
+    final = ("p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }" if a.pressure_tolerance is None
+             else f"p_rghFinal {{ $p_rgh; }}   // --pressure-tolerance {a.pressure_tolerance:g}")
     if a.np > 1:
         pressureSolver = """// GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
     // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost).
     p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
-                 tolerance 1e-10; relTol 0.001; }"""
+                 """ + first + """ }"""
     else:
         pressureSolver = """// PCG preconditioned by a multigrid V-cycle on the structured grid (cartesianMG: serial runs;
     // make_case.py --np N > 1 writes GAMG): on the full bed of case 1 about 10 iterations per CFD
     // step, 2.1 ms, where GAMG took 12.8 V-cycles, 4.8 ms (docs/coupled-solver.md, Cost).
-    p_rgh      { solver PCG; preconditioner cartesianMG; tolerance 1e-10; relTol 0.001; }"""
-    final = "p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }"
-    if a.pressure_tolerance is not None:
-        pressureSolver = re.sub(r"tolerance [^;]*; relTol [^;]*;", f"tolerance {a.pressure_tolerance:g}; relTol 0;",
-                                pressureSolver)
-        final = f"p_rghFinal {{ $p_rgh; }}   // --pressure-tolerance {a.pressure_tolerance:g}"
+    p_rgh      { solver PCG; preconditioner cartesianMG; """ + first + """ }"""
     foam_file(f"{out}/system/fvSolution", pr, "dictionary", "fvSolution", """
 solvers
 {

@@ -311,10 +311,16 @@ def load(arg):
     return case
 
 
+def size_classes(case):
+    """[[diameter, mass fraction], ...]: a distribution's classes, or the one class of a
+    monodisperse bed (as DemParameters' sizeClassesInForce)."""
+    return case.get("sizeClasses") or [[case["particleDiameter"], 1.0]]
+
+
 def mean_particle_volume(case):
     """The mean sphere volume over the count [m^3]: pi d^3 / 6, or over a distribution's classes
     with number fractions (w_k / d_k^3) / sum_j (w_j / d_j^3)."""
-    classes = case.get("sizeClasses") or [[case["particleDiameter"], 1.0]]
+    classes = size_classes(case)
     numbers = [w / d ** 3 for d, w in classes]
     return sum(n * math.pi / 6.0 * d ** 3 for n, (d, _) in zip(numbers, classes)) / sum(numbers)
 
@@ -367,7 +373,7 @@ def derived_problems(case, where):
         if not whole(length / cell):
             problems.append(f"{where}: [mesh] cell_size = {cell:g} m: the bed {axis} {length:g} m is "
                             f"{length / cell:.4g} cells; it must be a whole number of cells")
-    largest = max(d for d, _ in case.get("sizeClasses") or [[case["particleDiameter"], 1.0]])
+    largest = max(d for d, _ in size_classes(case))
     if cell < largest:
         problems.append(f"{where}: [mesh] cell_size = {cell:g} m: smaller than the particle diameter "
                         f"{largest:g} m (the void fraction of a cell needs several particles)")

@@ -28,6 +28,14 @@ namespace ligfoam::coupling {
 struct ExchangeTraffic {
     long long copiesSent = 0, offRankCopiesSent = 0;
     long long doublesSent = 0, offRankDoublesSent = 0;
+
+    ExchangeTraffic& operator+=(const ExchangeTraffic& o) {
+        copiesSent += o.copiesSent;
+        offRankCopiesSent += o.offRankCopiesSent;
+        doublesSent += o.doublesSent;
+        offRankDoublesSent += o.offRankDoublesSent;
+        return *this;
+    }
 };
 
 class DistributedExchange {
@@ -64,7 +72,6 @@ public:
 
     // Traffic of the last step on this rank, and neighbour counts, for the docs.
     const ExchangeTraffic& traffic() const { return traffic_; }
-    long long doublesSent() const { return traffic_.doublesSent; }
     int cfdNeighbours() const { return static_cast<int>(cfdRanks_.size()); }
 
 private:

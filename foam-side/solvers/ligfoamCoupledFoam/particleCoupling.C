@@ -617,11 +617,7 @@ void Foam::particleCoupling::advanceParticles
     if (exchange_)
     {
         exchange_->interpolateToOwners(cellRecords, 6, atParticles);
-        const lc::ExchangeTraffic& t = exchange_->traffic();
-        traffic_.copiesSent += t.copiesSent;
-        traffic_.offRankCopiesSent += t.offRankCopiesSent;
-        traffic_.doublesSent += t.doublesSent;
-        traffic_.offRankDoublesSent += t.offRankDoublesSent;
+        traffic_ += exchange_->traffic();
     }
     else
     {
