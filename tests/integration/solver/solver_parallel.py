@@ -49,6 +49,10 @@ FIRST_STEP = "0.0001"
 # than the twin's and grown no faster, after n steps it is at most n times the twin's divergence.
 # Measured at 20 steps: the 2-rank run sits at 0.4-1.7 times the twin's, and an inlet 1e-9 off
 # (a real error 1000 times the twin's) exceeds the bound in the particles, Ksl and dragSource.
+# The bound is also never above the fixed limits this check had before (3e-5 for the gas
+# fields, 1e-4 for the particles, set from the solvers' 1e-3 first-corrector tolerance, which
+# the tighter solves here only make safer).
+EARLIER_LIMITS = {"particle": 1e-4, "gas": 3e-5}
 DYNAMIC_STEPS = 20
 PRESSURE_TOLERANCE = "1e-12"
 TWIN_PERTURBATION = 1e-12
@@ -247,11 +251,11 @@ def check_dynamic(a):
                field_difference(serial, case, last, field))
               for field in ("U", "p_rgh", "voidfraction", "Ksl", "dragSource")]
     for what, envelope, got in pairs:
-        limit = steps * envelope
+        limit = min(steps * envelope, EARLIER_LIMITS["particle" if what.startswith("particle") else "gas"])
         good = 0 < envelope < np.inf and got <= limit
         ok &= good
         print(f"{'PASS' if good else 'FAIL'} {what} at t = {last} s: 2 ranks {got:.3e} against the serial run; "
-              f"the twin (inlet x (1 + {TWIN_PERTURBATION:g})) {envelope:.3e}; limit {steps} x twin = {limit:.3e} "
+              f"the twin (inlet x (1 + {TWIN_PERTURBATION:g})) {envelope:.3e}; limit min({steps} x twin, earlier) = {limit:.3e} "
               f"(ratio {got / envelope if envelope > 0 else np.inf:.2f})")
     return ok
 
