@@ -35,7 +35,10 @@ Foam::tmp<Foam::volVectorField> Foam::staticMeshReconstruct::operator()
     const surfaceScalarField& ssf
 ) const
 {
-    // As fvc::reconstruct (fvcReconstruct.C), with the cached tensor
+    // fvc::reconstruct's expression (fvcReconstruct.C) with the cached tensor,
+    // but with the face sum named: `tensor & tmp<vector>` would write the
+    // product into the tmp it is still reading (see the header).
+    const volVectorField faceSum(fvc::surfaceSum(SfHat_*ssf));
     tmp<volVectorField> treconField
     (
         new volVectorField
@@ -45,7 +48,7 @@ Foam::tmp<Foam::volVectorField> Foam::staticMeshReconstruct::operator()
                 "volIntegrate(" + ssf.name() + ')', ssf.instance(), mesh_,
                 IOobject::NO_READ, IOobject::NO_WRITE
             ),
-            invSfSf_ & fvc::surfaceSum(SfHat_*ssf),
+            invSfSf_ & faceSum,
             extrapolatedCalculatedFvPatchField<vector>::typeName
         )
     );

@@ -5,11 +5,16 @@ Class
 Description
     fvc::reconstruct of a face flux field for a mesh that does not move: the
     cell tensor inv(sum_f Sf Sf/|Sf|) that fvc::reconstruct builds, inverts
-    and throws away at every call is built once. The result is fvc::reconstruct's
-    bit for bit (the same expression on the same values, extrapolatedCalculated
-    boundaries); the solver calls it three times per CFD step (momentum
-    predictor, U from the fluxes, the pressure gradient on the particles),
-    which cost about 3 ms per step on the full bed of 8100 cells.
+    and throws away at every call is built once (three calls per CFD step:
+    momentum predictor, U from the fluxes, the particles' pressure gradient;
+    about 3 ms per step on the full bed of 8100 cells).
+
+    Unlike OpenFOAM v1912's fvc::reconstruct it is exact for a uniform field
+    on any mesh. There, inv(...) & surfaceSum(...) hands the product the sum's
+    tmp to write into, and the field loop's __restrict__ pointers
+    (ListLoopM.H) let the compiler overwrite a component before the next one
+    reads it: off-diagonal terms then multiply the result instead of the sum
+    (docs/coupled-solver.md, "U from the fluxes").
 
 SourceFiles
     staticMeshReconstruct.C

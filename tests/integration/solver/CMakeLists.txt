@@ -2,6 +2,28 @@
 if(NOT TARGET ligfoamCoupledFoam)
   return()
 endif()
+
+# staticMeshReconstruct on a skewed mesh against the exact answer (tfm_case.py: copy + blockMesh,
+# then the app's "PASS <check>").
+set(_recon_src ${PROJECT_SOURCE_DIR}/foam-side/solvers/ligfoamCoupledFoam)
+add_executable(ligfoamReconstructTest ligfoamReconstructTest.C ${_recon_src}/staticMeshReconstruct.C)
+set_source_files_properties(ligfoamReconstructTest.C ${_recon_src}/staticMeshReconstruct.C
+                            PROPERTIES LANGUAGE CXX)
+target_include_directories(ligfoamReconstructTest PRIVATE ${_recon_src})
+openfoam_target(ligfoamReconstructTest INCLUDES src/finiteVolume src/meshTools
+                LIBS finiteVolume meshTools)
+target_link_libraries(ligfoamReconstructTest PRIVATE ligfoam::warnings)
+set(_case_py ${PROJECT_SOURCE_DIR}/tests/integration/tfm/tfm_case.py)
+add_test(NAME solver.reconstruct.mesh
+  COMMAND ${Python3_EXECUTABLE} ${_case_py} mesh ${CMAKE_CURRENT_SOURCE_DIR}/skewedHexCase
+          ${LIGFOAM_TEST_OUTPUT_DIR}/solver-reconstruct)
+set_tests_properties(solver.reconstruct.mesh PROPERTIES LABELS integration
+  ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" FIXTURES_SETUP skewedHexMesh)
+add_test(NAME solver.reconstruct.uniform
+  COMMAND ${Python3_EXECUTABLE} ${_case_py} check $<TARGET_FILE:ligfoamReconstructTest>
+          ${LIGFOAM_TEST_OUTPUT_DIR}/solver-reconstruct uniform)
+set_tests_properties(solver.reconstruct.uniform PROPERTIES LABELS integration
+  ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" FIXTURES_REQUIRED skewedHexMesh)
 set(_solver_out "${LIGFOAM_TEST_OUTPUT_DIR}/solver-inputs")
 file(MAKE_DIRECTORY "${_solver_out}")
 foreach(check unknownKey unknownDemKey range demRange enum dragModel missingRestart schedule

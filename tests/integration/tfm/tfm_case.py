@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Drivers of the foam-side/tfm integration tests.
+"""Drivers of the foam-side/tfm integration tests (mesh and check also serve the coupled
+solver's ligfoamReconstructTest).
 
   tfm_case.py mesh  <case template> <work dir>          copy the case, run blockMesh
   tfm_case.py run <make_case.py> <variant> <work dir> <lib dir> <np> <steps>
@@ -92,7 +93,7 @@ def main():
             for e in expected:
                 if not any(e in l for l in logged):
                     sys.exit(f"FAIL: no write log line contains '{e}'; log lines: {logged}")
-        print("\n".join(l for l in out.splitlines() if l.startswith(("PASS", "FAIL", "kernel:", "K:"))))
+        print("\n".join(l for l in out.splitlines() if l.startswith(("PASS", "FAIL", "kernel:", "K:", "uniform:"))))
     else:
         sys.exit(f"unknown mode {mode}")
 
