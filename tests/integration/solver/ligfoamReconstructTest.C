@@ -13,17 +13,15 @@ Description
 
     For a uniform field the reconstruction is exact algebra,
     inv(sum n Sf) (sum n Sf) U0 = U0, so only round-off in forming and
-    inverting a well-conditioned 3 x 3 tensor separates them (~1e-15
+    inverting a well-conditioned 3 x 3 tensor separates them (5e-16 to 7e-16
     measured). OpenFOAM's own fvc::reconstruct is printed beside it for the
-    record: as Debian builds v1912 it is wrong here by O(|U0|)
+    record: as Debian builds v1912 it is wrong here by 2e4 to 4e4 |U0|
     (staticMeshReconstruct.H says why). Prints "PASS uniform" or "FAIL ..."
     lines; exit status 1 on failure.
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "staticMeshReconstruct.H"
-
-#include <string>
 
 using namespace Foam;
 
