@@ -124,12 +124,15 @@ def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
 
 
 def uniform_bed_gradient(alpha_s, U, d, rho=RHO_G, mu=MU_G):
-    """-dp/dy [Pa/m] of a uniform fixed bed (docs/physics.md: 5526 Pa/m at 0.6, 0.3 m/s)."""
+    """-dp/dy [Pa/m] of a uniform fixed bed (docs/physics.md: 5526 Pa/m at 0.6, 0.3 m/s); alpha_s
+    and U may be arrays (broadcast), a float for scalars."""
+    alpha_s, U = np.asarray(alpha_s, dtype=float), np.asarray(U, dtype=float)
     eps = 1.0 - alpha_s
     n = alpha_s / (math.pi / 6.0 * d**3)
     re = rho * U * d / mu  # eps rho |u - v| d / mu with u = U / eps
-    fd = 3.0 * math.pi * mu * d * U * float(beetstra_F(alpha_s, re))
-    return n * fd / eps
+    fd = 3.0 * math.pi * mu * d * U * beetstra_F(alpha_s, re)
+    gradient = n * fd / eps
+    return float(gradient) if gradient.ndim == 0 else gradient
 
 
 def minimum_fluidization_velocity(alpha_s, d, rho_s, rho=RHO_G, mu=MU_G, g=G):

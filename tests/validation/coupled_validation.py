@@ -12,6 +12,8 @@ Checks (each prints its figures and PASS/FAIL with the tolerance and its reason)
   terminal     one sphere at rest in gas rising at the Beetstra terminal velocity stays at rest
   hydrostatic  a neutrally buoyant sphere at rest in a still gas column stays at rest
   budget       sum of drag on particles + sum of gas sources = 0, every step of a fluidizing run
+  umfUp        the up branch alone on the small bed: the fixed-bed holds and U_mf vs the bed's
+               structure (umf_offset.py's network of Beetstra cells), 1 %, and vs the bulk alpha_s, 5 %
   umfSweep     stepped velocity sweep up and down: U_mf and plateau vs Beetstra (slow)
   umfSweepGidaspow, umfSweepDiFelice  the same sweep with that drag law, vs its U_mf (slow)
 """
@@ -29,6 +31,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import beetstra_reference as ref  # noqa: E402
+import umf_offset as offset  # noqa: E402
 
 D_P = 1.14e-3
 RHO_S = 2500.0
@@ -37,6 +40,11 @@ RHO_S = 2500.0
 # 240 (+1.2 %; 130.8 on 30, where the surface layer is half empty). Measured: 0.3-0.4 % below the
 # 60-layer value at 0.1-0.5 m/s; Ergun on the same profile is 6-10 % lower, a drag 10 % off 10 %.
 TOL_CLOSED = 0.02
+# 1 %: the fixed-bed holds sit 0.2-0.3 % above the structure's network (and the 1D fixed bed
+# 0.1-0.2 % above its closed form): the particle-level alpha_s and slip the code takes where the
+# reference has cell values. A drag 3 % off moves U_mf by ~2.3 % (Re_p ~ 50).
+TOL_UMF_STRUCTURE = 0.01
+CELL = 0.01 / 3   # the sweep preset's cubic cell [m] (cases/coupled/make_case.py)
 MIN_VOID_FRACTION = 0.3  # the solver's default (coupling/CouplingSettings.hpp), which the presets keep
 
 
@@ -449,54 +457,55 @@ def law_umf(alpha_s, law):
     return 0.5 * (lo + hi)
 
 
-def check_umf_sweep(a, law="Beetstra"):
-    # Up and down around U_mf (~0.6 m/s): three fixed-bed points, three fluidized ones.
-    up = [0.15, 0.3, 0.45, 0.55, 0.65, 0.75, 0.9, 1.05]
-    speeds = up + up[-2::-1]
+def sweep_holds(a, name, speeds, law="Beetstra"):
+    """Run the sweep preset through `speeds` (a.hold each) on the packed bed: the case and the
+    bed's dynamic pressure drop [Pa] per hold (the mean over its second half)."""
     hold = a.hold
-    name = "umfSweep" + ("" if law == "Beetstra" else law)
     case = make_and_run(a, "sweep", name, "--restart", restart(a), "--width", str(a.width),
                         "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary",
                         "--snapshot-rate", str(1.0 / hold), *(["--drag-model", law] if law != "Beetstra" else []))
     dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
                    for l in log_lines(case, "bedPressure")])
     tp = np.arange(1, len(dp) + 1) * 1e-4
-    means = []
-    for i, u in enumerate(speeds):
-        sel = (tp > i * hold + 0.5 * hold) & (tp <= (i + 1) * hold)
-        means.append(float(dp[sel].mean()))
-    report = json.load(open(os.path.join(a.work, "packedBed", "packedBed.json")))
-    n = report["particles"]
-    m = math.pi / 6.0 * D_P**3 * RHO_S
-    weight = n * m * ref.G * (1.0 - ref.RHO_G / RHO_S) / (a.width * 0.01)
+    return case, [float(dp[(tp > (i + 0.5) * hold) & (tp <= (i + 1) * hold)].mean()) for i in range(len(speeds))]
 
-    # The measured packing: bulk alpha_s of the bed at the start (up branch) and at the end of
-    # the sweep (the down branch's fixed bed, re-settled from fluidization: looser), from the
-    # exact layer fractions over the full section, without the two layers at each end of the bed.
+
+def bulk_packings(case, width, frames):
+    """Bulk alpha_s of the bed in each of `frames` of the case's particles.h5: the exact layer
+    fractions over the full section, without the two layers at each end of the bed."""
     import h5py
     with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
         offsets, counts = f["frames/offset"][:], f["frames/count"][:]
         packings = []
-        for frame in (0, len(counts) - 1):
+        for frame in frames:
+            frame = frame % len(counts)
             rows = slice(int(offsets[frame]), int(offsets[frame] + counts[frame]))
             y, d = f["particles/position"][rows][:, 1], f["particles/diameter"][rows]
             w = ref.layer_weights(y, d, 0.2, 60)
-            alpha = (w * (math.pi / 6.0 * d**3)[:, None]).sum(axis=0) / (a.width * 0.01 * 0.2 / 60)
+            alpha = (w * (math.pi / 6.0 * d**3)[:, None]).sum(axis=0) / (width * 0.01 * 0.2 / 60)
             filled = alpha[alpha > 0.5]
             packings.append(float(np.mean(filled[2:-2])))
-    bulk_up, bulk_down = packings
+    return packings
 
-    def crossing(branch):
-        fixed = [(u, p) for u, p in branch if u <= 0.55 and p < 0.9 * weight]
-        coeff = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
-        roots = [r.real for r in np.roots(coeff - np.array([0, 0, plateau]))
-                 if abs(r.imag) < 1e-12 and r.real > 0]
-        return min(roots) if roots else float("nan")
+
+def check_umf_sweep(a, law="Beetstra"):
+    # Up and down around U_mf (~0.6 m/s): three fixed-bed points, three fluidized ones.
+    up = [0.15, 0.3, 0.45, 0.55, 0.65, 0.75, 0.9, 1.05]
+    speeds = up + up[-2::-1]
+    name = "umfSweep" + ("" if law == "Beetstra" else law)
+    case, means = sweep_holds(a, name, speeds, law)
+    report = json.load(open(os.path.join(a.work, "packedBed", "packedBed.json")))
+    n = report["particles"]
+    m = math.pi / 6.0 * D_P**3 * RHO_S
+    weight = n * m * ref.G * (1.0 - ref.RHO_G / RHO_S) / (a.width * 0.01)
+    # the up branch at the start's packing, the down branch's fixed bed (re-settled from
+    # fluidization: looser) at the end's
+    bulk_up, bulk_down = bulk_packings(case, a.width, (0, -1))
 
     down = list(zip(speeds[len(up) - 1:], means[len(up) - 1:]))
     plateau = float(np.mean([p for u, p in down if u >= 0.75]))
-    umf = crossing(down)
-    umf_up = crossing(list(zip(speeds[:len(up)], means[:len(up)])))
+    umf = offset.sweep_crossing(down, plateau, weight)
+    umf_up = offset.sweep_crossing(list(zip(speeds[:len(up)], means[:len(up)])), plateau, weight)
     umf_pred = law_umf(bulk_down, law)
     umf_pred_up = law_umf(bulk_up, law)
     print(f"{name}: U [m/s] -> dp [Pa] (mean over the second half of each hold):")
@@ -537,10 +546,50 @@ def check_umf_sweep(a, law="Beetstra"):
     return ok & verdict(abs(plateau / weight - 1) < 0.03, f"{name}: |plateau / weight - 1| < 0.03")
 
 
+def check_umf_up(a):
+    """The up branch alone on the small column (CI's U_mf check, ~2 min): four fixed-bed holds and
+    two fluidized ones. Its reference prices the bed's structure in (umf_offset.structure_umf:
+    every CFD cell its own alpha_s from the particles, Beetstra's closed form in each, the gas's
+    redistribution between the cells solved), so the band is tighter than the sweep's 5 %
+    against the bulk alpha_s, which stays checked beside it."""
+    speeds = [0.15, 0.3, 0.45, 0.55, 0.9, 1.05]
+    case, means = sweep_holds(a, "umfUp", speeds)
+    x, d = frame0(case)
+    weight = offset.buoyant_weight(d, a.width, 0.01)
+    fixed = [(u, p) for u, p in zip(speeds, means) if u <= 0.55]
+    plateau = float(np.mean([p for u, p in zip(speeds, means) if u >= 0.9]))
+    # crossed with the weight, not the plateau: the fluidized holds are 0.1 s of a slugging
+    # column (std 3-6 % of the weight, correlation time 0.02 s: a standard error of 2-3 %)
+    umf = offset.sweep_crossing(fixed, weight)
+    curves, (umf_net, umf_low, umf_high), cells = offset.structure_umf(x, d, a.width, 0.2, 0.01, CELL,
+                                                                        [u for u, _ in fixed])
+    bulk = bulk_packings(case, a.width, (0,))[0]
+    umf_bulk = law_umf(bulk, "Beetstra")
+    print(f"umfUp: U [m/s] -> dp [Pa] (mean over the second half of each hold), the structure's network "
+          f"[its bounds] ({cells.shape[0]} x {cells.shape[1]} cells):")
+    for i, (u, p) in enumerate(zip(speeds, means)):
+        ref_ = f"  {curves[i][0]:9.2f} ({p / curves[i][0] - 1:+.2%}) [{curves[i][1]:.2f}, {curves[i][2]:.2f}]" \
+            if i < len(curves) else ""
+        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight){ref_}")
+    print(f"umfUp: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
+    print(f"umfUp: U_mf {umf:.4f} m/s; the structure's {umf_net:.4f} ({umf / umf_net - 1:+.2%}; bounds "
+          f"{umf_low:.4f} .. {umf_high:.4f}); Beetstra at the bulk alpha_s {bulk:.4f}: {umf_bulk:.4f} "
+          f"({umf / umf_bulk - 1:+.2%})")
+    worst = max(abs(p / c[0] - 1) for (_, p), c in zip(fixed, curves))
+    ok = verdict(all(c[1] <= c[0] <= c[2] for c in curves), "umfUp: the network's pressure drops lie within their bounds")
+    ok &= verdict(worst < TOL_UMF_STRUCTURE, f"umfUp: fixed-bed holds |dp / dp_structure - 1| = {worst:.2%} < "
+                                             f"{TOL_UMF_STRUCTURE:.0%}")
+    ok &= verdict(abs(umf / umf_net - 1) < TOL_UMF_STRUCTURE, f"umfUp: |U_mf / U_mf,structure - 1| < {TOL_UMF_STRUCTURE:.0%}")
+    ok &= verdict(abs(umf / umf_bulk - 1) < 0.05, "umfUp: |U_mf / U_mf,Beetstra(bulk) - 1| < 5 %")
+    # 10 %: the plateau's standard error above, three times over; a bed held up by its walls or
+    # lifted by a wrong weight would read far off
+    return ok & verdict(abs(plateau / weight - 1) < 0.10, "umfUp: |plateau / weight - 1| < 10 %")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "fixedBedDiFelice", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
-                                          "gasSources", "umfSweep", "umfSweepGidaspow", "umfSweepDiFelice"])
+                                          "gasSources", "umfUp", "umfSweep", "umfSweepGidaspow", "umfSweepDiFelice"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
     ap.add_argument("--blockmesh")
@@ -555,7 +604,7 @@ def main():
               "dragReaction": check_drag_reaction, "fixedBedGidaspow": lambda a: check_fixed_bed_law(a, "Gidaspow"),
               "fixedBedDiFelice": lambda a: check_fixed_bed_law(a, "DiFelice"),
               "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
-              "umfSweep": check_umf_sweep, "umfSweepGidaspow": lambda a: check_umf_sweep(a, "Gidaspow"),
+              "umfUp": check_umf_up, "umfSweep": check_umf_sweep, "umfSweepGidaspow": lambda a: check_umf_sweep(a, "Gidaspow"),
               "umfSweepDiFelice": lambda a: check_umf_sweep(a, "DiFelice")}
     ok = checks[a.check](a)
     sys.exit(0 if ok else 1)

@@ -7,7 +7,11 @@ alpha_s, each effect on its own, from a packed bed's particles (the first frame 
   columns    the gas through the CFD's cell columns side by side (one pressure gradient, each
              column its own alpha_s): channelling through the looser wall columns;
   rows       the bed's cell rows in series, the weight of all its particles: its loose bottom row
-             and its partly filled top row, which the bulk alpha_s (interior rows) leaves out.
+             and its partly filled top row, which the bulk alpha_s (interior rows) leaves out;
+  structure  rows and columns together: every CFD cell its own alpha_s and Beetstra's closed form,
+             the gas's redistribution between the cells solved (network_pressure_drop) and bounded
+             from both sides (structure_pressure_drop), crossed with the weight by the sweep's own
+             estimate: validation.coupled.umfUp's reference.
 
 Each is printed as U_mf relative to Beetstra at the bulk alpha_s. Not a test: a measurement.
 
@@ -39,6 +43,139 @@ def bisect(f, target, lo=0.05, hi=3.0):
     return 0.5 * (lo + hi)
 
 
+def cell_solids_fractions(x, d, W, H, Z, cell, lattice=14):
+    """alpha_s of every CFD cell, shape (rows, columns = nx * nz): each sphere's exact volume shared
+    by the points of a regular lattice inside it (lattice^3 pi / 6 of them, ~1440), not the
+    solver's weights."""
+    nx, ny, nz = (max(1, round(L / cell)) for L in (W, H, Z))
+    grid = (np.arange(lattice) + 0.5) / lattice * 2.0 - 1.0
+    unit = np.stack(np.meshgrid(grid, grid, grid, indexing="ij"), axis=-1).reshape(-1, 3)
+    unit = unit[(unit ** 2).sum(axis=1) <= 1.0]
+    vol = np.zeros((ny, nx, nz))
+    r = 0.5 * np.asarray(d, dtype=float)
+    for lo in range(0, len(r), 256):
+        c, rr = x[lo:lo + 256], r[lo:lo + 256]
+        p = (c[:, None, :] + rr[:, None, None] * unit[None, :, :]).reshape(-1, 3)
+        share = np.repeat(4.0 / 3.0 * np.pi * rr ** 3 / len(unit), len(unit))
+        idx = [np.clip((p[:, k] / L * n).astype(int), 0, n - 1) for k, (L, n) in enumerate(((W, nx), (H, ny), (Z, nz)))]
+        np.add.at(vol, (idx[1], idx[0], idx[2]), share)
+    return vol.reshape(ny, nx * nz) / ((W / nx) * (H / ny) * (Z / nz))
+
+
+def _bisect_array(f, target, lo, hi, steps=60):
+    """Elementwise x in [lo, hi] with f(x) = target, f increasing."""
+    lo, hi = np.broadcast_arrays(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float))
+    lo, hi = lo.copy(), hi.copy()
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        below = f(mid) < target
+        lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+    return 0.5 * (lo + hi)
+
+
+def structure_pressure_drop(cells, U, d, H, u_max=50.0):
+    """Bounds on the dynamic pressure drop [Pa] of a fixed bed at superficial U whose CFD cells
+    hold the solids fractions `cells` (rows, columns), each cell a uniform Beetstra bed, the rows
+    in series: (low, high).
+      low   in each row the cells side by side under one gradient whose mean flow is U: the gas
+            free to redistribute between rows at no cost (an empty cell takes any flow);
+      high  every cell at U: the gas kept from redistributing at all.
+    The gas's own flow lies between: it is divergence-free like `high`, and dissipates least among
+    such flows (Darcy; the inertial term keeps the resistance increasing in u), so it costs no
+    more than `high` and no less than `low`, which drops the constraint."""
+    phi = np.asarray(cells, dtype=float)
+    solid = phi > 1e-9
+    dy = H / phi.shape[0]
+    high = float(np.sum(ref.uniform_bed_gradient(np.where(solid, phi, 0.5), U, d) * solid) * dy / phi.shape[1])
+
+    def cell_flow(G):   # superficial velocity through each cell under its row's gradient G
+        g = np.broadcast_to(np.asarray(G)[:, None], phi.shape)
+        u = _bisect_array(lambda u: ref.uniform_bed_gradient(np.where(solid, phi, 0.5), u, d), g, 0.0, u_max)
+        return np.where(solid, u, u_max)
+
+    # the row's gradient lies between a uniform bed at its loosest cell and at its densest
+    g_lo = np.where(solid.all(axis=1), ref.uniform_bed_gradient(np.where(solid, phi, 0.7).min(axis=1), U, d), 0.0)
+    g_hi = ref.uniform_bed_gradient(np.where(solid, phi, 0.0).max(axis=1), U, d)
+    low = float(_bisect_array(lambda G: cell_flow(G).mean(axis=1), U, g_lo, g_hi).sum() * dy)
+    return low, high
+
+
+def network_pressure_drop(cells, shape, U, d, W, H, Z, iterations=40):
+    """Dynamic pressure drop [Pa] of a fixed bed at superficial U from the gas's own redistribution
+    between the CFD cells (rows x columns `cells`, columns = nx * nz of `shape` (nx, nz)): each cell
+    a uniform Beetstra bed, -grad p = R(alpha_s, |u|) u with u the local superficial velocity, two
+    half cells in series across each face, U through every inlet face, p = 0 above the top row;
+    R from |u| by fixed-point iteration. Returns the inlet's mean pressure."""
+    nx, nz = shape
+    ny = cells.shape[0]
+    phi = np.asarray(cells, dtype=float).reshape(ny, nx, nz)
+    h = np.array([H / ny, W / nx, Z / nz])            # cell size along y, x, z
+    area = np.array([h[1] * h[2], h[0] * h[2], h[0] * h[1]])
+    idx = np.arange(phi.size).reshape(phi.shape)
+    speed = np.full(phi.shape, float(U))
+    for _ in range(iterations):
+        R = ref.uniform_bed_gradient(phi, np.maximum(speed, 1e-9), d) / np.maximum(speed, 1e-9)
+        R = np.maximum(R, 1e-6 * R.max())             # empty cells: no resistance worth counting
+        A, b = np.zeros((phi.size, phi.size)), np.zeros(phi.size)
+        for axis in range(3):
+            lo, hi = [slice(None)] * 3, [slice(None)] * 3
+            lo[axis], hi[axis] = slice(None, -1), slice(1, None)
+            T = area[axis] / (0.5 * h[axis] * (R[tuple(lo)] + R[tuple(hi)]))
+            i, j, T = idx[tuple(lo)].ravel(), idx[tuple(hi)].ravel(), T.ravel()
+            np.add.at(A, (i, i), T); np.add.at(A, (j, j), T)
+            np.add.at(A, (i, j), -T); np.add.at(A, (j, i), -T)
+        top = idx[-1].ravel()
+        A[top, top] += area[0] / (0.5 * h[0] * R[-1].ravel())
+        b[idx[0].ravel()] = U * area[0]
+        p = np.linalg.solve(A, b).reshape(phi.shape)
+        # the cell's superficial velocity: the mean of its two face velocities along each axis
+        u = np.zeros((3,) + phi.shape)
+        for axis in range(3):
+            g = -np.diff(p, axis=axis) / (0.5 * h[axis] * (np.take(R, range(phi.shape[axis] - 1), axis=axis)
+                                                           + np.take(R, range(1, phi.shape[axis]), axis=axis)))
+            faces = np.concatenate([np.zeros_like(np.take(g, [0], axis=axis)), g,
+                                    np.zeros_like(np.take(g, [0], axis=axis))], axis=axis)
+            if axis == 0:   # inlet and outlet faces
+                faces[0] = U
+                faces[-1] = p[-1] / (0.5 * h[0] * R[-1])
+            u[axis] = 0.5 * (np.take(faces, range(phi.shape[axis]), axis=axis)
+                             + np.take(faces, range(1, phi.shape[axis] + 1), axis=axis))
+        new = np.sqrt((u ** 2).sum(axis=0))
+        if np.max(np.abs(new - speed)) < 1e-12 * U:
+            break
+        speed = new
+    return float(np.mean(p[0] + R[0] * U * 0.5 * h[0]))
+
+
+def sweep_crossing(points, plateau, weight=None):
+    """The sweep's estimate of U_mf: the quadratic through its fixed-bed holds (points (U, dp)
+    with U <= 0.55 m/s below 0.9 of the weight, the plateau if not given) met with the plateau;
+    NaN if they never meet."""
+    fixed = [(u, p) for u, p in points if u <= 0.55 and p < 0.9 * (plateau if weight is None else weight)]
+    coeff = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
+    roots = [z.real for z in np.roots(coeff - np.array([0, 0, plateau])) if abs(z.imag) < 1e-12 and z.real > 0]
+    return min(roots) if roots else float("nan")
+
+
+def buoyant_weight(d, W, Z, rho_s=RHO_S):
+    """The bed's buoyant weight per section area [Pa]."""
+    return float((np.pi / 6.0 * np.asarray(d, dtype=float) ** 3).sum() * (rho_s - ref.RHO_G) * ref.G / (W * Z))
+
+
+def structure_umf(x, d, W, H, Z, cell, speeds=(0.15, 0.3, 0.45, 0.55)):
+    """The bed's structure priced in: per fixed-bed speed the network's pressure drop and its
+    bounds (network, low, high), and the U_mf the sweep's estimate finds on each curve crossed with
+    the buoyant weight (network, from the high bound, from the low bound). Also the cells' alpha_s."""
+    cells = cell_solids_fractions(x, d, W, H, Z, cell)
+    shape = tuple(max(1, round(L / cell)) for L in (W, Z))
+    dp_ = float(np.mean(d))
+    curves = [(network_pressure_drop(cells, shape, u, dp_, W, H, Z), *structure_pressure_drop(cells, u, dp_, H))
+              for u in speeds]
+    weight = buoyant_weight(d, W, Z)
+    umf = tuple(sweep_crossing([(u, c[k]) for u, c in zip(speeds, curves)], weight) for k in (0, 2, 1))
+    return curves, umf, cells
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("particles")
@@ -58,10 +195,7 @@ def main():
     grad_w = bulk * (RHO_S - ref.RHO_G) * ref.G
 
     # fit: the sweep's quadratic through its fixed-bed speeds on the exact curve
-    pts = [(u, ref.uniform_bed_gradient(bulk, u, dp_)) for u in (0.15, 0.3, 0.45, 0.55)]
-    fixed = [(u, p) for u, p in pts if p < 0.9 * grad_w]
-    c = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
-    fit = min(z.real for z in np.roots(c - np.array([0, 0, grad_w])) if abs(z.imag) < 1e-12 and z.real > 0)
+    fit = sweep_crossing([(u, ref.uniform_bed_gradient(bulk, u, dp_)) for u in (0.15, 0.3, 0.45, 0.55)], grad_w)
 
     # columns: the interior rows' particles by CFD cell column (x, z), by sampled points in each sphere
     y_lo, y_hi = (np.nonzero(rows > 0.5)[0][[2, -3]] + [0, 1]) * H / ny
@@ -83,7 +217,7 @@ def main():
     u_columns = float(np.mean([column_flow(p) for p in columns.ravel()]))
 
     # rows in series, the weight of every particle
-    weight = (4.0 / 3.0 * np.pi * r ** 3).sum() * (RHO_S - ref.RHO_G) * ref.G / (W * Z)
+    weight = buoyant_weight(d, W, Z)
     u_rows = bisect(lambda u: sum(ref.uniform_bed_gradient(p, u, dp_) * H / ny for p in rows if p > 1e-6), weight)
 
     print(f"{n} particles in {W:g} x {H:g} x {Z:g} m; bulk alpha_s {bulk:.4f} (interior rows), Beetstra U_mf "
@@ -93,6 +227,9 @@ def main():
           f"{u_columns:.4f} ({u_columns / u_bulk - 1:+.2%})")
     print(f"  rows     bottom row {rows[0]:.3f}, top rows {', '.join(f'{p:.3f}' for p in rows[rows > 0.01][-2:])}: "
           f"{u_rows:.4f} ({u_rows / u_bulk - 1:+.2%})")
+    _, (u_net, u_low, u_high), cells = structure_umf(x, d, W, H, Z, a.cell)
+    print(f"  structure {cells.shape[0]} x {cells.shape[1]} cells, the gas's redistribution solved, the sweep's "
+          f"estimate: {u_net:.4f} ({u_net / u_bulk - 1:+.2%}); its bounds {u_low:.4f} .. {u_high:.4f}")
 
 
 if __name__ == "__main__":
