@@ -3,10 +3,10 @@
 2-core machine 4 and 8 ranks are oversubscribed). Weak scaling: a bed 0.01 m wide per rank, 2320
 spheres each (the column bed of the tests, side by side), P = 2, 4, 8.
 
-usage: bench/scale_out.py [--ranks 2,4,8] [--work DIR] [--build DIR]
+usage: bench/scale_out.py [--ranks 2,4,8] [--work DIR] [--build DIR] [--pressure-tolerance 1e-12]
 
 For each P: the bed packed once (ligfoam-pack-bed), then 20 CFD steps (every pressure solve to
-1e-12) on 1 rank, on 1 rank with the inlet 1e-12 higher (the round-off twin of
+1e-12, or --pressure-tolerance) on 1 rank, on 1 rank with the inlet 1e-12 higher (the round-off twin of
 tests/integration/solver/solver_parallel.py), and on P ranks (OpenFOAM split in x like
 LIGGGHTS). Prints, side by side:
   - per rank: DEM particles, copies routed and the off-rank ones per coupling step, bytes sent,
@@ -46,13 +46,13 @@ def pack(build, work, ranks):
     return restart
 
 
-def runs(build, work, ranks, restart):
+def runs(build, work, ranks, restart, pressure_tolerance):
     a = types.SimpleNamespace(solver=os.path.join(build, "foam-side", "solvers", "ligfoamCoupledFoam"),
                               make_case=os.path.join(ROOT, "cases", "coupled", "make_case.py"),
                               blockmesh="/usr/bin/blockMesh", mpiexec="/usr/bin/mpiexec", restart=restart,
                               work=os.path.join(work, f"P{ranks}"))
     os.makedirs(a.work, exist_ok=True)
-    width = ["--width", repr(SHARE_WIDTH * ranks), "--pressure-tolerance", sp.PRESSURE_TOLERANCE]
+    width = ["--width", repr(SHARE_WIDTH * ranks), "--pressure-tolerance", pressure_tolerance]
     last = f"{STEPS * sp.DT:.6g}"
 
     def run(name, np_, extra=()):
@@ -89,13 +89,15 @@ def main():
     ap.add_argument("--ranks", default="2,4,8")
     ap.add_argument("--work", default=os.path.join(ROOT, "run", "bench-scale-out"))
     ap.add_argument("--build", default=os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(ROOT, "build")))
+    ap.add_argument("--pressure-tolerance", default=sp.PRESSURE_TOLERANCE,
+                    help="every pressure solve's tolerance (serial: cartesianMG-PCG, decomposed: GAMG)")
     a = ap.parse_args()
     os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                       OMPI_MCA_rmaps_base_oversubscribe="1", WM_PROJECT_DIR="/usr/share/openfoam")
     report = {}
     for ranks in [int(r) for r in a.ranks.split(",")]:
         restart = pack(a.build, a.work, ranks)
-        serial, twin, case, last = runs(a.build, a.work, ranks, restart)
+        serial, twin, case, last = runs(a.build, a.work, ranks, restart, a.pressure_tolerance)
         lines = [TRAFFIC.match(l) for l in open(os.path.join(case, "log.run"))]
         per_rank = sorted((int(m.group(1)), [float(g) for g in m.groups()[1:]]) for m in lines if m)
         h = crossing_fraction(case, ranks)
@@ -110,16 +112,19 @@ def main():
             print(f"{r:4d}  {n:13.0f}  {copies:8.0f} ({n * (1 + hr):8.0f})    {off:8.0f} ({n * hr:7.0f})     "
                   f"{hr:.3f} ({faces * 1.14e-3 / (2 * SHARE_WIDTH):.3f})             {sent / 1e3:7.1f} ({off_sent / 1e3:6.1f})"
                   f"   {sent / max(copies, 1):8.1f}        {mem:6.1f}")
-        ratios = {}
+        ratios, absolute = {}, {}
         for what, envelope, got in zip(("particle dx", "particle dv"), sp.particle_differences(serial, twin),
                                        sp.particle_differences(serial, case)):
-            ratios[what] = got / envelope
+            ratios[what], absolute[what] = got / envelope, (envelope, got)
         for field in ("U", "p_rgh", "voidfraction", "Ksl", "dragSource"):
-            ratios[field] = (sp.field_difference(serial, case, last, field)
-                             / sp.field_difference(serial, twin, last, field))
+            absolute[field] = (sp.field_difference(serial, twin, last, field), sp.field_difference(serial, case, last, field))
+            ratios[field] = absolute[field][1] / absolute[field][0]
         print(f"{ranks} ranks against 1, over {STEPS} steps, as multiples of the round-off twin's divergence "
               f"(the test's limit: {STEPS}): " + ", ".join(f"{k} {v:.2f}" for k, v in ratios.items()))
-        report[ranks] = {"ranks": rows, "againstSerialOverTwin": ratios}
+        print("  the differences themselves, twin / P ranks: "
+              + ", ".join(f"{k} {t:.2e} / {g:.2e}" for k, (t, g) in absolute.items()))
+        report[ranks] = {"ranks": rows, "againstSerialOverTwin": ratios, "pressureTolerance": a.pressure_tolerance,
+                         "differences": {k: {"twin": t, "ranks": g} for k, (t, g) in absolute.items()}}
     with open(os.path.join(a.work, "scale_out.json"), "w") as f:
         json.dump(report, f, indent=1)
     print(f"\n{a.work}/scale_out.json")
