@@ -6,6 +6,13 @@ if(NOT LIGFOAM_WITH_LIGGGHTS)
 endif()
 
 set(_src ligfoamCoupledFoam)
+# U from the fluxes, compiled once for the solver and its test (tests/integration/solver)
+add_library(ligfoamStaticMeshReconstruct OBJECT ${_src}/staticMeshReconstruct.C)
+set_source_files_properties(${_src}/staticMeshReconstruct.C PROPERTIES LANGUAGE CXX)
+target_include_directories(ligfoamStaticMeshReconstruct INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
+openfoam_target(ligfoamStaticMeshReconstruct INCLUDES src/finiteVolume src/meshTools LIBS finiteVolume meshTools)
+target_link_libraries(ligfoamStaticMeshReconstruct PRIVATE ligfoam::warnings)
+
 add_executable(ligfoamCoupledFoam
   ${_src}/ligfoamCoupledFoam.C
   ${_src}/cartesianMeshQuery.C
@@ -14,16 +21,15 @@ add_executable(ligfoamCoupledFoam
   ${_src}/coupledCaseChecks.C
   ${_src}/coupledCheckpoint.C
   ${_src}/particleCoupling.C
-  ${_src}/particleSnapshots.C
-  ${_src}/staticMeshReconstruct.C)
+  ${_src}/particleSnapshots.C)
 set_source_files_properties(
   ${_src}/ligfoamCoupledFoam.C ${_src}/cartesianMeshQuery.C ${_src}/cartesianMGPreconditioner.C
   ${_src}/couplingPropertiesReader.C ${_src}/coupledCaseChecks.C ${_src}/coupledCheckpoint.C
-  ${_src}/particleCoupling.C ${_src}/particleSnapshots.C ${_src}/staticMeshReconstruct.C
+  ${_src}/particleCoupling.C ${_src}/particleSnapshots.C
   PROPERTIES LANGUAGE CXX)
 target_include_directories(ligfoamCoupledFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
 openfoam_target(ligfoamCoupledFoam
   INCLUDES src/finiteVolume src/meshTools
   LIBS finiteVolume meshTools)
-target_link_libraries(ligfoamCoupledFoam PRIVATE
+target_link_libraries(ligfoamCoupledFoam PRIVATE ligfoamStaticMeshReconstruct
   ligfoam::coupling ligfoam::numerics ligfoam::dem ligfoam::dem_output MPI::MPI_CXX fmt::fmt nlohmann_json::nlohmann_json ligfoam::warnings)

@@ -5,14 +5,11 @@ endif()
 
 # staticMeshReconstruct on a skewed mesh against the exact answer (tfm_case.py: copy + blockMesh,
 # then the app's "PASS <check>").
-set(_recon_src ${PROJECT_SOURCE_DIR}/foam-side/solvers/ligfoamCoupledFoam)
-add_executable(ligfoamReconstructTest ligfoamReconstructTest.C ${_recon_src}/staticMeshReconstruct.C)
-set_source_files_properties(ligfoamReconstructTest.C ${_recon_src}/staticMeshReconstruct.C
-                            PROPERTIES LANGUAGE CXX)
-target_include_directories(ligfoamReconstructTest PRIVATE ${_recon_src})
+add_executable(ligfoamReconstructTest ligfoamReconstructTest.C)
+set_source_files_properties(ligfoamReconstructTest.C PROPERTIES LANGUAGE CXX)
 openfoam_target(ligfoamReconstructTest INCLUDES src/finiteVolume src/meshTools
                 LIBS finiteVolume meshTools)
-target_link_libraries(ligfoamReconstructTest PRIVATE ligfoam::warnings)
+target_link_libraries(ligfoamReconstructTest PRIVATE ligfoamStaticMeshReconstruct ligfoam::warnings)
 set(_case_py ${PROJECT_SOURCE_DIR}/tests/integration/tfm/tfm_case.py)
 add_test(NAME solver.reconstruct.mesh
   COMMAND ${Python3_EXECUTABLE} ${_case_py} mesh ${CMAKE_CURRENT_SOURCE_DIR}/skewedHexCase
