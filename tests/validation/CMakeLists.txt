@@ -27,11 +27,13 @@ foreach(check fixedBed fixedBedGidaspow fixedBedDiFelice budget gasSources)
 endforeach()
 
 # U_mf in CI: the up branch alone on the same column (6 holds of 0.2 s, ~4 min on a free core),
-# against the structure's network of Beetstra cells (tests/validation/umf_offset.py), 1 %
-add_test(NAME validation.coupled.umfUp
-  COMMAND ${Python3_EXECUTABLE} ${_val_py} umfUp ${_val_args} --work ${_val_out}/column)
-set_tests_properties(validation.coupled.umfUp PROPERTIES LABELS validation
-  ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledColumnBed TIMEOUT 900)
+# each drag law against the structure's network of its own closed form (umf_offset.py), 1 %
+foreach(law "" Gidaspow DiFelice)
+  add_test(NAME validation.coupled.umfUp${law}
+    COMMAND ${Python3_EXECUTABLE} ${_val_py} umfUp${law} ${_val_args} --work ${_val_out}/column)
+  set_tests_properties(validation.coupled.umfUp${law} PROPERTIES LABELS validation
+    ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledColumnBed TIMEOUT 900)
+endforeach()
 
 foreach(check settling dragReaction terminal terminalSteady hydrostatic)
   add_test(NAME validation.coupled.${check}

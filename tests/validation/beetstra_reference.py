@@ -76,28 +76,45 @@ def layer_solids_fraction(y, d, W, H, Z, layers):
     return np.diff(below) / (W * Z * H / layers)
 
 
+def _float_if_scalar(x):
+    return float(x) if np.ndim(x) == 0 else x
+
+
 def gidaspow_exchange(alpha_s, slip, d, rho=RHO_G, mu=MU_G):
     """Gidaspow's (1994) two-fluid momentum exchange K [kg/(m^3 s)] at the interstitial slip:
     Ergun below eps = 0.8, Wen & Yu with C_D = 24/Re_s (1 + 0.15 Re_s^0.687) (0.44 above
-    Re_s = 1000), Re_s = eps rho d |slip| / mu, at and above it."""
+    Re_s = 1000), Re_s = eps rho d |slip| / mu, at and above it. Arrays broadcast."""
+    alpha_s, slip = np.asarray(alpha_s, dtype=float), np.asarray(slip, dtype=float)
     eps = 1.0 - alpha_s
-    if eps < 0.8:
-        return 150.0 * alpha_s**2 * mu / (eps * d * d) + 1.75 * alpha_s * rho * slip / d
+    ergun = 150.0 * alpha_s**2 * mu / (eps * d * d) + 1.75 * alpha_s * rho * slip / d
     res = eps * rho * d * slip / mu
-    cd = 24.0 / res * (1.0 + 0.15 * res**0.687) if res < 1000.0 else 0.44
-    return 0.75 * cd * alpha_s * eps * rho * slip / d * eps**-2.65
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cd = np.where(res < 1000.0, 24.0 / res * (1.0 + 0.15 * res**0.687), 0.44)
+    wen_yu = 0.75 * cd * alpha_s * eps * rho * slip / d * eps**-2.65
+    return _float_if_scalar(np.where(eps < 0.8, ergun, wen_yu))
 
 
 def di_felice_exchange(alpha_s, slip, d, rho=RHO_G, mu=MU_G):
     """Di Felice's (1994) n F_d / slip [kg/(m^3 s)] at the interstitial slip: F_d = C_D rho pi d^2/8
     (eps slip)^2 eps^-chi, C_D = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2),
-    Re = eps rho d slip / mu."""
+    Re = eps rho d slip / mu. Arrays broadcast."""
+    alpha_s, slip = np.asarray(alpha_s, dtype=float), np.asarray(slip, dtype=float)
     eps = 1.0 - alpha_s
     re = eps * rho * d * slip / mu
-    cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
-    chi = 3.7 - 0.65 * math.exp(-((1.5 - math.log10(re)) ** 2) / 2.0)
+    cd = (0.63 + 4.8 / np.sqrt(re)) ** 2
+    chi = 3.7 - 0.65 * np.exp(-((1.5 - np.log10(re)) ** 2) / 2.0)
     force = cd * rho * math.pi * d * d / 8.0 * (eps * slip) ** 2 * eps**-chi
-    return alpha_s / (math.pi / 6.0 * d**3) * force / slip
+    return _float_if_scalar(alpha_s / (math.pi / 6.0 * d**3) * force / slip)
+
+
+def law_bed_gradient(alpha_s, U, d, law="Beetstra", rho=RHO_G, mu=MU_G):
+    """-dp/dy [Pa/m] of a uniform fixed bed at superficial U under `law` (Beetstra, Gidaspow,
+    DiFelice): in 1D steady state eps dp/dy = -K u with u = U / eps. Arrays broadcast."""
+    if law == "Beetstra":
+        return uniform_bed_gradient(alpha_s, U, d, rho, mu)
+    eps = 1.0 - np.asarray(alpha_s, dtype=float)
+    exchange = gidaspow_exchange if law == "Gidaspow" else di_felice_exchange
+    return _float_if_scalar(exchange(alpha_s, np.asarray(U, dtype=float) / eps, d, rho, mu) * U / eps**2)
 
 
 def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
@@ -112,12 +129,8 @@ def profile_pressure_drop(alpha, U, d, H, law="Beetstra", rho=RHO_G, mu=MU_G):
         if a <= 0.0:
             continue
         eps = 1.0 - a
-        if law == "Beetstra":
-            total += uniform_bed_gradient(a, U, d, rho, mu) * dy
-        elif law == "Gidaspow":
-            total += gidaspow_exchange(a, U / eps, d, rho, mu) * U / eps**2 * dy
-        elif law == "DiFelice":
-            total += di_felice_exchange(a, U / eps, d, rho, mu) * U / eps**2 * dy
+        if law in ("Beetstra", "Gidaspow", "DiFelice"):
+            total += law_bed_gradient(a, U, d, law, rho, mu) * dy
         else:
             total += (150.0 * mu * U * a * a / (eps**3 * d * d) + 1.75 * rho * U * U * a / (eps**3 * d)) * dy
     return total

@@ -73,10 +73,10 @@ def _bisect_array(f, target, lo, hi, steps=60):
     return 0.5 * (lo + hi)
 
 
-def structure_pressure_drop(cells, U, d, H, u_max=50.0):
+def structure_pressure_drop(cells, U, d, H, law="Beetstra", u_max=50.0):
     """Bounds on the dynamic pressure drop [Pa] of a fixed bed at superficial U whose CFD cells
-    hold the solids fractions `cells` (rows, columns), each cell a uniform Beetstra bed, the rows
-    in series: (low, high).
+    hold the solids fractions `cells` (rows, columns), each cell a uniform bed of `law` (Beetstra,
+    Gidaspow, DiFelice), the rows in series: (low, high).
       low   in each row the cells side by side under one gradient whose mean flow is U: the gas
             free to redistribute between rows at no cost (an empty cell takes any flow);
       high  every cell at U: the gas kept from redistributing at all.
@@ -86,24 +86,24 @@ def structure_pressure_drop(cells, U, d, H, u_max=50.0):
     phi = np.asarray(cells, dtype=float)
     solid = phi > 1e-9
     dy = H / phi.shape[0]
-    high = float(np.sum(ref.uniform_bed_gradient(np.where(solid, phi, 0.5), U, d) * solid) * dy / phi.shape[1])
+    high = float(np.sum(ref.law_bed_gradient(np.where(solid, phi, 0.5), U, d, law) * solid) * dy / phi.shape[1])
 
     def cell_flow(G):   # superficial velocity through each cell under its row's gradient G
         g = np.broadcast_to(np.asarray(G)[:, None], phi.shape)
-        u = _bisect_array(lambda u: ref.uniform_bed_gradient(np.where(solid, phi, 0.5), u, d), g, 0.0, u_max)
+        u = _bisect_array(lambda u: ref.law_bed_gradient(np.where(solid, phi, 0.5), u, d, law), g, 0.0, u_max)
         return np.where(solid, u, u_max)
 
     # the row's gradient lies between a uniform bed at its loosest cell and at its densest
-    g_lo = np.where(solid.all(axis=1), ref.uniform_bed_gradient(np.where(solid, phi, 0.7).min(axis=1), U, d), 0.0)
-    g_hi = ref.uniform_bed_gradient(np.where(solid, phi, 0.0).max(axis=1), U, d)
+    g_lo = np.where(solid.all(axis=1), ref.law_bed_gradient(np.where(solid, phi, 0.7).min(axis=1), U, d, law), 0.0)
+    g_hi = ref.law_bed_gradient(np.where(solid, phi, 0.0).max(axis=1), U, d, law)
     low = float(_bisect_array(lambda G: cell_flow(G).mean(axis=1), U, g_lo, g_hi).sum() * dy)
     return low, high
 
 
-def network_pressure_drop(cells, shape, U, d, W, H, Z, iterations=40):
+def network_pressure_drop(cells, shape, U, d, W, H, Z, law="Beetstra", iterations=40):
     """Dynamic pressure drop [Pa] of a fixed bed at superficial U from the gas's own redistribution
     between the CFD cells (rows x columns `cells`, columns = nx * nz of `shape` (nx, nz)): each cell
-    a uniform Beetstra bed, -grad p = R(alpha_s, |u|) u with u the local superficial velocity, two
+    a uniform bed of `law`, -grad p = R(alpha_s, |u|) u with u the local superficial velocity, two
     half cells in series across each face, U through every inlet face, p = 0 above the top row;
     R from |u| by fixed-point iteration. Returns the inlet's mean pressure."""
     nx, nz = shape
@@ -114,7 +114,7 @@ def network_pressure_drop(cells, shape, U, d, W, H, Z, iterations=40):
     idx = np.arange(phi.size).reshape(phi.shape)
     speed = np.full(phi.shape, float(U))
     for _ in range(iterations):
-        R = ref.uniform_bed_gradient(phi, np.maximum(speed, 1e-9), d) / np.maximum(speed, 1e-9)
+        R = ref.law_bed_gradient(phi, np.maximum(speed, 1e-9), d, law) / np.maximum(speed, 1e-9)
         R = np.maximum(R, 1e-6 * R.max())             # empty cells: no resistance worth counting
         A, b = np.zeros((phi.size, phi.size)), np.zeros(phi.size)
         for axis in range(3):
@@ -162,14 +162,14 @@ def buoyant_weight(d, W, Z, rho_s=RHO_S):
     return float((np.pi / 6.0 * np.asarray(d, dtype=float) ** 3).sum() * (rho_s - ref.RHO_G) * ref.G / (W * Z))
 
 
-def structure_umf(x, d, W, H, Z, cell, speeds=(0.15, 0.3, 0.45, 0.55)):
+def structure_umf(x, d, W, H, Z, cell, speeds=(0.15, 0.3, 0.45, 0.55), law="Beetstra"):
     """The bed's structure priced in: per fixed-bed speed the network's pressure drop and its
     bounds (network, low, high), and the U_mf the sweep's estimate finds on each curve crossed with
     the buoyant weight (network, from the high bound, from the low bound). Also the cells' alpha_s."""
     cells = cell_solids_fractions(x, d, W, H, Z, cell)
     shape = tuple(max(1, round(L / cell)) for L in (W, Z))
     dp_ = float(np.mean(d))
-    curves = [(network_pressure_drop(cells, shape, u, dp_, W, H, Z), *structure_pressure_drop(cells, u, dp_, H))
+    curves = [(network_pressure_drop(cells, shape, u, dp_, W, H, Z, law), *structure_pressure_drop(cells, u, dp_, H, law))
               for u in speeds]
     weight = buoyant_weight(d, W, Z)
     umf = tuple(sweep_crossing([(u, c[k]) for u, c in zip(speeds, curves)], weight) for k in (0, 2, 1))
