@@ -41,7 +41,7 @@ RHO_S = 2500.0
 # 240 (+1.2 %; 130.8 on 30, where the surface layer is half empty). Measured: 0.3-0.4 % below the
 # 60-layer value at 0.1-0.5 m/s; Ergun on the same profile is 6-10 % lower, a drag 10 % off 10 %.
 TOL_CLOSED = 0.02
-# 1 %: the fixed-bed holds sit 0.2-0.3 % above the structure's network (and the 1D fixed bed
+# 1 %: the fixed-bed holds sit 0.2-0.4 % above the structure's network (and the 1D fixed bed
 # 0.1-0.2 % above its closed form): the particle-level alpha_s and slip the code takes where the
 # reference has cell values. A drag 3 % off moves U_mf by ~2.3 % (Re_p ~ 50).
 TOL_UMF_STRUCTURE = 0.01
@@ -548,7 +548,7 @@ def check_umf_sweep(a, law="Beetstra"):
 
 
 def check_umf_up(a, law="Beetstra"):
-    """The up branch alone on the small column (CI's U_mf check, ~2 min): four fixed-bed holds and
+    """The up branch alone on the small column (CI's U_mf check, 3.5 min): four fixed-bed holds and
     two fluidized ones, with `law`. Its reference prices the bed's structure in
     (umf_offset.structure_umf: every CFD cell its own alpha_s from the particles, the law's closed
     form in each, the gas's redistribution between the cells solved), so the band is tighter

@@ -80,9 +80,10 @@ def structure_pressure_drop(cells, U, d, H, law="Beetstra", u_max=50.0):
       low   in each row the cells side by side under one gradient whose mean flow is U: the gas
             free to redistribute between rows at no cost (an empty cell takes any flow);
       high  every cell at U: the gas kept from redistributing at all.
-    The gas's own flow lies between: it is divergence-free like `high`, and dissipates least among
-    such flows (Darcy; the inertial term keeps the resistance increasing in u), so it costs no
-    more than `high` and no less than `low`, which drops the constraint."""
+    The gas's own flow lies between for a Darcy resistance: it is divergence-free like `high` and
+    dissipates least among such flows, so it costs no more than `high` and no less than `low`,
+    which drops the constraint. With the inertial term (resistance growing with u) only roughly;
+    validation.coupled.umfUp checks that the network lies within them."""
     phi = np.asarray(cells, dtype=float)
     solid = phi > 1e-9
     dy = H / phi.shape[0]
