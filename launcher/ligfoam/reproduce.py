@@ -647,6 +647,11 @@ class Reproduction:
             raise Refused(f"--export: {self.top} is not a reproduction (no reproduce.json)")
         if "calibration" not in self.state["stages"]:
             raise Refused(f"--export: {self.top} has no calibration yet; an export holds at least the calibration")
+        report, why = self.packed_bed_report()
+        report = report or self.state["identity"]["packedBed"].get("report")   # a seeded one's, if not packed here
+        if not report:
+            raise Refused(f"--export: {why}, so the export cannot give the bed's particles and height; export "
+                          "with the run dir the reproduction used (LIGFOAM_RUN_DIR)")
         replacements = [(self.top + os.sep, ""), (self.top, "."), (BUILD + os.sep, "<build>/"),
                         (ROOT + os.sep, "<source>/"), (RUN + os.sep, "<run dir>/")]
         os.makedirs(dest, exist_ok=True)
@@ -666,8 +671,7 @@ class Reproduction:
                     with open(target, "w", encoding="utf-8") as f:
                         f.write(text)
         state = json.loads(json.dumps(self.state))
-        state["identity"]["packedBed"]["report"] = self.packed_bed_report() or \
-            state["identity"]["packedBed"].get("report")   # a seeded one's, if not packed here
+        state["identity"]["packedBed"]["report"] = report
         text = json.dumps(state, indent=1) + "\n"
         for old, new in replacements:   # e.g. the export a seeded one started from
             text = text.replace(old, new)
@@ -689,13 +693,17 @@ class Reproduction:
             say(f"figure 3 of the cases beside it redrawn: {', '.join(os.path.relpath(w, parent) for w in written)}")
 
     def packed_bed_report(self):
-        path = os.path.join(os.path.dirname(default_restart(self.case_arg, self.state["identity"]["width"])),
-                            "packedBed.json")
-        if not os.path.isfile(path):
-            return None
+        """The particles and height of the packed bed this reproduction ran from, and None with
+        the reason when the run dir holds no such bed (another run dir, or another bed there)."""
+        restart = default_restart(self.case_arg, self.state["identity"]["width"])
+        path = os.path.join(os.path.dirname(restart), "packedBed.json")
+        if not (os.path.isfile(path) and os.path.isfile(restart)):
+            return None, f"no packed bed {restart} with its {os.path.basename(path)}"
+        if sha256(restart) != self.state["identity"]["packedBed"].get("sha256"):
+            return None, f"the packed bed {restart} is not the one this reproduction ran from (SHA-256)"
         with open(path) as f:
             report = json.load(f)
-        return {k: report[k] for k in ("particles", "bedHeight") if k in report}
+        return {k: report[k] for k in ("particles", "bedHeight") if k in report}, None
 
 
 

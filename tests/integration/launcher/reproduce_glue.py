@@ -10,7 +10,8 @@
      and `ligfoam run --resume --end-time` extends a finished run (or says why it cannot);
   4. what must be refused: another rank count, an earlier end time, a folder that is not a
      reproduction, a second command while the first still runs;
-  5. --export (while the folder is locked: it only reads), and the committed-results check on
+  5. --export (while the folder is locked: it only reads; refused from a run dir without its
+     packed bed), and the committed-results check on
      what it wrote: it passes, and fails once a figure the README states is changed;
   6. --from-export: the TFM reruns of a new folder from an export's calibration, no coupled run;
      then the comparison, before which the coupled run runs again and is recalibrated: the new-BC
@@ -155,7 +156,13 @@ def main():
     check(r.returncode != 0 and "still running" in r.stderr, f"a held lock: exit {r.returncode}, {r.stderr[-300:]!r}")
     check(json.dumps(state(), sort_keys=True) == before, "a refused command changed reproduce.json")
 
-    # 5. export and the committed-results check on it, then with a README figure changed
+    # 5. export and the committed-results check on it, then with a README figure changed; first an
+    #    export from a run dir without the reproduction's packed bed: refused, nothing written
+    elsewhere = os.path.join(work, "elsewhere", "glue_case")
+    r = subprocess.run([ligfoam, "reproduce", case_file, "--out", top, "--export", elsewhere],
+                       env=dict(env, LIGFOAM_RUN_DIR=os.path.join(work, "another-run-dir")), capture_output=True, text=True)
+    check(r.returncode != 0 and "no packed bed" in r.stderr and not os.path.exists(elsewhere),
+          f"an export without its packed bed: exit {r.returncode}, {r.stderr[-300:]!r}, wrote {os.path.exists(elsewhere)}")
     dest = os.path.join(work, "results", "paper", "glue_case")
     holder = subprocess.Popen([sys.executable, "-c", "import fcntl,sys,time; f=open(sys.argv[1],'a'); "
                                "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); time.sleep(60)",
