@@ -13,6 +13,10 @@ MU_G = 1.8e-5
 G = 9.81
 
 
+def _float_if_scalar(x):
+    return float(x) if np.ndim(x) == 0 else x
+
+
 def beetstra_F(phi, re):
     phi = np.asarray(phi, dtype=float)
     re = np.asarray(re, dtype=float)
@@ -74,10 +78,6 @@ def layer_solids_fraction(y, d, W, H, Z, layers):
     faces = np.linspace(0.0, H, layers + 1)
     below = volume_below(faces[:, None], np.asarray(y)[None, :], r[None, :]).sum(axis=1)
     return np.diff(below) / (W * Z * H / layers)
-
-
-def _float_if_scalar(x):
-    return float(x) if np.ndim(x) == 0 else x
 
 
 def gidaspow_exchange(alpha_s, slip, d, rho=RHO_G, mu=MU_G):
@@ -144,8 +144,7 @@ def uniform_bed_gradient(alpha_s, U, d, rho=RHO_G, mu=MU_G):
     n = alpha_s / (math.pi / 6.0 * d**3)
     re = rho * U * d / mu  # eps rho |u - v| d / mu with u = U / eps
     fd = 3.0 * math.pi * mu * d * U * beetstra_F(alpha_s, re)
-    gradient = n * fd / eps
-    return float(gradient) if gradient.ndim == 0 else gradient
+    return _float_if_scalar(n * fd / eps)
 
 
 def minimum_fluidization_velocity(alpha_s, d, rho_s, rho=RHO_G, mu=MU_G, g=G):

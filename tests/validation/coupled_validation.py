@@ -447,14 +447,11 @@ def check_gas_sources(a):
 def law_umf(alpha_s, law):
     """U_mf of `law` at alpha_s from the reference's own drag (beetstra_reference.py, written apart
     from the code): the uniform bed's drag gradient carries the buoyant weight."""
-    if law == "Beetstra":
-        return ref.minimum_fluidization_velocity(alpha_s, D_P, RHO_S)
-    exchange = ref.gidaspow_exchange if law == "Gidaspow" else ref.di_felice_exchange
-    eps, target = 1.0 - alpha_s, alpha_s * (RHO_S - ref.RHO_G) * ref.G
+    target = alpha_s * (RHO_S - ref.RHO_G) * ref.G
     lo, hi = 1e-6, 10.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if exchange(alpha_s, mid / eps, D_P) * mid / eps**2 < target else (lo, mid)
+        lo, hi = (mid, hi) if ref.law_bed_gradient(alpha_s, mid, D_P, law) < target else (lo, mid)
     return 0.5 * (lo + hi)
 
 
@@ -471,9 +468,17 @@ def sweep_holds(a, name, speeds, law="Beetstra"):
     return case, [float(dp[(tp > (i + 0.5) * hold) & (tp <= (i + 1) * hold)].mean()) for i in range(len(speeds))]
 
 
+def bulk_packing(y, d, width):
+    """Bulk alpha_s of a bed (centre heights y, diameters d): the exact layer fractions over the
+    full section, without the two layers at each end of the bed."""
+    w = ref.layer_weights(y, d, 0.2, 60)
+    alpha = (w * (math.pi / 6.0 * d**3)[:, None]).sum(axis=0) / (width * 0.01 * 0.2 / 60)
+    filled = alpha[alpha > 0.5]
+    return float(np.mean(filled[2:-2]))
+
+
 def bulk_packings(case, width, frames):
-    """Bulk alpha_s of the bed in each of `frames` of the case's particles.h5: the exact layer
-    fractions over the full section, without the two layers at each end of the bed."""
+    """bulk_packing of each of `frames` of the case's particles.h5."""
     import h5py
     with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
         offsets, counts = f["frames/offset"][:], f["frames/count"][:]
@@ -481,11 +486,7 @@ def bulk_packings(case, width, frames):
         for frame in frames:
             frame = frame % len(counts)
             rows = slice(int(offsets[frame]), int(offsets[frame] + counts[frame]))
-            y, d = f["particles/position"][rows][:, 1], f["particles/diameter"][rows]
-            w = ref.layer_weights(y, d, 0.2, 60)
-            alpha = (w * (math.pi / 6.0 * d**3)[:, None]).sum(axis=0) / (width * 0.01 * 0.2 / 60)
-            filled = alpha[alpha > 0.5]
-            packings.append(float(np.mean(filled[2:-2])))
+            packings.append(bulk_packing(f["particles/position"][rows][:, 1], f["particles/diameter"][rows], width))
     return packings
 
 
@@ -565,7 +566,7 @@ def check_umf_up(a, law="Beetstra"):
     umf = offset.sweep_crossing(fixed, weight)
     curves, (umf_net, umf_low, umf_high), cells = offset.structure_umf(x, d, a.width, 0.2, 0.01, CELL,
                                                                         [u for u, _ in fixed], law)
-    bulk = bulk_packings(case, a.width, (0,))[0]
+    bulk = bulk_packing(x[:, 1], d, a.width)
     umf_bulk = law_umf(bulk, law)
     print(f"{name}: {law} drag; U [m/s] -> dp [Pa] (mean over the second half of each hold), the structure's network "
           f"[its bounds] ({cells.shape[0]} x {cells.shape[1]} cells):")

@@ -118,29 +118,25 @@ def network_pressure_drop(cells, shape, U, d, W, H, Z, law="Beetstra", iteration
         R = ref.law_bed_gradient(phi, np.maximum(speed, 1e-9), d, law) / np.maximum(speed, 1e-9)
         R = np.maximum(R, 1e-6 * R.max())             # empty cells: no resistance worth counting
         A, b = np.zeros((phi.size, phi.size)), np.zeros(phi.size)
+        T = []                                        # per axis: the faces' flux per pressure difference
         for axis in range(3):
-            lo, hi = [slice(None)] * 3, [slice(None)] * 3
-            lo[axis], hi[axis] = slice(None, -1), slice(1, None)
-            T = area[axis] / (0.5 * h[axis] * (R[tuple(lo)] + R[tuple(hi)]))
-            i, j, T = idx[tuple(lo)].ravel(), idx[tuple(hi)].ravel(), T.ravel()
-            np.add.at(A, (i, i), T); np.add.at(A, (j, j), T)
-            np.add.at(A, (i, j), -T); np.add.at(A, (j, i), -T)
-        top = idx[-1].ravel()
-        A[top, top] += area[0] / (0.5 * h[0] * R[-1].ravel())
+            Ra, ia = np.moveaxis(R, axis, 0), np.moveaxis(idx, axis, 0)
+            T.append(area[axis] / (0.5 * h[axis] * (Ra[:-1] + Ra[1:])))
+            i, j, t = ia[:-1].ravel(), ia[1:].ravel(), T[-1].ravel()
+            np.add.at(A, (i, i), t); np.add.at(A, (j, j), t)
+            np.add.at(A, (i, j), -t); np.add.at(A, (j, i), -t)
+        t_out = area[0] / (0.5 * h[0] * R[-1])        # the top row's half cells to p = 0
+        A[idx[-1].ravel(), idx[-1].ravel()] += t_out.ravel()
         b[idx[0].ravel()] = U * area[0]
         p = np.linalg.solve(A, b).reshape(phi.shape)
         # the cell's superficial velocity: the mean of its two face velocities along each axis
         u = np.zeros((3,) + phi.shape)
         for axis in range(3):
-            g = -np.diff(p, axis=axis) / (0.5 * h[axis] * (np.take(R, range(phi.shape[axis] - 1), axis=axis)
-                                                           + np.take(R, range(1, phi.shape[axis]), axis=axis)))
-            faces = np.concatenate([np.zeros_like(np.take(g, [0], axis=axis)), g,
-                                    np.zeros_like(np.take(g, [0], axis=axis))], axis=axis)
-            if axis == 0:   # inlet and outlet faces
-                faces[0] = U
-                faces[-1] = p[-1] / (0.5 * h[0] * R[-1])
-            u[axis] = 0.5 * (np.take(faces, range(phi.shape[axis]), axis=axis)
-                             + np.take(faces, range(1, phi.shape[axis] + 1), axis=axis))
+            inner = T[axis] * -np.diff(np.moveaxis(p, axis, 0), axis=0) / area[axis]
+            wall = np.zeros_like(inner[:1])
+            lo, hi = (np.full_like(wall, U), t_out[None] * p[-1][None] / area[0]) if axis == 0 else (wall, wall)
+            faces = np.concatenate([lo, inner, hi])
+            u[axis] = np.moveaxis(0.5 * (faces[:-1] + faces[1:]), 0, axis)
         new = np.sqrt((u ** 2).sum(axis=0))
         if np.max(np.abs(new - speed)) < 1e-12 * U:
             break
