@@ -15,6 +15,7 @@ target_link_libraries(ligfoam_mpi_gtest_main PUBLIC GTest::gtest MPI::MPI_CXX)
 add_executable(ligfoam_unit_tests
   unit/BeetstraDragTest.cpp
   unit/DragLawTest.cpp
+  unit/PolydisperseDragTest.cpp
   unit/ParticleCellExchangeTest.cpp
   unit/ExchangeWeightsBlocksTest.cpp
   unit/CartesianMultigridTest.cpp

@@ -31,6 +31,14 @@ double beetstraDimensionlessDrag(double solidsFraction, double particleReynolds)
     return viscous + 0.413 * re / (24.0 * eps2) * numerator / denominator;
 }
 
+double beetstraPolydisperseDimensionlessDrag(double solidsFraction, double sauterReynolds, double diameterRatio) {
+    const double phi = solidsFraction, y = diameterRatio;
+    assert(y > 0.0 && "diameter ratio not positive");
+    const double a = 1.0 - phi * (2.66 - phi * (9.096 - 11.338 * phi));
+    const double stokesPart = 1.0 / (1.0 - phi);
+    return stokesPart + (beetstraDimensionlessDrag(phi, sauterReynolds) - stokesPart) * (a * y + (1.0 - a) * y * y);
+}
+
 double superficialSlipReynolds(double voidFraction, double slipSpeed, double particleDiameter,
                                const GasProperties& gas) {
     return voidFraction * gas.density * std::abs(slipSpeed) * particleDiameter / gas.dynamicViscosity;

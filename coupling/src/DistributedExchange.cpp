@@ -201,39 +201,50 @@ void DistributedExchange::interpolateToOwners(const std::vector<double>& cellFie
 void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
                                  const std::vector<double>& cellGasVelocity,
                                  const std::vector<double>& cellPressureGradient, const DragSettings& settings,
-                                 ParticleFluidForces& ownerForces, GasMomentumExchange& gas) {
+                                 ParticleFluidForces& ownerForces, GasMomentumExchange& gas,
+                                 const std::vector<double>& cellSolidsPerDiameter) {
     if (owner_ == nullptr) throw std::logic_error("DistributedExchange::forces before route()");
-    // alpha_s, u, grad p in one record per cell, so one message carries all three.
+    // alpha_s, u, grad p (and alpha_s / d_32 for a size-corrected law) in one record per cell,
+    // so one message carries them all.
     const std::size_t cells = cellSolidsFraction.size();
-    if (cellGasVelocity.size() != 3 * cells || cellPressureGradient.size() != 3 * cells) {
+    const bool sauter = settings.law->usesLocalSauterDiameter();
+    if (cellGasVelocity.size() != 3 * cells || cellPressureGradient.size() != 3 * cells ||
+        (sauter && cellSolidsPerDiameter.size() != cells)) {
         throw std::invalid_argument(fmt::format(
             "DistributedExchange::forces: {} cells of alpha_s but {} gas-velocity and {} pressure-gradient "
-            "values (3 per cell expected)", cells, cellGasVelocity.size(), cellPressureGradient.size()));
+            "values (3 per cell expected){}", cells, cellGasVelocity.size(), cellPressureGradient.size(),
+            sauter ? fmt::format(" and {} of alpha_s / d_32 (1 per cell, drag law {})", cellSolidsPerDiameter.size(),
+                                 settings.law->name())
+                   : ""));
     }
-    std::vector<double> cellRecords(interpolationRecord * cells);
+    const std::size_t record = interpolationRecord + (sauter ? 1 : 0);
+    std::vector<double> cellRecords(record * cells);
     for (std::size_t c = 0; c < cells; ++c) {
-        double* rec = &cellRecords[interpolationRecord * c];
+        double* rec = &cellRecords[record * c];
         rec[0] = cellSolidsFraction[c];
         for (std::size_t k = 0; k < 3; ++k) {
             rec[1 + k] = cellGasVelocity[3 * c + k];
             rec[4 + k] = cellPressureGradient[3 * c + k];
         }
+        if (sauter) rec[interpolationRecord] = cellSolidsPerDiameter[c];
     }
     std::vector<double> atOwner;
-    interpolateToOwners(cellRecords, interpolationRecord, atOwner);
+    interpolateToOwners(cellRecords, static_cast<int>(record), atOwner);
 
     const ParticleBatch& own = *owner_;
     const std::size_t n = own.size();
-    std::vector<double> ownPhi(n), ownU(3 * n), ownGradP(3 * n);
+    std::vector<double> ownPhi(n), ownU(3 * n), ownGradP(3 * n), ownSauter(sauter ? n : 0);
     for (std::size_t i = 0; i < n; ++i) {
-        const double* rec = &atOwner[interpolationRecord * i];
+        const double* rec = &atOwner[record * i];
         ownPhi[i] = rec[0];
         for (std::size_t k = 0; k < 3; ++k) {
             ownU[3 * i + k] = rec[1 + k];
             ownGradP[3 * i + k] = rec[4 + k];
         }
+        // d_32 = alpha_s / (alpha_s / d_32) at the particle, as the serial pass
+        if (sauter) ownSauter[i] = rec[interpolationRecord] > 0.0 ? rec[0] / rec[interpolationRecord] : own.diameter[i];
     }
-    particleFluidForcesFromInterpolated(own, ownPhi, std::move(ownU), ownGradP, settings, ownerForces);
+    particleFluidForcesFromInterpolated(own, ownPhi, std::move(ownU), ownGradP, settings, ownerForces, ownSauter);
 
     // Owner -> CFD: beta for every copy; CFD side accumulates K and S with the same weights.
     std::vector<double> beta(sendIndex_.size());

@@ -1,6 +1,7 @@
 #include "coupling/DragLaw.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace ligfoam::coupling {
 
@@ -48,15 +49,36 @@ void DiFeliceDragLaw::particleDragCoefficients(const double* solidsFraction, con
     }
 }
 
+void BeetstraPolydisperseDragLaw::particleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
+                                                           const double* particleDiameter, const GasProperties& gas,
+                                                           double* beta, std::size_t n) const {
+    beetstraParticleDragCoefficients(solidsFraction, slipSpeed, particleDiameter, gas, beta, n);
+}
+
+void BeetstraPolydisperseDragLaw::particleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
+                                                           const double* particleDiameter,
+                                                           const double* localSauterDiameter, const GasProperties& gas,
+                                                           double* beta, std::size_t n) const {
+    if (localSauterDiameter == nullptr) {
+        throw std::invalid_argument("BeetstraPolydisperse drag: no local Sauter mean diameter given");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const double phi = solidsFraction[i], eps = 1.0 - phi, d = particleDiameter[i], d32 = localSauterDiameter[i];
+        const double re32 = superficialSlipReynolds(eps, slipSpeed[i], d32, gas);
+        beta[i] = 3.0 * pi * gas.dynamicViscosity * d * eps * beetstraPolydisperseDimensionlessDrag(phi, re32, d / d32);
+    }
+}
+
 std::shared_ptr<const DragLaw> makeDragLaw(std::string_view name) {
     if (name == "Beetstra") return std::make_shared<BeetstraDragLaw>();
     if (name == "Gidaspow") return std::make_shared<GidaspowDragLaw>();
     if (name == "DiFelice") return std::make_shared<DiFeliceDragLaw>();
+    if (name == "BeetstraPolydisperse") return std::make_shared<BeetstraPolydisperseDragLaw>();
     return nullptr;
 }
 
 const std::vector<std::string>& dragLawNames() {
-    static const std::vector<std::string> names{"Beetstra", "Gidaspow", "DiFelice"};
+    static const std::vector<std::string> names{"Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"};
     return names;
 }
 

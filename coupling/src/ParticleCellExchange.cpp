@@ -235,6 +235,16 @@ void accumulateParticleVelocity(const ExchangeWeights& w, const ParticleBatch& p
     divideBySolidsVolume(solidsVolume, particleVelocity);
 }
 
+void accumulateSolidsPerDiameter(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
+                                 std::vector<double>& solidsPerDiameter) {
+    solidsPerDiameter.assign(static_cast<std::size_t>(mesh.localCellCount()), 0.0);
+    for (std::size_t i = 0; i < w.particleCount(); ++i) {
+        const double d = particles.diameter[i];
+        deposit(w, i, sphereVolume(0.5 * d) / d, nullptr, solidsPerDiameter.data(), nullptr);
+    }
+    divideByCellVolumes(mesh, solidsPerDiameter, 1);
+}
+
 void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const ParticleBatch& particles,
                                          const MeshQuery& mesh, std::vector<double>& solidsFraction,
                                          std::vector<double>& particleVelocity) {
@@ -290,6 +300,32 @@ inline void dragInputs(const ParticleBatch& particles, std::size_t i, double phi
     solids = std::clamp(phi, 0.0, settings.maxSolidsFraction);
 }
 
+// d_32 at the particle: alpha_s(x_i) over (alpha_s / d_32)(x_i), both with its weights. Its own
+// volume is in both sums, so the ratio is defined; its diameter if they are not (no cell field).
+inline double localSauterDiameter(double phi, double solidsPerDiameter, double ownDiameter) {
+    return solidsPerDiameter > 0.0 ? phi / solidsPerDiameter : ownDiameter;
+}
+
+// The law's beta for a block; with d_32 when the law uses it.
+inline void blockDragCoefficients(const DragSettings& settings, const double* solids, const double* slip,
+                                  const double* diameter, const double* sauter, double* beta, std::size_t n) {
+    if (settings.law->usesLocalSauterDiameter()) {
+        settings.law->particleDragCoefficients(solids, slip, diameter, sauter, settings.gas, beta, n);
+    } else {
+        settings.law->particleDragCoefficients(solids, slip, diameter, settings.gas, beta, n);
+    }
+}
+
+void checkSauterInputs(const DragSettings& settings, const std::vector<double>& solidsPerDiameter,
+                       std::size_t expected, const char* what) {
+    if (!settings.law->usesLocalSauterDiameter()) return;
+    if (solidsPerDiameter.size() != expected) {
+        throw std::invalid_argument("drag law " + std::string(settings.law->name()) + " needs " + what + ": " +
+                                    std::to_string(solidsPerDiameter.size()) + " values, expected " +
+                                    std::to_string(expected));
+    }
+}
+
 inline void pressureForce(const ParticleBatch& particles, std::size_t i, const double* gradP,
                           ParticleFluidForces& out) {
     const double volume = sphereVolume(0.5 * particles.diameter[i]);
@@ -305,10 +341,12 @@ namespace {
 template <bool WithPressure>
 void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const std::vector<double>& cellSolidsFraction,
                const std::vector<double>& cellGasVelocity, const std::vector<double>& cellPressureGradient,
-               const DragSettings& settings, ParticleFluidForces& out, const MeshQuery* mesh,
-               GasMomentumExchange* gas) {
+               const std::vector<double>& cellSolidsPerDiameter, const DragSettings& settings,
+               ParticleFluidForces& out, const MeshQuery* mesh, GasMomentumExchange* gas) {
     const std::size_t cells = cellSolidsFraction.size();
     checkSize(cellGasVelocity, 3 * cells, "gas velocity");
+    checkSauterInputs(settings, cellSolidsPerDiameter, cells, "the cells' alpha_s / d_32");
+    const bool sauter = settings.law->usesLocalSauterDiameter();
     if constexpr (WithPressure) checkSize(cellPressureGradient, 3 * cells, "pressure gradient");
     const std::size_t n = particles.size();
     if (w.particleCount() != n) {
@@ -327,11 +365,11 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
     out.fluidVelocity.resize(3 * n);
     out.dragCoefficient.resize(n);
     if constexpr (WithPressure) out.pressureForce.resize(3 * n);
-    double solids[forceBlock], slip[forceBlock];
+    double solids[forceBlock], slip[forceBlock], d32[forceBlock];
     for (std::size_t begin = 0; begin < n; begin += forceBlock) {
         const std::size_t end = std::min(n, begin + forceBlock);
         for (std::size_t i = begin; i < end; ++i) {
-            double phi = 0.0;
+            double phi = 0.0, perDiameter = 0.0;
             double* u = &out.fluidVelocity[3 * i];
             double gradP[3] = {0.0, 0.0, 0.0};
             u[0] = u[1] = u[2] = 0.0;
@@ -339,16 +377,18 @@ void forcePass(const ExchangeWeights& w, const ParticleBatch& particles, const s
                 const auto c = static_cast<std::size_t>(w.cell[e]);
                 const double we = w.weight[e];
                 phi += we * cellSolidsFraction[c];
+                if (sauter) perDiameter += we * cellSolidsPerDiameter[c];
                 for (int k = 0; k < 3; ++k) {
                     u[k] += we * cellGasVelocity[3 * c + k];
                     if constexpr (WithPressure) gradP[k] += we * cellPressureGradient[3 * c + k];
                 }
             }
             dragInputs(particles, i, phi, u, settings, solids[i - begin], slip[i - begin]);
+            if (sauter) d32[i - begin] = localSauterDiameter(phi, perDiameter, particles.diameter[i]);
             if constexpr (WithPressure) pressureForce(particles, i, gradP, out);
         }
-        settings.law->particleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
-                                         &out.dragCoefficient[begin], end - begin);
+        blockDragCoefficients(settings, solids, slip, &particles.diameter[begin], d32, &out.dragCoefficient[begin],
+                              end - begin);
         if (gas == nullptr) continue;
         for (std::size_t i = begin; i < end; ++i) {
             deposit(w, i, out.dragCoefficient[i], &particles.velocity[3 * i], gas->implicitCoefficient.data(),
@@ -367,9 +407,9 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
                                 const std::vector<double>& cellSolidsFraction,
                                 const std::vector<double>& cellGasVelocity,
                                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
-                                ParticleFluidForces& out) {
-    forcePass<true>(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, out, nullptr,
-                    nullptr);
+                                ParticleFluidForces& out, const std::vector<double>& cellSolidsPerDiameter) {
+    forcePass<true>(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, cellSolidsPerDiameter,
+                    settings, out, nullptr, nullptr);
 }
 
 void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
@@ -377,25 +417,30 @@ void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const Pa
                                               const std::vector<double>& cellGasVelocity,
                                               const std::vector<double>& cellPressureGradient,
                                               const DragSettings& settings, const MeshQuery& mesh,
-                                              ParticleFluidForces& forces, GasMomentumExchange& gas) {
-    forcePass<true>(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, settings, forces, &mesh,
-                    &gas);
+                                              ParticleFluidForces& forces, GasMomentumExchange& gas,
+                                              const std::vector<double>& cellSolidsPerDiameter) {
+    forcePass<true>(w, particles, cellSolidsFraction, cellGasVelocity, cellPressureGradient, cellSolidsPerDiameter,
+                    settings, forces, &mesh, &gas);
     divideByCellVolumes(mesh, gas);
 }
 
 void computeDragAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
                                const std::vector<double>& cellSolidsFraction,
                                const std::vector<double>& cellGasVelocity, const DragSettings& settings,
-                               const MeshQuery& mesh, ParticleFluidForces& forces, GasMomentumExchange& gas) {
-    forcePass<false>(w, particles, cellSolidsFraction, cellGasVelocity, {}, settings, forces, &mesh, &gas);
+                               const MeshQuery& mesh, ParticleFluidForces& forces, GasMomentumExchange& gas,
+                               const std::vector<double>& cellSolidsPerDiameter) {
+    forcePass<false>(w, particles, cellSolidsFraction, cellGasVelocity, {}, cellSolidsPerDiameter, settings, forces,
+                     &mesh, &gas);
     divideByCellVolumes(mesh, gas);
 }
 
 void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& phi,
                                          std::vector<double> fluidVelocity, const std::vector<double>& gradP,
-                                         const DragSettings& settings, ParticleFluidForces& out) {
+                                         const DragSettings& settings, ParticleFluidForces& out,
+                                         const std::vector<double>& sauterDiameter) {
     const std::size_t n = particles.size();
     checkSize(phi, n, "solids fraction at particles");
+    checkSauterInputs(settings, sauterDiameter, n, "d_32 at the particles");
     checkSize(fluidVelocity, 3 * n, "gas velocity at particles");
     checkSize(gradP, 3 * n, "pressure gradient at particles");
     out.fluidVelocity = std::move(fluidVelocity);
@@ -408,8 +453,9 @@ void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const s
             dragInputs(particles, i, phi[i], &out.fluidVelocity[3 * i], settings, solids[i - begin], slip[i - begin]);
             pressureForce(particles, i, &gradP[3 * i], out);
         }
-        settings.law->particleDragCoefficients(solids, slip, &particles.diameter[begin], settings.gas,
-                                         &out.dragCoefficient[begin], end - begin);
+        blockDragCoefficients(settings, solids, slip, &particles.diameter[begin],
+                              sauterDiameter.empty() ? nullptr : &sauterDiameter[begin], &out.dragCoefficient[begin],
+                              end - begin);
     }
 }
 

@@ -51,7 +51,8 @@ KEYS = {
     ("fluidization", "superficial_velocity"): ("m/s", 0.0, 20.0, False, "superficial gas velocity at the inlet"),
     ("fluidization", "U_mf"): ("m/s", 0.0, 20.0, False, "minimum fluidization velocity; \"computed\": "
                                "from the case's drag law at the packed bed's alpha_s"),
-    ("drag", "law"): ("word", 0, 0, False, "the coupled run's drag law (the TFM reruns: OpenFOAM's of that name; none for DiFelice)"),
+    ("drag", "law"): ("word", 0, 0, False, "the coupled run's drag law (the TFM reruns: OpenFOAM's of that name, Beetstra at d_32 for "
+                                     "BeetstraPolydisperse; none for DiFelice)"),
     ("mesh", "cell_size"): ("m", 0.0, 1.0, False, "cubic CFD and TFM cell; W, H and Z whole multiples of it"),
     ("cfd", "time_step"): ("s", 0.0, 0.1, False, "CFD step of the coupled run, a whole number of DEM steps"),
     ("dem", "time_step"): ("s", 0.0, 1e-3, False, "DEM time step"),
@@ -74,7 +75,7 @@ OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles",
 # Keys that take a list of numbers (each in the key's range), and how many
 LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
-WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice"),
+WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"),
          ("contact", "model"): ("hooke/stiffness", "hertz")}
 # What the Hertz law needs in [contact]
 HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")

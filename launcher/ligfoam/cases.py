@@ -92,13 +92,19 @@ def dem_checked_or_fail(bed, case_arg):
 
 
 # The TFM reruns' drag for the case's law: twoPhaseEulerFoam v1912 has Gidaspow's, and ligfoam's
-# Beetstra (foam-side/tfm); it has no Di Felice.
-TFM_DRAG = ("Beetstra", "Gidaspow")
+# Beetstra (foam-side/tfm); it has no Di Felice. The TFM has one solids diameter (d_32), so the
+# polydisperse Beetstra law is Beetstra's there (its size correction is 1 at d_i = d_32).
+TFM_DRAG = {"Beetstra": "Beetstra", "Gidaspow": "Gidaspow", "BeetstraPolydisperse": "Beetstra"}
 
 
 def tfm_drag_or_fail(bed, case_arg):
     if bed["dragLaw"] not in TFM_DRAG:
         fail(f"{case_where(case_arg)}: [drag] law = {bed['dragLaw']!r}: the TFM reruns (twoPhaseEulerFoam) have "
-             f"no such law, only {' and '.join(TFM_DRAG)}; `ligfoam run` takes it, the stages with TFM reruns "
+             f"no such law, only {', '.join(TFM_DRAG)}; `ligfoam run` takes it, the stages with TFM reruns "
              "(tfm, pipeline, reproduce) do not")
     return bed
+
+
+def tfm_drag(bed):
+    """The TFM's law for the case's coupled-run law (tfm_drag_or_fail has checked there is one)."""
+    return TFM_DRAG[bed["dragLaw"]]

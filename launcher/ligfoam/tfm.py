@@ -6,7 +6,7 @@ import subprocess
 import sys
 import time
 
-from . import casefile
+from . import casefile, cases
 from .console import fail, mpi_env, run_checked, say
 from .paths import BUILD, ROOT
 
@@ -41,7 +41,7 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
             "--velocity", repr(bed["superficialVelocity"]), "--restitution", repr(bed["restitution"]),
             "--wall-restitution", repr(bed["wallRestitution"]), "--friction-angle", repr(bed["frictionAngleDeg"]),
             "--specularity", repr(bed["specularity"]), "--alpha-max", repr(bed["alphaMax"]),
-            "--alpha-min-friction", repr(bed["alphaMinFriction"]), "--drag", bed["dragLaw"]]
+            "--alpha-min-friction", repr(bed["alphaMinFriction"]), "--drag", cases.tfm_drag(bed)]
     if write_interval is not None:
         make += ["--write-interval", repr(write_interval)]
     if purge_write is not None:

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <random>
@@ -88,9 +89,11 @@ lc::AxisAlignedBox cellsBox(const std::vector<std::int64_t>& map) {
 void expectRelative(double actual, double expected, double scale, const std::string& what) {
     ASSERT_NEAR(actual, expected, 1e-10 * std::max(std::abs(expected), scale)) << what;
 }
-}  // namespace
 
-TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
+// The distributed exchange of `all` (each rank keeping the particles its DEM slab owns) against
+// the serial one on the whole mesh, with `settings`' drag law; a law that uses d_32 gets the
+// cells' alpha_s / d_32 on both paths.
+void expectDistributedMatchesSerial(const lc::ParticleBatch& all, const lc::DragSettings& settings, double reach) {
     const Ranks r = ranks();
     const char* split = std::getenv("LIGFOAM_DEM_SPLIT");  // "y": DEM slabs across the CFD slabs
     const int demAxis = split != nullptr && std::string(split) == "y" ? 1 : 0;
@@ -100,7 +103,6 @@ TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
     const lc::GridMeshQuery localMesh(bedGrid, map);
     const lc::GridMeshQuery wholeMesh(bedGrid);
 
-    const lc::ParticleBatch all = allParticles(4000);
     lc::ParticleBatch mine;  // DEM owner: the rank whose DEM slab holds the centre
     std::vector<std::size_t> mineToAll;
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -133,22 +135,29 @@ TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
     const auto wAll = lc::computeExchangeWeights(wholeMesh, all);
     std::vector<double> alphaAll;
     lc::accumulateSolidsFraction(wAll, all, wholeMesh, alphaAll);
+    const bool sauter = settings.law->usesLocalSauterDiameter();
+    std::vector<double> perDiameterAll;
+    if (sauter) lc::accumulateSolidsPerDiameter(wAll, all, wholeMesh, perDiameterAll);
     lc::ParticleFluidForces forcesAll;
-    lc::computeParticleFluidForces(wAll, all, alphaAll, u, gradP, lc::DragSettings{}, forcesAll);
+    lc::computeParticleFluidForces(wAll, all, alphaAll, u, gradP, settings, forcesAll, perDiameterAll);
     lc::GasMomentumExchange gasAll;
     lc::accumulateGasMomentumExchange(wAll, all, forcesAll, wholeMesh, gasAll);
 
     // Distributed: local cell fields are the serial ones restricted to this rank's cells.
-    lc::DistributedExchange exchange(MPI_COMM_WORLD, localMesh, cfdBox, demBox, 2 * d);
+    lc::DistributedExchange exchange(MPI_COMM_WORLD, localMesh, cfdBox, demBox, reach);
     exchange.route(mine);
-    std::vector<double> alpha;
+    std::vector<double> alpha, perDiameter;
     lc::accumulateSolidsFraction(exchange.routedWeights(), exchange.routedParticles(), localMesh, alpha);
+    if (sauter) {
+        lc::accumulateSolidsPerDiameter(exchange.routedWeights(), exchange.routedParticles(), localMesh, perDiameter);
+    }
     const auto nLocal = static_cast<std::size_t>(localMesh.localCellCount());
     std::vector<double> uLocal(3 * nLocal), gradPLocal(3 * nLocal);
     for (std::size_t c = 0; c < cells; ++c) {
         if (map[c] < 0) continue;
         const auto l = static_cast<std::size_t>(map[c]);
         expectRelative(alpha[l], alphaAll[c], 1e-3, "alpha_s of cell " + std::to_string(c));
+        if (sauter) expectRelative(perDiameter[l], perDiameterAll[c], 1.0, "alpha_s / d_32 of cell " + std::to_string(c));
         for (int k = 0; k < 3; ++k) {
             uLocal[3 * l + k] = u[3 * c + k];
             gradPLocal[3 * l + k] = gradP[3 * c + k];
@@ -156,7 +165,7 @@ TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
     }
     lc::ParticleFluidForces forces;
     lc::GasMomentumExchange gas;
-    exchange.forces(alpha, uLocal, gradPLocal, lc::DragSettings{}, forces, gas);
+    exchange.forces(alpha, uLocal, gradPLocal, settings, forces, gas, perDiameter);
     for (std::size_t c = 0; c < cells; ++c) {
         if (map[c] < 0) continue;
         const auto l = static_cast<std::size_t>(map[c]);
@@ -185,6 +194,27 @@ TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
             expectRelative(gradPOwner[3 * j + k], gradPAll[3 * mineToAll[j] + k], 1e4, "grad p at particle");
         }
     }
+}
+}  // namespace
+
+TEST(DistributedExchange, MatchesTheSerialExchangeForAnyDecomposition) {
+    expectDistributedMatchesSerial(allParticles(4000), lc::DragSettings{}, 2 * d);
+}
+
+// A bidisperse bed (every third sphere 2d) with the polydisperse Beetstra law: d_32 around each
+// particle comes from sums over the ranks' cells and must be the serial one.
+TEST(DistributedExchange, PolydisperseDragOfABidisperseBedMatchesTheSerialExchange) {
+    lc::ParticleBatch all = allParticles(3000);
+    for (std::size_t i = 0; i < all.size(); i += 3) {
+        all.diameter[i] = 2 * d;
+        for (int a = 0; a < 3; ++a) {   // the large ones inside the walls too
+            double& x = all.position[3 * i + a];
+            x = std::clamp(x, bedGrid.lower()[a] + d, bedGrid.upper()[a] - d);
+        }
+    }
+    lc::DragSettings settings;
+    settings.law = std::make_shared<lc::BeetstraPolydisperseDragLaw>();
+    expectDistributedMatchesSerial(all, settings, 4 * d);
 }
 
 TEST(DistributedExchange, ParticleOnAProcessorBoundaryCountsOnceInFull) {

@@ -128,5 +128,6 @@ TEST(DragLaw, LawsAreChosenByName) {
     EXPECT_EQ(lc::makeDragLaw("Gidaspow")->name(), "Gidaspow");
     EXPECT_EQ(lc::makeDragLaw("DiFelice")->name(), "DiFelice");
     EXPECT_EQ(lc::makeDragLaw("gidaspow"), nullptr);
-    EXPECT_EQ(lc::dragLawNames(), (std::vector<std::string>{"Beetstra", "Gidaspow", "DiFelice"}));
+    EXPECT_EQ(lc::makeDragLaw("BeetstraPolydisperse")->name(), "BeetstraPolydisperse");
+    EXPECT_EQ(lc::dragLawNames(), (std::vector<std::string>{"Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"}));
 }

@@ -33,7 +33,7 @@ TEST(MinimumFluidization, GidaspowDenseBranchIsTheErgunQuadratic) {
 }
 
 TEST(MinimumFluidization, EveryLawCarriesTheWeightAtItsUmf) {
-    for (const char* name : {"Beetstra", "Gidaspow", "DiFelice"}) {
+    for (const char* name : {"Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"}) {
         const auto law = lc::makeDragLaw(name);
         const double phi = 0.6051, d = 1.14e-3, rhoS = 2500.0;
         const double u = lc::minimumFluidizationVelocity(*law, phi, d, rhoS, air);

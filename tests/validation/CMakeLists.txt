@@ -65,4 +65,11 @@ endforeach()
 add_test(NAME validation.dem.bidispersePacking
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bidisperse_packing.py
           --pack-bed $<TARGET_FILE:ligfoam-pack-bed> --work ${_val_out}/bidisperse)
-set_tests_properties(validation.dem.bidispersePacking PROPERTIES LABELS validation TIMEOUT 300)
+set_tests_properties(validation.dem.bidispersePacking PROPERTIES LABELS validation TIMEOUT 300
+  FIXTURES_SETUP bidisperseBed)
+# That bed frozen, with the polydisperse Beetstra law: its fixed-bed pressure drop against the
+# law's closed form on the two classes' measured profiles (2 %).
+add_test(NAME validation.coupled.fixedBedPolydisperse
+  COMMAND ${Python3_EXECUTABLE} ${_val_py} fixedBedPolydisperse ${_val_args} --work ${_val_out}/bidisperse)
+set_tests_properties(validation.coupled.fixedBedPolydisperse PROPERTIES LABELS validation
+  ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED bidisperseBed TIMEOUT 300)

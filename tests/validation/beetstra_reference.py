@@ -35,6 +35,39 @@ def beta(phi, slip, d, rho=RHO_G, mu=MU_G):
     return 3.0 * math.pi * mu * d * eps * beetstra_F(phi, re)
 
 
+def beta_polydisperse(phi, slip, d, d32, rho=RHO_G, mu=MU_G):
+    """Drag coefficient [kg/s] of a sphere of diameter d among solids of Sauter mean d32:
+    Yin & Sundaresan's (2009) size factor on Beetstra's F at Re on d32 (Holloway, Yin &
+    Sundaresan 2010), F_i = 1/eps + (F - 1/eps)(a y + (1 - a) y^2), y = d / d32,
+    a = 1 - 2.66 phi + 9.096 phi^2 - 11.338 phi^3; beta = 3 pi mu d eps F_i."""
+    phi = np.asarray(phi, dtype=float)
+    eps = 1.0 - phi
+    re = eps * rho * np.abs(slip) * d32 / mu
+    a = 1.0 - 2.66 * phi + 9.096 * phi**2 - 11.338 * phi**3
+    y = d / d32
+    f = 1.0 / eps + (beetstra_F(phi, re) - 1.0 / eps) * (a * y + (1.0 - a) * y * y)
+    return 3.0 * math.pi * mu * d * eps * f
+
+
+def mixture_profile_pressure_drop(alpha_by_class, diameters, U, H, polydisperse=True, rho=RHO_G, mu=MU_G):
+    """Dynamic pressure drop [Pa] of a fixed bed of several sizes whose layers (H / n thick) hold
+    the classes' solids fractions alpha_by_class[k][layer], each layer a uniform mixture at
+    superficial U: -dp/dy = sum_k n_k beta_k U / eps^2 (1D steady state, u = U / eps), n_k =
+    alpha_k / V_k, with the polydisperse Beetstra law at the layer's d_32 or (polydisperse False)
+    the monodisperse law at each class's own diameter."""
+    alpha_by_class = np.asarray(alpha_by_class, dtype=float)
+    d = np.asarray(diameters, dtype=float)[:, None]
+    phi = alpha_by_class.sum(axis=0)
+    keep = phi > 0.0
+    a_k, phi = alpha_by_class[:, keep], phi[keep]
+    eps = 1.0 - phi
+    d32 = phi / (a_k / d).sum(axis=0)
+    slip = U / eps
+    b = beta_polydisperse(phi, slip, d, d32, rho, mu) if polydisperse else beta(phi, slip, d, rho, mu)
+    gradient = (a_k / (math.pi / 6.0 * d**3) * b).sum(axis=0) * U / eps**2
+    return float(gradient.sum() * H / alpha_by_class.shape[1])
+
+
 def volume_below(y_plane, y_centre, r):
     """Volume of a sphere below the plane y = y_plane (closed-form cap)."""
     c = np.clip(y_plane - (y_centre - r), 0.0, 2.0 * r)

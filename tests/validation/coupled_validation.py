@@ -179,6 +179,43 @@ def check_fixed_bed_law(a, law):
     return ok
 
 
+BIDISPERSE = ((1.14e-3, 0.5), (2.28e-3, 0.5))   # the classes of bidisperse_packing.py's bed
+
+
+def check_fixed_bed_polydisperse(a):
+    """The bidisperse packed bed of bidisperse_packing.py (1.14 and 2.28 mm, half the mass each),
+    frozen, with the polydisperse Beetstra law: its pressure drop against that law's closed form
+    on the measured profiles of the two classes (each layer a uniform mixture at its d_32). The
+    monodisperse law at each class's own diameter, on the same profiles, is printed beside it and
+    must lie outside the band, so that the check can tell the two apart."""
+    ok = True
+    H = FIXED_BED_H
+    classes = [arg for k, (dk, wk) in enumerate(BIDISPERSE, start=1)
+               for arg in ("--dem", f"sizeClass{k}Diameter={dk!r}", "--dem", f"sizeClass{k}MassFraction={wk!r}")]
+    for U in (0.3, 0.6):
+        x, d, dps, _ = frozen_bed(a, f"fixedBedPolydisperse.U{U}", U, "--drag-model", "BeetstraPolydisperse",
+                                  *classes)
+        measured = dps[-1]
+        sizes = [dk for dk, _ in BIDISPERSE]
+        layers = [ref.layer_solids_fraction(x[np.isclose(d, dk), 1], d[np.isclose(d, dk)], a.width, H, 0.01,
+                                            FIXED_BED_LAYERS) for dk in sizes]
+        if sum(int(np.isclose(d, dk).sum()) for dk in sizes) != len(d):
+            return verdict(False, f"fixedBedPolydisperse: diameters other than {sizes} in the bed")
+        closed = ref.mixture_profile_pressure_drop(layers, sizes, U, H)
+        mono = ref.mixture_profile_pressure_drop(layers, sizes, U, H, polydisperse=False)
+        rel = measured / closed - 1.0
+        print(f"fixedBedPolydisperse U = {U} m/s: measured dp {measured:.4f} Pa, the polydisperse law's closed "
+              f"form on the classes' layer profiles {closed:.4f} Pa ({100 * rel:+.3f} %); the monodisperse law at "
+              f"each class's diameter on them {mono:.4f} Pa ({100 * (mono / closed - 1):+.2f} %)")
+        # TOL_CLOSED, as for the monodisperse laws (each 3.3 mm layer taken as uniform)
+        ok &= verdict(abs(rel) < TOL_CLOSED, f"fixedBedPolydisperse U = {U}: |dp / dp_closed form - 1| = "
+                      f"{abs(rel):.2e} < {TOL_CLOSED:g}")
+        ok &= verdict(abs(mono / closed - 1) > 2 * TOL_CLOSED,
+                      f"fixedBedPolydisperse U = {U}: the monodisperse law differs by {abs(mono / closed - 1):.1%}, "
+                      f"more than twice the band")
+    return ok
+
+
 def check_settling(a):
     case = make_and_run(a, "settling", "settling")
     t, v, x = particle_history(case)
@@ -591,7 +628,7 @@ def check_umf_up(a, law="Beetstra"):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "fixedBedDiFelice", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
+    ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "fixedBedDiFelice", "fixedBedPolydisperse", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
                                           "gasSources", "umfUp", "umfUpGidaspow", "umfUpDiFelice", "umfSweep", "umfSweepGidaspow", "umfSweepDiFelice"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
@@ -606,6 +643,7 @@ def main():
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
               "dragReaction": check_drag_reaction, "fixedBedGidaspow": lambda a: check_fixed_bed_law(a, "Gidaspow"),
               "fixedBedDiFelice": lambda a: check_fixed_bed_law(a, "DiFelice"),
+              "fixedBedPolydisperse": check_fixed_bed_polydisperse,
               "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
               "umfUp": check_umf_up, "umfUpGidaspow": lambda a: check_umf_up(a, "Gidaspow"),
               "umfUpDiFelice": lambda a: check_umf_up(a, "DiFelice"), "umfSweep": check_umf_sweep, "umfSweepGidaspow": lambda a: check_umf_sweep(a, "Gidaspow"),

@@ -24,6 +24,11 @@ struct GasProperties {
 // Valid for 0 <= phi < 1 and Re >= 0 (Re = 0 is the Stokes limit, where the inertial term vanishes).
 double beetstraDimensionlessDrag(double solidsFraction, double particleReynolds);
 
+// Beetstra's F with the polydisperse correction (BeetstraPolydisperseDragLaw, DragLaw.hpp) for a
+// particle of diameter ratio y = d_i / d_32, at Re_32 = eps rho |u - v| d_32 / mu:
+// F_i = 1/eps + (F(phi, Re_32) - 1/eps) (a y + (1 - a) y^2), a = 1 - 2.66 phi + 9.096 phi^2 - 11.338 phi^3.
+double beetstraPolydisperseDimensionlessDrag(double solidsFraction, double sauterReynolds, double diameterRatio);
+
 // Particle Reynolds number on the superficial slip, Re = eps rho_g |u - v| d_p / mu_g.
 double superficialSlipReynolds(double voidFraction, double slipSpeed, double particleDiameter,
                                const GasProperties& gas);

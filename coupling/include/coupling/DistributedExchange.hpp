@@ -59,10 +59,12 @@ public:
     const ExchangeWeights& routedWeights() const { return weights_; }
 
     // Collective, after route(). `ownerForces` receives the forces on this rank's DEM particles
-    // (order of route()'s batch); `gas` the K_c, S_c of this rank's CFD cells.
+    // (order of route()'s batch); `gas` the K_c, S_c of this rank's CFD cells. A law that uses
+    // d_32 needs the cells' alpha_s / d_32 (accumulateSolidsPerDiameter of routed particles).
     void forces(const std::vector<double>& cellSolidsFraction, const std::vector<double>& cellGasVelocity,
                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
-                ParticleFluidForces& ownerForces, GasMomentumExchange& gas);
+                ParticleFluidForces& ownerForces, GasMomentumExchange& gas,
+                const std::vector<double>& cellSolidsPerDiameter = {});
 
     // Collective, after route(): q(x_i) = Σ_c w_ic q_c of this rank's DEM particles (order of
     // route()'s batch) for a field with `components` values per local CFD cell. Each CFD rank

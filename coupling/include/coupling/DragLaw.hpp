@@ -19,15 +19,26 @@ public:
     virtual ~DragLaw() = default;
     virtual std::string_view name() const = 0;
     // beta_p of n particles: solids fraction phi in [0, 1), slip speed |u - v| >= 0 [m/s], diameter [m].
+    // A law with a size correction takes each particle as among spheres of its own size here.
     virtual void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
                                           const double* particleDiameter, const GasProperties& gas, double* beta,
                                           std::size_t n) const = 0;
+    // Whether beta_p depends on the Sauter mean diameter d_32 of the solids around the particle
+    // (then the exchange computes it from the cells' alpha_s / d_32, accumulateSolidsPerDiameter).
+    virtual bool usesLocalSauterDiameter() const { return false; }
+    // The same with d_32 at each particle [m]; laws of one diameter ignore it.
+    virtual void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed,
+                                          const double* particleDiameter, const double* /*localSauterDiameter*/,
+                                          const GasProperties& gas, double* beta, std::size_t n) const {
+        particleDragCoefficients(solidsFraction, slipSpeed, particleDiameter, gas, beta, n);
+    }
 };
 
 // Beetstra, van der Hoef & Kuipers (2007), monodisperse: coupling/BeetstraDrag.hpp (the paper's).
 class BeetstraDragLaw final : public DragLaw {
 public:
     std::string_view name() const override { return "Beetstra"; }
+    using DragLaw::particleDragCoefficients;
     void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
                                   const GasProperties& gas, double* beta, std::size_t n) const override;
 };
@@ -43,6 +54,7 @@ public:
 class GidaspowDragLaw final : public DragLaw {
 public:
     std::string_view name() const override { return "Gidaspow"; }
+    using DragLaw::particleDragCoefficients;
     void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
                                   const GasProperties& gas, double* beta, std::size_t n) const override;
 };
@@ -58,8 +70,28 @@ public:
 class DiFeliceDragLaw final : public DragLaw {
 public:
     std::string_view name() const override { return "DiFelice"; }
+    using DragLaw::particleDragCoefficients;
     void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
                                   const GasProperties& gas, double* beta, std::size_t n) const override;
+};
+
+// Beetstra's F with the polydisperse correction of Yin & Sundaresan (2009), AIChE J. 55:1352,
+// as Holloway, Yin & Sundaresan (2010), AIChE J. 56:1995, apply it at finite Re:
+//   F_i = 1/eps + (F(phi, Re_32) - 1/eps) (a y_i + (1 - a) y_i^2),   y_i = d_i / d_32,
+//   a = 1 - 2.66 phi + 9.096 phi^2 - 11.338 phi^3,   Re_32 = eps rho |u - v| d_32 / mu,
+//   beta_p = 3 pi mu d_i eps F_i,
+// d_32 the local Sauter mean (alpha_s over the cells' alpha_s / d_32 at the particle). At
+// y_i = 1 it is the monodisperse law (to round-off), and F_i -> 1 for phi -> 0 at any size.
+class BeetstraPolydisperseDragLaw final : public DragLaw {
+public:
+    std::string_view name() const override { return "BeetstraPolydisperse"; }
+    bool usesLocalSauterDiameter() const override { return true; }
+    // Without d_32: each particle among its own size, the monodisperse law.
+    void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
+                                  const GasProperties& gas, double* beta, std::size_t n) const override;
+    void particleDragCoefficients(const double* solidsFraction, const double* slipSpeed, const double* particleDiameter,
+                                  const double* localSauterDiameter, const GasProperties& gas, double* beta,
+                                  std::size_t n) const override;
 };
 
 // The law of that name, or nullptr; the names, for messages.

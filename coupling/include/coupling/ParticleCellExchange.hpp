@@ -46,6 +46,12 @@ void accumulateSolidsFractionAndVelocity(const ExchangeWeights& w, const Particl
                                          const MeshQuery& mesh, std::vector<double>& solidsFraction,
                                          std::vector<double>& particleVelocity);
 
+// alpha_s / d_32 per local cell, Σ_i w_ic V_p,i / d_i / V_c [1/m] (resized to the local cell
+// count): with alpha_s it gives the Sauter mean diameter of a cell's solids, and interpolated
+// like alpha_s, that around a particle, which a size-corrected drag law reads (DragLaw.hpp).
+void accumulateSolidsPerDiameter(const ExchangeWeights& w, const ParticleBatch& particles, const MeshQuery& mesh,
+                                 std::vector<double>& solidsPerDiameter);
+
 // q(x_i) = Σ_c w_ic q_c for a cell field with `components` values per cell.
 void interpolateToParticles(const ExchangeWeights& w, const std::vector<double>& cellField, int components,
                             std::vector<double>& particleField);
@@ -67,10 +73,11 @@ struct ParticleFluidForces {
 // Drag coefficients, fluid velocities and pressure-gradient forces from fields already
 // interpolated to the particles (alpha_s, gas velocity, pressure gradient at x_i). The
 // distributed exchange calls it on the particle's owner once the partial interpolations of all
-// ranks are summed.
+// ranks are summed. A law that uses d_32 (usesLocalSauterDiameter) needs it at every particle.
 void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& solidsFraction,
                                          std::vector<double> fluidVelocity, const std::vector<double>& pressureGradient,
-                                         const DragSettings& settings, ParticleFluidForces& out);
+                                         const DragSettings& settings, ParticleFluidForces& out,
+                                         const std::vector<double>& sauterDiameter = {});
 
 struct GasMomentumExchange {
     std::vector<double> implicitCoefficient;  // K_c [kg/(m^3 s)]
@@ -85,10 +92,12 @@ void accumulateGasMomentumExchange(const ExchangeWeights& w, const ParticleBatch
 // beta_i and u(x_i) of this rank's particles and the gas's K_c and S_c, in one pass over the
 // weights (forces.pressureForce is left as it was; each bit for bit as the reference passes give
 // it): the serial solver before its gas step, which sets the particles' pressure force from the
-// new gas fields after it.
+// new gas fields after it. A law that uses d_32 needs the cells' alpha_s / d_32
+// (accumulateSolidsPerDiameter) in cellSolidsPerDiameter; the others do not read it.
 void computeDragAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& particles,
                                const std::vector<double>& cellSolidsFraction,
                                const std::vector<double>& cellGasVelocity, const DragSettings& settings,
-                               const MeshQuery& mesh, ParticleFluidForces& forces, GasMomentumExchange& gas);
+                               const MeshQuery& mesh, ParticleFluidForces& forces, GasMomentumExchange& gas,
+                               const std::vector<double>& cellSolidsPerDiameter = {});
 
 }  // namespace ligfoam::coupling

@@ -25,7 +25,7 @@ void computeParticleFluidForces(const ExchangeWeights& w, const ParticleBatch& p
                                 const std::vector<double>& cellSolidsFraction,
                                 const std::vector<double>& cellGasVelocity,
                                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
-                                ParticleFluidForces& out);
+                                ParticleFluidForces& out, const std::vector<double>& cellSolidsPerDiameter = {});
 
 // computeParticleFluidForces and accumulateGasMomentumExchange in one pass over the weights, each
 // result bit for bit as the separate functions give it.
@@ -34,6 +34,7 @@ void computeParticleFluidForcesAndGasMomentum(const ExchangeWeights& w, const Pa
                                               const std::vector<double>& cellGasVelocity,
                                               const std::vector<double>& cellPressureGradient,
                                               const DragSettings& settings, const MeshQuery& mesh,
-                                              ParticleFluidForces& forces, GasMomentumExchange& gas);
+                                              ParticleFluidForces& forces, GasMomentumExchange& gas,
+                                              const std::vector<double>& cellSolidsPerDiameter = {});
 
 }  // namespace ligfoam::coupling

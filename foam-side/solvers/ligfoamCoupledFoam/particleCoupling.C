@@ -527,12 +527,19 @@ Foam::label Foam::particleCoupling::updateGasSources
         *cellWeights, *cellParticles, query_, cellSolidsFraction_,
         particleVelocity
     );
+    if (s.drag.law->usesLocalSauterDiameter())
+    {
+        lc::accumulateSolidsPerDiameter
+        (
+            *cellWeights, *cellParticles, query_, cellSolidsPerDiameter_
+        );
+    }
     if (exchange_)
     {
         exchange_->forces
         (
             cellSolidsFraction_, cellVectors(U), cellVectors(gradP), s.drag,
-            forces_, gas_
+            forces_, gas_, cellSolidsPerDiameter_
         );
     }
     else
@@ -542,7 +549,7 @@ Foam::label Foam::particleCoupling::updateGasSources
         lc::computeDragAndGasMomentum
         (
             weights_, particles_, cellSolidsFraction_, cellVectors(U), s.drag,
-            query_, forces_, gas_
+            query_, forces_, gas_, cellSolidsPerDiameter_
         );
     }
     dumpForces();

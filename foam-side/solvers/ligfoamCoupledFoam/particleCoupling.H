@@ -101,6 +101,8 @@ class particleCoupling
         ::ligfoam::coupling::ParticleFluidForces forces_;
         ::ligfoam::coupling::GasMomentumExchange gas_;
         std::vector<double> cellSolidsFraction_;
+        // alpha_s / d_32 per cell, only for a drag law that uses d_32
+        std::vector<double> cellSolidsPerDiameter_;
         //- advanceParticles' u and grad p per cell (6 values) and at the
         //  particles, kept so the storage is reused
         std::vector<double> cellRecords_, atParticles_;

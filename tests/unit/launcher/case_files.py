@@ -85,7 +85,8 @@ BAD = {
     "umf_a_wrong_word": ('base = "case1"\n[fluidization]\nU_mf = "ergun"\n',
                          [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'computed'"]),
     "unknown_drag_law": ('base = "case1"\n[drag]\nlaw = "Gidaspov"\n',
-                         [r"\[drag\] law = 'Gidaspov': must be one of 'Beetstra', 'Gidaspow', 'DiFelice' .*did you mean 'Gidaspow'\?"]),
+                         [r"\[drag\] law = 'Gidaspov': must be one of 'Beetstra', 'Gidaspow', 'DiFelice', "
+                          r"'BeetstraPolydisperse' .*did you mean 'Gidaspow'\?"]),
     "count_not_an_integer": ('base = "case1"\n[particles]\ncount = 1e4\n',
                              [r"\[particles\] count = 10000.0: must be an integer in \[1, 1e\+08\]"]),
     "diameter_and_diameters": ('base = "case1"\n[particles]\ndiameter = 1e-3\ndiameters = [1e-3, 2e-3]\n'
@@ -226,6 +227,13 @@ def main():
         errors.append(f"ligfoam tfm with DiFelice: exit {r.returncode}: {r.stderr.strip()[:300]}")
     if casefile.load(di_felice)["dragLaw"] != "DiFelice":
         errors.append("di_felice.toml's drag law was not read")
+    # the polydisperse Beetstra law: the coupled run's; the TFM (one diameter, d_32) takes Beetstra
+    poly = os.path.join(work, "polydisperse.toml")
+    with open(poly, "w") as f:
+        f.write('base = "case1"\n[drag]\nlaw = "BeetstraPolydisperse"\n')
+    poly_bed = cases.tfm_drag_or_fail(casefile.load(poly), poly)
+    if poly_bed["dragLaw"] != "BeetstraPolydisperse" or cases.tfm_drag(poly_bed) != "Beetstra":
+        errors.append(f"polydisperse.toml: law {poly_bed['dragLaw']}, TFM law {cases.tfm_drag(poly_bed)}")
     listed = subprocess.run([ligfoam, "cases"], capture_output=True, text=True).stdout
     if [line.split()[0] for line in listed.splitlines()[1:]] != ["case1", "case2", "case3", "case4", "case5"]:
         errors.append(f"ligfoam cases lists:\n{listed}")
