@@ -73,3 +73,9 @@ add_test(NAME validation.coupled.fixedBedPolydisperse
   COMMAND ${Python3_EXECUTABLE} ${_val_py} fixedBedPolydisperse ${_val_args} --work ${_val_out}/bidisperse)
 set_tests_properties(validation.coupled.fixedBedPolydisperse PROPERTIES LABELS validation
   ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED bidisperseBed TIMEOUT 300)
+# and free, the up branch (6 holds of 0.2 s): holds and U_mf against the law's closed form on the
+# classes' profiles, 2 % and 5 %
+add_test(NAME validation.coupled.umfUpPolydisperse
+  COMMAND ${Python3_EXECUTABLE} ${_val_py} umfUpPolydisperse ${_val_args} --work ${_val_out}/bidisperse)
+set_tests_properties(validation.coupled.umfUpPolydisperse PROPERTIES LABELS validation
+  ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED bidisperseBed TIMEOUT 900)

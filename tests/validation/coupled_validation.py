@@ -190,11 +190,9 @@ def check_fixed_bed_polydisperse(a):
     must lie outside the band, so that the check can tell the two apart."""
     ok = True
     H = FIXED_BED_H
-    classes = [arg for k, (dk, wk) in enumerate(BIDISPERSE, start=1)
-               for arg in ("--dem", f"sizeClass{k}Diameter={dk!r}", "--dem", f"sizeClass{k}MassFraction={wk!r}")]
     for U in (0.3, 0.6):
         x, d, dps, _ = frozen_bed(a, f"fixedBedPolydisperse.U{U}", U, "--drag-model", "BeetstraPolydisperse",
-                                  *classes)
+                                  *bidisperse_flags())
         measured = dps[-1]
         sizes = [dk for dk, _ in BIDISPERSE]
         layers = [ref.layer_solids_fraction(x[np.isclose(d, dk), 1], d[np.isclose(d, dk)], a.width, H, 0.01,
@@ -214,6 +212,66 @@ def check_fixed_bed_polydisperse(a):
                       f"fixedBedPolydisperse U = {U}: the monodisperse law differs by {abs(mono / closed - 1):.1%}, "
                       f"more than twice the band")
     return ok
+
+
+def bidisperse_flags():
+    return [arg for k, (dk, wk) in enumerate(BIDISPERSE, start=1)
+            for arg in ("--dem", f"sizeClass{k}Diameter={dk!r}", "--dem", f"sizeClass{k}MassFraction={wk!r}")]
+
+
+def mixture_umf(layers, sizes, H, weight, polydisperse=True):
+    """U_mf of the polydisperse law's (or the monodisperse law's) closed form on the classes'
+    layer profiles: the superficial velocity whose pressure drop carries the buoyant weight."""
+    return offset.bisect(lambda u: ref.mixture_profile_pressure_drop(layers, sizes, u, H, polydisperse), weight,
+                         1e-3, 10.0)
+
+
+def check_umf_up_polydisperse(a):
+    """The up branch on the bidisperse column with the polydisperse Beetstra law, particles free:
+    four fixed-bed holds at 0.3-0.85 of the law's U_mf and two fluidized ones, against the law's
+    closed form on the classes' measured layer profiles (2 % on the holds, 5 % on U_mf, the
+    issue's bands for a closed form at the measured packing). The speeds come from the packed
+    bed's own profiles (packedBed.json), before anything runs."""
+    sizes = [dk for dk, _ in BIDISPERSE]
+    with open(os.path.join(a.work, "packedBed", "packedBed.json")) as f:
+        packed = json.load(f)
+    slab = packed["solidsFractionProfile"]["slabHeight"]
+    profiles = [c["solidsFractionProfile"] for c in packed["sizeClasses"]]
+    volume = sum(c["particles"] * math.pi / 6.0 * c["diameter_m"] ** 3 for c in packed["sizeClasses"])
+    weight = volume * (RHO_S - ref.RHO_G) * ref.G / (a.width * 0.01)
+    expected = mixture_umf(profiles, sizes, slab * len(profiles[0]), weight)
+    speeds = [round(f * expected, 2) for f in (0.3, 0.5, 0.7, 0.85, 1.4, 1.6)]
+    case = make_and_run(a, "sweep", "umfUpPolydisperse", "--restart", restart(a), "--width", str(a.width),
+                        "--sweep", ",".join(map(str, speeds)), "--hold", str(a.hold), "--binary",
+                        "--snapshot-rate", str(1.0 / a.hold), "--drag-model", "BeetstraPolydisperse",
+                        *bidisperse_flags())
+    dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
+                   for l in log_lines(case, "bedPressure")])
+    tp = np.arange(1, len(dp) + 1) * 1e-4
+    means = [float(dp[(tp > (i + 0.5) * a.hold) & (tp <= (i + 1) * a.hold)].mean()) for i in range(len(speeds))]
+    x, d = frame0(case)
+    layers = [ref.layer_solids_fraction(x[np.isclose(d, dk), 1], d[np.isclose(d, dk)], a.width, FIXED_BED_H, 0.01,
+                                        FIXED_BED_LAYERS) for dk in sizes]
+    fixed = speeds[:4]
+    closed = [ref.mixture_profile_pressure_drop(layers, sizes, u, FIXED_BED_H) for u in fixed]
+    mono = [ref.mixture_profile_pressure_drop(layers, sizes, u, FIXED_BED_H, polydisperse=False) for u in fixed]
+    umf = offset.sweep_crossing(list(zip(fixed, means[:4])), weight, u_max=max(fixed))
+    umf_ref = mixture_umf(layers, sizes, FIXED_BED_H, weight)
+    umf_mono = mixture_umf(layers, sizes, FIXED_BED_H, weight, polydisperse=False)
+    print("umfUpPolydisperse: U [m/s] -> dp [Pa] (mean over the second half of each hold), the polydisperse law's "
+          "closed form on the classes' profiles, the monodisperse law's at each class's diameter:")
+    for i, (u, p) in enumerate(zip(speeds, means)):
+        extra = f"  {closed[i]:9.2f} ({p / closed[i] - 1:+.2%})  {mono[i]:9.2f}" if i < 4 else ""
+        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight){extra}")
+    plateau = float(np.mean(means[4:]))
+    print(f"umfUpPolydisperse: weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%}); "
+          f"U_mf {umf:.4f} m/s, the closed form's {umf_ref:.4f} ({umf / umf_ref - 1:+.2%}), the monodisperse "
+          f"law's {umf_mono:.4f}; from the packed bed's profiles, before the run, {expected:.4f}")
+    worst = max(abs(p / c - 1) for p, c in zip(means, closed))
+    ok = verdict(worst < TOL_CLOSED, f"umfUpPolydisperse: fixed-bed holds |dp / dp_closed - 1| = {worst:.2%}, "
+                                     f"limit {TOL_CLOSED:.0%}")
+    return ok & verdict(abs(umf / umf_ref - 1) < 0.05, f"umfUpPolydisperse: |U_mf / U_mf,closed - 1| = "
+                                                       f"{abs(umf / umf_ref - 1):.2%}, limit 5 %")
 
 
 def check_settling(a):
@@ -629,7 +687,7 @@ def check_umf_up(a, law="Beetstra"):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("check", choices=["pack", "fixedBed", "fixedBedGidaspow", "fixedBedDiFelice", "fixedBedPolydisperse", "settling", "dragReaction", "terminal", "terminalSteady", "hydrostatic", "budget",
-                                          "gasSources", "umfUp", "umfUpGidaspow", "umfUpDiFelice", "umfSweep", "umfSweepGidaspow", "umfSweepDiFelice"])
+                                          "gasSources", "umfUp", "umfUpGidaspow", "umfUpDiFelice", "umfUpPolydisperse", "umfSweep", "umfSweepGidaspow", "umfSweepDiFelice"])
     ap.add_argument("--solver")
     ap.add_argument("--make-case")
     ap.add_argument("--blockmesh")
@@ -646,7 +704,7 @@ def main():
               "fixedBedPolydisperse": check_fixed_bed_polydisperse,
               "terminal": check_terminal, "terminalSteady": check_terminal_steady, "hydrostatic": check_hydrostatic, "budget": check_budget, "gasSources": check_gas_sources,
               "umfUp": check_umf_up, "umfUpGidaspow": lambda a: check_umf_up(a, "Gidaspow"),
-              "umfUpDiFelice": lambda a: check_umf_up(a, "DiFelice"), "umfSweep": check_umf_sweep, "umfSweepGidaspow": lambda a: check_umf_sweep(a, "Gidaspow"),
+              "umfUpDiFelice": lambda a: check_umf_up(a, "DiFelice"), "umfUpPolydisperse": check_umf_up_polydisperse, "umfSweep": check_umf_sweep, "umfSweepGidaspow": lambda a: check_umf_sweep(a, "Gidaspow"),
               "umfSweepDiFelice": lambda a: check_umf_sweep(a, "DiFelice")}
     ok = checks[a.check](a)
     sys.exit(0 if ok else 1)

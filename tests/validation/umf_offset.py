@@ -144,11 +144,11 @@ def network_pressure_drop(cells, shape, U, d, W, H, Z, law="Beetstra", iteration
     return float(np.mean(p[0] + R[0] * U * 0.5 * h[0]))
 
 
-def sweep_crossing(points, plateau, weight=None):
+def sweep_crossing(points, plateau, weight=None, u_max=0.55):
     """The sweep's estimate of U_mf: the quadratic through its fixed-bed holds (points (U, dp)
-    with U <= 0.55 m/s below 0.9 of the weight, the plateau if not given) met with the plateau;
+    with U <= u_max below 0.9 of the weight, the plateau if not given) met with the plateau;
     NaN if they never meet."""
-    fixed = [(u, p) for u, p in points if u <= 0.55 and p < 0.9 * (plateau if weight is None else weight)]
+    fixed = [(u, p) for u, p in points if u <= u_max and p < 0.9 * (plateau if weight is None else weight)]
     coeff = np.polyfit([u for u, _ in fixed], [p for _, p in fixed], 2)
     roots = [z.real for z in np.roots(coeff - np.array([0, 0, plateau])) if abs(z.imag) < 1e-12 and z.real > 0]
     return min(roots) if roots else float("nan")
