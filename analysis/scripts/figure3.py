@@ -161,6 +161,10 @@ def markdown(cases, rows):
     return "\n".join(lines) + "\n"
 
 
+# One colour per case in every panel, so a case reads the same across them.
+CASE_COLOURS = dict(zip(CASES, ("C0", "C1", "C2", "C3", "C4")))
+
+
 def plot(cases, out):
     import matplotlib
     matplotlib.use("Agg")
@@ -178,7 +182,8 @@ def plot(cases, out):
             have = [(n, cases[n]) for n in names if n in cases]
             for n, c in have:
                 lo, hi, kind = c[f"interval{key}"]
-                ax.errorbar([c[xkey]], [c[key]], yerr=[[c[key] - lo], [hi - c[key]]], fmt="o", capsize=3)
+                ax.errorbar([c[xkey]], [c[key]], yerr=[[c[key] - lo], [hi - c[key]]], fmt="o", capsize=3,
+                            color=CASE_COLOURS[n])
                 ax.annotate(n, (c[xkey], c[key]), textcoords="offset points", xytext=(5, 5), fontsize=7)
             if len(have) > 1:
                 ax.plot([c[xkey] for _, c in have], [c[key] for _, c in have], "-", color="grey", lw=0.8)
@@ -197,10 +202,10 @@ def plot(cases, out):
             if c is None:
                 continue
             a = np.array([b["alpha"] for b in c["bins"]])
-            line = ax.errorbar(a, [b["hwZ"] for b in c["bins"]], yerr=[b["se"] for b in c["bins"]],
-                               fmt="o", ms=3, capsize=2)
+            ax.errorbar(a, [b["hwZ"] for b in c["bins"]], yerr=[b["se"] for b in c["bins"]],
+                               fmt="o", ms=3, capsize=2, color=CASE_COLOURS[n])
             grid = np.linspace(max(a.min(), 1e-3), a.max(), 100)
-            ax.plot(grid, c["A"] * np.log(grid) + c["B"], "-", color=line[0].get_color(),
+            ax.plot(grid, c["A"] * np.log(grid) + c["B"], "-", color=CASE_COLOURS[n],
                     label=f"{n} (e {c['restitution']:g}, mu {c['frictionCoefficient']:.2g}, "
                           f"U/U_mf {c['U_over_Umf']:g})")
         ax.axhline(0.0, color="grey", lw=0.6)
