@@ -233,7 +233,7 @@ void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
 
     const ParticleBatch& own = *owner_;
     const std::size_t n = own.size();
-    std::vector<double> ownPhi(n), ownU(3 * n), ownGradP(3 * n), ownSauter(sauter ? n : 0);
+    std::vector<double> ownPhi(n), ownU(3 * n), ownGradP(3 * n), ownPerDiameter(sauter ? n : 0);
     for (std::size_t i = 0; i < n; ++i) {
         const double* rec = &atOwner[record * i];
         ownPhi[i] = rec[0];
@@ -241,10 +241,10 @@ void DistributedExchange::forces(const std::vector<double>& cellSolidsFraction,
             ownU[3 * i + k] = rec[1 + k];
             ownGradP[3 * i + k] = rec[4 + k];
         }
-        // d_32 = alpha_s / (alpha_s / d_32) at the particle, as the serial pass
-        if (sauter) ownSauter[i] = rec[interpolationRecord] > 0.0 ? rec[0] / rec[interpolationRecord] : own.diameter[i];
+        if (sauter) ownPerDiameter[i] = rec[interpolationRecord];
     }
-    particleFluidForcesFromInterpolated(own, ownPhi, std::move(ownU), ownGradP, settings, ownerForces, ownSauter);
+    particleFluidForcesFromInterpolated(own, ownPhi, std::move(ownU), ownGradP, settings, ownerForces,
+                                        ownPerDiameter);
 
     // Owner -> CFD: beta for every copy; CFD side accumulates K and S with the same weights.
     std::vector<double> beta(sendIndex_.size());

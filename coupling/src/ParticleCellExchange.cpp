@@ -437,24 +437,25 @@ void computeDragAndGasMomentum(const ExchangeWeights& w, const ParticleBatch& pa
 void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& phi,
                                          std::vector<double> fluidVelocity, const std::vector<double>& gradP,
                                          const DragSettings& settings, ParticleFluidForces& out,
-                                         const std::vector<double>& sauterDiameter) {
+                                         const std::vector<double>& solidsPerDiameter) {
     const std::size_t n = particles.size();
     checkSize(phi, n, "solids fraction at particles");
-    checkSauterInputs(settings, sauterDiameter, n, "d_32 at the particles");
+    checkSauterInputs(settings, solidsPerDiameter, n, "alpha_s / d_32 at the particles");
+    const bool sauter = settings.law->usesLocalSauterDiameter();
     checkSize(fluidVelocity, 3 * n, "gas velocity at particles");
     checkSize(gradP, 3 * n, "pressure gradient at particles");
     out.fluidVelocity = std::move(fluidVelocity);
     out.dragCoefficient.resize(n);
     out.pressureForce.resize(3 * n);
-    double solids[forceBlock], slip[forceBlock];
+    double solids[forceBlock], slip[forceBlock], d32[forceBlock];
     for (std::size_t begin = 0; begin < n; begin += forceBlock) {
         const std::size_t end = std::min(n, begin + forceBlock);
         for (std::size_t i = begin; i < end; ++i) {
             dragInputs(particles, i, phi[i], &out.fluidVelocity[3 * i], settings, solids[i - begin], slip[i - begin]);
+            if (sauter) d32[i - begin] = localSauterDiameter(phi[i], solidsPerDiameter[i], particles.diameter[i]);
             pressureForce(particles, i, &gradP[3 * i], out);
         }
-        blockDragCoefficients(settings, solids, slip, &particles.diameter[begin],
-                              sauterDiameter.empty() ? nullptr : &sauterDiameter[begin], &out.dragCoefficient[begin],
+        blockDragCoefficients(settings, solids, slip, &particles.diameter[begin], d32, &out.dragCoefficient[begin],
                               end - begin);
     }
 }

@@ -180,6 +180,22 @@ def check_fixed_bed_law(a, law):
 
 
 BIDISPERSE = ((1.14e-3, 0.5), (2.28e-3, 0.5))   # the classes of bidisperse_packing.py's bed
+BIDISPERSE_SIZES = [dk for dk, _ in BIDISPERSE]
+
+
+def bidisperse_flags():
+    """make_case.py's --dem flags of those classes."""
+    return [arg for k, (dk, wk) in enumerate(BIDISPERSE, start=1)
+            for arg in ("--dem", f"sizeClass{k}Diameter={dk!r}", "--dem", f"sizeClass{k}MassFraction={wk!r}")]
+
+
+def class_layers(x, d, width):
+    """Each class's exact solids fractions in the column's layers, or None if some sphere is of
+    neither size."""
+    of_class = [np.isclose(d, dk) for dk in BIDISPERSE_SIZES]
+    if sum(int(m.sum()) for m in of_class) != len(d):
+        return None
+    return [ref.layer_solids_fraction(x[m, 1], d[m], width, FIXED_BED_H, 0.01, FIXED_BED_LAYERS) for m in of_class]
 
 
 def check_fixed_bed_polydisperse(a):
@@ -194,13 +210,11 @@ def check_fixed_bed_polydisperse(a):
         x, d, dps, _ = frozen_bed(a, f"fixedBedPolydisperse.U{U}", U, "--drag-model", "BeetstraPolydisperse",
                                   *bidisperse_flags())
         measured = dps[-1]
-        sizes = [dk for dk, _ in BIDISPERSE]
-        layers = [ref.layer_solids_fraction(x[np.isclose(d, dk), 1], d[np.isclose(d, dk)], a.width, H, 0.01,
-                                            FIXED_BED_LAYERS) for dk in sizes]
-        if sum(int(np.isclose(d, dk).sum()) for dk in sizes) != len(d):
-            return verdict(False, f"fixedBedPolydisperse: diameters other than {sizes} in the bed")
-        closed = ref.mixture_profile_pressure_drop(layers, sizes, U, H)
-        mono = ref.mixture_profile_pressure_drop(layers, sizes, U, H, polydisperse=False)
+        layers = class_layers(x, d, a.width)
+        if layers is None:
+            return verdict(False, f"fixedBedPolydisperse: diameters other than {BIDISPERSE_SIZES} in the bed")
+        closed = ref.mixture_profile_pressure_drop(layers, BIDISPERSE_SIZES, U, H)
+        mono = ref.mixture_profile_pressure_drop(layers, BIDISPERSE_SIZES, U, H, polydisperse=False)
         rel = measured / closed - 1.0
         print(f"fixedBedPolydisperse U = {U} m/s: measured dp {measured:.4f} Pa, the polydisperse law's closed "
               f"form on the classes' layer profiles {closed:.4f} Pa ({100 * rel:+.3f} %); the monodisperse law at "
@@ -212,11 +226,6 @@ def check_fixed_bed_polydisperse(a):
                       f"fixedBedPolydisperse U = {U}: the monodisperse law differs by {abs(mono / closed - 1):.1%}, "
                       f"more than twice the band")
     return ok
-
-
-def bidisperse_flags():
-    return [arg for k, (dk, wk) in enumerate(BIDISPERSE, start=1)
-            for arg in ("--dem", f"sizeClass{k}Diameter={dk!r}", "--dem", f"sizeClass{k}MassFraction={wk!r}")]
 
 
 def mixture_umf(layers, sizes, H, weight, polydisperse=True):
@@ -232,7 +241,7 @@ def check_umf_up_polydisperse(a):
     closed form on the classes' measured layer profiles (2 % on the holds, 5 % on U_mf, the
     issue's bands for a closed form at the measured packing). The speeds come from the packed
     bed's own profiles (packedBed.json), before anything runs."""
-    sizes = [dk for dk, _ in BIDISPERSE]
+    sizes = BIDISPERSE_SIZES
     with open(os.path.join(a.work, "packedBed", "packedBed.json")) as f:
         packed = json.load(f)
     slab = packed["solidsFractionProfile"]["slabHeight"]
@@ -241,17 +250,11 @@ def check_umf_up_polydisperse(a):
     weight = volume * (RHO_S - ref.RHO_G) * ref.G / (a.width * 0.01)
     expected = mixture_umf(profiles, sizes, slab * len(profiles[0]), weight)
     speeds = [round(f * expected, 2) for f in (0.3, 0.5, 0.7, 0.85, 1.4, 1.6)]
-    case = make_and_run(a, "sweep", "umfUpPolydisperse", "--restart", restart(a), "--width", str(a.width),
-                        "--sweep", ",".join(map(str, speeds)), "--hold", str(a.hold), "--binary",
-                        "--snapshot-rate", str(1.0 / a.hold), "--drag-model", "BeetstraPolydisperse",
-                        *bidisperse_flags())
-    dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
-                   for l in log_lines(case, "bedPressure")])
-    tp = np.arange(1, len(dp) + 1) * 1e-4
-    means = [float(dp[(tp > (i + 0.5) * a.hold) & (tp <= (i + 1) * a.hold)].mean()) for i in range(len(speeds))]
+    case, means = sweep_holds(a, "umfUpPolydisperse", speeds, "BeetstraPolydisperse", *bidisperse_flags())
     x, d = frame0(case)
-    layers = [ref.layer_solids_fraction(x[np.isclose(d, dk), 1], d[np.isclose(d, dk)], a.width, FIXED_BED_H, 0.01,
-                                        FIXED_BED_LAYERS) for dk in sizes]
+    layers = class_layers(x, d, a.width)
+    if layers is None:
+        return verdict(False, f"umfUpPolydisperse: diameters other than {BIDISPERSE_SIZES} in the bed")
     fixed = speeds[:4]
     closed = [ref.mixture_profile_pressure_drop(layers, sizes, u, FIXED_BED_H) for u in fixed]
     mono = [ref.mixture_profile_pressure_drop(layers, sizes, u, FIXED_BED_H, polydisperse=False) for u in fixed]
@@ -550,13 +553,14 @@ def law_umf(alpha_s, law):
     return 0.5 * (lo + hi)
 
 
-def sweep_holds(a, name, speeds, law="Beetstra"):
+def sweep_holds(a, name, speeds, law="Beetstra", *extra):
     """Run the sweep preset through `speeds` (a.hold each) on the packed bed: the case and the
     bed's dynamic pressure drop [Pa] per hold (the mean over its second half)."""
     hold = a.hold
     case = make_and_run(a, "sweep", name, "--restart", restart(a), "--width", str(a.width),
                         "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary",
-                        "--snapshot-rate", str(1.0 / hold), *(["--drag-model", law] if law != "Beetstra" else []))
+                        "--snapshot-rate", str(1.0 / hold), *(["--drag-model", law] if law != "Beetstra" else []),
+                        *extra)
     dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
                    for l in log_lines(case, "bedPressure")])
     tp = np.arange(1, len(dp) + 1) * 1e-4

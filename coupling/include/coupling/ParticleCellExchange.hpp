@@ -73,11 +73,12 @@ struct ParticleFluidForces {
 // Drag coefficients, fluid velocities and pressure-gradient forces from fields already
 // interpolated to the particles (alpha_s, gas velocity, pressure gradient at x_i). The
 // distributed exchange calls it on the particle's owner once the partial interpolations of all
-// ranks are summed. A law that uses d_32 (usesLocalSauterDiameter) needs it at every particle.
+// ranks are summed. A law that uses d_32 (usesLocalSauterDiameter) needs alpha_s / d_32 at every
+// particle too, interpolated as alpha_s is; d_32 is their ratio, as in the serial pass.
 void particleFluidForcesFromInterpolated(const ParticleBatch& particles, const std::vector<double>& solidsFraction,
                                          std::vector<double> fluidVelocity, const std::vector<double>& pressureGradient,
                                          const DragSettings& settings, ParticleFluidForces& out,
-                                         const std::vector<double>& sauterDiameter = {});
+                                         const std::vector<double>& solidsPerDiameter = {});
 
 struct GasMomentumExchange {
     std::vector<double> implicitCoefficient;  // K_c [kg/(m^3 s)]
