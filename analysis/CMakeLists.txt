@@ -13,6 +13,7 @@ add_library(ligfoam_analysis
   src/WallSamplerBlock.cpp
   src/SlipRegression.cpp
   src/BlockBootstrap.cpp
+  src/BatchMeans.cpp
   src/JohnsonJackson.cpp
   src/Calibration.cpp
   src/SnapshotReader.cpp

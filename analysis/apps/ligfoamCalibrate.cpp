@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
     app.add_option("--min-bin-points", o.minPointsPerBin, "bins with fewer points stay out of the fit")->capture_default_str();
     app.add_option("--block-frames", o.bootstrapBlockFrames, "bootstrap block length [frames]")->capture_default_str();
     app.add_option("--bootstrap", o.bootstrapResamples, "bootstrap resamples (0: off)")->capture_default_str();
-    app.add_option("--confidence", o.confidenceLevel, "bootstrap confidence level")->capture_default_str();
+    app.add_option("--batch-frames", o.batchFrames, "batch-means batch length [frames] (0: off)")->capture_default_str();
+    app.add_option("--confidence", o.confidenceLevel, "confidence level of the bootstrap and batch means")->capture_default_str();
     app.add_option("--seed", o.bootstrapSeed, "bootstrap and subsample seed")->capture_default_str();
     app.add_option("--specularity", o.specularity, "Johnson & Jackson specularity")->capture_default_str();
     app.add_option("--restitution", o.restitution, "e for the JJ curve (the case's)")->capture_default_str();
@@ -67,6 +68,13 @@ int main(int argc, char** argv) {
         writeJohnsonJacksonCsv(path("johnsonJackson.csv"), result);
         writeText(path("wallCalibration"), openFoamInclude(result, p));
         for (const std::string& w : result.warnings) std::cerr << "warning: " << w << '\n';
+        const BatchMeansResult& m = result.batchMeans;
+        if (m.done) {
+            std::cout << fmt::format("batch means of {} batches of {} frames: A in [{:.4g}, {:.4g}], B in [{:.4g}, {:.4g}] "
+                                     "({} %)\n",
+                                     m.batches.size(), m.batchFrames, m.lowerA, m.upperA, m.lowerB, m.upperB,
+                                     100.0 * o.confidenceLevel);
+        }
         const BootstrapResult& b = result.bootstrap;
         const std::string interval =
             b.done ? fmt::format(" [{:.3g}, {:.3g}]", b.lowerZeroCrossing, b.upperZeroCrossing) : std::string();

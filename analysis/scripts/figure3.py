@@ -23,6 +23,9 @@ The rules (the paper's text, section "Wall boundary condition"):
   3. "very similar curves are obtained for varying gas velocities" and A and B "remain roughly
      constant": the 95 % intervals of A of cases 4, 1 and 5 (U/U_mf 1.75, 2, 2.25) overlap
      pairwise, and so do those of B.
+The verdicts use the bootstrap's intervals. Where a calibration has batch means (the fits of its
+1 s batches, a t interval: wider, and free of the bootstrap's resampling), rules 1 and 3 also say
+what those intervals give, beside the verdict.
 """
 import argparse
 import csv
@@ -58,10 +61,14 @@ def load_case(folder):
         se = cal[f"standardError{key}"]
         return [cal[key] - Z95 * se, cal[key] + Z95 * se, "1.96 SE"]
 
+    batch = cal.get("batchMeans") or {}
+    batch_interval = (lambda k: [float(batch[k][0]), float(batch[k][1]), "batch means"]) if batch.get("done") \
+        else (lambda k: None)
     with open(os.path.join(folder, "calibration", "bins.csv"), newline="") as f:
         bins = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
     return {"A": cal["A"], "B": cal["B"], "standardErrorA": cal["standardErrorA"],
             "standardErrorB": cal["standardErrorB"], "intervalA": interval("A"), "intervalB": interval("B"),
+            "batchIntervalA": batch_interval("A"), "batchIntervalB": batch_interval("B"),
             "zeroCrossingAlpha": cal.get("zeroCrossingAlpha"), "frames": cal["frames"],
             "coupledTo": state["stages"]["calibration"]["inputs"].get("coupledTo"),
             "startUp": state["plan"]["startUp"], "restitution": params["restitution"],
@@ -81,14 +88,22 @@ def mean_magnitude(c, lo, hi, n=101):
     return sum((ys[k] + ys[k + 1]) / 2 for k in range(n - 1)) / (n - 1)
 
 
-def half_width(c, key):
-    lo, hi, _ = c[f"interval{key}"]
+def half_width(c, key, kind="interval"):
+    lo, hi, _ = c[f"{kind}{key}"]
     return (hi - lo) / 2
 
 
-def overlap(a, b, key):
-    (lo1, hi1, _), (lo2, hi2, _) = a[f"interval{key}"], b[f"interval{key}"]
+def overlap(a, b, key, kind="interval"):
+    (lo1, hi1, _), (lo2, hi2, _) = a[f"{kind}{key}"], b[f"{kind}{key}"]
     return lo1 <= hi2 and lo2 <= hi1
+
+
+def have_batches(*cases):
+    return all(c.get("batchIntervalA") and c.get("batchIntervalB") for c in cases)
+
+
+def resolved(d, a, b, key, kind="interval"):
+    return abs(d) > math.hypot(half_width(a, key, kind), half_width(b, key, kind))
 
 
 def findings(cases):
@@ -100,11 +115,12 @@ def findings(cases):
         parts, agrees = [], True
         for key in ("A", "B"):
             d_f, d_e = c2[key] - c1[key], c3[key] - c1[key]
-            res_f = abs(d_f) > math.hypot(half_width(c1, key), half_width(c2, key))
-            res_e = abs(d_e) > math.hypot(half_width(c1, key), half_width(c3, key))
             agrees &= abs(d_f) > abs(d_e)
-            parts.append(f"{key}: friction {d_f:+.3f} ({'resolved' if res_f else 'within the intervals'}), "
-                         f"restitution {d_e:+.3f} ({'resolved' if res_e else 'within the intervals'})")
+            words = lambda res: "resolved" if res else "within the intervals"
+            batch = f"; batch means: {words(resolved(d_f, c1, c2, key, 'batchInterval'))}, " \
+                    f"{words(resolved(d_e, c1, c3, key, 'batchInterval'))}" if have_batches(c1, c2, c3) else ""
+            parts.append(f"{key}: friction {d_f:+.3f} ({words(resolved(d_f, c1, c2, key))}), "
+                         f"restitution {d_e:+.3f} ({words(resolved(d_e, c1, c3, key))}{batch})")
         rows.append((statement, "; ".join(parts), "agrees" if agrees else "disagrees"))
     else:
         rows.append((statement, "n/a: needs cases 1, 2 and 3", "n/a"))
@@ -133,8 +149,13 @@ def findings(cases):
                      if not overlap(a, b, key)]
             agrees &= not apart
             values = ", ".join(f"{c[key]:.3f}" for _, c in group)
+            batch = ""
+            if have_batches(c1, c4, c5):
+                b_apart = [f"{na}-{nb}" for i, (na, a) in enumerate(group) for nb, b in group[i + 1:]
+                           if not overlap(a, b, key, "batchInterval")]
+                batch = "; batch means: " + ("overlap pairwise" if not b_apart else "apart: " + ", ".join(b_apart))
             parts.append(f"{key} = {values} (" + ("95 % intervals overlap pairwise" if not apart
-                                                  else "intervals apart: " + ", ".join(apart)) + ")")
+                                                  else "intervals apart: " + ", ".join(apart)) + batch + ")")
         rows.append((statement, "; ".join(parts), "agrees" if agrees else "disagrees"))
     else:
         rows.append((statement, "n/a: needs cases 1, 4 and 5", "n/a"))
@@ -145,17 +166,21 @@ def markdown(cases, rows):
     lines = ["# Figure 3: the paper's findings next to ours", "",
              "Written by analysis/scripts/figure3.py from the calibrations beside this folder; its",
              "docstring states each rule. Nothing is tuned to match.", "",
-             "| case | e | μ | U/U_mf | frames | A [95 %] | B [95 %] | α₀ |", "|---|---|---|---|---|---|---|---|"]
+             "A and B with the block bootstrap's 95 % interval, and the batch means' (1 s batches, t interval).", "",
+             "| case | e | μ | U/U_mf | frames | A [95 %] | B [95 %] | α₀ | A, batch means | B, batch means |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name in CASES:
         c = cases.get(name)
         if c is None:
-            lines.append(f"| {name} | not run yet | | | | | | |")
+            lines.append(f"| {name} | not run yet | | | | | | | | |")
             continue
         ia, ib = c["intervalA"], c["intervalB"]
         zero = f"{c['zeroCrossingAlpha']:.3f}" if c["zeroCrossingAlpha"] is not None else "none"
+        batch = lambda k: f"[{c[k][0]:.3f}, {c[k][1]:.3f}]" if c.get(k) else "–"
         lines.append(f"| {name} | {c['restitution']:g} | {c['frictionCoefficient']:.3g} | {c['U_over_Umf']:g} | "
                      f"{c['frames']} | {c['A']:.3f} [{ia[0]:.3f}, {ia[1]:.3f}] | "
-                     f"{c['B']:.3f} [{ib[0]:.3f}, {ib[1]:.3f}] | {zero} |")
+                     f"{c['B']:.3f} [{ib[0]:.3f}, {ib[1]:.3f}] | {zero} | {batch('batchIntervalA')} | "
+                     f"{batch('batchIntervalB')} |")
     lines += ["", "| the paper | ours | verdict |", "|---|---|---|"]
     lines += [f"| {s} | {o} | {v} |" for s, o, v in rows]
     return "\n".join(lines) + "\n"
@@ -184,12 +209,19 @@ def plot(cases, out):
                 lo, hi, kind = c[f"interval{key}"]
                 ax.errorbar([c[xkey]], [c[key]], yerr=[[c[key] - lo], [hi - c[key]]], fmt="o", capsize=3,
                             color=CASE_COLOURS[n])
+                if c.get(f"batchInterval{key}"):   # beside it, thin: the batch means' interval
+                    blo, bhi, _ = c[f"batchInterval{key}"]
+                    xs = [cc[xkey] for _, cc in have]
+                    dx = 0.03 * ((max(xs) - min(xs)) or abs(c[xkey]) or 1.0)
+                    ax.errorbar([c[xkey] + dx], [0.5 * (blo + bhi)], yerr=[[0.5 * (bhi - blo)]], fmt="_", capsize=2,
+                                lw=0.8, color=CASE_COLOURS[n], alpha=0.6)
                 ax.annotate(n, (c[xkey], c[key]), textcoords="offset points", xytext=(5, 5), fontsize=7)
             if len(have) > 1:
                 ax.plot([c[xkey] for _, c in have], [c[key] for _, c in have], "-", color="grey", lw=0.8)
             ax.set_xlabel(xlabel)
             ax.set_ylabel(key)
-    fig.suptitle("Figure 3: A and B of h_w Z = A ln(alpha_s) + B, 95 % intervals")
+    fig.suptitle("Figure 3: A and B of h_w Z = A ln(alpha_s) + B, 95 % intervals "
+                 "(bootstrap; beside it, thin: batch means)")
     fig.tight_layout()
     fig.savefig(paths[0], dpi=120)
     plt.close(fig)

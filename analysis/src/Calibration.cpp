@@ -96,6 +96,8 @@ CalibrationResult CalibrationAccumulator::finish() const {
     // (at most a fifth of the resamples each, enough for a spread to a few per cent).
     bs.resamples = std::min(options_.bootstrapResamples, 200);
     if (bs.resamples > 0) r.blockSweep = blockLengthSweep(perFrame_, bs, {1, 5, 10, 25, 50, 100});
+    r.batchMeans = batchMeans(perFrame_, options_.batchFrames, options_.confidenceLevel, options_.minPointsPerBin, z);
+    if (!r.batchMeans.done) r.warnings.push_back(r.batchMeans.note);
     r.scatter = scatter_;
 
     KineticTheoryClosures closures{options_.restitution, options_.alphaMax, options_.alphaMinFriction,

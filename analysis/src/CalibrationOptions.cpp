@@ -59,6 +59,7 @@ void validateOptions(const CalibrationOptions& o) {
             ">= 3 (a line with a standard error needs n - 2 >= 1)");
     require(o.bootstrapBlockFrames >= 1, "block-frames", o.bootstrapBlockFrames, ">= 1");
     require(o.bootstrapResamples >= 0, "bootstrap", o.bootstrapResamples, ">= 0 (0 switches it off)");
+    require(o.batchFrames >= 0, "batch-frames", o.batchFrames, ">= 0 (0 switches batch means off)");
     require(o.confidenceLevel > 0.0 && o.confidenceLevel < 1.0, "confidence", o.confidenceLevel, "0 < level < 1");
     require(o.specularity > 0.0 && o.specularity <= 1.0, "specularity", o.specularity, "0 < phi' <= 1");
     require(o.restitution > 0.0 && o.restitution <= 1.0, "restitution", o.restitution, "0 < e <= 1");

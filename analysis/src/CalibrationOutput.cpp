@@ -36,6 +36,7 @@ nlohmann::json optionsToJson(const CalibrationOptions& o) {
         {"minPointsPerBin", o.minPointsPerBin},
         {"bootstrapBlockFrames", o.bootstrapBlockFrames},
         {"bootstrapResamples", o.bootstrapResamples},
+        {"batchFrames", o.batchFrames},
         {"confidenceLevel", o.confidenceLevel},
         {"bootstrapSeed", o.bootstrapSeed},
         {"specularity", o.specularity},
@@ -72,6 +73,23 @@ nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
                          {"standardErrorA", s.standardErrorA}, {"standardErrorB", s.standardErrorB}});
     }
     bootstrap["blockLengthSweep"] = sweep;
+    const BatchMeansResult& m = r.batchMeans;
+    nlohmann::json batchMeans = {{"done", m.done}, {"batchFrames", m.batchFrames}, {"note", m.note}};
+    if (m.done) {
+        nlohmann::json batches = nlohmann::json::array();
+        for (const BatchFit& b : m.batches) {
+            batches.push_back({{"firstFrame", b.firstFrame}, {"frames", b.frames}, {"A", b.A}, {"B", b.B},
+                               {"zeroCrossingAlpha", zeroCrossing(b.A, b.B)}});
+        }
+        batchMeans["batches"] = batches;
+        batchMeans["meanA"] = m.meanA;
+        batchMeans["meanB"] = m.meanB;
+        batchMeans["standardErrorA"] = m.standardErrorA;
+        batchMeans["standardErrorB"] = m.standardErrorB;
+        batchMeans["A"] = {m.lowerA, m.upperA};
+        batchMeans["B"] = {m.lowerB, m.upperB};
+        batchMeans["degreesOfFreedom"] = m.degreesOfFreedom;
+    }
     nlohmann::json caseJson = nlohmann::json::parse(p.caseJson, nullptr, false);
     if (caseJson.is_discarded()) caseJson = p.caseJson;
     const ExclusionCounts& e = r.exclusions;
@@ -88,6 +106,7 @@ nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
         {"degreesOfFreedom", r.fit.degreesOfFreedom},
         {"binsInFit", r.fit.bins},
         {"bootstrap", bootstrap},
+        {"batchMeans", batchMeans},
         {"bins", bins},
         {"frames", r.frames},
         {"grid", {{"nx", r.grid.nx}, {"ny", r.grid.ny}, {"slabs", r.grid.slabs}, {"dx_m", r.grid.dx},

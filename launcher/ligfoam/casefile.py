@@ -71,7 +71,7 @@ OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles",
             ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
             ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law"),
             ("contact", "model"), ("contact", "youngs_modulus"), ("contact", "poisson_ratio"),
-            ("contact", "max_impact_velocity"), ("dem", "steps_per_damping_ratio")}
+            ("contact", "max_impact_velocity"), ("dem", "steps_per_damping_ratio"), ("calibration", "batch_frames")}
 # Keys that take a list of numbers (each in the key's range), and how many
 LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
@@ -103,7 +103,10 @@ TOOL_KEYS = {
                                         "--min-bin-points", int),
     ("calibration", "block_frames"): ("-", 1, 10**6, True, "bootstrap block [frames]", "--block-frames", int),
     ("calibration", "bootstrap"): ("-", 0, 10**6, True, "bootstrap resamples (0: off)", "--bootstrap", int),
-    ("calibration", "confidence"): ("-", 0.0, 1.0, False, "bootstrap confidence level", "--confidence"),
+    ("calibration", "batch_frames"): ("-", 0, 10**6, True, "batch-means batch [frames] (0: off)", "--batch-frames",
+                                      int),
+    ("calibration", "confidence"): ("-", 0.0, 1.0, False, "confidence level of the bootstrap and batch means",
+                                    "--confidence"),
     ("calibration", "specularity"): ("-", 0.0, 1.0, True, "Johnson & Jackson specularity of the comparison curve",
                                      "--specularity"),
     ("compare", "profile_height"): ("m", 0.0, 10.0, False, "height of the velocity profile and convection cells",

@@ -797,6 +797,15 @@ def summary_block(dest):
             rows.append(("bootstrap SE of A (B) against the block length",
                          ", ".join(f"{b['blockFrames']} frames: {b['standardErrorA']:.3g} ({b['standardErrorB']:.3g})"
                                    for b in sweep)))
+        batch = cal.get("batchMeans") or {}   # absent in calibrations made before batch means
+        if batch.get("done"):
+            rows.append((f"batch means ({len(batch['batches'])} batches of {batch['batchFrames']} frames, "
+                         f"t({batch['degreesOfFreedom']}) interval)",
+                         f"A {batch['meanA']:.4g} [{batch['A'][0]:.4g}, {batch['A'][1]:.4g}], "
+                         f"B {batch['meanB']:.4g} [{batch['B'][0]:.4g}, {batch['B'][1]:.4g}]; per batch A "
+                         + ", ".join(f"{b['A']:.3g}" for b in batch["batches"])))
+        elif batch:
+            rows.append(("batch means", batch.get("note", "not done")))
     for source in (cmp_ or {}).get("sources", []):
         used = source["fieldWindowUsed"]
         rows.append((f"{source['label']} frames compared",

@@ -1,6 +1,7 @@
 #pragma once
 // The whole calibration over a stream of frames: binning, per-bin regressions, the log-law fit,
 // the block bootstrap and the Johnson & Jackson curve (no I/O; the frames come from a reader).
+#include "analysis/BatchMeans.hpp"
 #include "analysis/BlockBootstrap.hpp"
 #include "analysis/CalibrationOptions.hpp"
 #include "analysis/SlabGrid.hpp"
@@ -41,6 +42,7 @@ struct CalibrationResult {
     LogLawFit fit;
     BootstrapResult bootstrap;
     std::vector<BlockLengthSpread> blockSweep;        // the bootstrap's spread against block length
+    BatchMeansResult batchMeans;                       // the bootstrap's cross-check
     std::vector<ScatterPoint> scatter;                 // reservoir subsample
     std::vector<std::pair<double, double>> johnsonJackson;   // (alpha_s, h_JJ Z)
     std::vector<std::string> warnings;

@@ -50,6 +50,9 @@ struct CalibrationOptions {
     double confidenceLevel = 0.95;
     std::uint64_t bootstrapSeed = 20130501;
 
+    // batch means over frames, the bootstrap's cross-check (0 switches it off)
+    int batchFrames = 50;   // 1 s at 50 Hz, the order of a convection cell's turnover
+
     // Johnson & Jackson comparison curve (closures of the TFM case's kineticTheory)
     double specularity = 0.005;
     double restitution = 0.9;   // particle-particle e of the case

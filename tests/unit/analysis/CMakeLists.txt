@@ -8,6 +8,7 @@ add_executable(ligfoam_analysis_tests
   SlipRegressionTest.cpp
   CalibrationOutputTest.cpp
   BlockBootstrapTest.cpp
+  BatchMeansTest.cpp
   Hdf5StringAttributeTest.cpp)
 # WallSamplerBlock.hpp (internal to analysis/) for the test of its instruction-set variants
 target_include_directories(ligfoam_analysis_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)

@@ -27,8 +27,9 @@ def check(what, good):
         failures.append(what)
 
 
-def export(top, name, A, B, half, **params):
-    """A copy of case 1's export as <top>/<name> with A and B, +-half intervals and `params`."""
+def export(top, name, A, B, half, batch_half=None, **params):
+    """A copy of case 1's export as <top>/<name> with A and B, +-half intervals and `params`, and
+    batch means of +-batch_half about A and B (none when None)."""
     dest = os.path.join(top, name)
     src = os.path.join(root, "results", "paper", "case1")
     os.makedirs(os.path.join(dest, "calibration"), exist_ok=True)
@@ -37,6 +38,8 @@ def export(top, name, A, B, half, **params):
         cal = json.load(f)
     cal.update(A=A, B=B, zeroCrossingAlpha=math.exp(-B / A) if A > 0 else None)
     cal["bootstrap"].update(A=[A - half, A + half], B=[B - half, B + half])
+    cal["batchMeans"] = {"done": False, "note": "not in this test"} if batch_half is None else \
+        {"done": True, "A": [A - batch_half, A + batch_half], "B": [B - batch_half, B + batch_half]}
     with open(os.path.join(dest, "calibration", "calibration.json"), "w") as f:
         json.dump(cal, f)
     with open(os.path.join(src, "reproduce.json")) as f:
@@ -96,6 +99,21 @@ cases = {n: figure3.load_case(os.path.join(top, n)) for n in figure3.CASES}
 rows = figure3.findings(cases)
 check(f"case 5's A 0.17 above case 1's: rule 3 {rows[2][2]} ({rows[2][1]})",
       rows[2][2] == "disagrees" and "case1-case5" in rows[2][1] and "case4-case5" in rows[2][1])
+
+# with batch means, wider than the bootstrap's intervals, rule 3 says they overlap; the verdict
+# stays the bootstrap's
+for n, (a, b, u) in {"case1": (0.93, 1.43, 2.0), "case4": (0.95, 1.44, 1.75), "case5": (1.10, 1.42, 2.25)}.items():
+    export(top, n, a, b, 0.03, batch_half=0.15, **{**base, "U_over_Umf": u})
+rows = figure3.findings(figure3.load_cases(top))
+check(f"batch means of +-0.15: rule 3 {rows[2][2]} ({rows[2][1]})",
+      rows[2][2] == "disagrees" and "A = 0.950, 0.930, 1.100 (intervals apart: case4-case5, case1-case5; batch means: "
+      "overlap pairwise)" in rows[2][1])
+export(top, "case5", 1.50, 1.42, 0.03, batch_half=0.15, **{**base, "U_over_Umf": 2.25})
+rows = figure3.findings(figure3.load_cases(top))
+check(f"case 5's A 0.57 above case 1's, batch means of +-0.15: rule 3 names the pairs apart ({rows[2][1]})",
+      "batch means: apart: case4-case5, case1-case5" in rows[2][1])
+text = figure3.markdown(figure3.load_cases(top), rows)
+check("findings.md gives the batch-means intervals", "| [1.350, 1.650] | [1.270, 1.570] |" in text)
 
 # the mean |h_w Z| against its closed form: the integral of A ln x + B is A (x ln x - x) + B x
 c = {"A": 0.93, "B": 1.43}

@@ -1,0 +1,108 @@
+#include "analysis/BatchMeans.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ligfoam::analysis {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// P(|T| < t) for integer degrees of freedom, the closed forms of Abramowitz & Stegun 26.7.3/4
+// in theta = atan(t / sqrt(nu)).
+double studentTCentralProbability(double t, int nu) {
+    const double theta = std::atan(t / std::sqrt(static_cast<double>(nu)));
+    const double c2 = std::cos(theta) * std::cos(theta);
+    double term = 1.0, sum = 1.0;
+    if (nu % 2 == 0) {
+        for (int k = 2; k <= nu - 2; k += 2) {
+            term *= c2 * (k - 1) / k;
+            sum += term;
+        }
+        return std::sin(theta) * sum;
+    }
+    if (nu == 1) return 2.0 * theta / pi;
+    for (int k = 3; k <= nu - 2; k += 2) {
+        term *= c2 * (k - 1) / k;
+        sum += term;
+    }
+    return 2.0 / pi * (theta + std::sin(theta) * std::cos(theta) * sum);
+}
+
+double spread(const std::vector<double>& v, double mean) {
+    double s = 0.0;
+    for (double x : v) s += (x - mean) * (x - mean);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+double studentTQuantile(double p, int nu) {
+    if (nu < 1 || !(p >= 0.5 && p < 1.0)) {
+        throw std::invalid_argument(fmt::format("studentTQuantile: p = {} with {} degrees of freedom; allowed: "
+                                                "0.5 <= p < 1 and at least 1 degree of freedom", p, nu));
+    }
+    const double central = 2.0 * p - 1.0;   // P(|T| < t)
+    double lo = 0.0, hi = 1.0;
+    while (studentTCentralProbability(hi, nu) < central) hi *= 2.0;
+    for (int i = 0; i < 200 && hi - lo > 1e-13 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (studentTCentralProbability(mid, nu) < central ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perFrameBins, int batchFrames,
+                            double confidenceLevel, long minPointsPerBin, double bedThickness) {
+    BatchMeansResult r;
+    r.batchFrames = batchFrames;
+    const long frames = static_cast<long>(perFrameBins.size());
+    if (batchFrames == 0) {
+        r.note = "batch means switched off (0 frames per batch)";
+        return r;
+    }
+    const long count = frames / batchFrames;
+    if (count < 2) {
+        r.note = fmt::format("{} frames hold fewer than two batches of {}: no batch means", frames, batchFrames);
+        return r;
+    }
+    std::vector<double> as, bs;
+    for (long b = 0; b < count; ++b) {
+        const long first = b * batchFrames;
+        const long end = b + 1 == count ? frames : first + batchFrames;
+        std::vector<RegressionSums> sums(perFrameBins.front().size());
+        for (long f = first; f < end; ++f) {
+            for (std::size_t k = 0; k < sums.size(); ++k) sums[k].merge(perFrameBins[static_cast<std::size_t>(f)][k]);
+        }
+        const BinnedFit fit = fitBins(sums, minPointsPerBin, bedThickness);
+        if (!fit.fitted) {
+            r.note = fmt::format("batch {} (frames {}-{}) has fewer than 3 bins with {} points: no batch means", b + 1,
+                                 first, end - 1, minPointsPerBin);
+            r.batches.clear();
+            return r;
+        }
+        r.batches.push_back({first, end - first, fit.fit.A, fit.fit.B});
+        as.push_back(fit.fit.A);
+        bs.push_back(fit.fit.B);
+    }
+    const double k = static_cast<double>(count);
+    for (std::size_t i = 0; i < as.size(); ++i) {
+        r.meanA += as[i] / k;
+        r.meanB += bs[i] / k;
+    }
+    r.standardErrorA = spread(as, r.meanA) / std::sqrt(k);
+    r.standardErrorB = spread(bs, r.meanB) / std::sqrt(k);
+    r.degreesOfFreedom = static_cast<int>(count - 1);
+    const double t = studentTQuantile(0.5 * (1.0 + confidenceLevel), r.degreesOfFreedom);
+    r.lowerA = r.meanA - t * r.standardErrorA;
+    r.upperA = r.meanA + t * r.standardErrorA;
+    r.lowerB = r.meanB - t * r.standardErrorB;
+    r.upperB = r.meanB + t * r.standardErrorB;
+    r.done = true;
+    return r;
+}
+
+}  // namespace ligfoam::analysis
