@@ -93,11 +93,13 @@ def hms(seconds):
 
 
 def code_version(root):
-    """The source's commit, with '-dirty' when the tree has uncommitted changes to tracked files."""
+    """The source's commit, with '-dirty' when the tree has uncommitted changes to tracked files
+    (results/ left out: an export not committed yet is output, not code)."""
     try:
         head = subprocess.run(["git", "-C", root, "rev-parse", "HEAD"], capture_output=True, text=True,
                               check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no"],
+        dirty = subprocess.run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                ":(exclude)results"],
                                capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
