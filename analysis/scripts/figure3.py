@@ -212,7 +212,7 @@ def plot(cases, out):
                 if c.get(f"batchInterval{key}"):   # beside it, thin: the batch means' interval
                     blo, bhi, _ = c[f"batchInterval{key}"]
                     xs = [cc[xkey] for _, cc in have]
-                    dx = 0.03 * ((max(xs) - min(xs)) or abs(c[xkey]) or 1.0)
+                    dx = 0.015 * ((max(xs) - min(xs)) or abs(c[xkey]) or 1.0)
                     ax.errorbar([c[xkey] + dx], [0.5 * (blo + bhi)], yerr=[[0.5 * (bhi - blo)]], fmt="_", capsize=2,
                                 lw=0.8, color=CASE_COLOURS[n], alpha=0.6)
                 ax.annotate(n, (c[xkey], c[key]), textcoords="offset points", xytext=(5, 5), fontsize=7)
