@@ -51,7 +51,7 @@ struct CalibrationOptions {
     std::uint64_t bootstrapSeed = 20130501;
 
     // batch means over frames, the bootstrap's cross-check (0 switches it off)
-    int batchFrames = 50;   // 1 s at 50 Hz, the order of a convection cell's turnover
+    int batchFrames = 50;   // 1 s at 50 Hz: each batch's own fit is stable (docs/calibration.md)
 
     // Johnson & Jackson comparison curve (closures of the TFM case's kineticTheory)
     double specularity = 0.005;
