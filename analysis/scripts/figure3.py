@@ -24,7 +24,7 @@ The rules (the paper's text, section "Wall boundary condition"):
      constant": the 95 % intervals of A of cases 4, 1 and 5 (U/U_mf 1.75, 2, 2.25) overlap
      pairwise, and so do those of B.
 The verdicts use the bootstrap's intervals. Where a calibration has batch means (the fits of its
-1 s batches, a t interval: wider, and free of the bootstrap's resampling), rules 1 and 3 also say
+1 s batches, a t interval that needs no resampling), rules 1 and 3 also say
 what those intervals give, beside the verdict.
 """
 import argparse
