@@ -143,16 +143,19 @@ def findings(cases):
     statement = "U/U_mf = 1.75, 2, 2.25: very similar curves, A and B roughly constant (figure 3b)"
     if c1 and c4 and c5:
         group = [("case4", c4), ("case1", c1), ("case5", c5)]
+
+        def pairs_apart(key, kind):
+            return [f"{na}-{nb}" for i, (na, a) in enumerate(group) for nb, b in group[i + 1:]
+                    if not overlap(a, b, key, kind)]
+
         parts, agrees = [], True
         for key in ("A", "B"):
-            apart = [f"{na}-{nb}" for i, (na, a) in enumerate(group) for nb, b in group[i + 1:]
-                     if not overlap(a, b, key)]
+            apart = pairs_apart(key, "interval")
             agrees &= not apart
             values = ", ".join(f"{c[key]:.3f}" for _, c in group)
             batch = ""
             if have_batches(c1, c4, c5):
-                b_apart = [f"{na}-{nb}" for i, (na, a) in enumerate(group) for nb, b in group[i + 1:]
-                           if not overlap(a, b, key, "batchInterval")]
+                b_apart = pairs_apart(key, "batchInterval")
                 batch = "; batch means: " + ("overlap pairwise" if not b_apart else "apart: " + ", ".join(b_apart))
             parts.append(f"{key} = {values} (" + ("95 % intervals overlap pairwise" if not apart
                                                   else "intervals apart: " + ", ".join(apart)) + batch + ")")
@@ -205,13 +208,13 @@ def plot(cases, out):
         for row, key in enumerate(("A", "B")):
             ax = axes[row][col]
             have = [(n, cases[n]) for n in names if n in cases]
+            xs = [c[xkey] for _, c in have]
             for n, c in have:
                 lo, hi, kind = c[f"interval{key}"]
                 ax.errorbar([c[xkey]], [c[key]], yerr=[[c[key] - lo], [hi - c[key]]], fmt="o", capsize=3,
                             color=CASE_COLOURS[n])
                 if c.get(f"batchInterval{key}"):   # beside it, thin: the batch means' interval
                     blo, bhi, _ = c[f"batchInterval{key}"]
-                    xs = [cc[xkey] for _, cc in have]
                     dx = 0.015 * ((max(xs) - min(xs)) or abs(c[xkey]) or 1.0)
                     ax.errorbar([c[xkey] + dx], [0.5 * (blo + bhi)], yerr=[[0.5 * (bhi - blo)]], fmt="_", capsize=2,
                                 lw=0.8, color=CASE_COLOURS[n], alpha=0.6)

@@ -1,5 +1,7 @@
 #include "analysis/BatchMeans.hpp"
 
+#include "analysis/BlockBootstrap.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -30,12 +32,6 @@ double studentTCentralProbability(double t, int nu) {
         sum += term;
     }
     return 2.0 / pi * (theta + std::sin(theta) * std::cos(theta) * sum);
-}
-
-double spread(const std::vector<double>& v, double mean) {
-    double s = 0.0;
-    for (double x : v) s += (x - mean) * (x - mean);
-    return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
 }  // namespace
@@ -73,11 +69,9 @@ BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perF
     for (long b = 0; b < count; ++b) {
         const long first = b * batchFrames;
         const long end = b + 1 == count ? frames : first + batchFrames;
-        std::vector<RegressionSums> sums(perFrameBins.front().size());
-        for (long f = first; f < end; ++f) {
-            for (std::size_t k = 0; k < sums.size(); ++k) sums[k].merge(perFrameBins[static_cast<std::size_t>(f)][k]);
-        }
-        const BinnedFit fit = fitBins(sums, minPointsPerBin, bedThickness);
+        const BinnedFit fit = fitBins(binSumsOfFrames(perFrameBins, static_cast<std::size_t>(first),
+                                                      static_cast<std::size_t>(end)),
+                                      minPointsPerBin, bedThickness);
         if (!fit.fitted) {
             r.note = fmt::format("batch {} (frames {}-{}) has fewer than 3 bins with {} points: no batch means", b + 1,
                                  first, end - 1, minPointsPerBin);
@@ -93,8 +87,8 @@ BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perF
         r.meanA += as[i] / k;
         r.meanB += bs[i] / k;
     }
-    r.standardErrorA = spread(as, r.meanA) / std::sqrt(k);
-    r.standardErrorB = spread(bs, r.meanB) / std::sqrt(k);
+    r.standardErrorA = sampleStandardDeviation(as) / std::sqrt(k);
+    r.standardErrorB = sampleStandardDeviation(bs) / std::sqrt(k);
     r.degreesOfFreedom = static_cast<int>(count - 1);
     const double t = studentTQuantile(0.5 * (1.0 + confidenceLevel), r.degreesOfFreedom);
     r.lowerA = r.meanA - t * r.standardErrorA;

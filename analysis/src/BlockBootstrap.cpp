@@ -16,7 +16,9 @@ double percentile(std::vector<double> v, double p) {
     return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
 }
 
-double standardDeviation(const std::vector<double>& v) {
+}  // namespace
+
+double sampleStandardDeviation(const std::vector<double>& v) {
     double mean = 0.0;
     for (double x : v) mean += x;
     mean /= static_cast<double>(v.size());
@@ -24,8 +26,6 @@ double standardDeviation(const std::vector<double>& v) {
     for (double x : v) s += (x - mean) * (x - mean);
     return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
-
-}  // namespace
 
 double zeroCrossing(double a, double b) { return std::exp(-b / a); }
 
@@ -46,12 +46,9 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     const std::size_t binCount = perFrameBins.front().size();
     // Sums of every block of L consecutive frames (moving blocks), built once.
     const std::size_t starts = frames - block + 1;
-    std::vector<std::vector<RegressionSums>> blockSums(starts, std::vector<RegressionSums>(binCount));
-    for (std::size_t b = 0; b < starts; ++b) {
-        for (std::size_t f = b; f < b + block; ++f) {
-            for (std::size_t k = 0; k < binCount; ++k) blockSums[b][k].merge(perFrameBins[f][k]);
-        }
-    }
+    std::vector<std::vector<RegressionSums>> blockSums;
+    blockSums.reserve(starts);
+    for (std::size_t b = 0; b < starts; ++b) blockSums.push_back(binSumsOfFrames(perFrameBins, b, b + block));
     const std::size_t blocksPerResample = (frames + block - 1) / block;
     std::mt19937_64 rng(s.seed);
     std::uniform_int_distribution<std::size_t> pick(0, starts - 1);
@@ -82,8 +79,8 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     result.upperA = percentile(as, 1.0 - tail);
     result.lowerB = percentile(bs, tail);
     result.upperB = percentile(bs, 1.0 - tail);
-    result.standardErrorA = standardDeviation(as);
-    result.standardErrorB = standardDeviation(bs);
+    result.standardErrorA = sampleStandardDeviation(as);
+    result.standardErrorB = sampleStandardDeviation(bs);
     result.lowerZeroCrossing = percentile(zeros, tail);
     result.upperZeroCrossing = percentile(zeros, 1.0 - tail);
     return result;

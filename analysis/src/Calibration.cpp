@@ -51,10 +51,7 @@ CalibrationResult CalibrationAccumulator::finish() const {
     if (perFrame_.empty()) {
         throw CalibrationError("calibration: no frames were added");
     }
-    std::vector<RegressionSums> total(static_cast<std::size_t>(bins_.count));
-    for (const auto& frame : perFrame_) {
-        for (std::size_t k = 0; k < total.size(); ++k) total[k].merge(frame[k]);
-    }
+    const std::vector<RegressionSums> total = binSumsOfFrames(perFrame_, 0, perFrame_.size());
     const double z = r.grid.bed.thickness;
     const BinnedFit binned = fitBins(total, options_.minPointsPerBin, z);
     std::string table;

@@ -17,6 +17,15 @@ void RegressionSums::add(double x, double y, double alpha) {
     sxy += dx * (y - meanY);
 }
 
+std::vector<RegressionSums> binSumsOfFrames(const std::vector<std::vector<RegressionSums>>& perFrameBins,
+                                            std::size_t first, std::size_t end) {
+    std::vector<RegressionSums> sums(perFrameBins.empty() ? 0 : perFrameBins.front().size());
+    for (std::size_t f = first; f < end; ++f) {
+        for (std::size_t k = 0; k < sums.size(); ++k) sums[k].merge(perFrameBins[f][k]);
+    }
+    return sums;
+}
+
 void RegressionSums::merge(const RegressionSums& o) {
     if (o.n == 0.0) return;
     if (n == 0.0) {

@@ -38,6 +38,9 @@ struct BlockLengthSpread {
     double standardErrorA = 0.0, standardErrorB = 0.0;
 };
 
+// The sample standard deviation (over n - 1) of at least two values
+double sampleStandardDeviation(const std::vector<double>& values);
+
 // alpha_0 = exp(-B / A), where h_w Z changes sign
 double zeroCrossing(double a, double b);
 

@@ -17,6 +17,10 @@ struct RegressionSums {
     void merge(const RegressionSums& other);
 };
 
+// perFrameBins[f][k] merged over frames [first, end): one RegressionSums per bin.
+std::vector<RegressionSums> binSumsOfFrames(const std::vector<std::vector<RegressionSums>>& perFrameBins,
+                                            std::size_t first, std::size_t end);
+
 // Ordinary least squares with intercept, y = slope x + intercept.
 struct LineFit {
     long points = 0;
