@@ -25,16 +25,15 @@ def calibrate(snapshots, out, flags, first_time=None):
     return os.path.join(out, "wallCalibration")
 
 
-def tool_flags(bed, case_arg, tool):
+def tool_flags(bed, tool, own=()):
     """ligfoam-calibrate's ("calibration") or ligfoam-compare's ("compare") flags for a case: what
-    follows from the bed (cell, diameter, restitution, TFM closures), then its case file's own
-    [calibration] or [compare] keys, which win."""
+    follows from the bed (cell, diameter, restitution, TFM closures), then `own`, its case file's
+    [calibration] or [compare] flags (casefile.tool_options), which win."""
     if tool == "calibration":
         flags = {"--cell-size": bed["cellSize"], "--particle-diameter": bed["particleDiameter"],
                  "--restitution": bed["restitution"], "--specularity": bed["specularity"],
                  "--alpha-max": bed["alphaMax"], "--alpha-min-friction": bed["alphaMinFriction"]}
     else:
         flags = {"--cell-size": bed["cellSize"]}
-    own = casefile.tool_options(case_arg, tool) if case_arg else []
     flags.update(zip(own[::2], own[1::2]))
     return [str(x) if isinstance(x, str) else repr(x) for kv in flags.items() for x in kv]

@@ -393,12 +393,14 @@ def derived_problems(case, where):
     return problems
 
 
-def tool_options(arg, tool):
-    """The flags of ligfoam-calibrate (tool "calibration") or ligfoam-compare ("compare") that
-    the case file sets, e.g. ["--slabs", "6"]; the file must already have loaded cleanly."""
+def tool_options(arg):
+    """The flags of ligfoam-calibrate ("calibration") and ligfoam-compare ("compare") that the
+    case file sets, e.g. {"calibration": ["--slabs", "6"], "compare": []}; the file must already
+    have loaded cleanly. A command reads them once, at its start: an edit of the file while a long
+    command runs does not reach its later stages (nor a key its loaded code does not know)."""
     values = _read(resolve(arg), [])
-    flags = []
+    flags = {"calibration": [], "compare": []}
     for (table, key), spec in TOOL_KEYS.items():
-        if table == tool and (table, key) in values:
-            flags += [spec[5], repr(values[(table, key)][0])]
+        if (table, key) in values:
+            flags[table] += [spec[5], repr(values[(table, key)][0])]
     return flags

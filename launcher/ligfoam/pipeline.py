@@ -22,14 +22,15 @@ def pipeline(name, bed, top, end_time, restart, calibrate_from, np_=1, case_arg=
     name or a case file) gives the calibration's and the comparison's options of its case file."""
     os.makedirs(top, exist_ok=True)
     t0 = time.time()
+    own = casefile.tool_options(case_arg or name)
     snapshots = coupled_run(name, bed, fresh_dir(os.path.join(top, "coupled")), end_time, restart, np_)
     wall_bc = calibrate(snapshots, fresh_dir(os.path.join(top, "calibration")),
-                        tool_flags(bed, case_arg or name, "calibration"), calibrate_from)
+                        tool_flags(bed, "calibration", own["calibration"]), calibrate_from)
     fields = tfm_runs(bed, [(fresh_dir(os.path.join(top, "tfm-newBC")), wall_bc),
                             (fresh_dir(os.path.join(top, "tfm-JJ")), "jj")], end_time)
     window = (calibrate_from, end_time) if calibrate_from and end_time else None
     report = compare(snapshots, fields[0], fields[1], fresh_dir(os.path.join(top, "compare")), window,
-                     tool_flags(bed, case_arg or name, "compare"))
+                     tool_flags(bed, "compare", own["compare"]))
     say(f"pipeline of {name} done in {time.time() - t0:.0f} s: {report}")
     return report
 

@@ -184,6 +184,7 @@ class Reproduction:
         self.case_name = case_label(case_name)   # a shipped name, or a case file's name
         self.case = case_or_fail(case_name)
         self.case_arg = case_name
+        self.own_flags = casefile.tool_options(case_name)
         self.args = args
         self.state_path = os.path.join(self.top, "reproduce.json")
         self.lock_file = None
@@ -490,16 +491,31 @@ class Reproduction:
         if rec is None or rec.get("inputs") == inputs:
             return
         old = rec["inputs"].get("options", [])
-        derived, mine = dict(pairs(tool_flags(self.bed, None, "calibration"))), dict(pairs(inputs["options"]))
+        derived, mine = dict(pairs(tool_flags(self.bed, "calibration"))), dict(pairs(inputs["options"]))
         kept = [x for k, v in pairs(old) if not (k not in mine and derived.get(k) == v) for x in (k, v)]
         if {**rec["inputs"], "options": kept} == inputs:
             rec["inputs"] = dict(inputs)
             self.save()
 
+    def refuse_recalibration_elsewhere(self, inputs):
+        """A seeded folder's calibration made with other options cannot be redone before its
+        coupled run is here again: refused, naming the options, with the export's calibration kept."""
+        st = self.state["stages"]
+        rec = st.get("calibration")
+        if not st["coupled"].get("elsewhere") or rec is None or rec.get("inputs") == inputs:
+            return
+        had, have = dict(pairs(rec["inputs"].get("options", []))), dict(pairs(inputs["options"]))
+        changed = [f"{k} {had.get(k, '(default)')} -> {have.get(k, '(default)')}"
+                   for k in sorted(set(had) | set(have)) if had.get(k) != have.get(k)]
+        raise Refused(f"calibration: the exported calibration was made with other options ({'; '.join(changed) or inputs}), "
+                      "and this folder does not hold the particle snapshots to redo it (they stayed where the export "
+                      "was made); give the case file the export's options back, or start a reproduction of its own "
+                      "(a new --out, without --from-export)")
+
     def calibration(self):
         plan, st = self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
-        options = dict(pairs(casefile.tool_options(self.case_arg, "calibration")))
+        options = dict(pairs(self.own_flags["calibration"]))
         if plan["blockFrames"] is not None:
             options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
@@ -507,12 +523,13 @@ class Reproduction:
         if st["coupled"].get("run"):  # absent in states written before runs had one
             inputs["coupledRun"] = st["coupled"]["run"]
         self.migrate_calibration_inputs(inputs)
+        self.refuse_recalibration_elsewhere(inputs)
         partial = self.short_stage("calibration", inputs, "calibration.json")
         if partial is None:
             return
         t0 = time.time()
         say(f"calibration: the frames of t = {plan['startUp']:g} .. {inputs['coupledTo']:g} s")
-        flags = dict(pairs(tool_flags(self.bed, self.case_arg, "calibration")), **options)
+        flags = dict(pairs(tool_flags(self.bed, "calibration", self.own_flags["calibration"])), **options)
         flags = [x for kv in flags.items() for x in kv]
         calibrate(os.path.join(self.top, "coupled", "particles.h5"), partial, flags, plan["startUp"])
         run_checked([sys.executable, os.path.join(ROOT, "analysis", "scripts", "plot_calibration.py"), partial,
@@ -611,7 +628,7 @@ class Reproduction:
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
                   "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
                   "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"],
-                  "options": casefile.tool_options(self.case_arg, "compare")}
+                  "options": self.own_flags["compare"]}
         partial = self.short_stage("compare", inputs, "report.md")
         if partial is None:
             return
@@ -621,7 +638,7 @@ class Reproduction:
                    os.path.join(top, "tfm-JJ", "fieldSnapshots.h5"), partial, None,
                    ["--dem-window", repr(plan["startUp"]), repr(inputs["coupledTo"]),
                     "--tfm-window", repr(plan["tfmDiscard"]), repr(min(inputs["tfmTo"])),
-                    *tool_flags(self.bed, self.case_arg, "compare")])
+                    *tool_flags(self.bed, "compare", self.own_flags["compare"])])
         os.rename(partial, out)
         st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(ROOT)}
         self.save()

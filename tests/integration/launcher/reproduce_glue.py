@@ -6,7 +6,9 @@
      TFM reruns run, then the same command again: the TFM runs continue from their newest write,
      and their field snapshots have every frame once, in order;
   3. a later coupled end time: the coupled run continues from where it ended, the calibration,
-     the new-BC rerun and the comparison are redone (the old ones kept aside), the JJ rerun is not;
+     the new-BC rerun and the comparison are redone (the old ones kept aside), the JJ rerun is not,
+     and they use the case file's options as the command read them at its start, though the file
+     is edited while the coupled run goes on;
      and `ligfoam run --resume --end-time` extends a finished run (or says why it cannot);
   4. what must be refused: another rank count, an earlier end time, a folder that is not a
      reproduction, a second command while the first still runs;
@@ -16,6 +18,8 @@
   6. --from-export: the TFM reruns of a new folder from an export's calibration, no coupled run;
      then the comparison, before which the coupled run runs again and is recalibrated: the new-BC
      rerun is kept if A, B and Z come out the same, and redone otherwise; the JJ rerun is kept.
+     Seeded with other [calibration] options, the calibration is refused (its snapshots are not
+     there), and the export's is kept.
 
 usage: reproduce_glue.py <build/bin/ligfoam> <work dir> <check_results.py>
 """
@@ -100,8 +104,29 @@ def main():
     check("ETA" in r.stdout, "no ETA in the output")
 
     # 3. extended: the coupled run goes on, what depends on it is redone, the JJ rerun is kept
+    #    The case file is edited while the coupled run goes on: the later stages keep the options
+    #    the command read at its start (checked below: min_bin_points 20, profile height 0.03 m).
     jj_segments = s["stages"]["tfm-JJ"]["segments"]
-    run(*base, "--coupled-end-time", "0.3")
+    coupled_dir = os.path.join(top, "coupled")
+    logs_before = set(os.listdir(coupled_dir))
+    proc = subprocess.Popen([ligfoam, *base, "--coupled-end-time", "0.3"], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 300
+    while time.time() < deadline and proc.poll() is None and \
+            not any(n.startswith("log.ligfoamCoupledFoam.") for n in set(os.listdir(coupled_dir)) - logs_before):
+        time.sleep(0.2)
+    with open(case_file) as f:
+        case_text = f.read()
+    edited_while_coupled = proc.poll() is None
+    with open(case_file, "w") as f:
+        f.write(case_text.replace("min_bin_points = 20", "min_bin_points = 25")
+                .replace("profile_height = 0.03", "profile_height = 0.04"))
+    out, _ = proc.communicate()
+    with open(case_file, "w") as f:
+        f.write(case_text)
+    check(edited_while_coupled, "the extension ended before its coupled run started: the case file was not edited under it")
+    if proc.returncode != 0:
+        sys.exit(f"FAIL: the extension with the case file edited under it exited {proc.returncode}:\n{out[-4000:]}")
     s = state()
     segs = s["stages"]["coupled"]["segments"]
     check(len(segs) == 2 and abs(segs[1]["from"] - 0.2) < 1e-9 and segs[1]["to"] == 0.3,
@@ -196,6 +221,21 @@ def main():
         exported["stages"].pop(stage)
     with open(os.path.join(early, "reproduce.json"), "w") as f:
         json.dump(exported, f)
+    # seeded with other [calibration] options: refused at the calibration (its snapshots are not
+    # here), naming the option, and the export's calibration kept as it was
+    other_case = os.path.join(work, "glue_case_other", "glue_case.toml")
+    os.makedirs(os.path.dirname(other_case))
+    with open(case_file) as f:
+        other_text = f.read().replace("min_bin_points = 20", "min_bin_points = 25")
+    with open(other_case, "w") as f:
+        f.write(other_text)
+    other = os.path.join(work, "seeded-other")
+    r = run("reproduce", other_case, "--from-export", early, "--out", other, "--until", "tfm", expect_ok=False)
+    check(r.returncode != 0 and "--min-bin-points 20 -> 25" in r.stderr and "Traceback" not in r.stderr,
+          f"seeded with other calibration options: exit {r.returncode}, {r.stderr[-500:]!r}")
+    check(os.path.isfile(os.path.join(other, "calibration", "wallCalibration"))
+          and not os.path.exists(os.path.join(other, "calibration.superseded-1")),
+          f"the refused recalibration moved the export's calibration: {sorted(os.listdir(other))}")
     seeded = os.path.join(work, "seeded")
     r = run("reproduce", case_file, "--from-export", early, "--out", seeded, "--until", "tfm")
     s = state_of(seeded)

@@ -173,7 +173,7 @@ def main():
     # that it ran and set U = 1.5 U_mf; its value against the validation's own reference below
     if c["U_mf"] is not None or not ("computed" in how and abs(c2["superficialVelocity"] - 1.5 * c2["U_mf"]) < 1e-12):
         errors.append(f"own_bed.toml without U_mf: {c['U_mf']}, then {how}")
-    flags = casefile.tool_options(user, "calibration")
+    flags = casefile.tool_options(user)["calibration"]
     if flags[flags.index("--slabs") + 1] != "6" or flags[flags.index("--block-frames") + 1] != "25":
         errors.append(f"my_bed.toml's calibration flags (from case 1) {flags}")
     # the launcher's U_mf (ligfoam-umf: the coupled run's laws) against the coupled-solver validation's
