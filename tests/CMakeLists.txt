@@ -217,6 +217,11 @@ if(LIGFOAM_WITH_OPENFOAM AND LIGFOAM_WITH_LIGGGHTS)
             ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-reproduce
             ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.py)
   set_tests_properties(launcher.reproduceGlue PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 1500)
+  # Another packing of a bed (--packing-seed): pack-bed, and a reproduction from it (~30 s)
+  add_test(NAME launcher.packingSeed
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/packing_seed.py
+            ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-packing-seed)
+  set_tests_properties(launcher.packingSeed PROPERTIES LABELS integration TIMEOUT 600)
   add_test(NAME launcher.tfmCaseParameters
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher/tfm_case_parameters.py
             ${PROJECT_BINARY_DIR}/bin/ligfoam ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-tfm-cases)

@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
         if (rank == 0) {
             nlohmann::json out = {
                 {"particles", inserted}, {"fillHeight", fillHeight}, {"fillFriction", fillFriction},
-                {"restitution", p.restitution}, {"timeStep", p.timeStep}, {"settledTime", dem->simulatedTime()},
+                {"restitution", p.restitution}, {"timeStep", p.timeStep}, {"packingSeed", p.packingSeed},
+                {"settledTime", dem->simulatedTime()},
                 {"settledMeanSpeed", packing.meanSpeed}, {"settledMaxSpeed", packing.maxSpeed},
                 {"bedHeight", packing.bedHeight}, {"bulkSolidsFraction", packing.bulkSolidsFraction},
                 {"bulkRegion", {bulkLower, bulkUpper}}, {"highestParticleTop", packing.highestParticleTop},

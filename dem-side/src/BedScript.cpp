@@ -33,19 +33,6 @@ std::string typeList(const DemParameters& p, const char* fixId, const char* prop
     return line + fmt::format(" {:.17g}", wall);
 }
 
-// LIGGGHTS wants a prime > 10000 for every seed: the first prime at or above n.
-std::uint32_t primeFrom(std::uint32_t n) {
-    auto prime = [](std::uint32_t m) {
-        if (m < 2) return false;
-        for (std::uint32_t f = 2; f * f <= m; ++f) {
-            if (m % f == 0) return false;
-        }
-        return true;
-    };
-    while (!prime(n)) ++n;
-    return n;
-}
-
 // Everything after the box exists: materials, contact model, walls, gravity, integration.
 void appendModel(std::vector<std::string>& c, const DemParameters& p) {
     // Neighbour skin: a quarter of the largest diameter; particles here move < 1 m/s, i.e. < 1e-3 d a step.
@@ -138,14 +125,14 @@ std::vector<std::string> fillCommands(const DemParameters& p, double fillHeight)
         if (!one) distribution += fmt::format(" {} {:.17g}", id, classes[k].massFraction);
     }
     // mass-based: each template's weight is its share of the solids mass (LIGGGHTS manual,
-    // fix particledistribution/discrete). The two other seeds are fixed primes.
+    // fix particledistribution/discrete). Its seed is a fixed prime; the fill's is packingSeed.
     c.push_back(fmt::format("fix particleDistribution all particledistribution/discrete 32452843 {}{}",
                             classes.size(), distribution));
     c.push_back(fmt::format("region fillRegion block {0:.17g} {1:.17g} {0:.17g} {2:.17g} {0:.17g} {3:.17g} units box",
                             r, p.box.width - r, fillHeight, p.box.thickness - r));
-    c.push_back(fmt::format("fix fill all insert/pack seed 32452867 distributiontemplate particleDistribution "
+    c.push_back(fmt::format("fix fill all insert/pack seed {} distributiontemplate particleDistribution "
                             "insert_every once overlapcheck yes all_in yes particles_in_region {} region fillRegion",
-                            p.particleCount));
+                            p.packingSeed, p.particleCount));
     return c;
 }
 

@@ -66,7 +66,8 @@ const std::vector<DemParameterKey>& demParameterKeys() {
         LIGFOAM_DEM_KEY("timeStep", timeStep, "s", "DEM time step"),
         LIGFOAM_DEM_KEY("minStepsPerCollision", minStepsPerCollision, "1", "least DEM steps per contact"),
         LIGFOAM_DEM_KEY("stepsPerDampingRatio", stepsPerDampingRatio, "1", "DEM steps per contact per unit zeta"),
-        LIGFOAM_DEM_KEY("randomSeed", randomSeed, "1", "LIGGGHTS seed (prime > 10000)"),
+        LIGFOAM_DEM_KEY("randomSeed", randomSeed, "1", "seed of the particle templates (prime > 10000)"),
+        LIGFOAM_DEM_KEY("packingSeed", packingSeed, "1", "seed of the random fill: another packs another bed (prime > 10000)"),
         LIGFOAM_SIZE_CLASS_KEYS(1), LIGFOAM_SIZE_CLASS_KEYS(2), LIGFOAM_SIZE_CLASS_KEYS(3),
         LIGFOAM_SIZE_CLASS_KEYS(4), LIGFOAM_SIZE_CLASS_KEYS(5), LIGFOAM_SIZE_CLASS_KEYS(6),
         LIGFOAM_SIZE_CLASS_KEYS(7), LIGFOAM_SIZE_CLASS_KEYS(8),
@@ -107,7 +108,12 @@ std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::str
             problems.push_back(fmt::format("{}: {}", where, coupling::unknownKeyMessage("DEM key", key, names)));
             continue;
         }
-        const bool integral = key == "particleCount" || key == "randomSeed";
+        const bool seed = key == "randomSeed" || key == "packingSeed";
+        const bool integral = key == "particleCount" || seed;
+        if (seed && value > 4294967295.0) {   // a seed is 32-bit: a larger one would wrap
+            problems.push_back(fmt::format("{}: {} = {:.17g}: must be a prime in (10000, 4294967295]", where, key, value));
+            continue;
+        }
         if (!std::isfinite(value) || (integral && (value != std::floor(value) || value < 0))) {
             problems.push_back(fmt::format("{}: {} = {}: must be a {}", where, key, value,
                                            integral ? "non-negative whole number" : "finite number"));

@@ -2,12 +2,27 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ligfoam::dem {
 
 namespace {
 constexpr double pi = 3.14159265358979323846;
+}
+
+bool isPrime(std::uint32_t n) {
+    if (n < 2) return false;
+    for (std::uint64_t f = 2; f * f <= n; ++f) {
+        if (n % f == 0) return false;
+    }
+    return true;
+}
+
+std::uint32_t primeFrom(std::uint32_t n) {
+    while (!isPrime(n)) ++n;
+    return n;
 }
 
 double sphereMass(double diameter, double density) {
@@ -218,7 +233,13 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
             "must be >= 10");
     require(p.stepsPerDampingRatio >= 0, "stepsPerDampingRatio", p.stepsPerDampingRatio, "must be >= 0");
     require(p.timeStep > 0, "timeStep", p.timeStep, "must be > 0 s");
-    require(p.randomSeed > 10000, "randomSeed", p.randomSeed, "must be a prime > 10000 (LIGGGHTS)");
+    // LIGGGHTS' Error::all would end the process on a seed it refuses: checked here first
+    for (const auto& [key, seed] : {std::pair{"randomSeed", p.randomSeed}, std::pair{"packingSeed", p.packingSeed}}) {
+        if (seed <= 10000 || !isPrime(seed)) {
+            problems.push_back(fmt::format("{}: {} = {}: must be a prime > 10000 (LIGGGHTS); the next is {}", where,
+                                           key, seed, primeFrom(std::max<std::uint32_t>(seed, 10001))));
+        }
+    }
     // The collision time needs valid diameter, density, stiffness and restitution.
     const bool contactValid = classesValid && p.particleDensity > 0 && p.normalStiffness > 0 &&
                               p.tangentialStiffness > 0 && p.restitution > 0 && p.restitution <= 1 &&

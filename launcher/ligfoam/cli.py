@@ -9,7 +9,8 @@ from .calibration import calibrate
 from .cases import bed_or_fail, case_label, case_or_fail, dem_checked_or_fail, dem_problems, tfm_drag_or_fail, \
     with_velocity
 from .comparison import compare
-from .console import END_TIME, RANKS, START, WIDTH, end_time_of, fail, fresh_dir, in_range, progress_run, say
+from .console import END_TIME, PACKING_SEED_HELP, RANKS, START, WIDTH, end_time_of, fail, fresh_dir, in_range, \
+    packing_seed, progress_run, say
 from .coupled import coupled_run, resume_run, solver_check
 from .packed_bed import default_restart, missing_packed_bed, pack_bed, packed_bed_problems, require_packed_bed
 from .paths import RUN
@@ -56,8 +57,8 @@ def cmd_cases(args):
 def cmd_check(args):
     bed = bed_or_fail(args.case, args.width)
     problems = dem_problems(bed, args.case)
-    restart = default_restart(args.case, args.width)
-    missing = missing_packed_bed(restart, args.case, args.width)
+    restart = default_restart(args.case, args.width, args.packing_seed)
+    missing = missing_packed_bed(restart, args.case, args.width, args.packing_seed)
     problems += [missing] if missing else packed_bed_problems(restart, bed)
     if not problems:
         problems += solver_check(with_velocity(bed, restart), restart)
@@ -69,15 +70,15 @@ def cmd_check(args):
 
 
 def cmd_pack_bed(args, extra):
-    out = args.output or os.path.dirname(default_restart(args.case, args.width))
+    out = args.output or os.path.dirname(default_restart(args.case, args.width, args.packing_seed))
     bed = dem_checked_or_fail(bed_or_fail(args.case, args.width), args.case)
-    pack_bed(fresh_dir(out), args.np, bed, casefile.resolve(args.case), extra)
+    pack_bed(fresh_dir(out), args.np, bed, casefile.resolve(args.case), extra, args.packing_seed)
 
 
 def checked_bed_and_packing(args):
     """The bed of a run of args.case (DEM-checked, with its U_mf) and its packed bed (checked)."""
     bed = dem_checked_or_fail(bed_or_fail(args.case, args.width), args.case)
-    restart = require_packed_bed(bed, args.case, args.width, args.restart)
+    restart = require_packed_bed(bed, args.case, args.width, args.restart, packing_seed=args.packing_seed)
     return with_velocity(bed, restart), restart
 
 
@@ -140,6 +141,8 @@ def parser():
                                      "with -check-only); print every problem")
     p.add_argument("case")
     p.add_argument("--width", type=WIDTH, help="bed width [m] of the run to check (default: the case's)")
+    p.add_argument("--packing-seed", type=packing_seed, help="check against the packing of this seed (ligfoam "
+                   "pack-bed --packing-seed)")
     p.set_defaults(func=cmd_check)
     p = sub.add_parser("pack-bed", help="fill and settle the packed bed (further options go to "
                                         "ligfoam-pack-bed, see its --help)")
@@ -149,8 +152,9 @@ def parser():
     p.add_argument("--width", type=WIDTH, help="bed width [m]; the particle count scales with it (default: "
                    "the case's)")
     p.add_argument("--output", help="output directory (new; default run/packedBed for the paper's bed, "
-                   "run/packedBed-w<W> at another width, run/packedBed-<case> for another bed: where run "
-                   "and pipeline look for it)")
+                   "run/packedBed-w<W> at another width, run/packedBed-<case> for another bed, each with "
+                   "-seed<N> for --packing-seed N: where run, pipeline and reproduce look for it)")
+    p.add_argument("--packing-seed", type=packing_seed, help=PACKING_SEED_HELP)
     p.set_defaults(func=cmd_pack_bed, passes_extra=True)
     for name, text in (("run", "the coupled CFD-DEM run of a case"),
                        ("pipeline", "run, calibrate, both TFM reruns and compare for a case")):
@@ -160,6 +164,8 @@ def parser():
         p.add_argument("--width", type=WIDTH, help="bed width [m] (default: the case's); the particle count "
                        "scales with it")
         p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
+        p.add_argument("--packing-seed", type=packing_seed, help="start from the packing of this seed "
+                       "(ligfoam pack-bed --packing-seed), not the default one")
         p.add_argument("--out", help="run directory (new)")
         p.add_argument("--np", type=RANKS, help="MPI ranks of the coupled run (default 1): decomposePar, then "
                        "mpirun -np N ligfoamCoupledFoam -parallel")

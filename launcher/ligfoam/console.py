@@ -40,6 +40,24 @@ RANKS = in_range(1, 1 << 20, kind=int, closed_low=True, allowed="at least 1")
 FRAMES = in_range(1, 1 << 30, kind=int, closed_low=True, allowed="at least 1")
 
 
+PACKING_SEED_HELP = ("another packing of the bed: the seed (a prime > 10000) of its random fill, packed to "
+                     "run/packedBed...-seed<N> (default: the one packing every run of the bed shares)")
+
+
+def is_prime(n):
+    return n >= 2 and all(n % f for f in range(2, int(n ** 0.5) + 1))
+
+
+def packing_seed(text):
+    """An argparse type: the seed of another packing, a prime in (10000, 2^32) as LIGGGHTS needs
+    (checked here: LIGGGHTS would end the run on it); the error names the next prime."""
+    v = in_range(10000, (1 << 32) - 1, kind=int, allowed="a prime in (10000, 4294967295]")(text)
+    if not is_prime(v):
+        nxt = next(n for n in range(v + 1, 1 << 33) if is_prime(n))
+        raise argparse.ArgumentTypeError(f"{text}: must be a prime > 10000 (LIGGGHTS); the next is {nxt}")
+    return v
+
+
 def mpi_env():
     env = dict(os.environ)
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")

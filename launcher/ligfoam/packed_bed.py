@@ -11,17 +11,19 @@ from .console import fail, mpi_env, say
 from .paths import FULL_BED_WIDTH, PACK_BED, RUN
 
 
-def pack_bed(out, np_, bed, packed_for, extra=()):
+def pack_bed(out, np_, bed, packed_for, extra=(), packing_seed=None):
     """Pack `bed` (a case, narrowed to its width) into <out>.partial and rename it to <out> once
     complete: a failed or interrupted packing never leaves something that looks like a packed bed
     (its .partial folder, with the logs, is replaced by the next attempt). packedBed.json records
-    `packed_for`, the case file it was packed for."""
+    `packed_for`, the case file it was packed for. `packing_seed` (a prime > 10000) fills the box
+    with another random draw: another packing of the same bed."""
     partial = out + ".partial"
     if os.path.exists(partial):
         say(f"removing {partial}, left by an earlier packing that did not finish")
         shutil.rmtree(partial)
     cmd = ["mpirun", "-np", str(np_), PACK_BED, "-o", partial, "--particles", str(bed["particleCount"]),
-           "--contact-model", bed["contactModel"], *dem_values(bed, *BED_KEYS), *extra]
+           "--contact-model", bed["contactModel"], *dem_values(bed, *BED_KEYS),
+           *(["--dem", f"packingSeed={packing_seed}"] if packing_seed else []), *extra]
     W, H, Z = bed["box"]
     say(f"packing {bed['particleCount']} spheres of {bed['particleDiameter'] * 1e3:g} mm into a {W:g} x {H:g} x {Z:g} m "
         f"bed ({np_} ranks)")
@@ -91,35 +93,38 @@ def packed_bed_problems(restart, bed):
     return problems
 
 
-def default_restart(case_arg, width=None):
+def default_restart(case_arg, width=None, packing_seed=None):
     """run/packedBed for the paper's bed (cases/case1.toml; packedBed-w<W> at another width), else
-    run/packedBed-<case>[-w<W>]: every case on the paper's bed shares one packing."""
+    run/packedBed-<case>[-w<W>]: every case on the paper's bed shares one packing. Another packing
+    of the bed (`packing_seed`) adds -seed<N>."""
     bed = bed_or_fail(case_arg, width)
     paper = casefile.narrowed(case_or_fail("case1"), bed["box"][0])
     W = bed["box"][0]
     if packed_bed_record(bed) == packed_bed_record(paper):
         name = "packedBed" if W == FULL_BED_WIDTH else f"packedBed-w{W:g}"
     else:
-        name = f"packedBed-{case_label(case_arg)}" + (f"-w{width:g}" if width else "")
-    return os.path.join(RUN, name, "packedBed.restart")
+        own = width is None or width == case_or_fail(case_arg)["box"][0]   # the case's own width: no suffix
+        name = f"packedBed-{case_label(case_arg)}" + ("" if own else f"-w{width:g}")
+    return os.path.join(RUN, name + (f"-seed{packing_seed}" if packing_seed else ""), "packedBed.restart")
 
 
-def missing_packed_bed(restart, case_arg, width):
+def missing_packed_bed(restart, case_arg, width, packing_seed=None):
     """The message for a packed bed that is not there (None when it is), with the command that makes it."""
     if os.path.isfile(restart):
         return None
-    make = "ligfoam pack-bed" + ("" if case_arg == "case1" else f" {case_arg}") + (f" --width {width:g}" if width else "")
-    if os.path.dirname(restart) != os.path.dirname(default_restart(case_arg, width)):
+    make = "ligfoam pack-bed" + ("" if case_arg == "case1" else f" {case_arg}") + (f" --width {width:g}" if width else "") \
+        + (f" --packing-seed {packing_seed}" if packing_seed else "")
+    if os.path.dirname(restart) != os.path.dirname(default_restart(case_arg, width, packing_seed)):
         make += f" --output {os.path.dirname(restart)}"
     return f"no packed bed {restart}: make it with {make}"
 
 
-def require_packed_bed(bed, case_arg, width, restart=None, user="run", why=None):
-    """The packed bed (`restart`, by default the case's) a `user` of `bed` starts from, or a failure
-    that says what is wrong: missing (with the command that makes it; `why` says what needs it)
-    or not this bed (every value that differs)."""
-    restart = restart or default_restart(case_arg, width)
-    missing = missing_packed_bed(restart, case_arg, width)
+def require_packed_bed(bed, case_arg, width, restart=None, user="run", why=None, packing_seed=None):
+    """The packed bed (`restart`, by default the case's, of `packing_seed` if given) a `user` of
+    `bed` starts from, or a failure that says what is wrong: missing (with the command that makes
+    it; `why` says what needs it) or not this bed (every value that differs)."""
+    restart = restart or default_restart(case_arg, width, packing_seed)
+    missing = missing_packed_bed(restart, case_arg, width, packing_seed)
     if missing:
         fail(missing + (f" ({why})" if why else ""))
     problems = packed_bed_problems(restart, bed)

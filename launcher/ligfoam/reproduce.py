@@ -41,8 +41,8 @@ from . import casefile
 from .calibration import calibrate, tool_flags
 from .cases import case_label, case_or_fail, dem_checked_or_fail, tfm_drag_or_fail, with_velocity
 from .comparison import compare
-from .console import (END_TIME, FRAMES, RANKS, START, WIDTH, cpu_seconds_in_log, fail, last_time_in_log,
-                      progress_run, run_checked, set_end_time, start_logged)
+from .console import (END_TIME, FRAMES, PACKING_SEED_HELP, RANKS, START, WIDTH, cpu_seconds_in_log, fail,
+                      last_time_in_log, packing_seed, progress_run, run_checked, set_end_time, start_logged)
 from .coupled import make_coupled_case, solver_command
 from .packed_bed import default_restart, pack_bed, packed_bed_problems
 from .paths import BUILD, FULL_BED_WIDTH, ROOT, RUN
@@ -192,7 +192,8 @@ class Reproduction:
     # ---- the state ---------------------------------------------------------------------------
 
     def identity(self, restart):
-        return {"case": self.case_name, "caseParameters": self.case, "width": self.width, "np": self.np,
+        seed = {"packingSeed": self.packing_seed} if self.packing_seed else {}   # the default packing: none
+        return {"case": self.case_name, "caseParameters": self.case, "width": self.width, "np": self.np, **seed,
                 "packedBed": {"sha256": sha256(restart) if restart else None}}
 
     def refuse_other_set_up(self, stored, ident):
@@ -259,10 +260,12 @@ class Reproduction:
         if stored is None and any(n not in ("reproduce.lock",) for n in os.listdir(self.top)):
             raise Refused(f"{self.top} exists and is not a reproduction (no reproduce.json); choose another --out")
         self.lock()
-        # width and ranks: as given, else as stored (so the bare command continues), else the paper's
+        # width and ranks: as given, else as stored (so the bare command continues), else the case's
+        # own width and 2 ranks
         given = stored["identity"] if stored else {}
-        self.width = self.args.width or given.get("width") or FULL_BED_WIDTH
+        self.width = self.args.width or given.get("width") or self.case["box"][0]
         self.np = self.args.np or given.get("np") or 2
+        self.packing_seed = self.args.packing_seed or given.get("packingSeed")
         self.bed = dem_checked_or_fail(casefile.narrowed(self.case, self.width), self.case_arg)
         tfm_drag_or_fail(self.bed, self.case_arg)
         if stored is not None:
@@ -308,7 +311,8 @@ class Reproduction:
         stored = state["identity"]
         self.refuse_other_set_up(stored, {"case": self.case_name, "caseParameters": self.case,
                                           "width": self.args.width or stored.get("width"),
-                                          "np": self.args.np or stored.get("np")})
+                                          "np": self.args.np or stored.get("np"),
+                                          **({"packingSeed": self.args.packing_seed} if self.args.packing_seed else {})})
         os.makedirs(self.top, exist_ok=True)
         for stage in ("calibration", "compare"):
             if os.path.isdir(os.path.join(export_dir, stage)):
@@ -378,7 +382,7 @@ class Reproduction:
     # ---- the stages ------------------------------------------------------------------------------
 
     def packed_bed(self):
-        restart = default_restart(self.case_arg, self.width)
+        restart = default_restart(self.case_arg, self.width, self.packing_seed)
         if os.path.isfile(restart):
             problems = packed_bed_problems(restart, self.bed)
             if problems:
@@ -387,7 +391,8 @@ class Reproduction:
             return restart
         say(f"packed bed: {restart} missing, packing it (about 10-20 min for the full bed on 2 ranks)")
         t0 = time.time()
-        pack_bed(os.path.dirname(restart), self.np, self.bed, casefile.resolve(self.case_arg))
+        pack_bed(os.path.dirname(restart), self.np, self.bed, casefile.resolve(self.case_arg),
+                 packing_seed=self.packing_seed)
         say(f"packed bed: done in {hms(time.time() - t0)}")
         return restart
 
@@ -714,7 +719,8 @@ class Reproduction:
     def packed_bed_report(self):
         """The particles and height of the packed bed this reproduction ran from, and None with
         the reason when the run dir holds no such bed (another run dir, or another bed there)."""
-        restart = default_restart(self.case_arg, self.state["identity"]["width"])
+        ident = self.state["identity"]
+        restart = default_restart(self.case_arg, ident["width"], ident.get("packingSeed"))
         path = os.path.join(os.path.dirname(restart), "packedBed.json")
         if not (os.path.isfile(path) and os.path.isfile(restart)):
             return None, f"no packed bed {restart} with its {os.path.basename(path)}"
@@ -786,7 +792,9 @@ def summary_block(dest):
     packed = ident["packedBed"].get("report") or {}
     rows = [("case", f"{ident['case']} ({case_summary(ident['caseParameters'])})"),
             ("bed", f"{ident['width']:g} m wide, {packed.get('particles', '?')} particles, packed bed "
-                    f"{packed.get('bedHeight', float('nan')):.4f} m high; coupled run on {ident['np']} rank(s)"),
+                    f"{packed.get('bedHeight', float('nan')):.4f} m high"
+                    + (f" (packing seed {ident['packingSeed']})" if ident.get("packingSeed") else "")
+                    + f"; coupled run on {ident['np']} rank(s)"),
             ("plan", f"DEM start-up {plan['startUp']:g} s, coupled run to {plan['coupledEndTime']:g} s; TFM runs to "
                      f"{plan['tfmEndTime']:g} s, the first {plan['tfmDiscard']:g} s left out")]
     for name, label in (("coupled", "coupled CFD-DEM"), ("tfm-newBC", "TFM, new BC"), ("tfm-JJ", "TFM, JJ")):
@@ -833,7 +841,8 @@ def summary_block(dest):
                    | {rec["code"] for rec in stages.values() if "code" in rec})
     rows.append(("code", ", ".join(codes)))
     command = (f"ligfoam reproduce {ident['case']} --np {ident['np']}"
-               + (f" --width {ident['width']:g}" if ident["width"] != 0.15 else "")
+               + (f" --width {ident['width']:g}" if ident["width"] != ident["caseParameters"]["box"][0] else "")
+               + (f" --packing-seed {ident['packingSeed']}" if ident.get("packingSeed") else "")
                + f" --start-up {plan['startUp']:g} --coupled-end-time {plan['coupledEndTime']:g}"
                + f" --tfm-discard {plan['tfmDiscard']:g} --tfm-end-time {plan['tfmEndTime']:g}"
                + (f" --block-frames {plan['blockFrames']}" if plan.get("blockFrames") else ""))
@@ -871,7 +880,10 @@ def add_arguments(p):
     p.add_argument("case", help="a shipped case (ligfoam cases lists them) or the path of a .toml case file")
     p.add_argument("--out", help="reproduction folder (default <run dir>/paper/<case>); the same folder continues it")
     p.add_argument("--np", type=RANKS, help="MPI ranks of the packing and the coupled run (default 2)")
-    p.add_argument("--width", type=WIDTH, help="bed width [m] (default 0.15: the paper's bed)")
+    p.add_argument("--width", type=WIDTH, help="bed width [m]; the particle count scales with it (default: the "
+                   "case's, 0.15 for the paper's cases)")
+    p.add_argument("--packing-seed", type=packing_seed, help=PACKING_SEED_HELP + "; the folder is then "
+                   "<run dir>/paper/<case>-seed<N> by default")
     p.add_argument("--start-up", type=START, help=f"DEM start-up left out of the calibration and comparison [s] "
                    f"(default {PAPER_PLAN['startUp']:g})")
     p.add_argument("--coupled-end-time", type=END_TIME, help=f"end of the coupled run [s] (default "
@@ -893,7 +905,7 @@ def add_arguments(p):
 
 def main(args):
     name = case_label(args.case)
-    top = args.out or os.path.join(RUN, "paper", name)
+    top = args.out or os.path.join(RUN, "paper", name + (f"-seed{args.packing_seed}" if args.packing_seed else ""))
     r = Reproduction(top, args.case, args)
     try:
         if args.export:

@@ -65,8 +65,16 @@ struct DemParameters {
     // so N >= 24 and N >= 450 zeta keep it within 0.005: dt 4e-6 s for e = 0.9, 1e-6 s for e = 0.5.
     double minStepsPerCollision = 24.0;
     double stepsPerDampingRatio = 450.0;
-    std::uint32_t randomSeed = 15485863;      // LIGGGHTS wants a prime > 10000
+    // LIGGGHTS wants every seed a prime > 10000. randomSeed seeds the particle templates,
+    // packingSeed the random fill (insert/pack): another packingSeed packs another bed of the
+    // same particles, for the scatter between runs.
+    std::uint32_t randomSeed = 15485863;
+    std::uint32_t packingSeed = 32452867;
 };
+
+// Whether n is prime, and the first prime at or above n (the seed to suggest for a rejected one).
+bool isPrime(std::uint32_t n);
+std::uint32_t primeFrom(std::uint32_t n);
 
 // The classes in force: sizeClasses, or the one class {particleDiameter, 1}.
 std::vector<SizeClass> sizeClassesInForce(const DemParameters& p);

@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <tuple>
+#include <vector>
 
 namespace ld = ligfoam::dem;
 
@@ -325,4 +328,33 @@ TEST(BedScript, ADistributionGetsATypePerClassAndPairTablesOverThem) {
     EXPECT_NE(fill[1].find("particleTemplate2 all particletemplate/sphere 15485867 atom_type 2"), std::string::npos) << fill[1];
     EXPECT_EQ(fill[2], "fix particleDistribution all particledistribution/discrete 32452843 2 particleTemplate1 0.5 "
                        "particleTemplate2 0.5");
+}
+
+TEST(DemParameters, SeedsMustBePrimesAboveTenThousandBeforeLiggghtsSeesThem) {
+    // LIGGGHTS ends the process on a seed that is not a prime > 10000: each is refused here,
+    // naming the key, the value and the next prime to use instead
+    for (const auto& [key, given, said] : {std::tuple{"packingSeed", 20000.0, "packingSeed = 20000: must be a prime > 10000 (LIGGGHTS); the next is 20011"},
+                                           std::tuple{"randomSeed", 9973.0, "randomSeed = 9973: must be a prime > 10000 (LIGGGHTS); the next is 10007"},
+                                           std::tuple{"packingSeed", 5e9, "packingSeed = 5000000000: must be a prime in (10000, 4294967295]"}}) {
+        ld::DemParameters p;
+        const auto problems = ld::applyDemParameters({{key, given}}, "here", p);
+        ASSERT_EQ(problems.size(), 1u) << key << " = " << given;
+        EXPECT_NE(problems[0].find(std::string("here: ") + said), std::string::npos) << problems[0];
+    }
+    ld::DemParameters p;
+    EXPECT_TRUE(ld::applyDemParameters({{"packingSeed", 49979687}, {"randomSeed", 10007}}, "here", p).empty());
+    EXPECT_EQ(p.packingSeed, 49979687u);
+}
+
+TEST(BedScript, ThePackingSeedIsTheFillsAndTheDefaultFillIsUnchanged) {
+    // the default is the seed every packed bed so far was filled with: a bed packed again
+    // without the key is the one it was
+    ld::DemParameters p;
+    const auto seedOfFill = [](const std::vector<std::string>& fill) {
+        return fill.back().substr(0, fill.back().find(" distributiontemplate"));
+    };
+    EXPECT_EQ(seedOfFill(ld::fillCommands(p, 0.1)), "fix fill all insert/pack seed 32452867");
+    p.packingSeed = 49979687;
+    EXPECT_EQ(seedOfFill(ld::fillCommands(p, 0.1)), "fix fill all insert/pack seed 49979687");
+    EXPECT_NE(ld::fillCommands(p, 0.1)[0].find("particletemplate/sphere 15485863 "), std::string::npos);
 }

@@ -61,7 +61,15 @@ def main():
                         "argument --calibrate-from: -0.1: must be in [0, 10000] s"),
                        (["tfm", "case1"], "the following arguments are required: --wall-bc"),
                        (["cases", "--bogus"], "unrecognized arguments: --bogus"),
-                       (["run", "case1", "--slabs", "6"], "unrecognized arguments: --slabs 6")):
+                       (["run", "case1", "--slabs", "6"], "unrecognized arguments: --slabs 6"),
+                       # LIGGGHTS ends the process on a seed that is not a prime > 10000: refused first
+                       (["pack-bed", "--packing-seed", "20000"],
+                        "argument --packing-seed: 20000: must be a prime > 10000 (LIGGGHTS); the next is 20011"),
+                       (["reproduce", "case1", "--packing-seed", "9973"],
+                        "argument --packing-seed: 9973: must be a prime in (10000, 4294967295]"),
+                       (["run", "case1", "--packing-seed", "4294967311"],
+                        "argument --packing-seed: 4294967311: must be a prime in (10000, 4294967295]"),
+                       (["check", "case1", "--packing-seed", "1e5"], "argument --packing-seed: '1e5' is not an integer")):
         code, err = refused(argv)
         check(code == 2 and want in err, f"ligfoam {' '.join(argv)}: exit {code}, {err.strip().splitlines()[-1:]} "
                                          f"(expected exit 2 and {want!r})")
@@ -90,6 +98,19 @@ def main():
     check(args.from_export == "results/paper/case1" and args.until == "tfm", f"reproduce --from-export {vars(args)}")
     code, err = refused(["reproduce", "case1", "--until", "packed bed"])
     check(code == 2 and "invalid choice" in err, f"reproduce --until 'packed bed' (not a stage one stops after): {code}")
+
+    # another packing: its own folder beside the default one, and the command that makes it
+    for argv in (["pack-bed"], ["run", "case1"], ["pipeline", "case1"], ["reproduce", "case1"], ["check", "case1"]):
+        args, _ = cli.parse([*argv, "--packing-seed", "49979687"])
+        check(args.packing_seed == 49979687, f"ligfoam {' '.join(argv)} --packing-seed 49979687: {vars(args)}")
+    check(packed_bed.default_restart("case1", None, 49979687) == os.path.join(work, "packedBed-seed49979687",
+                                                                               "packedBed.restart")
+          and packed_bed.default_restart("case1", 0.05, 49979687).endswith("/packedBed-w0.05-seed49979687/packedBed.restart")
+          and packed_bed.default_restart("case1", 0.05, None).endswith("/packedBed-w0.05/packedBed.restart"),
+          "the seeded packings' folders")
+    msg = failure(packed_bed.require_packed_bed, bed_or_fail("case1", 0.05), "case1", 0.05, packing_seed=49979687)
+    check(msg and "make it with ligfoam pack-bed --width 0.05 --packing-seed 49979687" in msg
+          and "packedBed-w0.05-seed49979687" in msg, f"a missing seeded packing: {msg!r}")
 
     # the one packed-bed check: missing (with the command that makes it), then not this bed's
     bed = bed_or_fail("case1", 0.05)
