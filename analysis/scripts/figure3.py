@@ -117,10 +117,12 @@ def findings(cases):
             d_f, d_e = c2[key] - c1[key], c3[key] - c1[key]
             agrees &= abs(d_f) > abs(d_e)
             words = lambda res: "resolved" if res else "within the intervals"
-            batch = f"; batch means: {words(resolved(d_f, c1, c2, key, 'batchInterval'))}, " \
-                    f"{words(resolved(d_e, c1, c3, key, 'batchInterval'))}" if have_batches(c1, c2, c3) else ""
-            parts.append(f"{key}: friction {d_f:+.3f} ({words(resolved(d_f, c1, c2, key))}), "
-                         f"restitution {d_e:+.3f} ({words(resolved(d_e, c1, c3, key))}{batch})")
+
+            def said(d, c):   # whether the difference is resolved, by the bootstrap and the batch means
+                batch = f"; batch means: {words(resolved(d, c1, c, key, 'batchInterval'))}" \
+                    if have_batches(c1, c2, c3) else ""
+                return f"{d:+.3f} ({words(resolved(d, c1, c, key))}{batch})"
+            parts.append(f"{key}: friction {said(d_f, c2)}, restitution {said(d_e, c3)}")
         rows.append((statement, "; ".join(parts), "agrees" if agrees else "disagrees"))
     else:
         rows.append((statement, "n/a: needs cases 1, 2 and 3", "n/a"))

@@ -114,6 +114,13 @@ check(f"case 5's A 0.57 above case 1's, batch means of +-0.15: rule 3 names the 
       "batch means: apart: case4-case5, case1-case5" in rows[2][1])
 text = figure3.markdown(figure3.load_cases(top), rows)
 check("findings.md gives the batch-means intervals", "| [1.350, 1.650] | [1.270, 1.570] |" in text)
+# rule 1 says of each difference whether the bootstrap and the batch means resolve it
+export(top, "case2", 0.20, 0.1386, 0.03, batch_half=0.15, **{**base, "frictionCoefficient": 0.1})
+export(top, "case3", 0.88, 1.40, 0.03, batch_half=0.15, **{**base, "restitution": 0.5})
+rows = figure3.findings(figure3.load_cases(top))
+check(f"batch means of +-0.15: rule 1 names what each interval resolves ({rows[0][1]})",
+      rows[0][1].startswith("A: friction -0.730 (resolved; batch means: resolved), restitution -0.050 (resolved; "
+                            "batch means: within the intervals); B:"))
 
 # the mean |h_w Z| against its closed form: the integral of A ln x + B is A (x ln x - x) + B x
 c = {"A": 0.93, "B": 1.43}
