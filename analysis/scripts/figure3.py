@@ -203,6 +203,8 @@ def plot(cases, out):
 
     paths = [os.path.join(out, "figure3_AB.png"), os.path.join(out, "figure2ab_hwZ.png")]
     fig, axes = plt.subplots(2, 3, figsize=(10, 6), squeeze=False)
+    for row in axes:   # the paper's panel (a): restitution and friction on one scale, to compare their effects
+        row[0].sharey(row[1])
     groups = (("restitution e", "restitution", ("case1", "case3")),
               ("friction coefficient", "frictionCoefficient", ("case2", "case1")),
               ("U/U_mf", "U_over_Umf", ("case4", "case1", "case5")))
