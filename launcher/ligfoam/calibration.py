@@ -1,7 +1,6 @@
 """The wall-BC calibration (ligfoam-calibrate) and the options the case gives it and the comparison."""
 import os
 
-from . import casefile
 from .console import fail, run_checked, say
 from .paths import CALIBRATE
 
