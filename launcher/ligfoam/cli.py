@@ -163,9 +163,10 @@ def parser():
         p.add_argument("--end-time", type=END_TIME, help="simulated time [s] (default: the template's)")
         p.add_argument("--width", type=WIDTH, help="bed width [m] (default: the case's); the particle count "
                        "scales with it")
-        p.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
-        p.add_argument("--packing-seed", type=packing_seed, help="start from the packing of this seed "
-                       "(ligfoam pack-bed --packing-seed), not the default one")
+        packing = p.add_mutually_exclusive_group()   # a packed bed is named by its path or by its seed
+        packing.add_argument("--restart", help="packed bed (default run/packedBed/packedBed.restart)")
+        packing.add_argument("--packing-seed", type=packing_seed, help="start from the packing of this seed "
+                             "(ligfoam pack-bed --packing-seed), not the default one")
         p.add_argument("--out", help="run directory (new)")
         p.add_argument("--np", type=RANKS, help="MPI ranks of the coupled run (default 1): decomposePar, then "
                        "mpirun -np N ligfoamCoupledFoam -parallel")

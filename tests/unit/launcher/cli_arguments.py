@@ -69,7 +69,9 @@ def main():
                         "argument --packing-seed: 9973: must be a prime in (10000, 4294967295]"),
                        (["run", "case1", "--packing-seed", "4294967311"],
                         "argument --packing-seed: 4294967311: must be a prime in (10000, 4294967295]"),
-                       (["check", "case1", "--packing-seed", "1e5"], "argument --packing-seed: '1e5' is not an integer")):
+                       (["check", "case1", "--packing-seed", "1e5"], "argument --packing-seed: '1e5' is not an integer"),
+                       (["run", "case1", "--restart", "b.restart", "--packing-seed", "49979687"],
+                        "argument --packing-seed: not allowed with argument --restart")):
         code, err = refused(argv)
         check(code == 2 and want in err, f"ligfoam {' '.join(argv)}: exit {code}, {err.strip().splitlines()[-1:]} "
                                          f"(expected exit 2 and {want!r})")
