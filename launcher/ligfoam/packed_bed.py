@@ -6,7 +6,7 @@ import shutil
 import subprocess
 
 from . import casefile
-from .cases import BED_KEYS, bed_or_fail, case_label, case_or_fail, dem_values
+from .cases import BED_KEYS, case_label, case_or_fail, dem_values
 from .console import fail, mpi_env, say
 from .paths import FULL_BED_WIDTH, PACK_BED, RUN
 
@@ -97,14 +97,14 @@ def default_restart(case_arg, width=None, packing_seed=None):
     """run/packedBed for the paper's bed (cases/case1.toml; packedBed-w<W> at another width), else
     run/packedBed-<case>[-w<W>]: every case on the paper's bed shares one packing. Another packing
     of the bed (`packing_seed`) adds -seed<N>."""
-    bed = bed_or_fail(case_arg, width)
+    case = case_or_fail(case_arg)
+    bed = casefile.narrowed(case, width)
     paper = casefile.narrowed(case_or_fail("case1"), bed["box"][0])
     W = bed["box"][0]
     if packed_bed_record(bed) == packed_bed_record(paper):
         name = "packedBed" if W == FULL_BED_WIDTH else f"packedBed-w{W:g}"
-    else:
-        own = width is None or width == case_or_fail(case_arg)["box"][0]   # the case's own width: no suffix
-        name = f"packedBed-{case_label(case_arg)}" + ("" if own else f"-w{width:g}")
+    else:   # at the case's own width, no suffix
+        name = f"packedBed-{case_label(case_arg)}" + ("" if W == case["box"][0] else f"-w{W:g}")
     return os.path.join(RUN, name + (f"-seed{packing_seed}" if packing_seed else ""), "packedBed.restart")
 
 
