@@ -12,6 +12,7 @@ add_library(ligfoam_analysis
   src/WallSampler.cpp
   src/WallSamplerBlock.cpp
   src/SlipRegression.cpp
+  src/NoiseCorrectedSlip.cpp
   src/BlockBootstrap.cpp
   src/BatchMeans.cpp
   src/JohnsonJackson.cpp

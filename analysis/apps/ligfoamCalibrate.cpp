@@ -15,7 +15,8 @@ using namespace ligfoam::analysis;
 
 int main(int argc, char** argv) {
     CLI::App app{"ligfoam-calibrate: fit h_w Z = A ln(alpha_s) + B to DEM particle snapshots"};
-    std::string input, outputDir = ".", alphaRegion{toString(WallAlphaRegion::twoWallSlabs)};
+    std::string input, outputDir = ".", alphaRegion{toString(WallAlphaRegion::twoWallSlabs)},
+        estimator{toString(SlipEstimator::noiseCorrected)};
     CalibrationOptions o;
     FrameRange range;
     app.add_option("input", input, "HDF5 particle snapshot file (ligfoam-particles schema)")->required();
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
     app.add_option("--cell-size", o.nominalCellSize, "nominal x-y cell size [m]; n = round(W / size)")->capture_default_str();
     app.add_option("--slabs", o.slabCount, "virtual slabs across the thickness")->capture_default_str();
     app.add_option("--alpha-region", alphaRegion, "alpha_s of a wall face: two-wall-slabs | wall-slab")->capture_default_str();
+    app.add_option("--estimator", estimator,
+                   "per-bin h_w: noise-corrected (the particles' velocity noise taken off) | paper (the paper's OLS)")
+        ->capture_default_str();
     app.add_option("--distributor-exclusion", o.distributorExclusion, "[m] above y = 0")->capture_default_str();
     app.add_option("--surface-exclusion", o.surfaceExclusion, "[m] below the local surface")->capture_default_str();
     app.add_option("--surface-alpha", o.surfaceSolidsFraction, "alpha_s that defines the surface cell")->capture_default_str();
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
 
     try {
         o.alphaRegion = parseWallAlphaRegion(alphaRegion, "--alpha-region");
+        o.estimator = parseSlipEstimator(estimator, "--estimator");
         std::filesystem::create_directories(outputDir);
         const SnapshotReader reader(input);
         const CalibrationResult result = calibrateSnapshots(reader, o, range);
@@ -79,10 +84,10 @@ int main(int argc, char** argv) {
         const std::string interval =
             b.done ? fmt::format(" [{:.3g}, {:.3g}]", b.lowerZeroCrossing, b.upperZeroCrossing) : std::string();
         std::cout << fmt::format("A = {:.5g} +- {:.2g}, B = {:.5g} +- {:.2g}, alpha_0 = exp(-B/A) = {:.4g}{} ({} frames, "
-                                 "{} bins); wrote {}\n",
+                                 "{} bins, {} estimator); wrote {}\n",
                                  result.fit.A, result.fit.standardErrorA, result.fit.B, result.fit.standardErrorB,
                                  zeroCrossing(result.fit.A, result.fit.B), interval, result.frames, result.fit.bins,
-                                 outputDir);
+                                 toString(o.estimator), outputDir);
     } catch (const CalibrationError& e) {
         std::cerr << "ligfoam-calibrate: " << e.what() << '\n';
         return 1;

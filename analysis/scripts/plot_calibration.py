@@ -7,7 +7,11 @@ Each RESULT_DIR holds calibration.json, bins.csv, scatter.csv and johnsonJackson
   figure1_scatter.png   (first result) dV_y/dn at the wall against V_wall per alpha_s bin, with
                         each bin's regression line
   figure2_hwZ.png       h_w Z against alpha_s with standard errors, the fit A ln(alpha_s) + B of
-                        every result and the Johnson & Jackson curve of the first
+                        every result and the Johnson & Jackson curve of the first; beside the
+                        noise-corrected bins, the paper estimator's on the same frames; and, where
+                        calibration.json holds it, a panel of the particles' noise per bin: the
+                        within-cell SD of V_y in the two wall slabs, the share of wall-slab cells
+                        with one particle, and the bias that noise gives the paper's estimator
   figure3_AB.png        A and B (with standard errors and bootstrap intervals) across the results
 Prints the names of the files it wrote. Needs Debian's numpy and matplotlib (Agg backend).
 """
@@ -66,31 +70,91 @@ def figure1(r, label, path):
                 xs = np.linspace(x.min(), x.max(), 2)
                 slope = float(bins["hwZ"][k]) / z
                 ax.plot(xs, slope * xs + float(bins["intercept_per_s"][k]), "r-", lw=1.2)
+                paper = r["json"].get("binsByEstimator", {}).get("paper")
+                if r["json"].get("estimator", "paper") != "paper" and paper:
+                    # the scatter is the paper's pair; its own OLS line, beside the noise-corrected h_w
+                    ps = paper[k]["hwZ"] / z
+                    ax.plot(xs, ps * xs + paper[k]["intercept_per_s"], "k--", lw=0.8)
         ax.set_title(f"{lo:.2f} <= alpha_s < {hi:.2f}  (n={int(bins['points'][k])})", fontsize=8)
         ax.tick_params(labelsize=7)
     for k in range(n, rows * cols):
         axes[k // cols][k % cols].axis("off")
     fig.supxlabel("V_y,wall [m/s]")
     fig.supylabel("(dV_y/dn)_wall [1/s]")
-    fig.suptitle(f"Figure 1: wall-face scatter per alpha_s bin, {label}")
+    estimator = r["json"].get("estimator", "paper")
+    fig.suptitle(f"Figure 1: wall-face scatter per alpha_s bin, {label} (red: {estimator} h_w"
+                 + ("; dashed: the paper's OLS of this scatter)" if estimator != "paper" else ")"))
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
+def bins_of(r, estimator):
+    """A result's bins of one estimator as arrays (mean alpha, h_w Z, SE, used), or None."""
+    bins = r["json"].get("binsByEstimator", {}).get(estimator)
+    if not bins:
+        return None
+    return (np.array([b["meanAlpha"] for b in bins]), np.array([b["hwZ"] for b in bins]),
+            np.array([b["hwZStandardError"] for b in bins]), np.array([bool(b["usedInFit"]) for b in bins]))
+
+
+def noise_panels(ax_sd, ax_bias, results, labels, colours):
+    """The particles' noise per bin: within-cell SD of V_y in the two wall slabs with the share of
+    single-particle wall-slab cells, and the bias that noise gives the paper's h_w Z beside it."""
+    share_axis = ax_sd.twinx()
+    for r, label, colour in zip(results, labels, colours):
+        noise, paper = r["json"].get("noise"), bins_of(r, "paper")
+        if not noise or paper is None:
+            continue
+        a = paper[0]
+        value = lambda key: np.array([np.nan if n[key] is None else n[key] for n in noise])  # noqa: E731
+        has = a > 0
+        ax_sd.plot(a[has], value("wallSlabVelocitySD_m_per_s")[has], "-o", ms=3, color=colour,
+                   label=f"{label}: wall slab")
+        ax_sd.plot(a[has], value("innerSlabVelocitySD_m_per_s")[has], ":s", ms=3, color=colour,
+                   label=f"{label}: next slab")
+        share_axis.plot(a[has], np.array([n["wallSlabCountShare"][0] for n in noise])[has], "--", color=colour, lw=0.8,
+                        label=f"{label}: 1-particle wall-slab cells")
+        ax_bias.plot(a[has], paper[1][has], "s", mfc="none", color=colour, label=f"{label}: the paper's h_w Z")
+        ax_bias.plot(a[has], value("paperNoiseBias")[has], "v-", color=colour, label=f"{label}: its noise bias")
+    ax_sd.set_xlabel("alpha_s [-]")
+    ax_sd.set_ylabel("within-cell SD of V_y [m/s]")
+    share_axis.set_ylabel("share of wall-slab cells with 1 particle")
+    share_axis.set_ylim(0.0, 1.0)
+    ax_sd.set_title("The particles' own velocity noise", fontsize=9)
+    lines, more = ax_sd.get_legend_handles_labels(), share_axis.get_legend_handles_labels()
+    ax_sd.legend(lines[0] + more[0], lines[1] + more[1], fontsize=6)
+    ax_bias.axhline(0.0, color="grey", lw=0.6)
+    ax_bias.set_xlabel("alpha_s [-]")
+    ax_bias.set_ylabel("h_w Z [-]")
+    ax_bias.set_title("What the noise alone gives the paper's estimator", fontsize=9)
+    ax_bias.legend(fontsize=6)
+
+
 def figure2(results, labels, path):
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    with_noise = any(r["json"].get("noise") for r in results)
+    fig, axes = plt.subplots(1, 3 if with_noise else 1, figsize=(17 if with_noise else 6, 4.5), squeeze=False)
+    ax = axes[0][0]
+    colours = []
     for r, label in zip(results, labels):
         b = r["bins"]
         used = b["used_in_fit"].astype(int) == 1
         a = b["mean_alpha"].astype(float)
         h = b["hwZ"].astype(float)
         se = b["hwZ_se"].astype(float)
-        line = ax.errorbar(a[used], h[used], yerr=se[used], fmt="o", ms=4, capsize=2, label=f"{label}: bins")
+        estimator = r["json"].get("estimator", "paper")
+        line = ax.errorbar(a[used], h[used], yerr=se[used], fmt="o", ms=4, capsize=2,
+                           label=f"{label}: bins ({estimator})")
+        colours.append(line[0].get_color())
         grid = np.linspace(max(a[used].min(), 1e-3), a[used].max(), 100)
         A, B = r["json"]["A"], r["json"]["B"]
-        ax.plot(grid, A * np.log(grid) + B, "-", color=line[0].get_color(),
+        ax.plot(grid, A * np.log(grid) + B, "-", color=colours[-1],
                 label=f"{label}: {A:.3g} ln(alpha_s) + {B:.3g}")
+        paper = bins_of(r, "paper")
+        if estimator != "paper" and paper is not None:
+            pa, ph, pse, pused = paper
+            ax.errorbar(pa[pused], ph[pused], yerr=pse[pused], fmt="s", mfc="none", ms=4, capsize=2,
+                        color=colours[-1], alpha=0.6, label=f"{label}: the paper's estimator, same frames")
     jj = results[0]["jj"]
     spec = results[0]["json"]["options"]["specularity"]
     ax.plot(jj["alpha"].astype(float), jj["hJJ_Z"].astype(float), "k--", label=f"Johnson & Jackson, phi' = {spec}")
@@ -99,6 +163,8 @@ def figure2(results, labels, path):
     ax.set_ylabel("h_w Z [-]")
     ax.set_title("Figure 2: normalised partial-slip coefficient")
     ax.legend(fontsize=7)
+    if with_noise:
+        noise_panels(axes[0][1], axes[0][2], results, labels, colours)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -51,8 +51,11 @@ double studentTQuantile(double p, int nu) {
     return 0.5 * (lo + hi);
 }
 
-BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perFrameBins, int batchFrames,
-                            double confidenceLevel, long minPointsPerBin, double bedThickness) {
+namespace {
+
+template <typename Sums, typename Fitter>
+BatchMeansResult batchMeansOf(const std::vector<std::vector<Sums>>& perFrameBins, int batchFrames,
+                              double confidenceLevel, long minPointsPerBin, const Fitter& fitLaw) {
     BatchMeansResult r;
     r.batchFrames = batchFrames;
     const long frames = static_cast<long>(perFrameBins.size());
@@ -69,18 +72,17 @@ BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perF
     for (long b = 0; b < count; ++b) {
         const long first = b * batchFrames;
         const long end = b + 1 == count ? frames : first + batchFrames;
-        const BinnedFit fit = fitBins(binSumsOfFrames(perFrameBins, static_cast<std::size_t>(first),
-                                                      static_cast<std::size_t>(end)),
-                                      minPointsPerBin, bedThickness);
-        if (!fit.fitted) {
+        const std::optional<LogLawFit> fit =
+            fitLaw(binSumsOfFrames(perFrameBins, static_cast<std::size_t>(first), static_cast<std::size_t>(end)));
+        if (!fit) {
             r.note = fmt::format("batch {} (frames {}-{}) has fewer than 3 bins with {} points: no batch means", b + 1,
                                  first, end - 1, minPointsPerBin);
             r.batches.clear();
             return r;
         }
-        r.batches.push_back({first, end - first, fit.fit.A, fit.fit.B});
-        as.push_back(fit.fit.A);
-        bs.push_back(fit.fit.B);
+        r.batches.push_back({first, end - first, fit->A, fit->B});
+        as.push_back(fit->A);
+        bs.push_back(fit->B);
     }
     const double k = static_cast<double>(count);
     for (std::size_t i = 0; i < as.size(); ++i) {
@@ -97,6 +99,23 @@ BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perF
     r.upperB = r.meanB + t * r.standardErrorB;
     r.done = true;
     return r;
+}
+
+}  // namespace
+
+BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perFrameBins, int batchFrames,
+                            double confidenceLevel, long minPointsPerBin, double bedThickness) {
+    const auto paper = [&](const std::vector<RegressionSums>& sums) -> std::optional<LogLawFit> {
+        const BinnedFit fit = fitBins(sums, minPointsPerBin, bedThickness);
+        if (!fit.fitted) return std::nullopt;
+        return fit.fit;
+    };
+    return batchMeansOf(perFrameBins, batchFrames, confidenceLevel, minPointsPerBin, paper);
+}
+
+BatchMeansResult batchMeans(const std::vector<std::vector<NoiseCorrectedSums>>& perFrameBins, int batchFrames,
+                            double confidenceLevel, long minPointsPerBin, const NoiseCorrectedFitter& fit) {
+    return batchMeansOf(perFrameBins, batchFrames, confidenceLevel, minPointsPerBin, fit);
 }
 
 }  // namespace ligfoam::analysis

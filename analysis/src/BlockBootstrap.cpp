@@ -16,6 +16,9 @@ double percentile(std::vector<double> v, double p) {
     return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
 }
 
+void mergeInto(RegressionSums& sum, const RegressionSums& part) { sum.merge(part); }
+void mergeInto(NoiseCorrectedSums& sum, const NoiseCorrectedSums& part) { sum += part; }
+
 }  // namespace
 
 double sampleStandardDeviation(const std::vector<double>& v) {
@@ -29,8 +32,11 @@ double sampleStandardDeviation(const std::vector<double>& v) {
 
 double zeroCrossing(double a, double b) { return std::exp(-b / a); }
 
-BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& perFrameBins,
-                               const BootstrapSettings& s) {
+namespace {
+
+template <typename Sums, typename Fitter>
+BootstrapResult resample(const std::vector<std::vector<Sums>>& perFrameBins, const BootstrapSettings& s,
+                         const Fitter& fitLaw) {
     BootstrapResult result;
     result.blockFrames = s.blockFrames;
     const std::size_t frames = perFrameBins.size();
@@ -46,7 +52,7 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     const std::size_t binCount = perFrameBins.front().size();
     // Sums of every block of L consecutive frames (moving blocks), built once.
     const std::size_t starts = frames - block + 1;
-    std::vector<std::vector<RegressionSums>> blockSums;
+    std::vector<std::vector<Sums>> blockSums;
     blockSums.reserve(starts);
     for (std::size_t b = 0; b < starts; ++b) blockSums.push_back(binSumsOfFrames(perFrameBins, b, b + block));
     const std::size_t blocksPerResample = (frames + block - 1) / block;
@@ -54,19 +60,19 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     std::uniform_int_distribution<std::size_t> pick(0, starts - 1);
     std::vector<double> as, bs, zeros;
     for (int r = 0; r < s.resamples; ++r) {
-        std::vector<RegressionSums> sums(binCount);
+        std::vector<Sums> sums(binCount);
         for (std::size_t b = 0; b < blocksPerResample; ++b) {
             const std::size_t start = pick(rng);
-            for (std::size_t k = 0; k < binCount; ++k) sums[k].merge(blockSums[start][k]);
+            for (std::size_t k = 0; k < binCount; ++k) mergeInto(sums[k], blockSums[start][k]);
         }
-        const BinnedFit fit = fitBins(sums, s.minPointsPerBin, s.bedThickness);
-        if (!fit.fitted) {
+        const std::optional<LogLawFit> fit = fitLaw(sums);
+        if (!fit) {
             ++result.discarded;
             continue;
         }
-        as.push_back(fit.fit.A);
-        bs.push_back(fit.fit.B);
-        zeros.push_back(zeroCrossing(fit.fit.A, fit.fit.B));
+        as.push_back(fit->A);
+        bs.push_back(fit->B);
+        zeros.push_back(zeroCrossing(fit->A, fit->B));
     }
     if (as.size() < 2) {
         result.note = "fewer than two resamples gave a fit";
@@ -86,16 +92,49 @@ BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& p
     return result;
 }
 
-std::vector<BlockLengthSpread> blockLengthSweep(const std::vector<std::vector<RegressionSums>>& perFrameBins,
-                                                BootstrapSettings settings, const std::vector<int>& blockFrames) {
-    std::vector<BlockLengthSpread> sweep;
+template <typename Sums, typename Fitter>
+std::vector<BlockLengthSpread> sweep(const std::vector<std::vector<Sums>>& perFrameBins, BootstrapSettings settings,
+                                     const std::vector<int>& blockFrames, const Fitter& fitLaw) {
+    std::vector<BlockLengthSpread> spreads;
     for (const int length : blockFrames) {
         if (length < 1 || perFrameBins.size() < 2 * static_cast<std::size_t>(length)) continue;
         settings.blockFrames = length;
-        const BootstrapResult r = blockBootstrap(perFrameBins, settings);
-        if (r.done) sweep.push_back({length, r.resamples, r.standardErrorA, r.standardErrorB});
+        const BootstrapResult r = resample(perFrameBins, settings, fitLaw);
+        if (r.done) spreads.push_back({length, r.resamples, r.standardErrorA, r.standardErrorB});
     }
-    return sweep;
+    return spreads;
+}
+
+auto paperFitter(const BootstrapSettings& s) {
+    return [&s](const std::vector<RegressionSums>& sums) -> std::optional<LogLawFit> {
+        const BinnedFit fit = fitBins(sums, s.minPointsPerBin, s.bedThickness);
+        if (!fit.fitted) return std::nullopt;
+        return fit.fit;
+    };
+}
+
+}  // namespace
+
+BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& perFrameBins,
+                               const BootstrapSettings& settings) {
+    return resample(perFrameBins, settings, paperFitter(settings));
+}
+
+BootstrapResult blockBootstrap(const std::vector<std::vector<NoiseCorrectedSums>>& perFrameBins,
+                               const BootstrapSettings& settings, const NoiseCorrectedFitter& fit) {
+    return resample(perFrameBins, settings, fit);
+}
+
+std::vector<BlockLengthSpread> blockLengthSweep(const std::vector<std::vector<RegressionSums>>& perFrameBins,
+                                                BootstrapSettings settings, const std::vector<int>& blockFrames) {
+    const BootstrapSettings fixed = settings;
+    return sweep(perFrameBins, settings, blockFrames, paperFitter(fixed));
+}
+
+std::vector<BlockLengthSpread> blockLengthSweep(const std::vector<std::vector<NoiseCorrectedSums>>& perFrameBins,
+                                                BootstrapSettings settings, const std::vector<int>& blockFrames,
+                                                const NoiseCorrectedFitter& fit) {
+    return sweep(perFrameBins, settings, blockFrames, fit);
 }
 
 }  // namespace ligfoam::analysis

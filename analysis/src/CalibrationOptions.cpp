@@ -19,26 +19,41 @@ void require(bool ok, std::string_view name, double value, std::string_view allo
     }
 }
 
-}  // namespace
-
-std::string_view toString(WallAlphaRegion region) {
-    for (const auto& [value, name] : wallAlphaRegionNames) {
-        if (value == region) return name;
+template <typename Enum, std::size_t N>
+std::string_view nameOf(const std::array<std::pair<Enum, std::string_view>, N>& table, Enum value) {
+    for (const auto& [v, name] : table) {
+        if (v == value) return name;
     }
     return "?";
 }
 
-WallAlphaRegion parseWallAlphaRegion(std::string_view text, std::string_view where) {
+template <typename Enum, std::size_t N>
+Enum parseWord(const std::array<std::pair<Enum, std::string_view>, N>& table, std::string_view text,
+               std::string_view where, std::string_view what) {
     std::string allowed;
     std::vector<std::string> names;
-    for (const auto& [value, name] : wallAlphaRegionNames) {
+    for (const auto& [value, name] : table) {
         if (name == text) return value;
         allowed += (allowed.empty() ? "" : ", ") + std::string(name);
         names.emplace_back(name);
     }
     const std::string closest = coupling::closestMatch(std::string(text), names);
-    throw CalibrationError(fmt::format("{}: unknown wall alpha region '{}'; allowed: {}{}", where, text, allowed,
+    throw CalibrationError(fmt::format("{}: unknown {} '{}'; allowed: {}{}", where, what, text, allowed,
                                        closest.empty() ? "" : fmt::format("; did you mean '{}'?", closest)));
+}
+
+}  // namespace
+
+std::string_view toString(WallAlphaRegion region) { return nameOf(wallAlphaRegionNames, region); }
+
+WallAlphaRegion parseWallAlphaRegion(std::string_view text, std::string_view where) {
+    return parseWord(wallAlphaRegionNames, text, where, "wall alpha region");
+}
+
+std::string_view toString(SlipEstimator estimator) { return nameOf(slipEstimatorNames, estimator); }
+
+SlipEstimator parseSlipEstimator(std::string_view text, std::string_view where) {
+    return parseWord(slipEstimatorNames, text, where, "slip estimator");
 }
 
 void validateOptions(const CalibrationOptions& o) {

@@ -26,6 +26,7 @@ nlohmann::json optionsToJson(const CalibrationOptions& o) {
         {"cellSize_m", o.nominalCellSize},
         {"slabs", o.slabCount},
         {"alphaRegion", std::string(toString(o.alphaRegion))},
+        {"estimator", std::string(toString(o.estimator))},
         {"distributorExclusion_m", o.distributorExclusion},
         {"surfaceExclusion_m", o.surfaceExclusion},
         {"surfaceSolidsFraction", o.surfaceSolidsFraction},
@@ -50,13 +51,55 @@ nlohmann::json optionsToJson(const CalibrationOptions& o) {
     };
 }
 
-nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
-    nlohmann::json bins = nlohmann::json::array();
-    for (const BinSummary& b : r.bins) {
-        bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"meanAlpha", b.meanAlpha}, {"points", b.points},
-                        {"hwZ", b.normalizedSlip}, {"hwZStandardError", b.standardError},
-                        {"intercept_per_s", b.interceptPerZ}, {"rSquared", b.rSquared}, {"usedInFit", b.usedInFit}});
+namespace {
+
+nlohmann::json paperBinsJson(const std::vector<BinSummary>& bins) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const BinSummary& b : bins) {
+        out.push_back({{"lower", b.lower}, {"upper", b.upper}, {"meanAlpha", b.meanAlpha}, {"points", b.points},
+                       {"hwZ", b.normalizedSlip}, {"hwZStandardError", b.standardError},
+                       {"intercept_per_s", b.interceptPerZ}, {"rSquared", b.rSquared}, {"usedInFit", b.usedInFit}});
     }
+    return out;
+}
+
+nlohmann::json noiseCorrectedBinsJson(const std::vector<BinSummary>& bins, double t) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const BinSummary& b : bins) {
+        out.push_back({{"lower", b.lower}, {"upper", b.upper}, {"meanAlpha", b.meanAlpha}, {"points", b.points},
+                       {"hwZ", b.normalizedSlip}, {"hwZStandardError", b.standardError},
+                       {"hwZInterval", {b.normalizedSlip - t * b.standardError, b.normalizedSlip + t * b.standardError}},
+                       {"intercept_per_s", b.interceptPerZ}, {"signalShare", b.rSquared}, {"usedInFit", b.usedInFit}});
+    }
+    return out;
+}
+
+nlohmann::json noiseJson(const CalibrationResult& r) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t k = 0; k < r.noise.size(); ++k) {
+        const BinNoise& n = r.noise[k];
+        const BinSummary& paper = r.paperBins[k];
+        nlohmann::json bin = {{"lower", paper.lower}, {"upper", paper.upper},
+                              {"wallSlabVelocitySD_m_per_s", n.wallVelocitySD < 0.0 ? nlohmann::json() : nlohmann::json(n.wallVelocitySD)},
+                              {"innerSlabVelocitySD_m_per_s", n.innerVelocitySD < 0.0 ? nlohmann::json() : nlohmann::json(n.innerVelocitySD)},
+                              {"wallSlabCountShare", n.wallCountShare}, {"innerSlabCountShare", n.innerCountShare},
+                              {"signalShare", n.signalShare}};
+        if (n.paperBiasKnown) {
+            bin["paperNoiseBias"] = n.paperNoiseBias;
+            bin["paperNoiseBiasShare"] = paper.normalizedSlip != 0.0 ? n.paperNoiseBias / paper.normalizedSlip : 0.0;
+        } else {
+            bin["paperNoiseBias"] = nullptr;
+        }
+        out.push_back(bin);
+    }
+    return out;
+}
+
+}  // namespace
+
+nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
+    const bool paper = r.options.estimator == SlipEstimator::paper;
+    const nlohmann::json bins = paper ? paperBinsJson(r.bins) : noiseCorrectedBinsJson(r.bins, r.binIntervalT);
     nlohmann::json bootstrap = {{"done", r.bootstrap.done}, {"blockFrames", r.bootstrap.blockFrames},
                                 {"resamples", r.bootstrap.resamples}, {"discarded", r.bootstrap.discarded},
                                 {"note", r.bootstrap.note}};
@@ -108,6 +151,12 @@ nlohmann::json resultToJson(const CalibrationResult& r, const Provenance& p) {
         {"bootstrap", bootstrap},
         {"batchMeans", batchMeans},
         {"bins", bins},
+        {"estimator", std::string(toString(r.options.estimator))},
+        {"binsByEstimator", {{std::string(toString(SlipEstimator::paper)), paperBinsJson(r.paperBins)},
+                             {std::string(toString(SlipEstimator::noiseCorrected)),
+                              noiseCorrectedBinsJson(r.noiseCorrectedBins, r.binIntervalT)}}},
+        {"binIntervalT", r.binIntervalT},
+        {"noise", noiseJson(r)},
         {"frames", r.frames},
         {"grid", {{"nx", r.grid.nx}, {"ny", r.grid.ny}, {"slabs", r.grid.slabs}, {"dx_m", r.grid.dx},
                   {"dy_m", r.grid.dy}, {"dz_m", r.grid.dz},
@@ -127,7 +176,9 @@ void writeJson(const std::string& path, const nlohmann::json& json) { openOut(pa
 
 void writeBinsCsv(const std::string& path, const CalibrationResult& r) {
     auto out = openOut(path);
-    out << "lower,upper,mean_alpha,points,hwZ,hwZ_se,intercept_per_s,r_squared,used_in_fit\n";
+    out << (r.options.estimator == SlipEstimator::paper
+                ? "lower,upper,mean_alpha,points,hwZ,hwZ_se,intercept_per_s,r_squared,used_in_fit\n"
+                : "lower,upper,mean_alpha,points,hwZ,hwZ_se,intercept_per_s,signal_share,used_in_fit\n");
     for (const BinSummary& b : r.bins) {
         out << b.lower << ',' << b.upper << ',' << b.meanAlpha << ',' << b.points << ',' << b.normalizedSlip << ','
             << b.standardError << ',' << b.interceptPerZ << ',' << b.rSquared << ',' << (b.usedInFit ? 1 : 0) << '\n';

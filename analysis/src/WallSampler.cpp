@@ -58,6 +58,8 @@ WallSampler::WallSampler(const SlabGrid& grid, const CalibrationOptions& options
       wallRegionDepth_(options.alphaRegion == WallAlphaRegion::twoWallSlabs ? 2.0 * grid.dz : grid.dz),
       count_(grid.columnCells() * grid.slabs),
       sumVy_(grid.columnCells() * grid.slabs),
+      sumVy2_(grid.columnCells() * grid.slabs),
+      sumZ_(grid.columnCells() * grid.slabs),
       bandStride_(grid.columnCells() + discardSlots),
       bandVolume_(4 * bandStride_),
       planes_{0.0, wallRegionDepth_, grid.bed.thickness - wallRegionDepth_, grid.bed.thickness},
@@ -296,16 +298,31 @@ void WallSampler::collectSamples() {
                 const std::size_t col = grid_.column(ix, iy);
                 const double volume = bandVolume_[(wall == Wall::front ? 0 : 2) * bandStride_ + col];
                 samples_.push_back(WallSample{volume / wallCellVolume, 1.5 * v1 - 0.5 * v2, (v2 - v1) / grid_.dz, ix, iy,
-                                              wall});
+                                              wall, slabStats(ix, iy, s1, wall), slabStats(ix, iy, s2, wall)});
                 ++exclusions_.accepted;
             }
         }
     }
 }
 
+WallSlabStats WallSampler::slabStats(int ix, int iy, int slab, Wall wall) const {
+    const std::size_t c = grid_.slabCell(ix, iy, slab);
+    WallSlabStats s;
+    s.count = count_[c];
+    const double n = s.count;
+    s.meanVelocity = sumVy_[c] / n;
+    // sum (v - mean)^2 = sum v^2 - n mean^2: the mean is at most tens of sigma, so little is lost
+    if (s.count >= 2) s.velocityVariance = std::max(0.0, (sumVy2_[c] - n * s.meanVelocity * s.meanVelocity) / (n - 1.0));
+    const double meanZ = sumZ_[c] / n;
+    s.meanDistance = wall == Wall::front ? meanZ : grid_.bed.thickness - meanZ;
+    return s;
+}
+
 const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView& frame) {
     std::fill(count_.begin(), count_.end(), 0);
     std::fill(sumVy_.begin(), sumVy_.end(), 0.0);
+    std::fill(sumVy2_.begin(), sumVy2_.end(), 0.0);
+    std::fill(sumZ_.begin(), sumZ_.end(), 0.0);
     std::fill(bandVolume_.begin(), bandVolume_.end(), 0.0);
     jobs_->wedges.n = 0;   // a frame that threw may have left jobs
     jobs_->corners.n = 0;
@@ -346,7 +363,10 @@ const std::vector<WallSample>& WallSampler::sampleFrame(const ParticleFrameView&
             exclusions_.particlesOutside += (flags & detail::flagOutside) != 0;
             const auto cell = static_cast<std::size_t>(setup.slabCell[j]);
             ++count_[cell];
-            sumVy_[cell] += frame.velocity[3 * i + 1];
+            const double vy = frame.velocity[3 * i + 1];
+            sumVy_[cell] += vy;
+            sumVy2_[cell] += vy * vy;
+            sumZ_[cell] += x[2];
             if (flags & detail::flagGeneral) {
                 addVolumeByBoxes(x, 0.5 * dp);
             } else {

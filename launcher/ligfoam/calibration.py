@@ -5,6 +5,12 @@ from .console import fail, run_checked, say
 from .paths import CALIBRATE
 
 
+# ligfoam-calibrate's default per-bin estimator; calibrations stored before the flag existed
+# were made with the paper's (the only one there was).
+DEFAULT_ESTIMATOR = "noise-corrected"
+ESTIMATOR_BEFORE_THE_FLAG = "paper"
+
+
 def first_frame_at(snapshots, t):
     import h5py  # Debian's python3-h5py; here only, so that the other commands start without it
     with h5py.File(snapshots, "r") as f:

@@ -76,7 +76,7 @@ OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles",
 LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
 WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"),
-         ("contact", "model"): ("hooke/stiffness", "hertz")}
+         ("contact", "model"): ("hooke/stiffness", "hertz"), ("calibration", "estimator"): ("noise-corrected", "paper")}
 # What the Hertz law needs in [contact]
 HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")
 # Of each pair, a file gives one; the one it gives replaces the other of its base.
@@ -101,6 +101,8 @@ TOOL_KEYS = {
     ("calibration", "bin_width"): ("-", 0.0, 1.0, False, "alpha_s bin width", "--bin-width"),
     ("calibration", "min_bin_points"): ("-", 3, 10**9, True, "bins with fewer wall faces stay out of the fit",
                                         "--min-bin-points", int),
+    ("calibration", "estimator"): ("word", 0, 0, False, "per-bin h_w estimator: the particles' velocity noise taken "
+                                   "off, or the paper's (docs/calibration.md)", "--estimator"),
     ("calibration", "block_frames"): ("-", 1, 10**6, True, "bootstrap block [frames]", "--block-frames", int),
     ("calibration", "bootstrap"): ("-", 0, 10**6, True, "bootstrap resamples (0: off)", "--bootstrap", int),
     ("calibration", "batch_frames"): ("-", 0, 10**6, True, "batch-means batch [frames] (0: off)", "--batch-frames",
@@ -402,5 +404,6 @@ def tool_options(arg):
     flags = {"calibration": [], "compare": []}
     for (table, key), spec in TOOL_KEYS.items():
         if (table, key) in values:
-            flags[table] += [spec[5], repr(values[(table, key)][0])]
+            value = values[(table, key)][0]
+            flags[table] += [spec[5], value if isinstance(value, str) else repr(value)]
     return flags

@@ -38,7 +38,7 @@ import time
 import uuid
 
 from . import casefile
-from .calibration import calibrate, tool_flags
+from .calibration import DEFAULT_ESTIMATOR, ESTIMATOR_BEFORE_THE_FLAG, calibrate, tool_flags
 from .cases import case_label, case_or_fail, dem_checked_or_fail, tfm_drag_or_fail, with_velocity
 from .comparison import compare
 from .console import (END_TIME, FRAMES, PACKING_SEED_HELP, RANKS, START, WIDTH, cpu_seconds_in_log, fail,
@@ -496,6 +496,11 @@ class Reproduction:
         if rec is None or rec.get("inputs") == inputs:
             return
         old = rec["inputs"].get("options", [])
+        if "--estimator" not in dict(pairs(old)):
+            # stored before the flag: the paper's estimator made it
+            old = [x for kv in sorted({**dict(pairs(old)), "--estimator": ESTIMATOR_BEFORE_THE_FLAG}.items()) for x in kv]
+            rec["inputs"] = {**rec["inputs"], "options": old}
+            self.save()
         derived, mine = dict(pairs(tool_flags(self.bed, "calibration"))), dict(pairs(inputs["options"]))
         kept = [x for k, v in pairs(old) if not (k not in mine and derived.get(k) == v) for x in (k, v)]
         if {**rec["inputs"], "options": kept} == inputs:
@@ -521,6 +526,7 @@ class Reproduction:
         plan, st = self.state["plan"], self.state["stages"]
         out = os.path.join(self.top, "calibration")
         options = dict(pairs(self.own_flags["calibration"]))
+        options.setdefault("--estimator", DEFAULT_ESTIMATOR)   # explicit, so that a default's change is an input's
         if plan["blockFrames"] is not None:
             options["--block-frames"] = str(plan["blockFrames"])
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],

@@ -4,6 +4,7 @@
 // bootstrap that needs no resampling: with batches longer than the frames' correlation the K
 // fits are nearly independent, and mean +- t(K-1) SD/sqrt(K) is a confidence interval whose
 // width carries the uncertainty of estimating the spread from K values.
+#include "analysis/BlockBootstrap.hpp"
 #include "analysis/SlipRegression.hpp"
 
 #include <string>
@@ -36,5 +37,8 @@ double studentTQuantile(double p, int degreesOfFreedom);
 // 3 usable bins (leaving that batch out would select the batches).
 BatchMeansResult batchMeans(const std::vector<std::vector<RegressionSums>>& perFrameBins, int batchFrames,
                             double confidenceLevel, long minPointsPerBin, double bedThickness);
+// The same with the noise-corrected estimator's sums and fit (its bins' rule is the fitter's).
+BatchMeansResult batchMeans(const std::vector<std::vector<NoiseCorrectedSums>>& perFrameBins, int batchFrames,
+                            double confidenceLevel, long minPointsPerBin, const NoiseCorrectedFitter& fit);
 
 }  // namespace ligfoam::analysis

@@ -2,9 +2,12 @@
 // Moving-block bootstrap over frames for A and B (frames are correlated in time): resample
 // ceil(F / L) blocks of L consecutive frames with replacement, refit bins and log law, and take
 // the percentile interval. Deterministic for a given seed.
+#include "analysis/NoiseCorrectedSlip.hpp"
 #include "analysis/SlipRegression.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 namespace ligfoam::analysis {
@@ -44,12 +47,22 @@ double sampleStandardDeviation(const std::vector<double>& values);
 // alpha_0 = exp(-B / A), where h_w Z changes sign
 double zeroCrossing(double a, double b);
 
-// perFrameBins[f][k]: sums of frame f in bin k.
+// The log-law fit of a set of bin sums, empty with fewer than 3 usable bins: what resampling
+// needs of an estimator.
+using NoiseCorrectedFitter = std::function<std::optional<LogLawFit>(const std::vector<NoiseCorrectedSums>&)>;
+
+// perFrameBins[f][k]: sums of frame f in bin k. The paper's estimator (fitBins with the
+// settings' minimum points and thickness), or the noise-corrected one through `fit`.
 BootstrapResult blockBootstrap(const std::vector<std::vector<RegressionSums>>& perFrameBins,
                                const BootstrapSettings& settings);
+BootstrapResult blockBootstrap(const std::vector<std::vector<NoiseCorrectedSums>>& perFrameBins,
+                               const BootstrapSettings& settings, const NoiseCorrectedFitter& fit);
 
 // blockBootstrap's spread for each of `blockFrames` that leaves at least two blocks.
 std::vector<BlockLengthSpread> blockLengthSweep(const std::vector<std::vector<RegressionSums>>& perFrameBins,
                                                 BootstrapSettings settings, const std::vector<int>& blockFrames);
+std::vector<BlockLengthSpread> blockLengthSweep(const std::vector<std::vector<NoiseCorrectedSums>>& perFrameBins,
+                                                BootstrapSettings settings, const std::vector<int>& blockFrames,
+                                                const NoiseCorrectedFitter& fit);
 
 }  // namespace ligfoam::analysis

@@ -8,6 +8,7 @@
 #include "analysis/SlipRegression.hpp"
 #include "analysis/WallSampler.hpp"
 
+#include <array>
 #include <random>
 #include <string>
 #include <vector>
@@ -21,8 +22,18 @@ struct BinSummary {
     double normalizedSlip;    // h_w Z [-]
     double standardError;     // of h_w Z
     double interceptPerZ;     // regression intercept [1/s]
-    double rSquared;
+    double rSquared;          // the paper's OLS; for the noise-corrected bins, their signal share
     bool usedInFit;
+};
+
+// What the particles' own velocity noise does in a bin (docs/calibration.md).
+struct BinNoise {
+    double wallVelocitySD = -1.0;    // within-cell SD of V_y in the wall slab, pooled [m/s]; -1: no cell of two
+    double innerVelocitySD = -1.0;   // the same in the next slab
+    std::array<double, slabCountClasses> wallCountShare{}, innerCountShare{};   // cells of 1, 2, 3, 4, 5+ centres
+    bool paperBiasKnown = false;
+    double paperNoiseBias = 0.0;     // the noise's bias of the paper's h_w Z
+    double signalShare = 0.0;        // of V_wall's spread, in the noise-corrected fit
 };
 
 struct ScatterPoint {
@@ -38,7 +49,10 @@ struct CalibrationResult {
     long frames = 0;
     long samplesOutsideBins = 0;
     ExclusionCounts exclusions;
-    std::vector<BinSummary> bins;
+    std::vector<BinSummary> bins;      // the chosen estimator's (options.estimator): the fit's
+    std::vector<BinSummary> paperBins, noiseCorrectedBins;   // both, side by side
+    std::vector<BinNoise> noise;
+    double binIntervalT = 0.0;   // t(F - 1) of the noise-corrected bins' jackknife interval, +- t SE
     LogLawFit fit;
     BootstrapResult bootstrap;
     std::vector<BlockLengthSpread> blockSweep;        // the bootstrap's spread against block length
@@ -62,7 +76,8 @@ private:
     CalibrationOptions options_;
     WallSampler sampler_;
     AlphaBins bins_;
-    std::vector<std::vector<RegressionSums>> perFrame_;
+    std::vector<std::vector<RegressionSums>> perFrame_;   // the paper's estimator
+    std::vector<std::vector<NoiseCorrectedSums>> perFrameCorrected_;
     std::vector<ScatterPoint> scatter_;
     long seen_ = 0;   // samples offered to the reservoir
     long outside_ = 0;

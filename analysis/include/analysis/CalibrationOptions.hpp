@@ -25,12 +25,28 @@ std::string_view toString(WallAlphaRegion region);
 // Throws CalibrationError naming `where`, the text given, the allowed words and a close match.
 WallAlphaRegion parseWallAlphaRegion(std::string_view text, std::string_view where);
 
+// How a bin's h_w is estimated from its wall faces (docs/calibration.md).
+enum class SlipEstimator {
+    noiseCorrected,   // the profile at the centres' own distances, the particles' noise taken off (default)
+    paper,            // the paper's: OLS of (V_2 - V_1)/Delta on 1.5 V_1 - 0.5 V_2
+};
+
+inline constexpr std::array<std::pair<SlipEstimator, std::string_view>, 2> slipEstimatorNames{{
+    {SlipEstimator::noiseCorrected, "noise-corrected"},
+    {SlipEstimator::paper, "paper"},
+}};
+
+std::string_view toString(SlipEstimator estimator);
+// Throws CalibrationError naming `where`, the text given, the allowed words and a close match.
+SlipEstimator parseSlipEstimator(std::string_view text, std::string_view where);
+
 struct CalibrationOptions {
     // grid (§3: n = round(W / cell), so the cells tile the bed exactly). The paper's "3.3 mm" is
     // Z/3 = 3.333 mm: round(H / 3.3 mm) would give 61 rows for H = 0.2 m, not the meshes' 60.
     double nominalCellSize = 0.01 / 3.0;   // [m]
     int slabCount = 6;                 // virtual slabs across the thickness
     WallAlphaRegion alphaRegion = WallAlphaRegion::twoWallSlabs;
+    SlipEstimator estimator = SlipEstimator::noiseCorrected;
 
     // exclusions
     double distributorExclusion = 0.01;   // [m] cells whose centre is closer than this to y = 0

@@ -11,6 +11,7 @@
 // whose full-thickness alpha_s >= the surface threshold) or above it; a column with no such
 // cell; fewer than the minimum particle count in either wall slab.
 #include "analysis/CalibrationOptions.hpp"
+#include "analysis/NoiseCorrectedSlip.hpp"
 #include "analysis/SlabGrid.hpp"
 
 #include <cstddef>
@@ -43,6 +44,7 @@ struct WallSample {
     int ix;
     int iy;
     Wall wall;
+    WallSlabStats wallSlab, innerSlab;   // the two slab cells, for the noise-corrected estimator
 };
 
 struct ExclusionCounts {
@@ -88,6 +90,7 @@ private:
     void flushJobsIfNearlyFull();   // room for a plane's two wedges and its corner
     double columnVolume(std::size_t column) const;   // [m^3], the three bands' sum
     void collectSamples();
+    WallSlabStats slabStats(int ix, int iy, int slab, Wall wall) const;
 
     SlabGrid grid_;
     CalibrationOptions options_;
@@ -95,6 +98,8 @@ private:
     double wallRegionDepth_;   // 2 Delta or Delta
     std::vector<int> count_;
     std::vector<double> sumVy_;
+    std::vector<double> sumVy2_;   // sum of V_y^2 [m^2/s^2], for the within-cell variance
+    std::vector<double> sumZ_;     // sum of the centres' z [m], for their mean distance from the wall
     // Sphere volume per x-y cell and z band (front [0, D], middle, rear [Z - D, Z]), band after
     // band, each followed by discard slots for addVolume's empty pieces; a fourth band after
     // them takes the pieces outside the bed (z < 0, z > Z) and the zeros of spheres that

@@ -2,6 +2,8 @@
 add_executable(ligfoam_analysis_tests
   SyntheticBed.cpp
   CalibrationRecoveryTest.cpp
+  NoisyWallBed.cpp
+  NoiseBiasTest.cpp
   WallSamplerTest.cpp
   BallQuartersTest.cpp
   SnapshotReaderTest.cpp

@@ -40,8 +40,12 @@ double biasBound(const SyntheticBedSpec& s) {
     return b * s.bed.thickness;
 }
 
+// The paper's estimator: the tolerances above are its own (SyntheticBed's wall slab of the
+// dilute bin holds one particle in every cell, so the noise-corrected estimator, which measures
+// the noise from cells of two, rightly leaves that bin out; NoiseBiasTest covers it).
 CalibrationOptions fastOptions() {
     CalibrationOptions o;
+    o.estimator = SlipEstimator::paper;
     o.bootstrapBlockFrames = 1;   // synthetic frames are independent
     o.bootstrapResamples = 300;
     return o;

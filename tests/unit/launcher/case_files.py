@@ -108,6 +108,9 @@ BAD = {
                                          'mass_fractions = [0.2, 0.8]\n',
                                          [r"timeStep = 4e-06 s: too large for the collision times 2.843e-05 s "
                                           r"\(particle-particle"]),
+    "unknown_estimator": ('base = "case1"\n[calibration]\nestimator = "papr"\n',
+                          [r"\[calibration\] estimator = 'papr': must be one of 'noise-corrected', 'paper' .*"
+                           r"did you mean 'paper'"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
                               [r"restitution = 2: must", r"friction_angle = -1: must",
                                r"unknown key 'timestep' .*did you mean 'time_step'"]),
@@ -176,6 +179,12 @@ def main():
     flags = casefile.tool_options(user)["calibration"]
     if flags[flags.index("--slabs") + 1] != "6" or flags[flags.index("--block-frames") + 1] != "25":
         errors.append(f"my_bed.toml's calibration flags (from case 1) {flags}")
+    # a word reaches ligfoam-calibrate as the word itself
+    with open(user, "a") as f:
+        f.write('[calibration]\nestimator = "paper"\n')
+    flags = casefile.tool_options(user)["calibration"]
+    if flags[flags.index("--estimator") + 1] != "paper":
+        errors.append(f"my_bed.toml's estimator flag {flags}")
     # the launcher's U_mf (ligfoam-umf: the coupled run's laws) against the coupled-solver validation's
     # reference (tests/validation, written apart from it) and Di Felice's form written here: the same
     # balances, so to the bisections' 1e-9
