@@ -38,6 +38,37 @@ double stdOf(const std::vector<double>& v) {
     return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
+// Counts of each cell's alpha_s by height band and alpha_s bin.
+void addAlphaCounts(const PlaneGrid& grid, const std::vector<double>& alpha, SourceMetrics& m) {
+    const std::size_t bands = m.alphaCounts.size(), bins = m.alphaBinEdges.size() - 1;
+    for (int iy = 0; iy < grid.ny; ++iy) {
+        const auto band = static_cast<std::size_t>(grid.centreY(iy) / (m.alphaBandEdges[1] - m.alphaBandEdges[0]));
+        if (band >= bands) continue;
+        for (int ix = 0; ix < grid.nx; ++ix) {
+            const double a = alpha[grid.cell(ix, iy)];
+            const auto bin = static_cast<std::size_t>(
+                std::upper_bound(m.alphaBinEdges.begin(), m.alphaBinEdges.end(), a) - m.alphaBinEdges.begin());
+            m.alphaCounts[band][std::clamp<std::size_t>(bin, 1, bins) - 1] += 1;
+        }
+    }
+}
+
+// RMS over the bed's cells (time-averaged alpha_s > 0.05, or its mirror's) of the map minus its
+// mirror image in x: 0 for a mirror-symmetric bed.
+double mirrorAsymmetry(const PlaneGrid& grid, const std::vector<double>& alpha) {
+    double sum = 0.0;
+    long n = 0;
+    for (int iy = 0; iy < grid.ny; ++iy) {
+        for (int ix = 0; ix < grid.nx; ++ix) {
+            const double a = alpha[grid.cell(ix, iy)], b = alpha[grid.cell(grid.nx - 1 - ix, iy)];
+            if (!(a > 0.05 || b > 0.05)) continue;
+            sum += (a - b) * (a - b);
+            ++n;
+        }
+    }
+    return n > 0 ? std::sqrt(sum / static_cast<double>(n)) : nan;
+}
+
 }  // namespace
 
 void CompareOptions::validate() const {
@@ -59,6 +90,7 @@ void CompareOptions::validate() const {
     require(diameterBinWidth > 0.0, "--diameter-bin", diameterBinWidth, "must be > 0 m");
     require(diameterBinMax > diameterBinWidth, "--diameter-max", diameterBinMax, "must exceed --diameter-bin");
     require(gravity > 0.0, "--gravity", gravity, "must be > 0 m/s^2");
+    require(alphaBandHeight > 0.0, "--alpha-band", alphaBandHeight, "must be > 0 m");
 }
 
 nlohmann::json CompareOptions::toJson() const {
@@ -78,6 +110,7 @@ nlohmann::json CompareOptions::toJson() const {
             {"diameterBin_m", diameterBinWidth},
             {"diameterMax_m", diameterBinMax},
             {"gravity_m_per_s2", gravity},
+            {"alphaBand_m", alphaBandHeight},
             {"velocityTimeAverage", "solids-weighted: sum_t alpha v / sum_t alpha"},
             {"thicknessAverage", "DEM: exact sphere-cell volumes; TFM: mean alpha, alpha-weighted U"}};
 }
@@ -93,6 +126,12 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
     double previousTime = nan;
     std::vector<double> heights, diameters, trackDiameters, trackVelocities;
     std::vector<BubbleTrack> tracks;
+    double bubbleArea = 0.0, lowestSum = 0.0;
+    long framesWithBubbles = 0;
+    m.alphaBandEdges = uniformEdges(0.0, grid.height(), options.alphaBandHeight);
+    m.alphaBinEdges = uniformEdges(0.0, 0.7, 0.05);
+    m.alphaBinEdges.push_back(1.0);
+    m.alphaCounts.assign(m.alphaBandEdges.size() - 1, std::vector<long>(m.alphaBinEdges.size() - 1, 0));
     for (std::size_t i = 0; i < frameTimes.size(); ++i) {
         const double t = frameTimes[i];
         const bool field = options.fieldWindow.contains(t), bubble = options.bubbleWindow.contains(t);
@@ -113,10 +152,18 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
         if (m.bubbleFrames++ == 0) m.bubbleFirst = t;
         m.bubbleLast = t;
         std::vector<Bubble> current = findBubbles(grid, frame.solidsFraction, options.bubbles);
+        double lowest = std::numeric_limits<double>::infinity();
         for (const Bubble& b : current) {
             heights.push_back(b.centroidY);
             diameters.push_back(b.diameter);
+            bubbleArea += b.area;
+            lowest = std::min(lowest, b.centroidY);
         }
+        if (!current.empty()) {
+            lowestSum += lowest;
+            ++framesWithBubbles;
+        }
+        addAlphaCounts(grid, frame.solidsFraction, m);
         const double dt = t - previousTime;
         if (!previous.empty() && dt > 0.0 && dt <= options.maxFrameGap) {
             for (const BubbleTrack& track : trackBubbles(previous, current, dt, options.tracking)) {
@@ -155,6 +202,12 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
     m.meanDiameter = meanOf(diameters);
     m.stdDiameter = stdOf(diameters);
     m.diameterByHeight = binStatistics(heights, diameters, uniformEdges(0.0, grid.height(), options.heightBinWidth));
+    const double frames = static_cast<double>(m.bubbleFrames);
+    m.bubblesPerFrame = static_cast<double>(m.bubbleCount) / frames;
+    m.bubbleAreaFraction = m.surfaceHeight > 0.0 ? bubbleArea / (frames * grid.width() * m.surfaceHeight) : nan;
+    m.framesWithBubbles = static_cast<double>(framesWithBubbles) / frames;
+    m.lowestBubbleHeight = framesWithBubbles > 0 ? lowestSum / static_cast<double>(framesWithBubbles) : nan;
+    m.asymmetryRms = mirrorAsymmetry(grid, m.meanSolidsFraction);
     m.trackCount = static_cast<long>(tracks.size());
     m.meanRiseVelocity = meanOf(trackVelocities);
     m.riseCoefficient = riseCoefficient(tracks, options.gravity);

@@ -73,6 +73,14 @@ nlohmann::json sourceJson(const SourceMetrics& m) {
                                   {"height_m", m.profileHeight},
                                   {"velocityY_m_per_s", numbers(m.profileVelocityY)},
                                   {"convectionCells", m.convectionCells}}},
+            {"bubbling", {{"bubblesPerFrame", number(m.bubblesPerFrame)},
+                          {"bubbleAreaFraction", number(m.bubbleAreaFraction)},
+                          {"framesWithBubbles", number(m.framesWithBubbles)},
+                          {"lowestBubbleHeight_m", number(m.lowestBubbleHeight)},
+                          {"asymmetryRms", number(m.asymmetryRms)},
+                          {"alphaDistribution", {{"bandEdges_m", numbers(m.alphaBandEdges)},
+                                                 {"alphaEdges", numbers(m.alphaBinEdges)},
+                                                 {"counts", m.alphaCounts}}}}},
             {"bubbles", {{"count", m.bubbleCount},
                          {"meanDiameter_m", number(m.meanDiameter)},
                          {"stdDiameter_m", number(m.stdDiameter)},
@@ -130,6 +138,21 @@ SourceMetrics sourceFromJson(const nlohmann::json& j) {
         m.profileHeight = p.at("height_m").get<double>();
         m.profileVelocityY = readNumbers(p.at("velocityY_m_per_s"));
         m.convectionCells = p.at("convectionCells").get<int>();
+        if (j.contains("bubbling")) {   // absent in files written before it
+            const auto& g = j.at("bubbling");
+            m.bubblesPerFrame = readNumber(g.at("bubblesPerFrame"));
+            m.bubbleAreaFraction = readNumber(g.at("bubbleAreaFraction"));
+            m.framesWithBubbles = readNumber(g.at("framesWithBubbles"));
+            m.lowestBubbleHeight = readNumber(g.at("lowestBubbleHeight_m"));
+            m.asymmetryRms = readNumber(g.at("asymmetryRms"));
+            const auto& d = g.at("alphaDistribution");
+            m.alphaBandEdges = readNumbers(d.at("bandEdges_m"));
+            m.alphaBinEdges = readNumbers(d.at("alphaEdges"));
+            m.alphaCounts = d.at("counts").get<std::vector<std::vector<long>>>();
+        } else {
+            const double unknown = std::nan("");
+            m.bubblesPerFrame = m.bubbleAreaFraction = m.framesWithBubbles = m.lowestBubbleHeight = m.asymmetryRms = unknown;
+        }
         const auto& b = j.at("bubbles");
         m.bubbleCount = b.at("count").get<long>();
         m.meanDiameter = readNumber(b.at("meanDiameter_m"));
@@ -260,6 +283,14 @@ std::string compareReport(const nlohmann::json& r, const std::vector<std::string
     row("bed surface height [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["surfaceHeight_m"], "{:.2f}", 100.0); });
     row("solids height ∫α_s dy [cm]", [](const nlohmann::json& s) { return fmtNum(s["holdup"]["solidsHeight_m"], "{:.3f}", 100.0); });
     row("bubbles counted", [](const nlohmann::json& s) { return std::to_string(s["bubbles"]["count"].get<long>()); });
+    const auto bubbling = [](const nlohmann::json& s, const char* key, const char* format, double scale) {
+        return s.contains("bubbling") ? fmtNum(s["bubbling"][key], format, scale) : std::string("–");
+    };
+    row("bubbles per frame", [&](const nlohmann::json& s) { return bubbling(s, "bubblesPerFrame", "{:.2f}", 1.0); });
+    row("bubble area / bed area", [&](const nlohmann::json& s) { return bubbling(s, "bubbleAreaFraction", "{:.3f}", 1.0); });
+    row("frames with a bubble", [&](const nlohmann::json& s) { return bubbling(s, "framesWithBubbles", "{:.2f}", 1.0); });
+    row("lowest bubble, mean height [cm]", [&](const nlohmann::json& s) { return bubbling(s, "lowestBubbleHeight_m", "{:.1f}", 100.0); });
+    row("left-right asymmetry of the α_s map (RMS)", [&](const nlohmann::json& s) { return bubbling(s, "asymmetryRms", "{:.4f}", 1.0); });
     row("mean D_b ± std [cm]", [](const nlohmann::json& s) {
         return fmtNum(s["bubbles"]["meanDiameter_m"], "{:.2f}", 100.0) + " ± " +
                fmtNum(s["bubbles"]["stdDiameter_m"], "{:.2f}", 100.0);

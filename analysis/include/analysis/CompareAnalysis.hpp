@@ -38,6 +38,7 @@ struct CompareOptions {
     double diameterBinWidth = 0.005;   // [m] Figure 6b
     double diameterBinMax = 0.08;      // [m]
     double gravity = 9.81;             // [m/s^2] for the 0.711 sqrt(g D) anchor
+    double alphaBandHeight = 0.02;     // [m] height bands of the alpha_s distribution
 
     // Throws CompareError naming the option for a value outside its range.
     void validate() const;
@@ -67,6 +68,16 @@ struct SourceMetrics {
     long bubbleCount = 0;
     double meanDiameter = 0.0, stdDiameter = 0.0;
     BinStatistics diameterByHeight;
+    // bubbling, per frame of the bubble window (raw counts hide windows of different lengths)
+    double bubblesPerFrame = 0.0;
+    double bubbleAreaFraction = 0.0;       // bubble area / (W x bed surface height), mean over frames
+    double framesWithBubbles = 0.0;        // share of frames with at least one bubble
+    double lowestBubbleHeight = 0.0;       // [m] mean over frames with bubbles of the lowest centroid; NaN if none
+    // alpha_s distribution per height band (bubble window, every cell): counts per band and bin
+    std::vector<double> alphaBandEdges;    // [m], bands + 1
+    std::vector<double> alphaBinEdges;     // alpha_s, bins + 1 (0, 0.05, ..., 0.7, 1)
+    std::vector<std::vector<long>> alphaCounts;   // [band][bin]
+    double asymmetryRms = 0.0;             // RMS of the time-averaged alpha_s map minus its mirror, bed cells
     long trackCount = 0;
     double meanRiseVelocity = 0.0;
     double riseCoefficient = 0.0;      // k of v = k sqrt(g D)

@@ -193,3 +193,43 @@ TEST(CompareOptions, ErrorsNameTheOption) {
     EXPECT_THROW(rowAtHeight(bedGrid, 0.25), CompareError);
     EXPECT_EQ(rowAtHeight(bedGrid, 0.055), 16);   // [0.05333, 0.05667): the row centred on 5.5 cm
 }
+
+// The per-frame bubbling metrics of analyseFrames on the disc frames: two bubbles in every frame,
+// their area against the bed's (W x the surface at 0.17 m, where the hold-up falls to 0), the
+// lowest centroid (the lower of the two discs' centres, mean over t = 0 .. 0.28 s), the alpha_s
+// distribution (every cell is 0 or 0.6), and the asymmetry of a map that is not mirror-symmetric.
+TEST(Bubbling, PerFrameMetricsOfKnownDiscs) {
+    const int frames = 15;
+    std::vector<double> times;
+    for (int k = 0; k < frames; ++k) times.push_back(0.02 * k);
+    CompareOptions o;
+    const SourceMetrics m = analyseFrames(
+        bedGrid, times, [&](std::size_t i, PlaneFrame& f) { f = discFrame(discs, times[i]); }, o);
+    EXPECT_DOUBLE_EQ(m.bubblesPerFrame, 2.0);
+    EXPECT_DOUBLE_EQ(m.framesWithBubbles, 1.0);
+    double area = 0.0, lowest = 0.0;
+    for (double t : times) {
+        for (const Bubble& b : findBubbles(bedGrid, discFrame(discs, t).solidsFraction, o.bubbles)) area += b.area;
+        lowest += std::min(0.030 + 0.35 * t, 0.020 + 0.45 * t) / frames;
+    }
+    EXPECT_NEAR(m.bubbleAreaFraction, area / (frames * 0.15 * m.surfaceHeight), 1e-12);
+    // the discs' true areas over the bed's: pixelation within 15 %
+    const double discArea = pi / 4 * (0.020 * 0.020 + 0.012 * 0.012);
+    EXPECT_NEAR(m.bubbleAreaFraction, discArea / (0.15 * m.surfaceHeight), 0.15 * discArea / (0.15 * m.surfaceHeight));
+    EXPECT_NEAR(m.lowestBubbleHeight, lowest, 0.5 * bedGrid.dy);
+    long zeros = 0, dense = 0, other = 0;
+    for (const auto& band : m.alphaCounts) {
+        for (std::size_t b = 0; b < band.size(); ++b) {
+            const double lo = m.alphaBinEdges[b], hi = m.alphaBinEdges[b + 1];
+            (lo <= 0.0 && 0.0 < hi ? zeros : lo <= 0.6 && 0.6 < hi ? dense : other) += band[b];
+        }
+    }
+    EXPECT_EQ(zeros + dense, static_cast<long>(frames * bedGrid.cells()));
+    EXPECT_EQ(other, 0);
+    EXPECT_GT(m.asymmetryRms, 0.01);   // the discs sit off the mirror line (0.6 where one is and its mirror is not)
+    // a mirror-symmetric bed (one disc on the centre line) has none
+    const std::vector<Disc> centred{{0.075, 0.05, 0.02, 0.0}};
+    const SourceMetrics s = analyseFrames(
+        bedGrid, times, [&](std::size_t i, PlaneFrame& f) { f = discFrame(centred, times[i]); }, o);
+    EXPECT_NEAR(s.asymmetryRms, 0.0, 1e-12);
+}
