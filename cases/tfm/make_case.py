@@ -174,14 +174,15 @@ def main():
     wall_e = a.wall_restitution if a.wall_restitution is not None else a.restitution
     if wall_e is not None:
         set_keyword(os.path.join(out, "0.orig", "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
-        if a.variant == "JJ":
-            set_keyword(os.path.join(walls, "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
+        # both variants' front and rear walls have JJ's granular-temperature condition
+        set_keyword(os.path.join(walls, "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
     if a.friction_angle is not None:
         set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "phi", repr(a.friction_angle), 1)
     constant = os.path.join(out, "constant")
     if a.specularity is not None:
         for path in [os.path.join(out, "0.orig", n) for n in ("U.particles", "Theta.particles")] + (
-                [os.path.join(walls, n) for n in ("U.particles", "Theta.particles")] if a.variant == "JJ" else []):
+                [os.path.join(walls, n) for n in ("U.particles", "Theta.particles")] if a.variant == "JJ"
+                else [os.path.join(walls, "Theta.particles")]):
             set_keyword(path, "specularityCoefficient", repr(a.specularity), 1)
     if a.alpha_max is not None:
         set_keyword(os.path.join(constant, "phaseProperties"), "alphaMax", repr(a.alpha_max), 1)
