@@ -77,8 +77,9 @@ LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
 WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"),
          ("contact", "model"): ("hooke/stiffness", "hertz"), ("calibration", "estimator"): ("noise-corrected", "paper")}
-# What the Hertz law needs in [contact]
+# What the Hertz law needs in [contact], and what only the linear law does
 HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")
+LINEAR_KEYS = (("contact", "normal_stiffness"), ("contact", "tangential_stiffness"))
 # Of each pair, a file gives one; the one it gives replaces the other of its base.
 EITHER = [(("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity")),
           (("particles", "count"), ("particles", "static_bed_height")),
@@ -247,7 +248,10 @@ def load(arg):
     values = _read(path, [])
     given = {k: v for k, (v, _) in values.items()}
     problems = []
+    hertz = given.get(("contact", "model")) == "hertz"
     for key in KEYS:
+        if hertz and key in LINEAR_KEYS:
+            continue   # the Hertz law takes its stiffness from the material
         if key not in given and key not in OPTIONAL and key[0] not in ("calibration", "compare"):
             problems.append(f"{path}: [{key[0]}] {key[1]} missing (nor in its base): {KEYS[key][4]}, {KEYS[key][0]}")
     for pair in EITHER:

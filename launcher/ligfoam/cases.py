@@ -59,13 +59,17 @@ def dem_values(bed, *keys):
     the Hertz law also its material and impact speed, with a size distribution its classes."""
     names = {"width": bed["box"][0], "height": bed["box"][1], "thickness": bed["box"][2]}
     out = []
-    for key in keys + (HERTZ_KEYS if bed["contactModel"] == "hertz" else ()):
+    hertz = bed["contactModel"] == "hertz"
+    for key in keys + (HERTZ_KEYS if hertz else ()):
+        if hertz and key in LINEAR_ONLY and bed.get(key) is None:
+            continue   # a Hertz file need not give the linear springs; LIGGGHTS' Hertz law does not read them
         out += ["--dem", f"{key}={names.get(key, bed.get(key))!r}"]
     for k, (d, w) in enumerate(bed.get("sizeClasses") or (), start=1):   # a size distribution
         out += ["--dem", f"sizeClass{k}Diameter={d!r}", "--dem", f"sizeClass{k}MassFraction={w!r}"]
     return out
 
 
+LINEAR_ONLY = ("normalStiffness", "tangentialStiffness")
 BED_KEYS = ("width", "height", "thickness", "particleDiameter", "particleDensity", "normalStiffness",
             "tangentialStiffness")
 DEM_KEYS = BED_KEYS + ("particleCount", "restitution", "frictionCoefficient", "wallRestitution",

@@ -117,6 +117,47 @@ BAD = {
 }
 
 
+# A bed of sand-like spheres with Hertz contacts, every table given (docs/case-files.md's example)
+HERTZ_STANDALONE = """[bed]
+width = 0.03
+height = 0.1
+thickness = 0.005
+[particles]
+diameter = 0.8e-3
+density = 2650.0
+static_bed_height = 0.03
+static_solids_fraction = 0.6
+[gas]
+density = 1.2
+viscosity = 1.8e-5
+[fluidization]
+U_over_Umf = 2.0
+U_mf = "computed"
+[drag]
+law = "Gidaspow"
+[contact]
+model = "hertz"
+youngs_modulus = 5e7
+poisson_ratio = 0.3
+max_impact_velocity = 1.0
+restitution = 0.9
+friction_angle = 30.0
+[dem]
+time_step = 1e-6
+[cfd]
+time_step = 1e-4
+[mesh]
+cell_size = 0.0025
+[snapshots]
+rate = 50.0
+[tfm]
+specularity = 0.005
+alpha_max = 0.63
+alpha_min_friction = 0.5
+initial_solids_fraction = 0.6
+"""
+
+
 def main():
     ligfoam, source, work = sys.argv[1], sys.argv[2], os.path.abspath(sys.argv[3])
     shutil.rmtree(work, ignore_errors=True)
@@ -179,6 +220,20 @@ def main():
     flags = casefile.tool_options(user)["calibration"]
     if flags[flags.index("--slabs") + 1] != "6" or flags[flags.index("--block-frames") + 1] != "25":
         errors.append(f"my_bed.toml's calibration flags (from case 1) {flags}")
+    # a standalone Hertz file (no base) needs no linear springs: check accepts it (its only remark,
+    # the packed bed not made yet), and the DEM is not given stiffnesses that its law does not read
+    hertz = os.path.join(work, "hertz_sand.toml")
+    with open(hertz, "w") as f:
+        f.write(HERTZ_STANDALONE)
+    r = subprocess.run([ligfoam, "check", hertz], capture_output=True, text=True)
+    out = r.stdout + r.stderr
+    remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line]
+    if "stiffness" in out or remarks:
+        errors.append(f"a standalone Hertz file: exit {r.returncode}, {out.strip()[:400]}")
+    from ligfoam import cases
+    dem = cases.dem_values(casefile.load(hertz), *cases.DEM_KEYS)
+    if any("Stiffness" in x for x in dem) or "--dem" not in dem:
+        errors.append(f"a standalone Hertz file's DEM values: {dem}")
     # a word reaches ligfoam-calibrate as the word itself
     with open(user, "a") as f:
         f.write('[calibration]\nestimator = "paper"\n')
