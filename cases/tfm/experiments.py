@@ -73,6 +73,46 @@ def schaeffer(case, cells):
         "frictionalStressModel   Schaeffer;\n        SchaefferCoeffs { phi 30; }")
 
 
+def inlet_noise(seed, amplitude=0.2):
+    """A fixed random pattern of the inlet's superficial velocity, +-amplitude (relative, uniform,
+    mean kept) face by face: a distributor whose holes are not all alike."""
+    def edit(case, cells):
+        nx, _, nz = cells
+        rng = random.Random(seed)
+        factors = [1 + amplitude * (2 * rng.random() - 1) for _ in range(nx * nz)]
+        mean = sum(factors) / len(factors)
+        path = os.path.join(case, "0", "U.air")
+        with open(path) as f:
+            text = f.read()
+        m = re.search(r"inletVelocity\s+uniform\s+\(0 ([0-9.e+-]+) 0\);", text)
+        if not m:
+            sys.exit(f"experiments.py: {path}: no uniform inletVelocity")
+        u = float(m.group(1))
+        values = "\n".join(f"(0 {u * x / mean:.6g} 0)" for x in factors)
+        text = text.replace(m.group(0), f"inletVelocity   nonuniform List<vector> {len(factors)}\n(\n{values}\n);")
+        with open(path, "w") as f:
+            f.write(text)
+    return edit
+
+
+def two_dimensional(case, cells):
+    """No front and rear walls: one cell across the thickness, the z faces empty."""
+    sub(os.path.join(case, "system", "blockMeshDict"), r"frontWall\s+\{ type wall;", "frontWall  { type empty;")
+    sub(os.path.join(case, "system", "blockMeshDict"), r"rearWall\s+\{ type wall;", "rearWall   { type empty;")
+    for name in os.listdir(os.path.join(case, "0.orig")):
+        path = os.path.join(case, "0.orig", name)
+        with open(path) as f:
+            text = f.read()
+        text = re.sub(r"(frontWall|rearWall)\s*\{[^}]*\}", r"\1 { type empty; }", text)
+        text = re.sub(r"boundaryField\s*\{", "boundaryField\n{\n    frontWall { type empty; }\n    rearWall { type empty; }",
+                      text, count=1) if "frontWall" not in text else text
+        with open(path, "w") as f:
+            f.write(text)
+    env = dict(os.environ, WM_PROJECT_DIR="/usr/share/openfoam")
+    for cmd in (["blockMesh"], ["rm", "-rf", "0"], ["cp", "-r", "0.orig", "0"], ["setFields"]):
+        subprocess.run(cmd, cwd=case, check=True, stdout=subprocess.DEVNULL, env=env)
+
+
 def courant(value):
     def edit(case, cells):
         sub(os.path.join(case, "system", "controlDict"), r"^maxCo\s+[0-9.e-]+;", f"maxCo           {value};")
@@ -91,6 +131,8 @@ EXPERIMENTS = {
     "e-eff": (["--restitution", f"{E_EFFECTIVE:.3f}", "--wall-restitution", "0.9"], None,
               f"kinetic-theory e = {E_EFFECTIVE:.3f}: the DEM's friction folded in (Jenkins & Zhang 2002)"),
     "co-0.25": ([], courant(0.25), "maxCo 0.25 instead of 0.5"),
+    "inlet-noise": ([], inlet_noise(1), "inlet superficial velocity +-20 % face by face, a fixed random pattern"),
+    "2d": (["--cells", "NXx60x1"], two_dimensional, "2-D control: no front and rear walls (one cell across, empty)"),
 }
 
 
@@ -99,6 +141,11 @@ def run_experiment(name, a):
     case = os.path.join(a.out, name)
     nx = round(a.width / (0.01 / 3))
     cells = (nx, 60, 3)
+    if "--cells" in flags:   # an experiment's own grid ("NX" the width's)
+        flags = list(flags)
+        given = flags.pop(flags.index("--cells") + 1).replace("NX", str(nx))
+        flags.remove("--cells")
+        cells = tuple(int(n) for n in given.split("x"))
     if not os.path.isdir(case):
         subprocess.run([sys.executable, os.path.join(HERE, "make_case.py"), "--variant", "JJ", "--out", case,
                         "--lib-dir", os.path.join(BUILD, "lib"), "--width", repr(a.width),
@@ -108,7 +155,8 @@ def run_experiment(name, a):
             edit(case, cells)
         subprocess.run([sys.executable, os.path.join(HERE, "add_field_snapshots.py"), "--case", case,
                         "--lib-dir", os.path.join(BUILD, "lib"), "--interval", repr(a.frame_interval),
-                        "--variant", name], check=True, stdout=subprocess.DEVNULL)
+                        "--cells", "x".join(map(str, cells)), "--variant", name], check=True,
+                       stdout=subprocess.DEVNULL)
     snapshots = os.path.join(case, "fieldSnapshots.h5")
     if not os.path.exists(os.path.join(case, "done")):
         env = dict(os.environ, WM_PROJECT_DIR="/usr/share/openfoam")
