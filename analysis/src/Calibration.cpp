@@ -46,14 +46,14 @@ void CalibrationAccumulator::addFrame(const ParticleFrameView& frame) {
     perFrameCorrected_.push_back(std::move(corrected));
 }
 
-namespace {
-
 // The noise-corrected bins: their lines, jackknife errors, and whether each enters the fit.
 struct CorrectedBins {
     std::vector<CorrectedLine> lines;
     std::vector<double> slopeErrors;   // [1/m], -1: none
     std::vector<bool> used;
 };
+
+namespace {
 
 CorrectedBins correctedBins(const std::vector<std::vector<NoiseCorrectedSums>>& perFrame,
                             const std::vector<NoiseCorrectedSums>& total, long minPoints) {
@@ -97,7 +97,52 @@ BinNoise binNoise(const NoiseCorrectedSums& s, const RegressionSums& paper, cons
     return b;
 }
 
+// h_JJ Z over the bins' range, with the TFM case's closures (61 points).
+std::vector<std::pair<double, double>> johnsonJacksonCurve(const CalibrationOptions& o, double z) {
+    KineticTheoryClosures closures{o.restitution, o.alphaMax, o.alphaMinFriction, o.particleDiameter};
+    if (o.gidaspowSinclairJackson) {
+        closures.viscosity = ViscosityModel::Gidaspow;
+        closures.radial = RadialModel::SinclairJackson;
+    }
+    std::vector<std::pair<double, double>> curve;
+    const double top = std::min(o.binHigh, o.alphaMax - 1e-3);
+    const int n = 61;
+    for (int i = 0; i < n; ++i) {
+        const double a = o.binLow + (top - o.binLow) * i / (n - 1);
+        curve.emplace_back(a, johnsonJacksonNormalizedSlip(a, o.specularity, z, closures));
+    }
+    return curve;
+}
+
 }  // namespace
+
+void CalibrationAccumulator::resampleLaw(const CorrectedBins& corrected, CalibrationResult& r) const {
+    const bool paper = options_.estimator == SlipEstimator::paper;
+    const double z = r.grid.bed.thickness;
+    BootstrapSettings bs;
+    bs.blockFrames = options_.bootstrapBlockFrames;
+    bs.resamples = options_.bootstrapResamples;
+    bs.confidenceLevel = options_.confidenceLevel;
+    bs.seed = options_.bootstrapSeed;
+    bs.minPointsPerBin = options_.minPointsPerBin;
+    bs.bedThickness = z;
+    const NoiseCorrectedFitter fitCorrected = correctedFitter(corrected, options_.minPointsPerBin, z);
+    r.bootstrap = paper ? blockBootstrap(perFrame_, bs) : blockBootstrap(perFrameCorrected_, bs, fitCorrected);
+    if (!r.bootstrap.done) r.warnings.push_back(r.bootstrap.note);
+    // Whether the block outlasts the frames' correlation: the spread at shorter and longer blocks
+    // (at most a fifth of the resamples each, enough for a spread to a few per cent).
+    bs.resamples = std::min(options_.bootstrapResamples, 200);
+    const std::vector<int> lengths{1, 5, 10, 25, 50, 100};
+    if (bs.resamples > 0) {
+        r.blockSweep = paper ? blockLengthSweep(perFrame_, bs, lengths)
+                             : blockLengthSweep(perFrameCorrected_, bs, lengths, fitCorrected);
+    }
+    r.batchMeans = paper ? batchMeans(perFrame_, options_.batchFrames, options_.confidenceLevel,
+                                      options_.minPointsPerBin, z)
+                         : batchMeans(perFrameCorrected_, options_.batchFrames, options_.confidenceLevel,
+                                      options_.minPointsPerBin, fitCorrected);
+    if (!r.batchMeans.done) r.warnings.push_back(r.batchMeans.note);
+}
 
 CalibrationResult CalibrationAccumulator::finish() const {
     CalibrationResult r;
@@ -157,43 +202,10 @@ CalibrationResult CalibrationAccumulator::finish() const {
             usable, options_.minPointsPerBin, r.frames, table));
     }
     r.fit = paper ? binned.fit : fitLogLaw(correctedPoints);
-    BootstrapSettings bs;
-    bs.blockFrames = options_.bootstrapBlockFrames;
-    bs.resamples = options_.bootstrapResamples;
-    bs.confidenceLevel = options_.confidenceLevel;
-    bs.seed = options_.bootstrapSeed;
-    bs.minPointsPerBin = options_.minPointsPerBin;
-    bs.bedThickness = z;
-    const NoiseCorrectedFitter fitCorrected = correctedFitter(corrected, options_.minPointsPerBin, z);
-    r.bootstrap = paper ? blockBootstrap(perFrame_, bs) : blockBootstrap(perFrameCorrected_, bs, fitCorrected);
-    if (!r.bootstrap.done) r.warnings.push_back(r.bootstrap.note);
-    // Whether the block outlasts the frames' correlation: the spread at shorter and longer blocks
-    // (at most a fifth of the resamples each, enough for a spread to a few per cent).
-    bs.resamples = std::min(options_.bootstrapResamples, 200);
-    const std::vector<int> lengths{1, 5, 10, 25, 50, 100};
-    if (bs.resamples > 0) {
-        r.blockSweep = paper ? blockLengthSweep(perFrame_, bs, lengths)
-                             : blockLengthSweep(perFrameCorrected_, bs, lengths, fitCorrected);
-    }
-    r.batchMeans = paper ? batchMeans(perFrame_, options_.batchFrames, options_.confidenceLevel,
-                                      options_.minPointsPerBin, z)
-                         : batchMeans(perFrameCorrected_, options_.batchFrames, options_.confidenceLevel,
-                                      options_.minPointsPerBin, fitCorrected);
-    if (!r.batchMeans.done) r.warnings.push_back(r.batchMeans.note);
+    resampleLaw(corrected, r);
     r.scatter = scatter_;
 
-    KineticTheoryClosures closures{options_.restitution, options_.alphaMax, options_.alphaMinFriction,
-                                   options_.particleDiameter};
-    if (options_.gidaspowSinclairJackson) {
-        closures.viscosity = ViscosityModel::Gidaspow;
-        closures.radial = RadialModel::SinclairJackson;
-    }
-    const double top = std::min(options_.binHigh, options_.alphaMax - 1e-3);
-    const int n = 61;
-    for (int i = 0; i < n; ++i) {
-        const double a = options_.binLow + (top - options_.binLow) * i / (n - 1);
-        r.johnsonJackson.emplace_back(a, johnsonJacksonNormalizedSlip(a, options_.specularity, z, closures));
-    }
+    r.johnsonJackson = johnsonJacksonCurve(options_, z);
     return r;
 }
 

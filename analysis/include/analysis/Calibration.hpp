@@ -62,6 +62,8 @@ struct CalibrationResult {
     std::vector<std::string> warnings;
 };
 
+struct CorrectedBins;
+
 class CalibrationAccumulator {
 public:
     CalibrationAccumulator(const SlabGrid& grid, const CalibrationOptions& options);
@@ -73,6 +75,9 @@ public:
     CalibrationResult finish() const;
 
 private:
+    // The block bootstrap, its block-length sweep and the batch means of the chosen estimator.
+    void resampleLaw(const CorrectedBins& corrected, CalibrationResult& r) const;
+
     CalibrationOptions options_;
     WallSampler sampler_;
     AlphaBins bins_;
