@@ -2,6 +2,7 @@
 #include "analysis/CalibrationError.hpp"
 #include "analysis/CalibrationOptions.hpp"
 #include "analysis/JohnsonJackson.hpp"
+#include "analysis/NoiseCorrectedSlip.hpp"
 #include "analysis/Sha256.hpp"
 #include "analysis/SlipRegression.hpp"
 
@@ -144,3 +145,42 @@ TEST(CalibrationOptions, errorsNameTheOptionAndWhatIsAllowed) {
 }
 
 }  // namespace
+
+// The noise-corrected sums: frames merge by addition and a frame leaves by subtraction (the
+// jackknife's), and the line of exact, noise-free wall faces is their profile's h_w.
+TEST(NoiseCorrectedSums, mergeSubtractAndTheNoiseFreeLine) {
+    const double delta = 0.01 / 6.0, h = 80.0;   // h_w [1/m]
+    NoiseCorrectedSums all, first, second;
+    for (int i = 0; i < 40; ++i) {
+        const double vw = 0.05 * std::sin(0.7 * i) - 0.01, da = 0.6e-3 + 1e-5 * (i % 7), db = 2.4e-3 - 2e-5 * (i % 5);
+        WallSlabStats a{2 + i % 3, vw * (1 + h * da), 1e-4 * (1 + i % 2), da};
+        WallSlabStats b{3, vw * (1 + h * db), 2e-4, db};
+        all.add(a, b, 0.3, delta);
+        (i < 25 ? first : second).add(a, b, 0.3, delta);
+    }
+    NoiseCorrectedSums merged = first;
+    merged += second;
+    EXPECT_NEAR(merged.uw, all.uw, 1e-15);
+    EXPECT_NEAR(merged.known.xx, all.known.xx, 1e-18);
+    EXPECT_DOUBLE_EQ(merged.wallDof, all.wallDof);
+    merged -= second;
+    EXPECT_NEAR(merged.ww, first.ww, 1e-15);
+    EXPECT_DOUBLE_EQ(merged.n, first.n);
+    // noise-free velocities: no variance, so the corrected line is the profile's slope exactly
+    NoiseCorrectedSums exact;
+    for (int i = 0; i < 40; ++i) {
+        const double vw = 0.05 * std::sin(0.7 * i) - 0.01, da = 0.6e-3 + 1e-5 * (i % 7), db = 2.4e-3 - 2e-5 * (i % 5);
+        exact.add(WallSlabStats{2, vw * (1 + h * da), 0.0, da}, WallSlabStats{2, vw * (1 + h * db), 0.0, db}, 0.3, delta);
+    }
+    const CorrectedLine line = noiseCorrectedLine(exact);
+    ASSERT_TRUE(line.valid);
+    EXPECT_NEAR(line.slope, h, 1e-9 * h);
+    EXPECT_NEAR(line.intercept, 0.0, 1e-9);
+    EXPECT_NEAR(line.signalShare, 1.0, 1e-12);
+    // a slab cell of one particle with no cell of two in its bin: no variance to take off, not valid
+    NoiseCorrectedSums lonely;
+    for (int i = 0; i < 5; ++i) {
+        lonely.add(WallSlabStats{1, 0.01 * i, 0.0, 1e-3}, WallSlabStats{1, 0.02 * i, 0.0, 2.5e-3}, 0.1, delta);
+    }
+    EXPECT_FALSE(noiseCorrectedLine(lonely).valid);
+}
