@@ -8,8 +8,9 @@ centroid below 3 cm, and 46 % of its wall faces are at alpha_s >= 0.5):
   - the lowest bubble of a frame sits, on average, below 3 cm;
   - the bottom 3 cm are two-phase, not a homogeneous layer: at least 5 % of its cell-frames are
     bubble (alpha_s < 0.3) and at least 20 % dense emulsion (alpha_s >= 0.55).
-Today's closures fail it (a layer at alpha_s 0.455 with no bubble below 4 cm, docs/tfm.md); it
-is the target of the closure set, and opt-in (labels validation and slow: about 15 min of a core).
+Today's closures fail it (a layer at alpha_s 0.455 with no bubble below 4 cm, docs/tfm.md): it is
+the acceptance check of the closure set, run by hand (about 15 min of a core) until a set passes
+it, and then registered as a validation test (tests/validation/CMakeLists.txt).
 
 usage: tfm_bubbling.py WORK_DIR
 """
