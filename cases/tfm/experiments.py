@@ -132,6 +132,7 @@ EXPERIMENTS = {
               f"kinetic-theory e = {E_EFFECTIVE:.3f}: the DEM's friction folded in (Jenkins & Zhang 2002)"),
     "co-0.25": ([], courant(0.25), "maxCo 0.25 instead of 0.5"),
     "inlet-noise": ([], inlet_noise(1), "inlet superficial velocity +-20 % face by face, a fixed random pattern"),
+    "drag-gidaspow": (["--drag", "Gidaspow"], None, "Gidaspow's drag (OpenFOAM's GidaspowErgunWenYu) instead of Beetstra's"),
     "2d": (["--cells", "NXx60x1"], two_dimensional, "2-D control: no front and rear walls (one cell across, empty)"),
 }
 
