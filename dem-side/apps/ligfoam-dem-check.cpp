@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
     nlohmann::json out{{"collisionTimeParticle", c.collisionTimeParticle}, {"collisionTimeWall", c.collisionTimeWall},
                        {"maximumTimeStep", ld::maximumTimeStep(p)}, {"timeStep", p.timeStep},
                        {"normalDampingParticle", c.normalDampingParticle}, {"normalDampingWall", c.normalDampingWall}};
+    const auto override = ld::youngsModulusOverride(p);
+    out["liggghtsOverride"] = override ? nlohmann::json(*override) : nlohmann::json(nullptr);
+    out["notes"] = override ? nlohmann::json::array({ld::youngsModulusOverrideNote(p)}) : nlohmann::json::array();
     std::cout << out.dump(2) << '\n';
     return 0;
 }

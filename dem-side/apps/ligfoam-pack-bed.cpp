@@ -108,6 +108,8 @@ int main(int argc, char** argv) {
             throw ld::DemInputError(fmt::format("--fill-height = {}: must be in (0, {}] m", fillHeight, p.box.height));
         }
         std::filesystem::create_directories(output);
+        const auto override = ld::youngsModulusOverride(p);
+        if (override && rank == 0) std::cout << "ligfoam-pack-bed: " << ld::youngsModulusOverrideNote(p) << '\n';
         const auto wallStart = std::chrono::steady_clock::now();
         auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "ligfoam-pack-bed", output / "log.liggghts");
         for (const auto& c : ld::fillCommands(p, fillHeight)) dem->command(c);
@@ -167,6 +169,7 @@ int main(int argc, char** argv) {
                 {"normalStiffness_N_per_m", p.normalStiffness}, {"tangentialStiffness_N_per_m", p.tangentialStiffness},
                 {"contactModel", ld::contactModelName(p.contactModel)}, {"youngsModulus_Pa", p.youngsModulus},
                 {"poissonRatio", p.poissonRatio},
+                {"liggghtsOverride", override ? nlohmann::json(*override) : nlohmann::json(nullptr)},
                 {"box_m", {p.box.width, p.box.height, p.box.thickness}}};
             if (!p.sizeClasses.empty()) {
                 // the distribution asked for, what was inserted, and the composition by height

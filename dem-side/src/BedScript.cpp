@@ -40,6 +40,7 @@ void appendModel(std::vector<std::string>& c, const DemParameters& p) {
     c.push_back("neigh_modify delay 0");
     const bool hertz = p.contactModel == ContactModel::hertz;
     if (hertz) {
+        if (const auto override = youngsModulusOverride(p)) c.push_back(*override);
         // one material for particles and walls; LIGGGHTS derives the damping of each contact
         // from e and the pair's effective mass
         c.push_back(typeList(p, "youngs", "youngsModulus", p.youngsModulus, p.youngsModulus));

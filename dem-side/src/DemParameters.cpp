@@ -49,6 +49,21 @@ double dampedCollisionTime(double stiffness, double effectiveMass, double dampin
     return pi / (omega0 * std::sqrt(1.0 - dampingRatio * dampingRatio));
 }
 
+std::optional<std::string> youngsModulusOverride(const DemParameters& p) {
+    if (p.contactModel != ContactModel::hertz) return std::nullopt;
+    if (p.youngsModulus < liggghtsSoftestYoungsModulus_Pa) return "soft_particles yes";
+    if (p.youngsModulus > liggghtsHardestYoungsModulus_Pa) return "hard_particles yes";
+    return std::nullopt;
+}
+
+std::string youngsModulusOverrideNote(const DemParameters& p) {
+    const auto override = youngsModulusOverride(p);
+    if (!override) return {};
+    return fmt::format("youngsModulus = {:g} Pa is outside LIGGGHTS' sanity range [{:g}, {:g}] Pa; the DEM runs "
+                       "with '{}'", p.youngsModulus, liggghtsSoftestYoungsModulus_Pa, liggghtsHardestYoungsModulus_Pa,
+                       *override);
+}
+
 double hertzCollisionTime(double effectiveMass, double effectiveRadius, double youngsModulus, double poissonRatio,
                           double impactVelocity) {
     const double yEff = youngsModulus / (2.0 * (1.0 - poissonRatio * poissonRatio));

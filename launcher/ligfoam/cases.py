@@ -76,16 +76,21 @@ DEM_KEYS = BED_KEYS + ("particleCount", "restitution", "frictionCoefficient", "w
                        "wallFrictionCoefficient", "timeStep", "stepsPerDampingRatio")
 
 
-def dem_problems(bed, case_arg):
+def dem_check(bed, case_arg):
     """The DEM's own rules on the case (ligfoam-dem-check: the step against both collision times,
-    the box, the CFD step and the snapshot interval in whole DEM steps), one line per problem."""
+    the box, the CFD step and the snapshot interval in whole DEM steps): (one line per problem,
+    the derived contact numbers as a dict, empty if there are problems)."""
     values = [f"contactModel={bed['contactModel']}"] + [v for v in dem_values(bed, *DEM_KEYS) if v != "--dem"]
     r = subprocess.run([DEM_CHECK, "--where", case_where(case_arg), "--cfd-time-step", repr(bed["cfdTimeStep"]),
                         "--snapshot-rate", repr(bed["snapshotRate"]), *values], capture_output=True, text=True)
     problems = [line for line in r.stderr.splitlines() if line.strip()]
     if r.returncode not in (0, 1):
         problems.append(f"{DEM_CHECK} exited {r.returncode}")
-    return problems
+    return problems, (json.loads(r.stdout) if r.returncode == 0 else {})
+
+
+def dem_problems(bed, case_arg):
+    return dem_check(bed, case_arg)[0]
 
 
 def dem_checked_or_fail(bed, case_arg):

@@ -6,7 +6,7 @@ import sys
 
 from . import casefile, reproduce
 from .calibration import calibrate
-from .cases import bed_or_fail, case_label, case_or_fail, dem_checked_or_fail, dem_problems, tfm_drag_or_fail, \
+from .cases import bed_or_fail, case_label, case_or_fail, dem_check, dem_checked_or_fail, tfm_drag_or_fail, \
     with_velocity
 from .comparison import compare
 from .console import END_TIME, PACKING_SEED_HELP, RANKS, START, WIDTH, end_time_of, fail, fresh_dir, in_range, \
@@ -56,7 +56,9 @@ def cmd_cases(args):
 
 def cmd_check(args):
     bed = bed_or_fail(args.case, args.width)
-    problems = dem_problems(bed, args.case)
+    problems, derived = dem_check(bed, args.case)
+    for note in derived.get("notes", []):
+        print(f"ligfoam check {args.case}: note: {note}")
     restart = default_restart(args.case, args.width, args.packing_seed)
     missing = missing_packed_bed(restart, args.case, args.width, args.packing_seed)
     problems += [missing] if missing else packed_bed_problems(restart, bed)

@@ -139,6 +139,19 @@ double massNormalisedDamping(double stiffness, double effectiveMass, double damp
 // Damped contact duration pi / (omega0 sqrt(1 - zeta^2)), omega0 = sqrt(k / m_eff).
 double dampedCollisionTime(double stiffness, double effectiveMass, double dampingRatio);
 
+// LIGGGHTS refuses a Hertz material outside [5e6, 1e9] Pa in SI units as a sanity check (its
+// Error::all ends the process) unless told with `soft_particles yes` / `hard_particles yes`.
+// A reduced Y (a larger step) and a real one (glass: 6e10 Pa) are both deliberate choices, so the
+// bed asks for the override; the step rule still applies.
+inline constexpr double liggghtsSoftestYoungsModulus_Pa = 5e6;
+inline constexpr double liggghtsHardestYoungsModulus_Pa = 1e9;
+
+// The LIGGGHTS command a Hertz bed's Young's modulus needs ("soft_particles yes" or
+// "hard_particles yes"), or none: for hooke/stiffness and for Y inside LIGGGHTS' limits.
+std::optional<std::string> youngsModulusOverride(const DemParameters& p);
+// What the override means, in a sentence for the user (empty if there is none).
+std::string youngsModulusOverrideNote(const DemParameters& p);
+
 // Elastic Hertz contact duration at impact speed v: 2.868 (m_eff^2 / (R_eff Y_eff^2 v))^(1/5),
 // Y_eff = Y / (2 (1 - nu^2)) for two bodies of one material (Johnson, Contact Mechanics, §11.4).
 double hertzCollisionTime(double effectiveMass, double effectiveRadius, double youngsModulus, double poissonRatio,

@@ -129,31 +129,52 @@ TEST(DemCollision, HertzParticleWallRestitution05) {
 }
 
 // The Hertz contact lasts 2.868 (m_eff^2 / (R_eff Y_eff^2 v))^(1/5) (elastic; e = 0.99 here):
-// head-on at 1 m/s, stepped at 1e-7 s (1450 steps per contact), counted while the spheres
-// overlap. 1 %: the constant is 2.868 to three digits and the small damping lengthens it by
-// ~0.1 %.
-TEST(DemCollision, HertzContactLastsTheClosedFormTime) {
-    auto p = collisionParameters(0.99);
-    p.contactModel = ld::ContactModel::hertz;
-    p.timeStep = 1e-7;
-    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog("hertz_duration"));
-    const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.0712, 0.1, 0.005};   // 0.06 mm apart
+// head-on at 1 m/s from `gap` apart, counted in steps while the spheres overlap. 1 %: the
+// constant is 2.868 to three digits and the small damping lengthens it by ~0.1 %.
+void expectHertzContactOfTheClosedFormTime(ld::DemParameters p, double gap, const std::string& name) {
+    auto dem = ld::DemSession::emptyBed(MPI_COMM_WORLD, p, "test", testLog(name));
+    const double x1[3] = {0.07, 0.1, 0.005}, x2[3] = {0.07 + p.particleDiameter + gap, 0.1, 0.005};
     const double v1[3] = {0.5, 0, 0}, v2[3] = {-0.5, 0, 0};
     addParticle(*dem, 1, x1, v1, p);
     addParticle(*dem, 2, x2, v2, p);
     dem->setExpectedParticleCount(2);
+    const ld::ContactCoefficients c = ld::contactCoefficients(p);   // at maxImpactVelocity = 1 m/s
+    const int maxSteps = static_cast<int>(2.0 * (gap / 1.0 + c.collisionTimeParticle) / p.timeStep);
     int steps = 0;
-    for (int i = 0; i < 5000; ++i) {
+    for (int i = 0; i < maxSteps; ++i) {
         dem->run(1, i == 0);
         const ParticleBatch b = particles(*dem);
-        const double gap = b.position[3] - b.position[0] - p.particleDiameter;
-        if (gap < 0) ++steps;
+        const double overlap = p.particleDiameter - (b.position[3] - b.position[0]);
+        if (overlap > 0) ++steps;
         else if (steps > 0) break;
     }
-    const ld::ContactCoefficients c = ld::contactCoefficients(p);   // at maxImpactVelocity = 1 m/s
-    std::printf("hertz: contact %d steps = %.6e s, closed form %.6e s\n", steps, steps * p.timeStep,
-                c.collisionTimeParticle);
+    std::printf("%s: Y = %g Pa, contact %d steps = %.6e s, closed form %.6e s\n", name.c_str(), p.youngsModulus,
+                steps, steps * p.timeStep, c.collisionTimeParticle);
     EXPECT_NEAR(steps * p.timeStep / c.collisionTimeParticle, 1.0, 0.01);
+}
+
+ld::DemParameters elasticHertz(double youngsModulus, double timeStep) {
+    auto p = collisionParameters(0.99);
+    p.contactModel = ld::ContactModel::hertz;
+    p.youngsModulus = youngsModulus;
+    p.timeStep = timeStep;
+    return p;
+}
+
+// 1450 steps per contact at Y = 5e6 Pa, 0.06 mm apart
+TEST(DemCollision, HertzContactLastsTheClosedFormTime) {
+    expectHertzContactOfTheClosedFormTime(elasticHertz(5e6, 1e-7), 6e-5, "hertz_duration");
+}
+
+// Below LIGGGHTS' 5e6 Pa sanity limit (a reduced modulus, for a larger step) the bed asks for
+// soft_particles: LIGGGHTS runs it, and the contact keeps Hertz's time (2090 steps).
+TEST(DemCollision, SoftHertzMaterialRunsWithItsClosedFormTime) {
+    expectHertzContactOfTheClosedFormTime(elasticHertz(2e6, 1e-7), 6e-5, "hertz_soft");
+}
+
+// Above its 1e9 Pa limit (glass, 6.3e10 Pa) hard_particles: a 3.2e-6 s contact, 1e-9 s steps.
+TEST(DemCollision, HardHertzMaterialRunsWithItsClosedFormTime) {
+    expectHertzContactOfTheClosedFormTime(elasticHertz(6.3e10, 1e-9), 1e-6, "hertz_hard");
 }
 
 // A wall restitution of its own: each contact kind gets its own e, the other kind keeps its own.

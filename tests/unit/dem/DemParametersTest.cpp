@@ -146,6 +146,36 @@ TEST(BedScript, HertzTakesTheMaterialAndTheRestitution) {
     EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("gamman") != std::string::npos; }), 0);
 }
 
+// LIGGGHTS exits on a Hertz Y outside [5e6, 1e9] Pa unless told: the bed tells it, before the
+// material, and only where needed (its limits and the linear law need nothing).
+TEST(BedScript, HertzOutsideLiggghtsSanityRangeAsksForTheOverride) {
+    ld::DemParameters p;
+    p.contactModel = ld::ContactModel::hertz;
+    const auto commands = [&](double y) { p.youngsModulus = y; return ld::bedSetupCommands(p); };
+    const auto count = [](const std::vector<std::string>& c, const std::string& s) { return std::count(c.begin(), c.end(), s); };
+    for (const double y : {5e6, 1e9}) {
+        const auto c = commands(y);
+        EXPECT_EQ(count(c, "soft_particles yes") + count(c, "hard_particles yes"), 0) << y;
+        EXPECT_FALSE(ld::youngsModulusOverride(p)) << y;
+    }
+    auto c = commands(2e6);
+    const auto youngs = [](const std::vector<std::string>& v) {
+        return std::find_if(v.begin(), v.end(), [](const std::string& s) { return s.rfind("fix youngs", 0) == 0; });
+    };
+    ASSERT_EQ(count(c, "soft_particles yes"), 1);
+    EXPECT_LT(std::find(c.begin(), c.end(), "soft_particles yes"), youngs(c));
+    EXPECT_EQ(ld::youngsModulusOverrideNote(p),
+              "youngsModulus = 2e+06 Pa is outside LIGGGHTS' sanity range [5e+06, 1e+09] Pa; the DEM runs with "
+              "'soft_particles yes'");
+    c = commands(6.3e10);
+    ASSERT_EQ(count(c, "hard_particles yes"), 1);
+    EXPECT_LT(std::find(c.begin(), c.end(), "hard_particles yes"), youngs(c));
+    p.contactModel = ld::ContactModel::hookeStiffness;
+    c = commands(2e6);   // the linear law reads no Young's modulus
+    EXPECT_EQ(count(c, "soft_particles yes"), 0);
+    EXPECT_TRUE(ld::youngsModulusOverrideNote(p).empty());
+}
+
 TEST(DemParameters, TooManyParticlesForTheBoxIsRejected) {
     ld::DemParameters p;
     p.box.height = 0.03;

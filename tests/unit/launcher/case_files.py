@@ -230,6 +230,19 @@ def main():
     remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line]
     if "stiffness" in out or remarks:
         errors.append(f"a standalone Hertz file: exit {r.returncode}, {out.strip()[:400]}")
+    # a material outside LIGGGHTS' sanity range [5e6, 1e9] Pa, soft (a larger step) or real glass
+    # (its step): accepted, with the LIGGGHTS override the DEM will run with said by check
+    for modulus, step, override in ((2e6, "2e-6", "soft_particles yes"), (6.3e10, "5e-8", "hard_particles yes")):
+        path = os.path.join(work, f"hertz_sand_{override.split('_')[0]}.toml")
+        with open(path, "w") as f:
+            f.write(HERTZ_STANDALONE.replace("youngs_modulus = 5e7", f"youngs_modulus = {modulus:g}")
+                    .replace("[dem]\ntime_step = 1e-6", f"[dem]\ntime_step = {step}"))
+        r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
+        out = r.stdout + r.stderr
+        notes = [line for line in out.splitlines() if "note:" in line]
+        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line and "note:" not in line]
+        if remarks or len(notes) != 1 or f"'{override}'" not in notes[0] or f"{modulus:g} Pa" not in notes[0]:
+            errors.append(f"a Hertz file with youngs_modulus {modulus:g}: exit {r.returncode}, {out.strip()[:400]}")
     from ligfoam import cases
     dem = cases.dem_values(casefile.load(hertz), *cases.DEM_KEYS)
     if any("Stiffness" in x for x in dem) or "--dem" not in dem:
