@@ -171,6 +171,7 @@ int main(int argc, char** argv) {
                                      m.label, m.fieldFrames, m.surfaceHeight, m.convectionCells, m.profileHeight,
                                      m.bubbleCount, m.meanDiameter, m.trackCount);
         }
+        for (const auto& w : result["warnings"]) std::cerr << "ligfoam-compare: warning: " << w.get<std::string>() << "\n";
         std::cout << "wrote " << (out / "report.md").string() << "\n";
     } catch (const CompareError& e) {
         std::cerr << "ligfoam-compare: " << e.what() << "\n";

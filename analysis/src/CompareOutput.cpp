@@ -175,6 +175,19 @@ SourceMetrics sourceFromJson(const nlohmann::json& j) {
     return m;
 }
 
+std::vector<std::string> compareWarnings(const std::vector<SourceMetrics>& sources) {
+    std::vector<std::string> warnings;
+    for (const SourceMetrics& m : sources) {
+        if (m.profileHeight >= m.surfaceHeight) {
+            warnings.push_back(fmt::format(
+                "{}: the velocity profile at y = {:.4f} m is at or above its bed surface ({:.4f} m): it lies in the "
+                "freeboard, so its convection cells ({}) say nothing of the bed; give --profile-height below the surface",
+                m.label, m.profileHeight, m.surfaceHeight, m.convectionCells));
+        }
+    }
+    return warnings;
+}
+
 nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const CompareOptions& options,
                            const CompareProvenance& provenance) {
     nlohmann::json j;
@@ -182,6 +195,7 @@ nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const Comp
     j["codeVersion"] = provenance.codeVersion;
     j["commandLine"] = provenance.commandLine;
     j["options"] = options.toJson();
+    j["warnings"] = compareWarnings(sources);
     j["sources"] = nlohmann::json::array();
     for (const SourceMetrics& m : sources) j["sources"].push_back(sourceJson(m));
     j["differences"] = nlohmann::json::array();
@@ -267,6 +281,11 @@ std::string compareReport(const nlohmann::json& r, const std::vector<std::string
        << o["maxBubbleSpeed_m_per_s"] << " m/s, area ratio ≤ " << o["maxAreaRatio"] << ", frame gap ≤ "
        << o["maxFrameGap_s"] << " s.\n\n";
 
+    if (r.contains("warnings") && !r["warnings"].empty()) {
+        md << "## Warnings\n\n";
+        for (const auto& w : r["warnings"]) md << "- " << text(w) << "\n";
+        md << "\n";
+    }
     md << "## Summary\n\n| metric | ";
     for (const auto& s : r["sources"]) md << text(s["label"]) << " | ";
     md << "\n|---|";

@@ -1,6 +1,7 @@
 """The wall-BC calibration (ligfoam-calibrate) and the options the case gives it and the comparison."""
 import os
 
+from . import casefile
 from .console import fail, run_checked, say
 from .paths import CALIBRATE
 
@@ -39,6 +40,8 @@ def tool_flags(bed, tool, own=()):
                  "--restitution": bed["restitution"], "--specularity": bed["specularity"],
                  "--alpha-max": bed["alphaMax"], "--alpha-min-friction": bed["alphaMinFriction"]}
     else:
-        flags = {"--cell-size": bed["cellSize"]}
+        # the paper's profile height is a fraction of its static bed: this bed's own, not 5.5 cm
+        flags = {"--cell-size": bed["cellSize"],
+                 "--profile-height": round(casefile.default_profile_height(bed), 6)}
     flags.update(zip(own[::2], own[1::2]))
     return [str(x) if isinstance(x, str) else repr(x) for kv in flags.items() for x in kv]

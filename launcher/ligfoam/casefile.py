@@ -315,7 +315,7 @@ def load(arg):
         "maxImpactVelocity": v("contact", "max_impact_velocity"),
     }
     case = _fluidization(case)
-    problems = derived_problems(case, path)
+    problems = derived_problems(case, path) + tool_problems(case, given, path)
     if problems:
         raise CaseError("\n".join(problems))
     return case
@@ -399,11 +399,56 @@ def derived_problems(case, where):
     return problems
 
 
+# The paper's velocity profile (figure 5b) is at 5.5 cm of its 6 cm static bed (69,611 spheres at
+# alpha_s 0.6): a bed of another height gets the profile at the same fraction of its own.
+PAPER_PROFILE_FRACTION_OF_STATIC_BED = 0.055 / 0.06
+
+
+def static_bed_height(case):
+    """The static bed's height [m]: the spheres' volume at the TFM's initial alpha_s over W x Z."""
+    W, _, Z = case["box"]
+    return case["particleCount"] * mean_particle_volume(case) / (case["tfmInitialSolidsFraction"] * W * Z)
+
+
+def default_profile_height(case):
+    return PAPER_PROFILE_FRACTION_OF_STATIC_BED * static_bed_height(case)
+
+
+def tool_problems(case, given, where):
+    """The [calibration] and [compare] keys against the bed: a profile outside the box, or
+    exclusions that leave no cell of the static bed."""
+    problems = []
+    H0, H = static_bed_height(case), case["box"][1]
+    profile = given.get(("compare", "profile_height"))
+    if profile is not None and profile >= H:
+        problems.append(f"{where}: [compare] profile_height = {profile:g} m: at or above the box height {H:g} m; "
+                        f"must be inside the bed (the static bed is {H0:.4g} m; without the key the profile is at "
+                        f"{default_profile_height(case):.4g} m, the paper's fraction of it)")
+    low = given.get(("calibration", "distributor_exclusion"), 0.01)   # ligfoam-calibrate's defaults
+    top = given.get(("calibration", "surface_exclusion"), 0.01)
+    if low + top >= H0:
+        problems.append(f"{where}: [calibration] distributor_exclusion = {low:g} m and surface_exclusion = {top:g} m "
+                        f"leave out the whole static bed ({H0:.4g} m high); together they must be below it")
+    return problems
+
+
+def tool_notes(arg):
+    """What `check` says of the [compare] keys without refusing them: a profile above the static
+    bed lies in the bed only if the bed expands past it (ligfoam-compare warns where it does not)."""
+    case = load(arg)
+    given = {k: v for k, (v, _) in _read(resolve(arg), []).items()}
+    profile, H0 = given.get(("compare", "profile_height")), static_bed_height(case)
+    if profile is not None and profile > H0:
+        return [f"[compare] profile_height = {profile:g} m is above the static bed ({H0:.4g} m): it is inside the "
+                f"bed only where the bed expands past it"]
+    return []
+
+
 def tool_options(arg):
     """The flags of ligfoam-calibrate ("calibration") and ligfoam-compare ("compare") that the
     case file sets, e.g. {"calibration": ["--slabs", "6"], "compare": []}; the file must already
-    have loaded cleanly. A command reads them once, at its start: an edit of the file while a long
-    command runs does not reach its later stages (nor a key its loaded code does not know)."""
+    have loaded cleanly. A command reads them once, at its start: an edit of the file while a long command runs does not reach its later
+    stages (nor a key its loaded code does not know)."""
     values = _read(resolve(arg), [])
     flags = {"calibration": [], "compare": []}
     for (table, key), spec in TOOL_KEYS.items():

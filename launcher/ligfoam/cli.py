@@ -57,7 +57,7 @@ def cmd_cases(args):
 def cmd_check(args):
     bed = bed_or_fail(args.case, args.width)
     problems, derived = dem_check(bed, args.case)
-    for note in derived.get("notes", []):
+    for note in derived.get("notes", []) + casefile.tool_notes(args.case):
         print(f"ligfoam check {args.case}: note: {note}")
     restart = default_restart(args.case, args.width, args.packing_seed)
     missing = missing_packed_bed(restart, args.case, args.width, args.packing_seed)

@@ -29,6 +29,10 @@ nlohmann::json compareJson(const std::vector<SourceMetrics>& sources, const Comp
 // bubble_velocity_diameter.csv into `directory`.
 void writeCompareCsv(const std::vector<SourceMetrics>& sources, const std::string& directory);
 
+// What a reader must know before trusting the numbers, one sentence each: a velocity profile at
+// or above a source's bed surface lies in the freeboard (no convection cells to count there).
+std::vector<std::string> compareWarnings(const std::vector<SourceMetrics>& sources);
+
 // report.md from the JSON of compareJson(); `figures` lists the PNG names present.
 std::string compareReport(const nlohmann::json& result, const std::vector<std::string>& figures);
 

@@ -77,3 +77,22 @@ TEST(CompareJson, BrokenRecordsNameTheSourceAndTheKey) {
         EXPECT_NE(std::string(e.what()).find("does not have the sizes of its 3 x 2 grid"), std::string::npos) << e.what();
     }
 }
+
+// A profile at or above a source's bed surface is in the freeboard: the report says so, naming
+// the source and both heights; below every surface it says nothing.
+TEST(CompareWarnings, ProfileAboveTheSurfaceIsSaid) {
+    SourceMetrics dem = everyFieldSet(), tfm = everyFieldSet();
+    dem.label = "DEM";
+    dem.profileHeight = 0.055;
+    dem.surfaceHeight = 0.035;
+    tfm.profileHeight = 0.030;
+    tfm.surfaceHeight = 0.035;
+    auto w = compareWarnings({dem, tfm});
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("DEM: the velocity profile at y = 0.0550 m is at or above its bed surface (0.0350 m)"),
+              std::string::npos) << w[0];
+    dem.profileHeight = 0.030;
+    EXPECT_TRUE(compareWarnings({dem, tfm}).empty());
+    tfm.profileHeight = 0.035;   // at the surface: its row is the freeboard's first
+    EXPECT_EQ(compareWarnings({dem, tfm}).size(), 1u);
+}

@@ -105,12 +105,19 @@ BAD = {
                                 [r"diameters has 2 classes, mass_fractions 3: one fraction per diameter"]),
     # 9.788e-5 s x (0.5 / 1.14)^1.5: the small spheres' contact decides
     "small_class_needs_a_shorter_step": ('base = "case1"\n[particles]\ndiameters = [0.5e-3, 1.14e-3]\n'
-                                         'mass_fractions = [0.2, 0.8]\n',
+                                         'mass_fractions = [0.2, 0.8]\nstatic_bed_height = 0.06\n'
+                                         'static_solids_fraction = 0.6\n',
                                          [r"timeStep = 4e-06 s: too large for the collision times 2.843e-05 s "
                                           r"\(particle-particle"]),
     "unknown_estimator": ('base = "case1"\n[calibration]\nestimator = "papr"\n',
                           [r"\[calibration\] estimator = 'papr': must be one of 'noise-corrected', 'paper' .*"
                            r"did you mean 'paper'"]),
+    "profile_above_the_box": ('base = "case1"\n[compare]\nprofile_height = 0.25\n',
+                              [r"\[compare\] profile_height = 0.25 m: at or above the box height 0.2 m; must be inside "
+                               r"the bed \(the static bed is 0.06 m; without the key the profile is at 0.055 m"]),
+    "exclusions_cover_the_bed": ('base = "case1"\n[calibration]\ndistributor_exclusion = 0.04\nsurface_exclusion = 0.03\n',
+                                 [r"\[calibration\] distributor_exclusion = 0.04 m and surface_exclusion = 0.03 m "
+                                  r"leave out the whole static bed \(0.06 m high\)"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
                               [r"restitution = 2: must", r"friction_angle = -1: must",
                                r"unknown key 'timestep' .*did you mean 'time_step'"]),
@@ -243,6 +250,24 @@ def main():
         remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line and "note:" not in line]
         if remarks or len(notes) != 1 or f"'{override}'" not in notes[0] or f"{modulus:g} Pa" not in notes[0]:
             errors.append(f"a Hertz file with youngs_modulus {modulus:g}: exit {r.returncode}, {out.strip()[:400]}")
+    # the paper's profile height (5.5 cm of its 6 cm static bed) follows this 3 cm bed: 2.75 cm
+    # (of the whole spheres' bed: the count is rounded)
+    from ligfoam.calibration import tool_flags
+    bed = casefile.load(hertz)
+    static = bed["particleCount"] * math.pi / 6 * 0.8e-3 ** 3 / (0.6 * 0.03 * 0.005)
+    flags = tool_flags(bed, "compare")
+    if abs(float(flags[flags.index("--profile-height") + 1]) - 0.055 / 0.06 * static) > 1e-6 or abs(static - 0.03) > 1e-4:
+        errors.append(f"the Hertz bed's compare flags {flags}: the profile not at 0.0275 m")
+    flags = tool_flags(casefile.load(hertz), "compare", ["--profile-height", "0.02"])
+    if flags[flags.index("--profile-height") + 1] != "0.02":
+        errors.append(f"the file's own profile height does not win: {flags}")
+    # a profile above the static bed is allowed and said
+    above = os.path.join(work, "hertz_profile_above.toml")
+    with open(above, "w") as f:
+        f.write(HERTZ_STANDALONE + "[compare]\nprofile_height = 0.05\n")
+    r = subprocess.run([ligfoam, "check", above], capture_output=True, text=True)
+    if "note: [compare] profile_height = 0.05 m is above the static bed (0.03 m)" not in r.stdout:
+        errors.append(f"a profile above the static bed: {(r.stdout + r.stderr).strip()[:400]}")
     from ligfoam import cases
     dem = cases.dem_values(casefile.load(hertz), *cases.DEM_KEYS)
     if any("Stiffness" in x for x in dem) or "--dem" not in dem:
