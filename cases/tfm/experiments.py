@@ -119,6 +119,39 @@ def courant(value):
     return edit
 
 
+def no_slip_side_walls(case, cells):
+    """The side walls (x = 0, W) no-slip for the solids, as OpenFOAM's fluidisedBed tutorial has
+    them: the DEM's walls have friction, and a nearly free-slip side wall (JJ, specularity 0.005)
+    lets the bed stay uniform across x."""
+    for folder in ("0.orig", "0"):
+        sub(os.path.join(case, folder, "U.particles"), r"sideWalls\s*\{[^}]*\}",
+            "sideWalls   { type noSlip; }")
+
+
+def phase_pressure(case, cells):
+    """OpenFOAM's fluidisedBed tutorial's solids stress: the phasePressure model (a particle
+    pressure that only stops packing, no kinetic-theory viscosity or granular temperature). A
+    diagnostic, not a candidate closure: it says whether the kinetic theory damps the bubbles."""
+    sub(os.path.join(case, "constant", "turbulenceProperties.particles"), r"RASModel\s+kineticTheory;",
+        "RASModel        phasePressure;\n    phasePressureCoeffs { preAlphaExp 500; expMax 1000; alphaMax 0.63; g0 1000; }")
+
+
+def kinetic_theory(**entries):
+    """Kinetic-theory entries of turbulenceProperties.particles replaced (viscosityModel none, ...)."""
+    def edit(case, cells):
+        for key, value in entries.items():
+            sub(os.path.join(case, "constant", "turbulenceProperties.particles"), rf"^(\s*){key}\s+[^;]+;",
+                rf"\g<1>{key} {value};")
+    return edit
+
+
+def combined(*edits):
+    def edit(case, cells):
+        for e in edits:
+            e(case, cells)
+    return edit
+
+
 # name: (make_case.py flags, an edit of the made case or None, what it changes)
 EXPERIMENTS = {
     "baseline": ([], None, "today's closures: JohnsonJackson friction from alpha_s 0.5, e = 0.9, uniform bed"),
@@ -134,6 +167,25 @@ EXPERIMENTS = {
     "inlet-noise": ([], inlet_noise(1), "inlet superficial velocity +-20 % face by face, a fixed random pattern"),
     "drag-gidaspow": (["--drag", "Gidaspow"], None, "Gidaspow's drag (OpenFOAM's GidaspowErgunWenYu) instead of Beetstra's"),
     "2d": (["--cells", "NXx60x1"], two_dimensional, "2-D control: no front and rear walls (one cell across, empty)"),
+    "2d-noslip-sides": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls),
+                        "2-D control with no-slip side walls for the solids"),
+    "2d-phase-pressure": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls, phase_pressure),
+                          "2-D, no-slip side walls, the tutorial's phasePressure solids stress (no kinetic theory)"),
+    "2d-kt-no-viscosity": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls,
+                                                            kinetic_theory(viscosityModel="none")),
+                           "2-D, no-slip side walls, kinetic theory without its viscosity (viscosityModel none)"),
+    "2d-kt-no-friction": (["--cells", "NXx60x1", "--alpha-min-friction", "0.62"],
+                          combined(two_dimensional, no_slip_side_walls),
+                          "2-D, no-slip side walls, kinetic theory, friction only from alpha_s 0.62"),
+    "2d-kt-equilibrium": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls,
+                                                           kinetic_theory(equilibrium="on")),
+                          "2-D, no-slip side walls, kinetic theory with algebraic (equilibrium) Theta"),
+    "2d-kt-tutorial": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls, kinetic_theory(
+        viscosityModel="Gidaspow", conductivityModel="Gidaspow", granularPressureModel="Lun",
+        radialModel="SinclairJackson")),
+        "2-D, no-slip side walls, the tutorial's kinetic-theory set (Gidaspow, Lun, SinclairJackson)"),
+    "2d-fine": (["--cells", "2NXx120x1"], two_dimensional, "2-D control on a 1.667 mm grid (half the cell size)"),
+    "noslip-sides": ([], no_slip_side_walls, "side walls no-slip for the solids (front and rear JJ as the baseline)"),
 }
 
 
@@ -144,7 +196,7 @@ def run_experiment(name, a):
     cells = (nx, 60, 3)
     if "--cells" in flags:   # an experiment's own grid ("NX" the width's)
         flags = list(flags)
-        given = flags.pop(flags.index("--cells") + 1).replace("NX", str(nx))
+        given = flags.pop(flags.index("--cells") + 1).replace("2NX", str(2 * nx)).replace("NX", str(nx))
         flags.remove("--cells")
         cells = tuple(int(n) for n in given.split("x"))
     if not os.path.isdir(case):
@@ -200,7 +252,7 @@ def components(mask):
     return regions
 
 
-def diagnose(path, t_from, threshold=0.3, min_cells=2, bands=(0.0, 0.03, 0.06, 0.09)):
+def diagnose(path, t_from, threshold=0.3, min_area=2 * (0.01 / 3) ** 2, bands=(0.0, 0.03, 0.06, 0.09)):
     import h5py
     import numpy as np
     with h5py.File(path, "r") as f:
@@ -211,6 +263,7 @@ def diagnose(path, t_from, threshold=0.3, min_cells=2, bands=(0.0, 0.03, 0.06, 0
     alpha, times = alpha[keep], times[keep]
     frames, ny, nx = alpha.shape
     dy = H / ny
+    min_cells = round(min_area / (dy * W / nx))   # 2 cells of the 3.333 mm grid, on any grid
     bubbles, bubble_cells, bed_cells, lowest = 0, 0, 0, []
     heights = []
     band_hist = {b: np.zeros(4) for b in range(len(bands) - 1)}
@@ -240,6 +293,10 @@ def diagnose(path, t_from, threshold=0.3, min_cells=2, bands=(0.0, 0.03, 0.06, 0
     bed = mean_map > 0.05
     asymmetry = float(np.sqrt(np.mean((mean_map - mean_map[:, ::-1])[bed] ** 2))) if bed.any() else 0.0
     bottom = mean_map[: int(round(0.03 / dy))]
+    # Plane voidage waves keep each row of the bottom band uniform across x in every frame; bubbles
+    # do not. The frame-by-frame SD across x of each bottom row, averaged, tells them apart.
+    bottom_rows = alpha[:, : int(round(0.03 / dy)), :]
+    across_x = float(bottom_rows.std(axis=2).mean()) if frames else 0.0
     return {
         "frames": int(frames), "window": [float(times[0]), float(times[-1])] if frames else [],
         "bubblesPerFrame": bubbles / max(frames, 1),
@@ -247,7 +304,7 @@ def diagnose(path, t_from, threshold=0.3, min_cells=2, bands=(0.0, 0.03, 0.06, 0
         "lowestBubbleHeight_m": float(np.mean(lowest)) if lowest else None,
         "shareOfBubblesBelow3cm": float(np.mean(np.array(heights) < 0.03)) if heights else None,
         "framesWithBubbles": len(lowest) / max(frames, 1),
-        "bottomBandMeanAlpha": float(bottom.mean()), "bottomBandAlphaSpreadAcrossX": float(bottom.mean(axis=0).std()),
+        "bottomBandMeanAlpha": float(bottom.mean()), "bottomBandInstantSpreadAcrossX": across_x, "bottomBandAlphaSpreadAcrossX": float(bottom.mean(axis=0).std()),
         "densestMeanCell": float(mean_map.max()),
         "asymmetryRms": asymmetry,
         "alphaShareByBand": {f"{bands[b]:.2f}-{bands[b + 1]:.2f} m": (band_hist[b] / max(band_hist[b].sum(), 1)).tolist()
@@ -257,9 +314,9 @@ def diagnose(path, t_from, threshold=0.3, min_cells=2, bands=(0.0, 0.03, 0.06, 0
 
 def table(a):
     rows = ["| experiment | change | bubbles / frame | bubble area | frames with bubbles | lowest bubble [cm] "
-            "| bubbles below 3 cm | bottom 3 cm: mean alpha_s (x spread) | densest mean cell | asymmetry RMS "
+            "| bubbles below 3 cm | bottom 3 cm: mean alpha_s (x spread) | bottom 3 cm: SD across x per frame | densest mean cell | asymmetry RMS "
             "| 0-3 cm: alpha_s <0.3 / 0.3-0.45 / 0.45-0.55 / >=0.55 | wall s |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, (_, _, what) in EXPERIMENTS.items():
         path = os.path.join(a.out, name, "diagnostics.json")
         if not os.path.exists(path):
@@ -269,9 +326,10 @@ def table(a):
         low = "–" if d["lowestBubbleHeight_m"] is None else f"{100 * d['lowestBubbleHeight_m']:.1f}"
         below = "–" if d["shareOfBubblesBelow3cm"] is None else f"{d['shareOfBubblesBelow3cm']:.2f}"
         band = next(iter(d["alphaShareByBand"].values()))
+        across = f"{d['bottomBandInstantSpreadAcrossX']:.3f}" if "bottomBandInstantSpreadAcrossX" in d else "–"
         rows.append(f"| {name} | {what} | {d['bubblesPerFrame']:.2f} | {d['bubbleAreaFraction']:.3f} "
                     f"| {d['framesWithBubbles']:.2f} | {low} | {below} | {d['bottomBandMeanAlpha']:.3f} "
-                    f"({d['bottomBandAlphaSpreadAcrossX']:.3f}) | {d['densestMeanCell']:.3f} | {d['asymmetryRms']:.4f} "
+                    f"({d['bottomBandAlphaSpreadAcrossX']:.3f}) | {across} | {d['densestMeanCell']:.3f} | {d['asymmetryRms']:.4f} "
                     f"| {' / '.join(f'{x:.2f}' for x in band)} | {d['wallSeconds']:.0f} |")
     text = "\n".join(rows) + "\n"
     with open(os.path.join(a.out, "experiments.md"), "w") as f:
