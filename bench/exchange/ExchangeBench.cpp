@@ -90,7 +90,7 @@ private:
     lc::CartesianGrid grid_;
 };
 
-// The mesh query before the narrow-sphere path (GridMeshQuery as of 875b087): cellsOverlapping,
+// The mesh query before the narrow-sphere path (GridMeshQuery without it): cellsOverlapping,
 // the block's planes from cellBox, sphereSplitVolumes (std::atan2) or sphereBlockVolumes, and
 // the in-domain volume by sphereBoxVolume (the default sphereOverlapsInDomain); through it,
 // computeExchangeWeights takes its generic path (overlaps vector, one division per entry).

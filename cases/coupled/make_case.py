@@ -244,34 +244,32 @@ snGradSchemes   { default orthogonal; }
     final = ("p_rghFinal { $p_rgh; tolerance 1e-8; relTol 0; }" if a.pressure_tolerance is None
              else f"p_rghFinal {{ $p_rgh; }}   // --pressure-tolerance {a.pressure_tolerance:g}")
     if a.np > 1:
-        pressureSolver = """// GAMG to the same tolerance as DIC-PCG: on the full bed of case 1, 29 V-cycles instead of 183
-    // PCG iterations per CFD step, gas step 30 -> 21 ms (docs/coupled-solver.md, Cost).
+        pressureSolver = """// GAMG: on a decomposed mesh far fewer cycles than DIC-PCG's iterations to the same
+    // tolerance (docs/coupled-solver.md, Cost).
     p_rgh      { solver GAMG; smoother GaussSeidel; nPreSweeps 0; nPostSweeps 1; nFinestSweeps 1;
                  """ + first + """ }"""
     else:
         pressureSolver = """// PCG preconditioned by a multigrid V-cycle on the structured grid (cartesianMG: serial runs;
-    // make_case.py --np N > 1 writes GAMG): on the full bed of case 1 about 10 iterations per CFD
-    // step, 2.1 ms, where GAMG took 12.8 V-cycles, 4.8 ms (docs/coupled-solver.md, Cost).
+    // make_case.py --np N > 1 writes GAMG): cheaper per cycle than GAMG's general face addressing
+    // (docs/coupled-solver.md, Cost).
     p_rgh      { solver PCG; preconditioner cartesianMG; """ + first + """ }"""
     foam_file(f"{out}/system/fvSolution", pr, "dictionary", "fvSolution", """
 solvers
 {
     // The first PISO corrector only to relTol 1e-3: the second starts from a residual of 1e-3
-    // whatever the first reached, and it sets the fluxes and the pressure force. 28 -> 19
-    // V-cycles per step. (relTol 1e-2 gave 17, but its remainder, different on 1 and 2 ranks,
-    // moved the 2-rank run 2e-4 away from the serial one in 10 steps: solver.parallel.dynamic
-    // allows 1e-6; 1e-3 gives 1e-7.) The second to 1e-8 (was 1e-10): 19 -> 15 V-cycles; on the
-    // frozen full bed the continuity error per step goes from 1.3e-12 to 9.8e-11 of the volume
-    // and the bed pressure moves by 6e-9 relative (docs/coupled-solver.md, Cost).
+    // whatever the first reached, and it sets the fluxes and the pressure force (a looser 1e-2
+    // leaves a remainder that differs between 1 and 2 ranks beyond solver.parallel.dynamic's
+    // limit). The second to 1e-8: below anything the validation resolves
+    // (docs/coupled-solver.md, Cost).
     """ + pressureSolver + """
     """ + final + """
     // U (solved only with momentumPredictor yes, see PIMPLE below): 3-4 sweeps reach 1e-12 on
-    // the bed; 4 sweeps per residual check instead of 1 save up to 3 residual evaluations.
+    // the bed, so 4 sweeps per residual check.
     U          { solver smoothSolver; smoother symGaussSeidel; nSweeps 4; tolerance 1e-12; relTol 0; }
     UFinal     { $U; }
 }
 // grad(U) once per step: the limiter of div(phi,U) and the stress term both take it (the same
-// field bit for bit; one gradient fewer per step, 0.1-0.2 ms of UEqn's ~2.2 on the full bed)
+// field bit for bit, one gradient fewer)
 cache
 {
     grad(U);
@@ -283,9 +281,8 @@ PIMPLE
     nNonOrthogonalCorrectors 0;
     // No momentum predictor: the step's U is the flux reconstruction U = reconstruct(phi)/eps
     // (pEqn.H) in any case, and the predictor's U, solved against the old pressure with the
-    // implicit drag, is not: the pressure equation then starts further off. Without it, on the
-    // frozen full bed, p_rgh needs 8 V-cycles per step instead of 15 and no U solves are done
-    // (gas step 11.2 -> 6.8 ms); validation: docs/coupled-solver.md, Cost.
+    // implicit drag, is not: the pressure equation then starts further off, and needs about half
+    // the cycles without it (validation: docs/coupled-solver.md, Cost).
     momentumPredictor no;
     pRefCell  0;
     pRefValue 0;
