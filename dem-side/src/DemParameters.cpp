@@ -243,6 +243,13 @@ std::vector<std::string> checkDemParameters(const DemParameters& p, const std::s
         require(p.youngsModulus > 0, "youngsModulus", p.youngsModulus, "must be > 0 Pa");
         require(p.poissonRatio >= 0 && p.poissonRatio < 0.5, "poissonRatio", p.poissonRatio, "must be in [0, 0.5)");
         require(p.maxImpactVelocity > 0, "maxImpactVelocity", p.maxImpactVelocity, "must be > 0 m/s");
+        // LIGGGHTS' hertz reads coefficientRestitution and exits on one at or below 0.05
+        require(p.restitution > hertzSmallestRestitution, "restitution", p.restitution,
+                "must be > 0.05 with contactModel hertz (LIGGGHTS: 0.05 < coefficientRestitution <= 1)");
+        if (p.wallRestitution) {
+            require(ew > hertzSmallestRestitution, "wallRestitution", ew,
+                    "must be > 0.05 with contactModel hertz (LIGGGHTS: 0.05 < coefficientRestitution <= 1)");
+        }
     }
     require(p.minStepsPerCollision >= 10, "minStepsPerCollision", p.minStepsPerCollision,
             "must be >= 10");

@@ -145,6 +145,8 @@ double dampedCollisionTime(double stiffness, double effectiveMass, double dampin
 // bed asks for the override; the step rule still applies.
 inline constexpr double liggghtsSoftestYoungsModulus_Pa = 5e6;
 inline constexpr double liggghtsHardestYoungsModulus_Pa = 1e9;
+// LIGGGHTS' hertz takes only 0.05 < e <= 1 (its coefficientRestitution sanity check).
+inline constexpr double hertzSmallestRestitution = 0.05;
 
 // The LIGGGHTS command a Hertz bed's Young's modulus needs ("soft_particles yes" or
 // "hard_particles yes"), or none: for hooke/stiffness and for Y inside LIGGGHTS' limits.

@@ -146,6 +146,24 @@ TEST(BedScript, HertzTakesTheMaterialAndTheRestitution) {
     EXPECT_EQ(std::count_if(c.begin(), c.end(), [](const std::string& s) { return s.find("gamman") != std::string::npos; }), 0);
 }
 
+// LIGGGHTS' hertz exits on e <= 0.05 (particle or wall): refused first; the linear law takes it.
+TEST(DemParameters, HertzRestitutionAtOrBelowLiggghtsLimitIsRefused) {
+    ld::DemParameters p;
+    p.contactModel = ld::ContactModel::hertz;
+    p.restitution = 0.05;
+    p.wallRestitution = 0.04;
+    p.timeStep = 1e-9;
+    const auto problems = ld::checkDemParameters(p, "hertz");
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0], "hertz: restitution = 0.05: must be > 0.05 with contactModel hertz "
+                           "(LIGGGHTS: 0.05 < coefficientRestitution <= 1)");
+    EXPECT_NE(problems[1].find("wallRestitution = 0.04: must be > 0.05"), std::string::npos) << problems[1];
+    p.contactModel = ld::ContactModel::hookeStiffness;
+    for (const auto& problem : ld::checkDemParameters(p, "linear")) {
+        EXPECT_EQ(problem.find("0.05 <"), std::string::npos) << problem;
+    }
+}
+
 // LIGGGHTS exits on a Hertz Y outside [5e6, 1e9] Pa unless told: the bed tells it, before the
 // material, and only where needed (its limits and the linear law need nothing).
 TEST(BedScript, HertzOutsideLiggghtsSanityRangeAsksForTheOverride) {

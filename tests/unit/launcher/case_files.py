@@ -82,6 +82,11 @@ BAD = {
                              'max_impact_velocity = 1.0\n',
                              [r"timeStep = 4e-06 s: too large for the collision times 1.842e-05 s \(particle-particle, "
                               r"restitution 0.9\) and 2.116e-05 s"]),
+    "hertz_restitution_below_liggghts": ('base = "case1"\n[contact]\nmodel = "hertz"\nyoungs_modulus = 5e6\n'
+                                         'poisson_ratio = 0.3\nmax_impact_velocity = 1.0\nrestitution = 0.04\n'
+                                         '[dem]\ntime_step = 1e-7\n[cfd]\ntime_step = 1e-4\n',
+                                         [r"restitution = 0.04: must be > 0.05 with contactModel hertz \(LIGGGHTS: "
+                                          r"0.05 < coefficientRestitution <= 1\)"]),
     "umf_a_wrong_word": ('base = "case1"\n[fluidization]\nU_mf = "ergun"\n',
                          [r"U_mf = 'ergun': must be a number in \(0, 20\] m/s or 'computed'"]),
     "unknown_drag_law": ('base = "case1"\n[drag]\nlaw = "Gidaspov"\n',
@@ -237,6 +242,33 @@ def main():
     remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line]
     if "stiffness" in out or remarks:
         errors.append(f"a standalone Hertz file: exit {r.returncode}, {out.strip()[:400]}")
+    # every standalone form of the tables (no base): each contact law, each drag law, each way of
+    # giving the velocity and the count, a size distribution: check accepts each (its one remark,
+    # the packed bed not made yet)
+    linear = HERTZ_STANDALONE.replace('model = "hertz"\nyoungs_modulus = 5e7\npoisson_ratio = 0.3\n'
+                                      'max_impact_velocity = 1.0\n',
+                                      'model = "hooke/stiffness"\nnormal_stiffness = 800.0\ntangential_stiffness = 400.0\n')
+    variants = {"linear": linear, "linear_without_model": linear.replace('model = "hooke/stiffness"\n', "")}
+    for law in ("Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"):
+        variants[f"drag_{law}"] = HERTZ_STANDALONE.replace('law = "Gidaspow"', f'law = "{law}"')
+    fluidization = HERTZ_STANDALONE[HERTZ_STANDALONE.index("[fluidization]"):HERTZ_STANDALONE.index("[drag]")]
+    for name, table in (("ratio_and_umf", "U_over_Umf = 2.0\nU_mf = 0.45\n"),
+                        ("velocity_and_umf", "superficial_velocity = 0.9\nU_mf = 0.45\n"),
+                        ("velocity_umf_computed", 'superficial_velocity = 0.9\nU_mf = "computed"\n')):
+        variants[name] = HERTZ_STANDALONE.replace(fluidization, "[fluidization]\n" + table)
+    variants["count"] = HERTZ_STANDALONE.replace("static_bed_height = 0.03\nstatic_solids_fraction = 0.6\n", "count = 10000\n")
+    variants["distribution"] = HERTZ_STANDALONE.replace(
+        "diameter = 0.8e-3\n", "diameters = [0.7e-3, 0.9e-3]\nmass_fractions = [0.4, 0.6]\n")
+    for name, text in variants.items():
+        assert text != HERTZ_STANDALONE or name == "drag_Gidaspow", name   # each replacement took
+        path = os.path.join(work, f"standalone_{name}.toml")
+        with open(path, "w") as f:
+            f.write(text)
+        r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
+        out = r.stdout + r.stderr
+        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line]
+        if remarks or "Traceback" in out:
+            errors.append(f"standalone {name}: exit {r.returncode}, {out.strip()[:400]}")
     # a material outside LIGGGHTS' sanity range [5e6, 1e9] Pa, soft (a larger step) or real glass
     # (its step): accepted, with the LIGGGHTS override the DEM will run with said by check
     for modulus, step, override in ((2e6, "2e-6", "soft_particles yes"), (6.3e10, "5e-8", "hard_particles yes")):
