@@ -60,3 +60,15 @@ openfoam_target(ligfoamTfmJohnsonJackson
 target_link_libraries(ligfoamTfmJohnsonJackson PRIVATE ligfoam::warnings)
 set_target_properties(ligfoamTfmJohnsonJackson PROPERTIES
   OUTPUT_NAME ligfoamTfmJohnsonJackson LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# An fvOption that takes v1912's mean-slip production J2 out of the kinetic theory's Theta
+# equation (TypeName ligfoamNoThetaSlipProduction; MFIX's Syamlal-O'Brien model has none).
+add_library(ligfoamTfmThetaSources SHARED noThetaSlipProduction/noThetaSlipProduction.C)
+set_source_files_properties(noThetaSlipProduction/noThetaSlipProduction.C PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamTfmThetaSources
+  INCLUDES ${LIGFOAM_TFM_INCLUDES}
+  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
+  LIBS ${LIGFOAM_TFM_LIBS})
+target_link_libraries(ligfoamTfmThetaSources PRIVATE ligfoam::warnings)
+set_target_properties(ligfoamTfmThetaSources PROPERTIES
+  OUTPUT_NAME ligfoamTfmThetaSources LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
