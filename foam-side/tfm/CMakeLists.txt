@@ -35,40 +35,30 @@ set(LIGFOAM_TFM_LIBS
   compressibleTransportModels fluidThermophysicalModels specie
   CACHE INTERNAL "OpenFOAM libraries of twoPhaseEulerFoam models")
 
-add_library(ligfoamTfmBeetstraDrag SHARED BeetstraDrag/BeetstraMonodisperseDrag.C)
-set_source_files_properties(BeetstraDrag/BeetstraMonodisperseDrag.C PROPERTIES LANGUAGE CXX)
-openfoam_target(ligfoamTfmBeetstraDrag
-  INCLUDES ${LIGFOAM_TFM_INCLUDES}
-  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
-  LIBS ${LIGFOAM_TFM_LIBS})
+# One run-time library of twoPhaseEulerFoam models from one source, into build/lib:
+# ligfoam_tfm_library(NAME SOURCE [EXTRA_INCLUDES dir...] [EXTRA_LIBS lib...])
+function(ligfoam_tfm_library name source)
+  cmake_parse_arguments(ARG "" "" "EXTRA_INCLUDES;EXTRA_LIBS" ${ARGN})
+  add_library(${name} SHARED ${source})
+  set_source_files_properties(${source} PROPERTIES LANGUAGE CXX)
+  openfoam_target(${name}
+    INCLUDES ${LIGFOAM_TFM_INCLUDES} ${ARG_EXTRA_INCLUDES}
+    RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
+    LIBS ${LIGFOAM_TFM_LIBS} ${ARG_EXTRA_LIBS})
+  target_link_libraries(${name} PRIVATE ligfoam::warnings)
+  set_target_properties(${name} PROPERTIES OUTPUT_NAME ${name} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endfunction()
+
+ligfoam_tfm_library(ligfoamTfmBeetstraDrag BeetstraDrag/BeetstraMonodisperseDrag.C)
 target_include_directories(ligfoamTfmBeetstraDrag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/BeetstraDrag)
-target_link_libraries(ligfoamTfmBeetstraDrag PRIVATE ligfoam::warnings)
-set_target_properties(ligfoamTfmBeetstraDrag PROPERTIES
-  OUTPUT_NAME ligfoamTfmBeetstraDrag LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # v1912's JohnsonJacksonParticleSlip with its uninitialised refValue set to zero (TypeName
 # ligfoamJohnsonJacksonParticleSlip); needs twoPhaseEulerFoam's kinetic-theory library.
-add_library(ligfoamTfmJohnsonJackson SHARED
-  JohnsonJacksonParticleSlipFixed/JohnsonJacksonParticleSlipFixedFvPatchVectorField.C)
-set_source_files_properties(
+ligfoam_tfm_library(ligfoamTfmJohnsonJackson
   JohnsonJacksonParticleSlipFixed/JohnsonJacksonParticleSlipFixedFvPatchVectorField.C
-  PROPERTIES LANGUAGE CXX)
-openfoam_target(ligfoamTfmJohnsonJackson
-  INCLUDES ${LIGFOAM_TFM_INCLUDES} ${_tpef}/phaseCompressibleTurbulenceModels
-  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
-  LIBS ${LIGFOAM_TFM_LIBS} phaseCompressibleTurbulenceModels)
-target_link_libraries(ligfoamTfmJohnsonJackson PRIVATE ligfoam::warnings)
-set_target_properties(ligfoamTfmJohnsonJackson PROPERTIES
-  OUTPUT_NAME ligfoamTfmJohnsonJackson LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  EXTRA_INCLUDES ${_tpef}/phaseCompressibleTurbulenceModels
+  EXTRA_LIBS phaseCompressibleTurbulenceModels)
 
 # An fvOption that takes v1912's mean-slip production J2 out of the kinetic theory's Theta
 # equation (TypeName ligfoamNoThetaSlipProduction; MFIX's Syamlal-O'Brien model has none).
-add_library(ligfoamTfmThetaSources SHARED noThetaSlipProduction/noThetaSlipProduction.C)
-set_source_files_properties(noThetaSlipProduction/noThetaSlipProduction.C PROPERTIES LANGUAGE CXX)
-openfoam_target(ligfoamTfmThetaSources
-  INCLUDES ${LIGFOAM_TFM_INCLUDES}
-  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
-  LIBS ${LIGFOAM_TFM_LIBS})
-target_link_libraries(ligfoamTfmThetaSources PRIVATE ligfoam::warnings)
-set_target_properties(ligfoamTfmThetaSources PROPERTIES
-  OUTPUT_NAME ligfoamTfmThetaSources LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+ligfoam_tfm_library(ligfoamTfmThetaSources noThetaSlipProduction/noThetaSlipProduction.C)
