@@ -145,17 +145,6 @@ def kinetic_theory(**entries):
     return edit
 
 
-def no_theta_slip_production(case, cells):
-    """v1912's mean-slip production of Theta (Koch's J2) taken out of the kinetic theory
-    (foam-side/tfm's ligfoamNoThetaSlipProduction fvOption): MFIX's model, the paper's, has none."""
-    lib = os.path.join(BUILD, "lib", "libligfoamTfmThetaSources.so")
-    sub(os.path.join(case, "system", "controlDict"), r"^libs\s+\((.*)\);", rf'libs            (\1 "{lib}");')
-    with open(os.path.join(case, "system", "fvOptions"), "w") as f:
-        f.write('FoamFile { version 2.0; format ascii; class dictionary; object fvOptions; }\n'
-                "noSlipProduction\n{\n    type ligfoamNoThetaSlipProduction;\n    phase particles;\n"
-                "    residualAlpha 1e-4;\n}\n")
-
-
 def combined(*edits):
     def edit(case, cells):
         for e in edits:
@@ -195,25 +184,27 @@ EXPERIMENTS = {
         viscosityModel="Gidaspow", conductivityModel="Gidaspow", granularPressureModel="Lun",
         radialModel="SinclairJackson")),
         "2-D, no-slip side walls, the tutorial's kinetic-theory set (Gidaspow, Lun, SinclairJackson)"),
-    "2d-kt-no-slip-production": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls,
-                                                                  no_theta_slip_production),
+    "2d-kt-no-slip-production": (["--cells", "NXx60x1", "--theta-slip-production", "off"],
+                                 combined(two_dimensional, no_slip_side_walls),
                                  "2-D, no-slip side walls, kinetic theory without v1912's mean-slip production of Theta (J2)"),
     "2d-kt-no-slip-production-e-eff": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                         "--wall-restitution", "0.9"],
-                                        combined(two_dimensional, no_slip_side_walls, no_theta_slip_production),
+                                         "--wall-restitution", "0.9", "--theta-slip-production", "off"],
+                                        combined(two_dimensional, no_slip_side_walls),
                                         f"2-D, no-slip side walls, no J2, and e = {E_EFFECTIVE:.3f} (the DEM's friction folded in)"),
     "2d-kt-dem-theta-no-friction": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                      "--wall-restitution", "0.9", "--alpha-min-friction", "0.62"],
-                                     combined(two_dimensional, no_slip_side_walls, no_theta_slip_production),
+                                      "--wall-restitution", "0.9", "--alpha-min-friction", "0.62",
+                                      "--theta-slip-production", "off"],
+                                     combined(two_dimensional, no_slip_side_walls),
                                      f"2-D, no-slip side walls, no J2, e = {E_EFFECTIVE:.3f}, friction only from alpha_s 0.62"),
     "2d-kt-dem-theta-friction-0.59": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                        "--wall-restitution", "0.9", "--alpha-min-friction", "0.59"],
-                                       combined(two_dimensional, no_slip_side_walls, no_theta_slip_production),
+                                        "--wall-restitution", "0.9", "--alpha-min-friction", "0.59",
+                                        "--theta-slip-production", "off"],
+                                       combined(two_dimensional, no_slip_side_walls),
                                        f"2-D, no-slip side walls, no J2, e = {E_EFFECTIVE:.3f}, friction from alpha_s 0.59"),
     "kt-dem-theta-no-friction": (["--restitution", f"{E_EFFECTIVE:.3f}", "--wall-restitution", "0.9",
-                                  "--alpha-min-friction", "0.62"], no_theta_slip_production,
+                                  "--alpha-min-friction", "0.62", "--theta-slip-production", "off"], None,
                                  f"the baseline (3-D, JJ walls) with no J2, e = {E_EFFECTIVE:.3f}, friction only from alpha_s 0.62"),
-    "kt-no-slip-production": ([], no_theta_slip_production,
+    "kt-no-slip-production": (["--theta-slip-production", "off"], None,
                               "the baseline without v1912's mean-slip production of Theta (J2)"),
     "2d-fine": (["--cells", "2NXx120x1"], two_dimensional, "2-D control on a 1.667 mm grid (half the cell size)"),
     "noslip-sides": ([], no_slip_side_walls, "side walls no-slip for the solids (front and rear JJ as the baseline)"),

@@ -108,6 +108,9 @@ def main():
     ap.add_argument("--alpha-min-friction", type=float, help="alphaMinFriction (template 0.5)")
     ap.add_argument("--drag", choices=["Beetstra", "Gidaspow"], help="drag law: ligfoam's Beetstra (the "
                     "template's) or OpenFOAM's GidaspowErgunWenYu")
+    ap.add_argument("--theta-slip-production", choices=["on", "off"], default="on",
+                    help="v1912's production of Theta by the mean slip (Koch's J2): on (v1912's), or off "
+                         "(MFIX's model; the fvOption ligfoamNoThetaSlipProduction takes it out; needs --lib-dir)")
     ap.add_argument("--prepare", action="store_true")
     a = ap.parse_args()
 
@@ -243,11 +246,29 @@ def main():
         if a.purge_write < 0:
             sys.exit(f"make_case.py: --purge-write {a.purge_write}: must be >= 0 (0 keeps every write)")
         set_entry(control, "purgeWrite", str(a.purge_write))
+    if a.theta_slip_production == "off" and not a.lib_dir:
+        sys.exit("make_case.py: --theta-slip-production off needs --lib-dir (its fvOption is ligfoam's)")
     if a.lib_dir:
-        libs = " ".join(f'"{os.path.join(os.path.abspath(a.lib_dir), n)}"'
-                        for n in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so",
-                                  "libligfoamTfmJohnsonJackson.so"))
+        names = ["libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so", "libligfoamTfmJohnsonJackson.so"]
+        if a.theta_slip_production == "off":
+            names.append("libligfoamTfmThetaSources.so")
+        libs = " ".join(f'"{os.path.join(os.path.abspath(a.lib_dir), n)}"' for n in names)
         set_entry(control, "libs", f"({libs})")
+    if a.theta_slip_production == "off":
+        turbulence = open(os.path.join(out, "constant", "turbulenceProperties.particles")).read()
+        residual = re.search(r"^\s*residualAlpha\s+([^;\s]+);", turbulence, re.M).group(1)
+        with open(os.path.join(out, "system", "fvOptions"), "w") as f:
+            f.write(f"""FoamFile {{ version 2.0; format ascii; class dictionary; object fvOptions; }}
+
+// v1912's mean-slip production of Theta (Koch's J2) taken out of the kinetic theory's Theta
+// equation: MFIX's Syamlal-O'Brien model, the paper's TFM, has none (docs/tfm.md)
+noThetaSlipProduction
+{{
+    type            ligfoamNoThetaSlipProduction;
+    phase           particles;
+    residualAlpha   {residual};     // the kinetic theory's (turbulenceProperties.particles)
+}}
+""")
     if a.np > 1:
         set_entry(os.path.join(out, "system", "decomposeParDict"), "numberOfSubdomains", str(a.np))
         with open(os.path.join(out, "system", "decomposeParDict")) as f:

@@ -37,7 +37,7 @@ def tool_flags(bed, tool, own=()):
     [calibration] or [compare] flags (casefile.tool_options), which win."""
     if tool == "calibration":
         flags = {"--cell-size": bed["cellSize"], "--particle-diameter": bed["particleDiameter"],
-                 "--restitution": bed["restitution"], "--specularity": bed["specularity"],
+                 "--restitution": bed["tfmRestitution"], "--specularity": bed["specularity"],
                  "--alpha-max": bed["alphaMax"], "--alpha-min-friction": bed["alphaMinFriction"]}
     else:
         # the paper's profile height is a fraction of its static bed: this bed's own, not 5.5 cm

@@ -65,18 +65,24 @@ KEYS = {
     ("tfm", "alpha_min_friction"): ("-", 0.0, 0.74, False, "alpha_s where the frictional stress starts"),
     ("tfm", "initial_solids_fraction"): ("-", 0.0, 0.74, False, "alpha_s of the TFM's initial bed (its "
                                          "height holds the DEM's solids volume)"),
+    ("tfm", "restitution"): ("-", 0.0, 1.0, True, "the kinetic theory's particle-particle restitution (default: "
+                             "[contact] restitution; the walls keep [contact]'s)"),
+    ("tfm", "theta_slip_production"): ("word", 0, 0, False, "v1912's production of Theta by the mean slip (Koch's "
+                                       "J2): 'on' as v1912, 'off' as MFIX's model (docs/tfm.md)"),
 }
 OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles", "mass_fractions"),
             ("particles", "count"), ("particles", "static_bed_height"), ("particles", "static_solids_fraction"),
             ("contact", "wall_restitution"), ("contact", "wall_friction_angle"),
             ("fluidization", "U_over_Umf"), ("fluidization", "superficial_velocity"), ("drag", "law"),
             ("contact", "model"), ("contact", "youngs_modulus"), ("contact", "poisson_ratio"),
-            ("contact", "max_impact_velocity"), ("dem", "steps_per_damping_ratio"), ("calibration", "batch_frames")}
+            ("contact", "max_impact_velocity"), ("dem", "steps_per_damping_ratio"), ("calibration", "batch_frames"),
+            ("tfm", "restitution"), ("tfm", "theta_slip_production")}
 # Keys that take a list of numbers (each in the key's range), and how many
 LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
 # Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
 WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"),
-         ("contact", "model"): ("hooke/stiffness", "hertz"), ("calibration", "estimator"): ("noise-corrected", "paper")}
+         ("contact", "model"): ("hooke/stiffness", "hertz"), ("calibration", "estimator"): ("noise-corrected", "paper"),
+         ("tfm", "theta_slip_production"): ("on", "off")}
 # What the Hertz law needs in [contact], and what only the linear law does
 HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")
 LINEAR_KEYS = (("contact", "normal_stiffness"), ("contact", "tangential_stiffness"))
@@ -309,6 +315,8 @@ def load(arg):
         "snapshotRate": v("snapshots", "rate"), "specularity": v("tfm", "specularity"),
         "alphaMax": v("tfm", "alpha_max"), "alphaMinFriction": v("tfm", "alpha_min_friction"),
         "tfmInitialSolidsFraction": v("tfm", "initial_solids_fraction"),
+        "tfmRestitution": v("tfm", "restitution", v("contact", "restitution")),
+        "thetaSlipProduction": v("tfm", "theta_slip_production", "on"),   # v1912's, as before the key
         "dragLaw": v("drag", "law", "Beetstra"),   # the paper's, when a file names none
         "contactModel": v("contact", "model", "hooke/stiffness"),   # the paper's likewise
         "youngsModulus": v("contact", "youngs_modulus"), "poissonRatio": v("contact", "poisson_ratio"),

@@ -118,6 +118,7 @@ def migrated_case(stored):
     if stored is None:
         return None
     implicit = {**case_or_fail("case1"), "wallRestitution": stored.get("restitution"),
+                "tfmRestitution": stored.get("restitution"),
                 "wallFrictionAngleDeg": stored.get("frictionAngleDeg"),
                 "wallFrictionCoefficient": stored.get("frictionCoefficient")}
     return {**{k: v for k, v in implicit.items() if k not in stored}, **stored}

@@ -38,10 +38,11 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
             "--diameter", repr(bed["particleDiameter"]), "--particle-density", repr(bed["particleDensity"]),
             "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
             "--bed-height", repr(solids / (a0 * W * Z)), "--initial-solids-fraction", repr(a0),
-            "--velocity", repr(bed["superficialVelocity"]), "--restitution", repr(bed["restitution"]),
+            "--velocity", repr(bed["superficialVelocity"]), "--restitution", repr(bed["tfmRestitution"]),
             "--wall-restitution", repr(bed["wallRestitution"]), "--friction-angle", repr(bed["frictionAngleDeg"]),
             "--specularity", repr(bed["specularity"]), "--alpha-max", repr(bed["alphaMax"]),
-            "--alpha-min-friction", repr(bed["alphaMinFriction"]), "--drag", cases.tfm_drag(bed)]
+            "--alpha-min-friction", repr(bed["alphaMinFriction"]), "--drag", cases.tfm_drag(bed),
+            "--theta-slip-production", bed["thetaSlipProduction"]]
     if write_interval is not None:
         make += ["--write-interval", repr(write_interval)]
     if purge_write is not None:

@@ -49,9 +49,32 @@ def main():
             if got[key] != [w] and not (len(got[key]) == 1 and abs(got[key][0] - w) < 1e-12):
                 errors.append(f"{name}: {key} = {got[key]}, expected {w}")
         print(f"{name}: " + ", ".join(f"{k} {v}" for k, v in got.items()))
+    # [tfm] restitution and theta_slip_production: the kinetic theory's e alone (the walls keep
+    # [contact]'s), and v1912's J2 taken out by ligfoam's fvOption, loaded with its library
+    own = os.path.join(work, "tfm_closures.toml")
+    with open(own, "w") as f:
+        f.write('base = "case1"\n[tfm]\nrestitution = 0.747\ntheta_slip_production = "off"\n')
+    out = os.path.join(work, "tfm_closures-JJ")
+    r = subprocess.run([ligfoam, "tfm", own, "--wall-bc", "jj", "--out", out, "--dry-run"], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"FAIL: ligfoam tfm {own} exited {r.returncode}: {r.stdout[-2000:]}{r.stderr[-2000:]}")
+    kt = os.path.join(out, "constant", "turbulenceProperties.particles")
+    walls = value(os.path.join(out, "0", "Theta.particles"), "restitutionCoefficient")
+    options = os.path.join(out, "system", "fvOptions")
+    libs = value(os.path.join(out, "system", "controlDict"), "libs")
+    if [float(x) for x in value(kt, "e")] != [0.747] or [float(x) for x in walls] != [0.9]:
+        errors.append(f"tfm_closures: e {value(kt, 'e')}, side-wall restitution {walls}; expected 0.747 and 0.9")
+    if not os.path.isfile(options) or value(options, "type") != ["ligfoamNoThetaSlipProduction"] \
+            or value(options, "residualAlpha") != value(kt, "residualAlpha") or "libligfoamTfmThetaSources.so" not in libs[0]:
+        errors.append(f"tfm_closures: fvOptions {value(options, 'type') if os.path.isfile(options) else 'missing'}, "
+                      f"libs {libs}")
+    # without the keys: no fvOptions, v1912's Theta equation
+    if os.path.exists(os.path.join(work, "case2-JJ", "system", "fvOptions")):
+        errors.append("case2: an fvOptions without [tfm] theta_slip_production = \"off\"")
     if errors:
         sys.exit("FAIL: " + "; ".join(errors))
-    print("OK: cases 2, 3 and 4 carry their friction angle, restitution and inlet velocity")
+    print("OK: cases 2, 3 and 4 carry their friction angle, restitution and inlet velocity; [tfm] restitution "
+          "and theta_slip_production reach the kinetic theory and its fvOption")
 
 
 if __name__ == "__main__":

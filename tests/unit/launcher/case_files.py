@@ -123,6 +123,8 @@ BAD = {
     "exclusions_cover_the_bed": ('base = "case1"\n[calibration]\ndistributor_exclusion = 0.04\nsurface_exclusion = 0.03\n',
                                  [r"\[calibration\] distributor_exclusion = 0.04 m and surface_exclusion = 0.03 m "
                                   r"leave out the whole static bed \(0.06 m high\)"]),
+    "theta_slip_production_misspelt": ('base = "case1"\n[tfm]\ntheta_slip_production = "of"\n',
+                                       [r"\[tfm\] theta_slip_production = 'of': must be one of 'on', 'off'"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
                               [r"restitution = 2: must", r"friction_angle = -1: must",
                                r"unknown key 'timestep' .*did you mean 'time_step'"]),
