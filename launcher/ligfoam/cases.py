@@ -89,14 +89,13 @@ def dem_check(bed, case_arg):
     return problems, (json.loads(r.stdout) if r.returncode == 0 else {})
 
 
-def dem_problems(bed, case_arg):
-    return dem_check(bed, case_arg)[0]
-
-
 def dem_checked_or_fail(bed, case_arg):
-    problems = dem_problems(bed, case_arg)
+    """The bed, DEM-checked; what the DEM will do beyond the file (a LIGGGHTS override) is said."""
+    problems, derived = dem_check(bed, case_arg)
     if problems:
         fail("the case has problems:\n" + "\n".join(problems))
+    for note in derived.get("notes", []):
+        say(note)
     return bed
 
 
