@@ -423,8 +423,7 @@ def default_profile_height(case):
 
 
 def tool_problems(case, given, where):
-    """The [calibration] and [compare] keys against the bed: a profile outside the box, or
-    exclusions that leave no cell of the static bed."""
+    """The [compare] keys against the bed: a profile outside the box."""
     problems = []
     H0, H = static_bed_height(case), case["box"][1]
     profile = given.get(("compare", "profile_height"))
@@ -432,24 +431,29 @@ def tool_problems(case, given, where):
         problems.append(f"{where}: [compare] profile_height = {profile:g} m: at or above the box height {H:g} m; "
                         f"must be inside the bed (the static bed is {H0:.4g} m; without the key the profile is at "
                         f"{default_profile_height(case):.4g} m, the paper's fraction of it)")
-    low = given.get(("calibration", "distributor_exclusion"), 0.01)   # ligfoam-calibrate's defaults
-    top = given.get(("calibration", "surface_exclusion"), 0.01)
-    if low + top >= H0:
-        problems.append(f"{where}: [calibration] distributor_exclusion = {low:g} m and surface_exclusion = {top:g} m "
-                        f"leave out the whole static bed ({H0:.4g} m high); together they must be below it")
     return problems
 
 
 def tool_notes(arg):
-    """What `check` says of the [compare] keys without refusing them: a profile above the static
-    bed lies in the bed only if the bed expands past it (ligfoam-compare warns where it does not)."""
+    """What `check` says of the [compare] and [calibration] keys without refusing them: a profile
+    above the static bed lies in the bed only if the bed expands past it (ligfoam-compare warns
+    where it does not); exclusions that cover the static bed leave only its expansion."""
     case = load(arg)
     given = {k: v for k, (v, _) in _read(resolve(arg), []).items()}
     profile, H0 = given.get(("compare", "profile_height")), static_bed_height(case)
+    notes = []
     if profile is not None and profile > H0:
-        return [f"[compare] profile_height = {profile:g} m is above the static bed ({H0:.4g} m): it is inside the "
-                f"bed only where the bed expands past it"]
-    return []
+        notes.append(f"[compare] profile_height = {profile:g} m is above the static bed ({H0:.4g} m): it is inside "
+                     f"the bed only where the bed expands past it")
+    # the calibration's exclusions (ligfoam-calibrate's defaults 0.01 m each) against the static
+    # bed: the fluidized bed is taller, so some wall cells may remain; said, not refused
+    low = given.get(("calibration", "distributor_exclusion"), 0.01)
+    top = given.get(("calibration", "surface_exclusion"), 0.01)
+    if low + top >= H0:
+        notes.append(f"[calibration] distributor_exclusion = {low:g} m and surface_exclusion = {top:g} m cover the "
+                     f"whole static bed ({H0:.4g} m high): the calibration keeps only the wall cells of the bed's "
+                     f"expansion above it, if any")
+    return notes
 
 
 def tool_options(arg):

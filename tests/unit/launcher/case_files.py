@@ -110,8 +110,7 @@ BAD = {
                                 [r"diameters has 2 classes, mass_fractions 3: one fraction per diameter"]),
     # 9.788e-5 s x (0.5 / 1.14)^1.5: the small spheres' contact decides
     "small_class_needs_a_shorter_step": ('base = "case1"\n[particles]\ndiameters = [0.5e-3, 1.14e-3]\n'
-                                         'mass_fractions = [0.2, 0.8]\nstatic_bed_height = 0.06\n'
-                                         'static_solids_fraction = 0.6\n',
+                                         'mass_fractions = [0.2, 0.8]\n',
                                          [r"timeStep = 4e-06 s: too large for the collision times 2.843e-05 s "
                                           r"\(particle-particle"]),
     "unknown_estimator": ('base = "case1"\n[calibration]\nestimator = "papr"\n',
@@ -120,9 +119,6 @@ BAD = {
     "profile_above_the_box": ('base = "case1"\n[compare]\nprofile_height = 0.25\n',
                               [r"\[compare\] profile_height = 0.25 m: at or above the box height 0.2 m; must be inside "
                                r"the bed \(the static bed is 0.06 m; without the key the profile is at 0.055 m"]),
-    "exclusions_cover_the_bed": ('base = "case1"\n[calibration]\ndistributor_exclusion = 0.04\nsurface_exclusion = 0.03\n',
-                                 [r"\[calibration\] distributor_exclusion = 0.04 m and surface_exclusion = 0.03 m "
-                                  r"leave out the whole static bed \(0.06 m high\)"]),
     "theta_slip_production_misspelt": ('base = "case1"\n[tfm]\ntheta_slip_production = "of"\n',
                                        [r"\[tfm\] theta_slip_production = 'of': must be one of 'on', 'off'"]),
     "every_problem_at_once": ('base = "case1"\n[contact]\nrestitution = 2\nfriction_angle = -1\n[dem]\ntimestep = 1e-6\n',
@@ -241,7 +237,8 @@ def main():
         f.write(HERTZ_STANDALONE)
     r = subprocess.run([ligfoam, "check", hertz], capture_output=True, text=True)
     out = r.stdout + r.stderr
-    remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line]
+    remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
+               and not line.endswith(": no problems")]
     if "stiffness" in out or remarks:
         errors.append(f"a standalone Hertz file: exit {r.returncode}, {out.strip()[:400]}")
     # every standalone form of the tables (no base): each contact law, each drag law, each way of
@@ -268,7 +265,8 @@ def main():
             f.write(text)
         r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
         out = r.stdout + r.stderr
-        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line]
+        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
+                   and not line.endswith(": no problems")]
         if remarks or "Traceback" in out:
             errors.append(f"standalone {name}: exit {r.returncode}, {out.strip()[:400]}")
     # a material outside LIGGGHTS' sanity range [5e6, 1e9] Pa, soft (a larger step) or real glass
@@ -281,7 +279,8 @@ def main():
         r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
         out = r.stdout + r.stderr
         notes = [line for line in out.splitlines() if "note:" in line]
-        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line and "note:" not in line]
+        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
+                   and "note:" not in line and not line.endswith(": no problems")]
         if remarks or len(notes) != 1 or f"'{override}'" not in notes[0] or f"{modulus:g} Pa" not in notes[0]:
             errors.append(f"a Hertz file with youngs_modulus {modulus:g}: exit {r.returncode}, {out.strip()[:400]}")
     # the paper's profile height (5.5 cm of its 6 cm static bed) follows this 3 cm bed: 2.75 cm
@@ -302,6 +301,14 @@ def main():
     r = subprocess.run([ligfoam, "check", above], capture_output=True, text=True)
     if "note: [compare] profile_height = 0.05 m is above the static bed (0.03 m)" not in r.stdout:
         errors.append(f"a profile above the static bed: {(r.stdout + r.stderr).strip()[:400]}")
+    # exclusions that cover the static bed: said, not refused (the fluidized bed is taller)
+    covered = os.path.join(work, "hertz_exclusions_cover.toml")
+    with open(covered, "w") as f:
+        f.write(HERTZ_STANDALONE + "[calibration]\ndistributor_exclusion = 0.02\nsurface_exclusion = 0.015\n")
+    r = subprocess.run([ligfoam, "check", covered], capture_output=True, text=True)
+    if "note: [calibration] distributor_exclusion = 0.02 m and surface_exclusion = 0.015 m cover the whole static " \
+            "bed (0.03 m high)" not in r.stdout or "Traceback" in r.stderr:
+        errors.append(f"exclusions covering the static bed: {(r.stdout + r.stderr).strip()[:400]}")
     from ligfoam import cases
     dem = cases.dem_values(casefile.load(hertz), *cases.DEM_KEYS)
     if any("Stiffness" in x for x in dem) or "--dem" not in dem:
