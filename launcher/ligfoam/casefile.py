@@ -5,6 +5,7 @@ and override its keys. Every problem of a file is reported at once, each with th
 the value given and what is allowed, and a "did you mean" for unknown keys; a bad case file never
 ends in a traceback. The keys and their units are in docs/case-files.md.
 """
+import collections
 import difflib
 import math
 import os
@@ -125,8 +126,12 @@ TOOL_KEYS = {
     ("compare", "min_bubble_cells"): ("-", 1, 10**6, True, "smallest bubble counted [cells]", "--min-bubble-cells",
                                       int),
 }
-INTEGER = {k for k, v in KEYS.items() if v[5:] == (int,)} | {k for k, v in TOOL_KEYS.items() if v[6:] == (int,)}
-KEYS = {k: v[:5] for k, v in {**KEYS, **TOOL_KEYS}.items()}
+# Each entry by name: its unit, range (low excluded unless low_included), meaning, the tool's flag
+# (TOOL_KEYS only) and whether it takes an integer.
+Key = collections.namedtuple("Key", "unit low high low_included meaning flag kind")
+TOOL_KEYS = {k: Key(*v[:6], v[6] if len(v) > 6 else float) for k, v in TOOL_KEYS.items()}
+KEYS = {**{k: Key(*v[:5], None, v[5] if len(v) > 5 else float) for k, v in KEYS.items()}, **TOOL_KEYS}
+INTEGER = {k for k, v in KEYS.items() if v.kind is int}
 TABLES = sorted({t for t, _ in KEYS})
 
 
@@ -199,7 +204,8 @@ def _read(path, chain):
                 problems.append(f"{path}: [{table}] unknown key {key!r} (allowed: {', '.join(allowed)})"
                                 + (f"; did you mean {hint[0]!r}?" if hint else ""))
                 continue
-            unit, lo, hi, closed, meaning = KEYS[(table, key)]
+            spec = KEYS[(table, key)]
+            unit, lo, hi, closed, meaning = spec.unit, spec.low, spec.high, spec.low_included, spec.meaning
             if (table, key) in WORDS and value in WORDS[(table, key)]:
                 values[(table, key)] = (value, path)
                 continue
@@ -259,12 +265,12 @@ def load(arg):
         if hertz and key in LINEAR_KEYS:
             continue   # the Hertz law takes its stiffness from the material
         if key not in given and key not in OPTIONAL and key[0] not in ("calibration", "compare"):
-            problems.append(f"{path}: [{key[0]}] {key[1]} missing (nor in its base): {KEYS[key][4]}, {KEYS[key][0]}")
+            problems.append(f"{path}: [{key[0]}] {key[1]} missing (nor in its base): {KEYS[key].meaning}, {KEYS[key].unit}")
     for pair in EITHER:
         if not any(k in given for k in pair):
             problems.append(f"{path}: [{pair[0][0]}] needs {pair[0][1]} or {pair[1][1]} (nor in its base)")
     if given.get(("contact", "model")) == "hertz":
-        problems += [f"{path}: [contact] {k} missing (nor in its base): model = \"hertz\" needs it ({KEYS[('contact', k)][4]})"
+        problems += [f"{path}: [contact] {k} missing (nor in its base): model = \"hertz\" needs it ({KEYS[('contact', k)].meaning})"
                      for k in HERTZ_KEYS if ("contact", k) not in given]
     diameters, fractions = given.get(("particles", "diameters")), given.get(("particles", "mass_fractions"))
     if (diameters is None) != (fractions is None):
@@ -466,5 +472,5 @@ def tool_options(arg):
     for (table, key), spec in TOOL_KEYS.items():
         if (table, key) in values:
             value = values[(table, key)][0]
-            flags[table] += [spec[5], value if isinstance(value, str) else repr(value)]
+            flags[table] += [spec.flag, value if isinstance(value, str) else repr(value)]
     return flags
