@@ -168,6 +168,16 @@ initial_solids_fraction = 0.6
 """
 
 
+def check_remarks(ligfoam, path, also_expected=()):
+    """`ligfoam check path`: (its output, its lines other than the packed bed's absence or
+    presence and the markers in also_expected)."""
+    r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
+    out = r.stdout + r.stderr
+    remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
+               and not line.endswith(": no problems") and not any(m in line for m in also_expected)]
+    return f"exit {r.returncode}, {out.strip()[:400]}", out, remarks
+
+
 def main():
     ligfoam, source, work = sys.argv[1], sys.argv[2], os.path.abspath(sys.argv[3])
     shutil.rmtree(work, ignore_errors=True)
@@ -235,12 +245,9 @@ def main():
     hertz = os.path.join(work, "hertz_sand.toml")
     with open(hertz, "w") as f:
         f.write(HERTZ_STANDALONE)
-    r = subprocess.run([ligfoam, "check", hertz], capture_output=True, text=True)
-    out = r.stdout + r.stderr
-    remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
-               and not line.endswith(": no problems")]
+    said, out, remarks = check_remarks(ligfoam, hertz)
     if "stiffness" in out or remarks:
-        errors.append(f"a standalone Hertz file: exit {r.returncode}, {out.strip()[:400]}")
+        errors.append(f"a standalone Hertz file: {said}")
     # every standalone form of the tables (no base): each contact law, each drag law, each way of
     # giving the velocity and the count, a size distribution: check accepts each (its one remark,
     # the packed bed not made yet)
@@ -263,12 +270,9 @@ def main():
         path = os.path.join(work, f"standalone_{name}.toml")
         with open(path, "w") as f:
             f.write(text)
-        r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
-        out = r.stdout + r.stderr
-        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
-                   and not line.endswith(": no problems")]
+        said, out, remarks = check_remarks(ligfoam, path)
         if remarks or "Traceback" in out:
-            errors.append(f"standalone {name}: exit {r.returncode}, {out.strip()[:400]}")
+            errors.append(f"standalone {name}: {said}")
     # a material outside LIGGGHTS' sanity range [5e6, 1e9] Pa, soft (a larger step) or real glass
     # (its step): accepted, with the LIGGGHTS override the DEM will run with said by check
     for modulus, step, override in ((2e6, "2e-6", "soft_particles yes"), (6.3e10, "5e-8", "hard_particles yes")):
@@ -276,13 +280,10 @@ def main():
         with open(path, "w") as f:
             f.write(HERTZ_STANDALONE.replace("youngs_modulus = 5e7", f"youngs_modulus = {modulus:g}")
                     .replace("[dem]\ntime_step = 1e-6", f"[dem]\ntime_step = {step}"))
-        r = subprocess.run([ligfoam, "check", path], capture_output=True, text=True)
-        out = r.stdout + r.stderr
+        said, out, remarks = check_remarks(ligfoam, path, ("note:",))
         notes = [line for line in out.splitlines() if "note:" in line]
-        remarks = [line for line in out.splitlines() if line.strip() and "no packed bed" not in line
-                   and "note:" not in line and not line.endswith(": no problems")]
         if remarks or len(notes) != 1 or f"'{override}'" not in notes[0] or f"{modulus:g} Pa" not in notes[0]:
-            errors.append(f"a Hertz file with youngs_modulus {modulus:g}: exit {r.returncode}, {out.strip()[:400]}")
+            errors.append(f"a Hertz file with youngs_modulus {modulus:g}: {said}")
     # the paper's profile height (5.5 cm of its 6 cm static bed) follows this 3 cm bed: 2.75 cm
     # (of the whole spheres' bed: the count is rounded)
     from ligfoam.calibration import tool_flags
