@@ -251,14 +251,18 @@ def _read(path, chain):
     return values
 
 
+def _given(path):
+    """The file's values with its bases', {(table, key): value}."""
+    return {k: v for k, (v, _) in _read(path, []).items()}
+
+
 def load(arg):
     """The case as the stages read it (the keys below, SI units). Raises CaseError with every
     problem. U_mf, when the file says "computed", is None until with_packed_bed() computes it.
     A reproduction stores this dict as its identity (launcher/ligfoam/reproduce.py: migrated_case says
     what a key added since means for the reproductions stored before it)."""
     path = resolve(arg)
-    values = _read(path, [])
-    given = {k: v for k, (v, _) in values.items()}
+    given = _given(path)
     problems = []
     hertz = given.get(("contact", "model")) == "hertz"
     for key in KEYS:
@@ -329,7 +333,7 @@ def load(arg):
         "maxImpactVelocity": v("contact", "max_impact_velocity"),
     }
     case = _fluidization(case)
-    problems = derived_problems(case, path) + tool_problems(case, given, path)
+    problems = derived_problems(case, path) + _tool_remarks(case, given, path)[0]
     if problems:
         raise CaseError("\n".join(problems))
     return case
@@ -428,45 +432,41 @@ def default_profile_height(case):
     return PAPER_PROFILE_FRACTION_OF_STATIC_BED * static_bed_height(case)
 
 
-def tool_problems(case, given, where):
-    """The [compare] keys against the bed: a profile outside the box."""
-    problems = []
+def _tool_remarks(case, given, where):
+    """The [compare] and [calibration] keys against the bed: (problems, notes). A profile at or
+    above the box is refused. Said, not refused: a profile above the static bed lies in the bed
+    only where the bed expands past it (ligfoam-compare warns where it does not); exclusions that
+    cover the static bed leave only its expansion (the fluidized bed is taller)."""
+    problems, notes = [], []
     H0, H = static_bed_height(case), case["box"][1]
     profile = given.get(("compare", "profile_height"))
     if profile is not None and profile >= H:
         problems.append(f"{where}: [compare] profile_height = {profile:g} m: at or above the box height {H:g} m; "
                         f"must be inside the bed (the static bed is {H0:.4g} m; without the key the profile is at "
                         f"{default_profile_height(case):.4g} m, the paper's fraction of it)")
-    return problems
-
-
-def tool_notes(arg):
-    """What `check` says of the [compare] and [calibration] keys without refusing them: a profile
-    above the static bed lies in the bed only if the bed expands past it (ligfoam-compare warns
-    where it does not); exclusions that cover the static bed leave only its expansion."""
-    case = load(arg)
-    given = {k: v for k, (v, _) in _read(resolve(arg), []).items()}
-    profile, H0 = given.get(("compare", "profile_height")), static_bed_height(case)
-    notes = []
-    if profile is not None and profile > H0:
+    elif profile is not None and profile > H0:
         notes.append(f"[compare] profile_height = {profile:g} m is above the static bed ({H0:.4g} m): it is inside "
                      f"the bed only where the bed expands past it")
-    # the calibration's exclusions (ligfoam-calibrate's defaults 0.01 m each) against the static
-    # bed: the fluidized bed is taller, so some wall cells may remain; said, not refused
-    low = given.get(("calibration", "distributor_exclusion"), 0.01)
+    low = given.get(("calibration", "distributor_exclusion"), 0.01)   # ligfoam-calibrate's defaults
     top = given.get(("calibration", "surface_exclusion"), 0.01)
     if low + top >= H0:
         notes.append(f"[calibration] distributor_exclusion = {low:g} m and surface_exclusion = {top:g} m cover the "
                      f"whole static bed ({H0:.4g} m high): the calibration keeps only the wall cells of the bed's "
                      f"expansion above it, if any")
-    return notes
+    return problems, notes
+
+
+def tool_notes(arg):
+    """What `check` says of the case file's [compare] and [calibration] keys without refusing
+    them (_tool_remarks); the file must load cleanly."""
+    return _tool_remarks(load(arg), _given(resolve(arg)), resolve(arg))[1]
 
 
 def tool_options(arg):
     """The flags of ligfoam-calibrate ("calibration") and ligfoam-compare ("compare") that the
     case file sets, e.g. {"calibration": ["--slabs", "6"], "compare": []}; the file must already
-    have loaded cleanly. A command reads them once, at its start: an edit of the file while a long command runs does not reach its later
-    stages (nor a key its loaded code does not know)."""
+    have loaded cleanly. A command reads them once, at its start: an edit of the file while a long
+    command runs does not reach its later stages (nor a key its loaded code does not know)."""
     values = _read(resolve(arg), [])
     flags = {"calibration": [], "compare": []}
     for (table, key), spec in TOOL_KEYS.items():
