@@ -152,6 +152,13 @@ def combined(*edits):
     return edit
 
 
+# The 2-D control's grid and walls, and the third round's kinetic theory at the DEM's Theta (no
+# J2, e_eff for the DEM's friction; the walls keep e 0.9), shared by the experiments built on them.
+TWO_D = ["--cells", "NXx60x1"]
+TWO_D_NO_SLIP = combined(two_dimensional, no_slip_side_walls)
+DEM_THETA = ["--restitution", f"{E_EFFECTIVE:.3f}", "--wall-restitution", "0.9", "--theta-slip-production", "off"]
+E_TEXT = f"e = {E_EFFECTIVE:.3f}"
+
 # name: (make_case.py flags, an edit of the made case or None, what it changes)
 EXPERIMENTS = {
     "baseline": ([], None, "today's closures: JohnsonJackson friction from alpha_s 0.5, e = 0.9, uniform bed"),
@@ -166,65 +173,42 @@ EXPERIMENTS = {
     "co-0.25": ([], courant(0.25), "maxCo 0.25 instead of 0.5"),
     "inlet-noise": ([], inlet_noise(1), "inlet superficial velocity +-20 % face by face, a fixed random pattern"),
     "drag-gidaspow": (["--drag", "Gidaspow"], None, "Gidaspow's drag (OpenFOAM's GidaspowErgunWenYu) instead of Beetstra's"),
-    "2d": (["--cells", "NXx60x1"], two_dimensional, "2-D control: no front and rear walls (one cell across, empty)"),
-    "2d-noslip-sides": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls),
+    "2d": (TWO_D, two_dimensional, "2-D control: no front and rear walls (one cell across, empty)"),
+    "2d-noslip-sides": (TWO_D, TWO_D_NO_SLIP,
                         "2-D control with no-slip side walls for the solids"),
-    "2d-phase-pressure": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls, phase_pressure),
+    "2d-phase-pressure": (TWO_D, combined(TWO_D_NO_SLIP, phase_pressure),
                           "2-D, no-slip side walls, the tutorial's phasePressure solids stress (no kinetic theory)"),
-    "2d-kt-no-viscosity": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls,
-                                                            kinetic_theory(viscosityModel="none")),
+    "2d-kt-no-viscosity": (TWO_D, combined(TWO_D_NO_SLIP, kinetic_theory(viscosityModel="none")),
                            "2-D, no-slip side walls, kinetic theory without its viscosity (viscosityModel none)"),
-    "2d-kt-no-friction": (["--cells", "NXx60x1", "--alpha-min-friction", "0.62"],
-                          combined(two_dimensional, no_slip_side_walls),
+    "2d-kt-no-friction": (TWO_D + ["--alpha-min-friction", "0.62"], TWO_D_NO_SLIP,
                           "2-D, no-slip side walls, kinetic theory, friction only from alpha_s 0.62"),
-    "2d-kt-equilibrium": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls,
-                                                           kinetic_theory(equilibrium="on")),
+    "2d-kt-equilibrium": (TWO_D, combined(TWO_D_NO_SLIP, kinetic_theory(equilibrium="on")),
                           "2-D, no-slip side walls, kinetic theory with algebraic (equilibrium) Theta"),
-    "2d-kt-tutorial": (["--cells", "NXx60x1"], combined(two_dimensional, no_slip_side_walls, kinetic_theory(
+    "2d-kt-tutorial": (TWO_D, combined(TWO_D_NO_SLIP, kinetic_theory(
         viscosityModel="Gidaspow", conductivityModel="Gidaspow", granularPressureModel="Lun",
         radialModel="SinclairJackson")),
         "2-D, no-slip side walls, the tutorial's kinetic-theory set (Gidaspow, Lun, SinclairJackson)"),
-    "2d-kt-no-slip-production": (["--cells", "NXx60x1", "--theta-slip-production", "off"],
-                                 combined(two_dimensional, no_slip_side_walls),
+    "2d-kt-no-slip-production": (TWO_D + ["--theta-slip-production", "off"], TWO_D_NO_SLIP,
                                  "2-D, no-slip side walls, kinetic theory without v1912's mean-slip production of Theta (J2)"),
-    "2d-kt-no-slip-production-e-eff": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                         "--wall-restitution", "0.9", "--theta-slip-production", "off"],
-                                        combined(two_dimensional, no_slip_side_walls),
-                                        f"2-D, no-slip side walls, no J2, and e = {E_EFFECTIVE:.3f} (the DEM's friction folded in)"),
-    "2d-kt-dem-theta-no-friction": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                      "--wall-restitution", "0.9", "--alpha-min-friction", "0.62",
-                                      "--theta-slip-production", "off"],
-                                     combined(two_dimensional, no_slip_side_walls),
-                                     f"2-D, no-slip side walls, no J2, e = {E_EFFECTIVE:.3f}, friction only from alpha_s 0.62"),
-    "2d-kt-dem-theta-friction-0.59": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                        "--wall-restitution", "0.9", "--alpha-min-friction", "0.59",
-                                        "--theta-slip-production", "off"],
-                                       combined(two_dimensional, no_slip_side_walls),
-                                       f"2-D, no-slip side walls, no J2, e = {E_EFFECTIVE:.3f}, friction from alpha_s 0.59"),
-    "2d-kt-dem-theta-alpha-max-0.61": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                         "--wall-restitution", "0.9", "--alpha-max", "0.61",
-                                         "--alpha-min-friction", "0.60", "--theta-slip-production", "off"],
-                                        combined(two_dimensional, no_slip_side_walls),
-                                        f"2-D, no-slip side walls, no J2, e = {E_EFFECTIVE:.3f}, packing limit 0.61 (the "
-                                        "DEM's packed bed), friction from 0.60"),
-    "2d-kt-dem-theta-schaeffer": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                    "--wall-restitution", "0.9", "--alpha-min-friction", "0.59",
-                                    "--theta-slip-production", "off"],
-                                   combined(two_dimensional, no_slip_side_walls, schaeffer),
-                                   f"2-D, no-slip side walls, no J2, e = {E_EFFECTIVE:.3f}, Schaeffer's friction from 0.59"),
-    "2d-fine-kt-dem-theta-no-friction": (["--cells", "2NXx120x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                           "--wall-restitution", "0.9", "--alpha-min-friction", "0.62",
-                                           "--theta-slip-production", "off"],
-                                          combined(two_dimensional, no_slip_side_walls),
-                                          "2d-kt-dem-theta-no-friction on a 1.667 mm grid"),
-    "2d-kt-dem-theta-inlet-noise": (["--cells", "NXx60x1", "--restitution", f"{E_EFFECTIVE:.3f}",
-                                      "--wall-restitution", "0.9", "--alpha-min-friction", "0.62",
-                                      "--theta-slip-production", "off"],
-                                     combined(two_dimensional, no_slip_side_walls, inlet_noise(1)),
+    "2d-kt-no-slip-production-e-eff": (TWO_D + DEM_THETA, TWO_D_NO_SLIP,
+                                        f"2-D, no-slip side walls, no J2, and {E_TEXT} (the DEM's friction folded in)"),
+    "2d-kt-dem-theta-no-friction": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.62"], TWO_D_NO_SLIP,
+                                     f"2-D, no-slip side walls, no J2, {E_TEXT}, friction only from alpha_s 0.62"),
+    "2d-kt-dem-theta-friction-0.59": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.59"], TWO_D_NO_SLIP,
+                                       f"2-D, no-slip side walls, no J2, {E_TEXT}, friction from alpha_s 0.59"),
+    "2d-kt-dem-theta-alpha-max-0.61": (TWO_D + DEM_THETA + ["--alpha-max", "0.61", "--alpha-min-friction", "0.60"],
+                                        TWO_D_NO_SLIP, f"2-D, no-slip side walls, no J2, {E_TEXT}, packing limit 0.61 "
+                                        "(the DEM's packed bed), friction from 0.60"),
+    "2d-kt-dem-theta-schaeffer": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.59"],
+                                   combined(TWO_D_NO_SLIP, schaeffer),
+                                   f"2-D, no-slip side walls, no J2, {E_TEXT}, Schaeffer's friction from 0.59"),
+    "2d-fine-kt-dem-theta-no-friction": (["--cells", "2NXx120x1"] + DEM_THETA + ["--alpha-min-friction", "0.62"],
+                                          TWO_D_NO_SLIP, "2d-kt-dem-theta-no-friction on a 1.667 mm grid"),
+    "2d-kt-dem-theta-inlet-noise": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.62"],
+                                     combined(TWO_D_NO_SLIP, inlet_noise(1)),
                                      "2d-kt-dem-theta-no-friction with the inlet's +-20 % fixed random pattern"),
-    "kt-dem-theta-no-friction": (["--restitution", f"{E_EFFECTIVE:.3f}", "--wall-restitution", "0.9",
-                                  "--alpha-min-friction", "0.62", "--theta-slip-production", "off"], None,
-                                 f"the baseline (3-D, JJ walls) with no J2, e = {E_EFFECTIVE:.3f}, friction only from alpha_s 0.62"),
+    "kt-dem-theta-no-friction": (DEM_THETA + ["--alpha-min-friction", "0.62"], None,
+                                 f"the baseline (3-D, JJ walls) with no J2, {E_TEXT}, friction only from alpha_s 0.62"),
     "kt-no-slip-production": (["--theta-slip-production", "off"], None,
                               "the baseline without v1912's mean-slip production of Theta (J2)"),
     "2d-fine": (["--cells", "2NXx120x1"], two_dimensional, "2-D control on a 1.667 mm grid (half the cell size)"),
@@ -335,11 +319,11 @@ def diagnose(path, t_from, threshold=0.3, min_area=2 * (0.01 / 3) ** 2, bands=(0
     mean_map = alpha.mean(axis=0)
     bed = mean_map > 0.05
     asymmetry = float(np.sqrt(np.mean((mean_map - mean_map[:, ::-1])[bed] ** 2))) if bed.any() else 0.0
-    bottom = mean_map[: int(round(0.03 / dy))]
+    bottom_rows = int(round(0.03 / dy))
+    bottom = mean_map[:bottom_rows]
     # Plane voidage waves keep each row of the bottom band uniform across x in every frame; bubbles
     # do not. The frame-by-frame SD across x of each bottom row, averaged, tells them apart.
-    bottom_rows = alpha[:, : int(round(0.03 / dy)), :]
-    across_x = float(bottom_rows.std(axis=2).mean()) if frames else 0.0
+    across_x = float(alpha[:, :bottom_rows, :].std(axis=2).mean()) if frames else 0.0
     return {
         "frames": int(frames), "window": [float(times[0]), float(times[-1])] if frames else [],
         "bubblesPerFrame": bubbles / max(frames, 1),
