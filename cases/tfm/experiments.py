@@ -248,7 +248,7 @@ def run_experiment(name, a):
         env = dict(os.environ, WM_PROJECT_DIR="/usr/share/openfoam")
         t0 = time.time()
         with open(os.path.join(case, "log.twoPhaseEulerFoam"), "w") as log:
-            r = subprocess.run(["nice", "-n", str(a.nice), "twoPhaseEulerFoam", "-case", case], stdout=log,
+            r = subprocess.run(["nice", "-n", str(a.nice), launcher_tfm.TFM_SOLVER, "-case", case], stdout=log,
                                stderr=subprocess.STDOUT, env=env)
         if r.returncode != 0:
             print(f"{name}: twoPhaseEulerFoam failed (exit {r.returncode}); see {case}/log.twoPhaseEulerFoam")

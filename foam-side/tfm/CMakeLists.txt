@@ -62,3 +62,17 @@ ligfoam_tfm_library(ligfoamTfmJohnsonJackson
 # An fvOption that takes v1912's mean-slip production J2 out of the kinetic theory's Theta
 # equation (TypeName ligfoamNoThetaSlipProduction; MFIX's Syamlal-O'Brien model has none).
 ligfoam_tfm_library(ligfoamTfmThetaSources noThetaSlipProduction/noThetaSlipProduction.C)
+
+# v1912's twoPhaseEulerFoam from its own sources (the same loop, and PIMPLE's solveEnergy switch:
+# see solver/ligfoamTwoPhaseEulerFoam.C), so the TFM reruns need not solve the two energy
+# equations of an isothermal bed.
+add_executable(ligfoamTwoPhaseEulerFoam solver/ligfoamTwoPhaseEulerFoam.C solver/isothermalPhases.C)
+set_source_files_properties(solver/ligfoamTwoPhaseEulerFoam.C solver/isothermalPhases.C PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamTwoPhaseEulerFoam
+  INCLUDES ${LIGFOAM_TFM_INCLUDES} src/sampling src/transportModels/incompressible
+    ${_tpef}/phaseCompressibleTurbulenceModels
+  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES} ${_tpef}
+  LIBS ${LIGFOAM_TFM_LIBS} fvOptions sampling turbulenceModels compressibleTurbulenceModels
+    phaseCompressibleTurbulenceModels incompressibleTransportModels)
+target_include_directories(ligfoamTwoPhaseEulerFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/solver)
+target_link_libraries(ligfoamTwoPhaseEulerFoam PRIVATE ligfoam::warnings)

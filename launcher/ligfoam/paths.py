@@ -10,6 +10,8 @@ ROOT = os.environ.get("LIGFOAM_ROOT", os.path.dirname(os.path.dirname(os.path.di
 BUILD = os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(ROOT, "build"))
 RUN = os.environ.get("LIGFOAM_RUN_DIR", os.path.join(ROOT, "run"))
 SOLVER = os.path.join(BUILD, "foam-side", "solvers", "ligfoamCoupledFoam")
+# v1912's twoPhaseEulerFoam built from its sources with the solveEnergy switch (foam-side/tfm/solver)
+TFM_SOLVER = os.path.join(BUILD, "foam-side", "tfm", "ligfoamTwoPhaseEulerFoam")
 CALIBRATE = os.path.join(BUILD, "analysis", "ligfoam-calibrate")
 COMPARE = os.path.join(BUILD, "analysis", "ligfoam-compare")
 PACK_BED = os.path.join(BUILD, "dem-side", "ligfoam-pack-bed")

@@ -45,7 +45,7 @@ from .console import (END_TIME, FRAMES, PACKING_SEED_HELP, RANKS, START, WIDTH, 
                       last_time_in_log, packing_seed, progress_run, run_checked, set_end_time, start_logged)
 from .coupled import make_coupled_case, solver_command
 from .packed_bed import default_restart, pack_bed, packed_bed_problems
-from .paths import BUILD, FULL_BED_WIDTH, ROOT, RUN
+from .paths import BUILD, FULL_BED_WIDTH, ROOT, RUN, TFM_SOLVER
 from .tfm import tfm_case, wall_coefficients
 
 SCHEMA = "ligfoam-reproduce"
@@ -627,7 +627,7 @@ class Reproduction:
                 os.rename(partial, out)
             else:
                 set_end_time(out, end)
-                cmd = ["twoPhaseEulerFoam"]
+                cmd = [TFM_SOLVER]
                 aside = drop_incomplete_newest(out)
                 if aside:
                     say(f"tfm-{variant}: its newest write was cut short by the stop; moved to {aside}")

@@ -8,7 +8,7 @@ import time
 
 from . import casefile, cases
 from .console import fail, mpi_env, run_checked, say
-from .paths import BUILD, ROOT
+from .paths import BUILD, ROOT, TFM_SOLVER
 
 
 def wall_coefficients(path):
@@ -72,8 +72,7 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
                  "--lib-dir", os.path.join(BUILD, "lib"), "--cells", tfm_cells(bed),
                  "--interval", repr(1.0 / bed["tfmFrameRate"]), *(["--resume"] if resumable else [])],
                 "adding the field snapshots")
-    solver = ["twoPhaseEulerFoam"] if np_ == 1 else ["mpirun", "-np", str(np_), "twoPhaseEulerFoam", "-parallel"]
-    return solver
+    return [TFM_SOLVER] if np_ == 1 else ["mpirun", "-np", str(np_), TFM_SOLVER, "-parallel"]
 
 
 def tfm_runs(bed, runs, end_time):

@@ -3,7 +3,8 @@
 foreach(np 1 2)
   add_test(NAME tfmSampling.framesEqualFoamFields.np${np}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_field_snapshots.py
-            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/lib ${LIGFOAM_TEST_OUTPUT_DIR}/tfmSampling.np${np} --np ${np})
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/lib ${LIGFOAM_TEST_OUTPUT_DIR}/tfmSampling.np${np} --np ${np}
+            --solver $<TARGET_FILE:ligfoamTwoPhaseEulerFoam>)
   set_tests_properties(tfmSampling.framesEqualFoamFields.np${np} PROPERTIES LABELS integration
     ENVIRONMENT "WM_PROJECT_DIR=${OpenFOAM_PROJECT_DIR}" PROCESSORS ${np} TIMEOUT 120)
 endforeach()

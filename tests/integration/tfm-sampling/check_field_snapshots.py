@@ -48,6 +48,7 @@ def main():
     ap.add_argument("libdir")
     ap.add_argument("work")
     ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--solver", required=True, help="the TFM solver (ligfoamTwoPhaseEulerFoam)")
     a = ap.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     os.environ["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
@@ -67,10 +68,10 @@ def main():
     with open(control, "w") as f:
         f.write(re.sub(r"^writeFormat\s+\w+;", "writeFormat     ascii;", text, flags=re.M))
     if a.np > 1:
-        run(["mpirun", "--oversubscribe", "-np", str(a.np), "twoPhaseEulerFoam", "-parallel"], case, "log.run")
+        run(["mpirun", "--oversubscribe", "-np", str(a.np), a.solver, "-parallel"], case, "log.run")
         run(["reconstructPar", "-noFunctionObjects"], case, "log.reconstructPar")
     else:
-        run(["twoPhaseEulerFoam"], case, "log.run")
+        run([a.solver], case, "log.run")
 
     n = NX * NY * NZ
     failures = []

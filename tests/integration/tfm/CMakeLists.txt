@@ -50,7 +50,7 @@ set_tests_properties(tfm.beetstra.K PROPERTIES LABELS integration
 #      against the Theta ODE without and with J2 (about 30 s)
 add_test(NAME tfm.thetaSlipProduction
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/theta_source.py ${PROJECT_SOURCE_DIR}/cases/tfm/make_case.py
-          ${CMAKE_BINARY_DIR}/lib ${_tfm_out}/thetaSlipProduction)
+          ${CMAKE_BINARY_DIR}/lib ${_tfm_out}/thetaSlipProduction $<TARGET_FILE:ligfoamTwoPhaseEulerFoam>)
 set_tests_properties(tfm.thetaSlipProduction PROPERTIES LABELS integration ENVIRONMENT "${_tfm_env}" TIMEOUT 300)
 
 # ---- short twoPhaseEulerFoam runs of cases/tfm with both libraries (15 x 20 x 3 cells) ------
@@ -59,9 +59,17 @@ foreach(variant newBC JJ)
     add_test(NAME tfm.run.${variant}.np${np}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py run
               ${PROJECT_SOURCE_DIR}/cases/tfm/make_case.py ${variant}
-              ${_tfm_out}/run.${variant}.np${np} ${CMAKE_BINARY_DIR}/lib ${np} 10)
+              ${_tfm_out}/run.${variant}.np${np} ${CMAKE_BINARY_DIR}/lib ${np} 10
+              $<TARGET_FILE:ligfoamTwoPhaseEulerFoam>)
     set_tests_properties(tfm.run.${variant}.np${np} PROPERTIES LABELS integration
       ENVIRONMENT "${_tfm_env}" PROCESSORS ${np} FIXTURES_SETUP tfmRun.${variant}.np${np}
       TIMEOUT 120)
   endforeach()
 endforeach()
+
+# ---- ligfoamTwoPhaseEulerFoam: solveEnergy no exact, the build equal to stock to round-off,
+#      and a thermo whose T matters refused (about 20 s)
+add_test(NAME tfm.solverIdentity
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solver_identity.py ${PROJECT_SOURCE_DIR}/cases/tfm/make_case.py
+          ${CMAKE_BINARY_DIR}/lib ${_tfm_out}/solverIdentity $<TARGET_FILE:ligfoamTwoPhaseEulerFoam>)
+set_tests_properties(tfm.solverIdentity PROPERTIES LABELS integration ENVIRONMENT "${_tfm_env}" TIMEOUT 300)

@@ -3,9 +3,9 @@
 solver's ligfoamReconstructTest).
 
   tfm_case.py mesh  <case template> <work dir>          copy the case, run blockMesh
-  tfm_case.py run <make_case.py> <variant> <work dir> <lib dir> <np> <steps>
+  tfm_case.py run <make_case.py> <variant> <work dir> <lib dir> <np> <steps> <solver>
                                                         make the bed case on a 15 x 20 x 3 mesh,
-                                                        run twoPhaseEulerFoam for <steps> steps of
+                                                        run <solver> for <steps> steps of
                                                         2e-4 s (serial or mpirun -np <np>); it must
                                                         end, load both libraries and (newBC) log
                                                         the bound counts at each write
@@ -41,7 +41,7 @@ def main():
         run(["blockMesh"], work, "log.blockMesh")
         print(f"OK: mesh in {work}")
     elif mode == "run":
-        make_case, variant, work, lib_dir, np, steps = sys.argv[2:8]
+        make_case, variant, work, lib_dir, np, steps, solver = sys.argv[2:9]
         np, steps = int(np), int(steps)
         dt = 2e-4
         end = steps * dt
@@ -49,7 +49,7 @@ def main():
                                "--cells", "15x20x3", "--end-time", repr(end), "--delta-t", repr(dt),
                                "--fixed-step", "--write-interval", repr(end / 2),
                                "--lib-dir", lib_dir, "--np", str(np), "--prepare"])
-        cmd = ["twoPhaseEulerFoam"]
+        cmd = [solver]
         if np > 1:
             cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + cmd + ["-parallel"]
         out = run(cmd, work, "log.twoPhaseEulerFoam")

@@ -19,7 +19,7 @@ its settling in the first millisecond moves Θ at the end by 0.01 %, while J2 le
 twice, moves it by a factor of 8). And the two runs must differ by more than 30 %, so that the check
 would see the option doing nothing.
 
-usage: theta_source.py <make_case.py> <lib dir> <work dir>
+usage: theta_source.py <make_case.py> <lib dir> <work dir> <solver>
 """
 import math
 import os
@@ -74,7 +74,7 @@ def sub(path, pattern, replacement, count=1):
         f.write(new)
 
 
-def homogeneous_case(make_case, lib_dir, out, production):
+def homogeneous_case(make_case, lib_dir, out, production, solver):
     shutil.rmtree(out, ignore_errors=True)
     subprocess.check_call([sys.executable, make_case, "--variant", "JJ", "--out", out, "--lib-dir", lib_dir,
                            "--cells", "3x6x1", "--width", "0.01", "--height", "0.02", "--bed-height", "0.01",
@@ -108,10 +108,11 @@ def homogeneous_case(make_case, lib_dir, out, production):
             f.write(head + "boundaryField\n{\n    \"(bottom|top)\" { type cyclic; }\n"
                     "    \"(sides|frontBack)\" { type empty; }\n}\n")
     env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"))
-    for cmd in (["blockMesh"], ["twoPhaseEulerFoam"]):
-        with open(os.path.join(out, f"log.{cmd[0]}"), "w") as log:
+    for cmd in (["blockMesh"], [solver]):
+        log_path = os.path.join(out, "log." + os.path.basename(cmd[0]))
+        with open(log_path, "w") as log:
             if subprocess.call(cmd, cwd=out, stdout=log, stderr=subprocess.STDOUT, env=env) != 0:
-                sys.exit(f"FAIL: {cmd[0]} in {out}; see {out}/log.{cmd[0]}")
+                sys.exit(f"FAIL: {cmd[0]} in {out}; see {log_path}")
 
 
 def uniform(out, name):
@@ -144,11 +145,12 @@ def reference_theta(slip, with_j2):
 
 def main():
     make_case, lib_dir, work = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
+    solver = os.path.abspath(sys.argv[4])
     got = {}
     errors = []
     for production in ("off", "on"):
         out = os.path.join(work, f"production-{production}")
-        homogeneous_case(make_case, lib_dir, out, production)
+        homogeneous_case(make_case, lib_dir, out, production, solver)
         slip = uniform(out, "U.air")[1] - uniform(out, "U.particles")[1]
         theta = uniform(out, "Theta.particles")[0]
         want = reference_theta(slip, production == "on")
