@@ -24,6 +24,7 @@ add_library(ligfoam_analysis
   # DEM/TFM comparison (figures 4-6)
   src/PlaneFields.cpp
   src/BedMetrics.cpp
+  src/BubblePaths.cpp
   src/FieldSnapshotReader.cpp
   src/CompareAnalysis.cpp
   src/CompareOutput.cpp)

@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
     app.add_option("--max-bubble-speed", o.tracking.maxSpeed, "tracking reach [m/s]")->capture_default_str();
     app.add_option("--max-area-ratio", o.tracking.maxAreaRatio, "largest area ratio of a tracked pair")->capture_default_str();
     app.add_option("--max-frame-gap", o.maxFrameGap, "frames further apart [s] are not tracked")->capture_default_str();
+    app.add_option("--track-min-frames", o.tracking.minFrames,
+                   "frames a bubble's path needs for its rise velocity (the slope fitted over them)")->capture_default_str();
     app.add_option("--height-bin", o.heightBinWidth, "bin of D_b versus height [m]")->capture_default_str();
     app.add_option("--alpha-band", o.alphaBandHeight, "height band of the alpha_s distribution [m]")->capture_default_str();
     app.add_option("--diameter-bin", o.diameterBinWidth, "bin of rise velocity versus D_b [m]")->capture_default_str();

@@ -21,7 +21,7 @@ The rules (one per finding; "n/a" where the folder lacks what a rule needs):
      JJ < DEM.
   6. bubbles: the mean D_b of each run (paper: new BC slightly below the DEM, JJ further off),
      and the slope of the mean rise velocity against D_b over the diameter bins with at least
-     3 tracked pairs (paper: DEM and new BC rise faster with D_b, JJ almost independent of it).
+     3 tracked bubbles (paths; paper: DEM and new BC rise faster with D_b, JJ almost independent of it).
      Agrees when the DEM's and the new BC's slopes are positive and JJ's is smaller than both.
 """
 import argparse
@@ -36,7 +36,7 @@ import compare_json  # noqa: E402  (beside this script)
 OUTER, MIDDLE = 0.15, 0.30  # fractions of the width
 SIGN_BAND = (0.20, 0.30)
 WALL_EXCESS = 0.02
-MIN_PAIRS = 3
+MIN_TRACKS = 3
 
 
 def load(folder, *parts):
@@ -107,7 +107,7 @@ def rise_slope(s):
     """Weighted least-squares slope of the mean rise velocity against D_b [1/s]."""
     b = s["bubbles"]["riseVelocityByDiameter"]
     pts = [(0.5 * (b["edges"][k] + b["edges"][k + 1]), b["mean"][k], b["count"][k])
-           for k in range(len(b["count"])) if b["count"][k] >= MIN_PAIRS and b["mean"][k] is not None]
+           for k in range(len(b["count"])) if b["count"][k] >= MIN_TRACKS and b["mean"][k] is not None]
     if len(pts) < 2:
         return None
     w = sum(c for *_, c in pts)
@@ -185,7 +185,7 @@ def findings(folder):
         else:
             verdict = "n/a"
         rows.append(("rise velocity grows with D_b in the DEM and new BC, hardly with JJ (figure 6b)",
-                     f"slope of v_b against D_b (bins with ≥ {MIN_PAIRS} tracked pairs): {text}", verdict))
+                     f"slope of v_b against D_b (bins with ≥ {MIN_TRACKS} tracked bubbles): {text}", verdict))
     return rows
 
 

@@ -153,7 +153,19 @@ std::vector<Bubble> findBubbles(const PlaneGrid& grid, const std::vector<double>
 std::vector<BubbleTrack> trackBubbles(const std::vector<Bubble>& before, const std::vector<Bubble>& after,
                                       double dt, const TrackOptions& options) {
     std::vector<BubbleTrack> tracks;
-    if (!(dt > 0.0)) return tracks;
+    for (const auto& [i, j] : pairBubbles(before, after, dt, options)) {
+        tracks.push_back(BubbleTrack{0.5 * (before[i].diameter + after[j].diameter),
+                                     0.5 * (before[i].centroidY + after[j].centroidY),
+                                     (after[j].centroidY - before[i].centroidY) / dt});
+    }
+    return tracks;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> pairBubbles(const std::vector<Bubble>& before,
+                                                             const std::vector<Bubble>& after, double dt,
+                                                             const TrackOptions& options) {
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    if (!(dt > 0.0)) return pairs;
     const double reach2 = std::pow(options.maxSpeed * dt, 2);
     auto nearest = [](const Bubble& b, const std::vector<Bubble>& others) {
         std::size_t best = others.size();
@@ -173,11 +185,9 @@ std::vector<BubbleTrack> trackBubbles(const std::vector<Bubble>& before, const s
         if (nearest(after[j], before).first != i) continue;   // not mutual
         const double ratio = std::max(before[i].area, after[j].area) / std::min(before[i].area, after[j].area);
         if (ratio > options.maxAreaRatio) continue;
-        tracks.push_back(BubbleTrack{0.5 * (before[i].diameter + after[j].diameter),
-                                     0.5 * (before[i].centroidY + after[j].centroidY),
-                                     (after[j].centroidY - before[i].centroidY) / dt});
+        pairs.emplace_back(i, j);
     }
-    return tracks;
+    return pairs;
 }
 
 BinStatistics binStatistics(const std::vector<double>& keys, const std::vector<double>& values,

@@ -1,5 +1,6 @@
 #include "analysis/CompareAnalysis.hpp"
 
+#include "analysis/BubblePaths.hpp"
 #include "analysis/CompareError.hpp"
 #include "analysis/FieldSnapshotReader.hpp"
 #include "analysis/SnapshotReader.hpp"
@@ -85,6 +86,7 @@ void CompareOptions::validate() const {
     require(bubbles.minCells >= 1, "--min-bubble-cells", bubbles.minCells, "must be >= 1");
     require(tracking.maxSpeed > 0.0, "--max-bubble-speed", tracking.maxSpeed, "must be > 0 m/s");
     require(tracking.maxAreaRatio >= 1.0, "--max-area-ratio", tracking.maxAreaRatio, "must be >= 1");
+    require(tracking.minFrames >= 2, "--track-min-frames", tracking.minFrames, "must be >= 2 (a slope needs two frames)");
     require(maxFrameGap > 0.0, "--max-frame-gap", maxFrameGap, "must be > 0 s");
     require(heightBinWidth > 0.0, "--height-bin", heightBinWidth, "must be > 0 m");
     require(diameterBinWidth > 0.0, "--diameter-bin", diameterBinWidth, "must be > 0 m");
@@ -105,6 +107,7 @@ nlohmann::json CompareOptions::toJson() const {
             {"minBubbleCells", bubbles.minCells},
             {"maxBubbleSpeed_m_per_s", tracking.maxSpeed},
             {"maxAreaRatio", tracking.maxAreaRatio},
+            {"trackMinFrames", tracking.minFrames},
             {"maxFrameGap_s", maxFrameGap},
             {"heightBin_m", heightBinWidth},
             {"diameterBin_m", diameterBinWidth},
@@ -122,10 +125,10 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
     m.grid = grid;
     FieldAverager averager(grid);
     PlaneFrame frame;
-    std::vector<Bubble> previous;
+    BubblePaths paths(options.tracking);
+    bool inBubbleRun = false;   // the previous frame was a bubble frame
     double previousTime = nan;
-    std::vector<double> heights, diameters, trackDiameters, trackVelocities;
-    std::vector<BubbleTrack> tracks;
+    std::vector<double> heights, diameters;
     double bubbleArea = 0.0, lowestSum = 0.0;
     long framesWithBubbles = 0;
     m.alphaBandEdges = uniformEdges(0.0, grid.height(), options.alphaBandHeight);
@@ -136,7 +139,7 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
         const double t = frameTimes[i];
         const bool field = options.fieldWindow.contains(t), bubble = options.bubbleWindow.contains(t);
         if (!field && !bubble) {
-            previous.clear();
+            inBubbleRun = false;
             continue;
         }
         load(i, frame);
@@ -146,7 +149,7 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
             m.fieldLast = t;
         }
         if (!bubble) {
-            previous.clear();
+            inBubbleRun = false;
             continue;
         }
         if (m.bubbleFrames++ == 0) m.bubbleFirst = t;
@@ -165,15 +168,16 @@ SourceMetrics analyseFrames(const PlaneGrid& grid, const std::vector<double>& fr
         }
         addAlphaCounts(grid, frame.solidsFraction, m);
         const double dt = t - previousTime;
-        if (!previous.empty() && dt > 0.0 && dt <= options.maxFrameGap) {
-            for (const BubbleTrack& track : trackBubbles(previous, current, dt, options.tracking)) {
-                tracks.push_back(track);
-                trackDiameters.push_back(track.diameter);
-                trackVelocities.push_back(track.riseVelocity);
-            }
-        }
-        previous = std::move(current);
+        if (!inBubbleRun || !(dt > 0.0) || dt > options.maxFrameGap) paths.breakPaths();
+        paths.add(t, current);
+        inBubbleRun = true;
         previousTime = t;
+    }
+    const std::vector<BubbleTrack>& tracks = paths.finish();
+    std::vector<double> trackDiameters, trackVelocities;
+    for (const BubbleTrack& track : tracks) {
+        trackDiameters.push_back(track.diameter);
+        trackVelocities.push_back(track.riseVelocity);
     }
     if (m.fieldFrames == 0) {
         throw CompareError(fmt::format("field window [{}, {}] s holds no frame (frames from {} to {} s)",

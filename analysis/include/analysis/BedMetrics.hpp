@@ -22,6 +22,7 @@
 #include "analysis/PlaneFields.hpp"
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace ligfoam::analysis {
@@ -74,6 +75,7 @@ std::vector<Bubble> findBubbles(const PlaneGrid& grid, const std::vector<double>
 struct TrackOptions {
     double maxSpeed = 1.5;        // [m/s]: farthest centroid displacement per dt
     double maxAreaRatio = 1.5;    // larger/smaller area of a pair
+    int minFrames = 3;            // a bubble's path needs this many frames for a fitted rise velocity
 };
 
 struct BubbleTrack {
@@ -84,6 +86,11 @@ struct BubbleTrack {
 
 std::vector<BubbleTrack> trackBubbles(const std::vector<Bubble>& before, const std::vector<Bubble>& after,
                                       double dt, const TrackOptions& options);
+
+// The pairs (index in before, index in after) that trackBubbles makes.
+std::vector<std::pair<std::size_t, std::size_t>> pairBubbles(const std::vector<Bubble>& before,
+                                                             const std::vector<Bubble>& after, double dt,
+                                                             const TrackOptions& options);
 
 struct BinStatistics {
     std::vector<double> edges;    // n + 1

@@ -69,14 +69,14 @@ TEST(Bubbles, RiseVelocityOfTrackedDiscsWithinTwoPercent) {
     const SourceMetrics m = analyseFrames(
         bedGrid, times, [&](std::size_t i, PlaneFrame& f) { f = discFrame(discs, times[i]); }, o);
     EXPECT_EQ(m.bubbleCount, 30);
-    EXPECT_EQ(m.trackCount, 28);   // 14 consecutive pairs per disc
+    EXPECT_EQ(m.trackCount, 2);   // one path of 15 frames per disc, its slope fitted
     const BinStatistics& v = m.riseVelocityByDiameter;
     ASSERT_GE(v.count.size(), 3u);
-    EXPECT_EQ(v.count[1], 14);
-    EXPECT_EQ(v.count[2], 14);
-    // 2 %: the mean of the pair velocities telescopes to the centroid travel over 0.28 s
-    // (0.098 m and 0.126 m); a pixelated disc's centroid is within a small fraction of a cell of
-    // its centre, so the error is well under 2 mm / 0.1 m.
+    EXPECT_EQ(v.count[1], 1);
+    EXPECT_EQ(v.count[2], 1);
+    // 2 %: the slope fitted over 0.28 s of travel (0.098 m and 0.126 m); a pixelated disc's
+    // centroid is within a small fraction of a cell of its centre in every frame, and the fit
+    // averages those errors over the 15 frames.
     EXPECT_NEAR(v.mean[1], discs[1].riseSpeed, 0.02 * discs[1].riseSpeed);
     EXPECT_NEAR(v.mean[2], discs[0].riseSpeed, 0.02 * discs[0].riseSpeed);
 }

@@ -2,6 +2,7 @@
 # convection cells, hold-up, DEM binning, the field-snapshot reader and the ligfoam-compare CLI.
 add_executable(ligfoam_compare_tests
   BedMetricsTest.cpp
+  BubblePathsTest.cpp
   PlaneFieldsTest.cpp
   FieldSnapshotTest.cpp
   CompareJsonTest.cpp)
