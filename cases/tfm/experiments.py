@@ -150,6 +150,13 @@ def kinetic_theory(**entries):
     return edit
 
 
+def outer_correctors(n):
+    """PIMPLE's nOuterCorrectors (the template's 3): a control of the solver, not a closure."""
+    def edit(case, cells):
+        sub(os.path.join(case, "system", "fvSolution"), r"^(\s*)nOuterCorrectors\s+\d+;", rf"\g<1>nOuterCorrectors {n};")
+    return edit
+
+
 def combined(*edits):
     def edit(case, cells):
         for e in edits:
@@ -168,6 +175,8 @@ E_TEXT = f"e = {E_EFFECTIVE:.3f}"
 EXPERIMENTS = {
     "baseline": ([], None, "the first closures: JohnsonJackson friction from alpha_s 0.5, e = 0.9, uniform bed"),
     "shipped": (SHIPPED, None, "case 1's shipped [tfm] closures: no J2, e_eff, friction from alpha_s 0.59 (docs/tfm.md)"),
+    "shipped-outer2": (SHIPPED, outer_correctors(2), "the shipped closures with two outer correctors instead of "
+                       "three (a solver control: docs/tfm.md)"),
     "friction-0.59": (["--alpha-min-friction", "0.59"], None,
                       "JohnsonJackson friction from alpha_s 0.59 (near the packing limit, as MFIX's usual onset)"),
     "schaeffer-0.59": (["--alpha-min-friction", "0.59"], schaeffer,
