@@ -27,7 +27,8 @@ def run_once(variant, a, work):
                            "--cells", a.cells, "--end-time", repr(end), "--delta-t", repr(a.delta_t),
                            "--fixed-step", "--write-interval", repr(end), "--lib-dir", a.lib_dir,
                            "--np", str(a.np), "--prepare"], stdout=subprocess.DEVNULL)
-    cmd = [os.path.join(HERE, "..", "build", "foam-side", "tfm", "ligfoamTwoPhaseEulerFoam")]
+    cmd = [os.path.join(os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(HERE, "..", "build")), "foam-side", "tfm",
+                        "ligfoamTwoPhaseEulerFoam")]
     if a.np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(a.np)] + cmd + ["-parallel"]
     log = os.path.join(work, "log.twoPhaseEulerFoam")

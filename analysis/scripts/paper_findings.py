@@ -21,7 +21,8 @@ The rules (one per finding; "n/a" where the folder lacks what a rule needs):
      JJ < DEM.
   6. bubbles: the mean D_b of each run (paper: new BC slightly below the DEM, JJ further off),
      and the slope of the mean rise velocity against D_b over the diameter bins with at least
-     3 tracked bubbles (paths; paper: DEM and new BC rise faster with D_b, JJ almost independent of it).
+     3 tracks (paths of bubbles, or frame pairs in comparisons made before paths; paper: DEM and new BC
+     rise faster with D_b, JJ almost independent of it).
      Agrees when the DEM's and the new BC's slopes are positive and JJ's is smaller than both.
 """
 import argparse
@@ -184,8 +185,11 @@ def findings(folder):
                 slopes["TFM JJ"] < min(slopes["DEM"], slopes["TFM new BC"]) else "differs"
         else:
             verdict = "n/a"
+        # a comparison before paths (no trackMinFrames) counted tracked frame pairs
+        frames = cmp_.get("options", {}).get("trackMinFrames")
+        tracked = f"tracked bubbles, paths of ≥ {frames} frames" if frames else "tracked pairs"
         rows.append(("rise velocity grows with D_b in the DEM and new BC, hardly with JJ (figure 6b)",
-                     f"slope of v_b against D_b (bins with ≥ {MIN_TRACKS} tracked bubbles): {text}", verdict))
+                     f"slope of v_b against D_b (bins with ≥ {MIN_TRACKS} {tracked}): {text}", verdict))
     return rows
 
 
