@@ -23,7 +23,7 @@ Usage
         particleForcesFile  | diagnostic: per-particle beta and drag of every step, text, one file per rank (case-relative) | no | none
         gasDensity          | rho_g [kg/m^3]                  | no  | *
         gasDynamicViscosity | mu_g [Pa s]                     | no  | *
-        dragModel           | Beetstra or Gidaspow (coupling/DragLaw.hpp) | no  | Beetstra
+        dragModel           | one of coupling/DragLaw.hpp's dragLawNames() | no  | Beetstra
         maxSolidsFraction   | clip of alpha_s in the drag law | no  | *
         minVoidFraction     | lower bound of eps in the gas   | no  | *
         maxCourant          | the run stops above this gas Courant number | no | *
