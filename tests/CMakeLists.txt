@@ -239,3 +239,8 @@ add_test(NAME analysis.figure3Rules
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/figure3_rules.py ${PROJECT_SOURCE_DIR}
           ${LIGFOAM_TEST_OUTPUT_DIR}/figure3-rules)
 set_tests_properties(analysis.figure3Rules PROPERTIES LABELS unit)
+
+# tests/validation/tfm_controls.py's statistics (t quantiles, the Welch check's size and power)
+add_test(NAME analysis.tfmControlsStatistics
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/tfm_controls_stats.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(analysis.tfmControlsStatistics PROPERTIES LABELS unit TIMEOUT 300)
