@@ -1,5 +1,6 @@
-# foam-side/tfm: what twoPhaseEulerFoam (Debian's v1912 binary) loads at run time with `libs`
-# for ligfoam's TFM reruns. Neither library depends on coupling/ or dem-side/.
+# foam-side/tfm: the TFM reruns' solver (v1912's twoPhaseEulerFoam built from its sources, at the
+# end) and what it, or Debian's binary, loads at run time with `libs`. Nothing here depends on
+# coupling/ or dem-side/.
 set(_tpef applications/solvers/multiphase/twoPhaseEulerFoam)
 
 # The calibrated wall slip for the solids velocity (partialSlip family; finiteVolume only).
