@@ -37,6 +37,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
+from foam_fields import max_relative_difference  # noqa: E402
 BUILD = os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(ROOT, "build"))
 OURS = os.environ.get("LIGFOAM_TFM_SOLVER", os.path.join(BUILD, "foam-side", "tfm", "ligfoamTwoPhaseEulerFoam"))
 STOCK = "twoPhaseEulerFoam"
@@ -115,26 +117,6 @@ def run_once(a, name, start_dir, window, fixed_step=None):
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     steps = open(os.path.join(run, "log.run")).read().count("\nTime = ")
     return wall, cpu, steps, os.path.join(run, time_dir_name(run, end))
-
-
-def internal_field(path):
-    """The numbers of a written ascii field's internalField (uniform or nonuniform)."""
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    if m:
-        return [float(x) for x in m.group(1).strip("() ").split()]
-    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", text)
-    if not m:
-        sys.exit(f"tfm_speed.py: no internalField in {path}")
-    body = text[m.end():text.index("\n)\n", m.end())]
-    return [float(x) for x in re.findall(r"[-+]?[0-9.]+(?:[eE][-+]?\d+)?", body)]
-
-
-def max_relative_difference(dir_a, dir_b, field):
-    x, y = internal_field(os.path.join(dir_a, field)), internal_field(os.path.join(dir_b, field))
-    scale = max(abs(v) for v in x) or 1.0
-    return max(abs(u - v) for u, v in zip(x, y)) / scale
 
 
 def warm_up(a):

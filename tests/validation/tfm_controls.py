@@ -36,6 +36,9 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "tfm"))
+from experiments import components  # noqa: E402  (4-connected regions, as the experiments find bubbles)
+
 THRESHOLD = 0.3          # alpha_s below this is bubble (the comparison's)
 MIN_AREA = 2 * (0.01 / 3) ** 2   # regions smaller than 2 cells of the 3.333 mm grid are left out
 SURFACE_HOLD_UP = 0.1
@@ -80,27 +83,6 @@ def t_quantile(p, df):
     return (lo + hi) / 2
 
 
-def regions(mask):
-    """4-connected regions of a 2-D boolean array, as lists of (iy, ix)."""
-    ny, nx = mask.shape
-    seen = np.zeros_like(mask, dtype=bool)
-    out = []
-    for y0, x0 in zip(*np.nonzero(mask)):
-        if seen[y0, x0]:
-            continue
-        stack, region = [(y0, x0)], []
-        seen[y0, x0] = True
-        while stack:
-            y, x = stack.pop()
-            region.append((y, x))
-            for yy, xx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
-                if 0 <= yy < ny and 0 <= xx < nx and mask[yy, xx] and not seen[yy, xx]:
-                    seen[yy, xx] = True
-                    stack.append((yy, xx))
-        out.append(region)
-    return out
-
-
 def load(path, t_from):
     with h5py.File(path, "r") as f:
         times = f["frames/time"][:]
@@ -121,7 +103,7 @@ def batch_metrics(alpha, flux, W, H, profile_row):
     for a in alpha:
         found = []
         freeboard = 0
-        for r in regions(a < THRESHOLD):
+        for r in components((a < THRESHOLD).tolist()):
             if any(y == ny - 1 for y, _ in r):
                 freeboard += len(r)
             elif len(r) >= min_cells:

@@ -21,6 +21,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from foam_fields import internal_field, internal_field_tokens, max_relative_difference  # noqa: E402
+
 FLOW_FIELDS = ("alpha.particles", "U.particles", "U.air", "p_rgh", "p", "Theta.particles", "phi.particles",
                "phi.air", "nut.particles")
 STEPS, DT = 20, 2e-4
@@ -57,17 +60,6 @@ def run(solver, out):
         return rc, f.read()
 
 
-def numbers(path):
-    """The internalField of a written field, as text tokens (compared exactly) and as floats."""
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r"^internalField\s+(.*?);\s*$", text, re.M | re.S)
-    if not m:
-        sys.exit(f"FAIL: no internalField in {path}")
-    tokens = re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?", m.group(1).split("(", 1)[-1])
-    return tokens, [float(t) for t in tokens]
-
-
 def main():
     make_case, lib_dir, work, ours = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), \
         os.path.abspath(sys.argv[4])
@@ -81,17 +73,16 @@ def main():
             sys.exit(f"FAIL: {name} ({solver}, solveEnergy {energy}) exit {rc}; see {out}/log.run")
     d = {name: os.path.join(work, name, END) for name in runs}
     for field in FLOW_FIELDS:
-        no, yes = numbers(os.path.join(d["no"], field)), numbers(os.path.join(d["yes"], field))
-        if no[0] != yes[0]:
+        same = internal_field_tokens(os.path.join(d["no"], field)) == \
+            internal_field_tokens(os.path.join(d["yes"], field))
+        if not same:
             errors.append(f"{field}: solveEnergy no differs from yes (the energy equations fed back)")
-        stock = numbers(os.path.join(d["stock"], field))[1]
-        scale = max(abs(v) for v in stock) or 1.0
-        rel = max(abs(a - b) for a, b in zip(stock, yes[1])) / scale
-        print(f"{field:16s} no == yes: {no[0] == yes[0]}; ligfoam build against stock: max rel. diff {rel:.2e}")
-        if len(stock) != len(yes[1]) or not rel < BUILD_ROUND_OFF:
+        rel = max_relative_difference(d["stock"], d["yes"], field)
+        print(f"{field:16s} no == yes: {same}; ligfoam build against stock: max rel. diff {rel:.2e}")
+        if not rel < BUILD_ROUND_OFF:
             errors.append(f"{field}: the build differs from stock by {rel:.2e} (round-off is < {BUILD_ROUND_OFF:g})")
-    t0 = set(numbers(os.path.join(work, "no", "0", "T.air"))[1])
-    t_end = set(numbers(os.path.join(d["no"], "T.air"))[1])
+    t0 = set(internal_field(os.path.join(work, "no", "0", "T.air")))
+    t_end = set(internal_field(os.path.join(d["no"], "T.air")))
     if t_end != t0:
         errors.append(f"solveEnergy no changed T.air ({sorted(t0)} -> {len(t_end)} values)")
 
