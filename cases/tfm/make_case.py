@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Make a runnable TFM rerun case from cases/tfm/template and one wall variant.
 
-The two variants differ only in constant/frontRearWalls/{U,Theta}.particles (and the newBC one
-also has constant/wallCalibration); everything else is the template. The tracked files are never
-edited: the case is written to --out.
+A variant is a folder of cases/tfm/variants: the front and rear walls' {U,Theta}.particles, and
+variant.json, which says which of this script's options fill which of their entries
+("settings"), which files it copies into constant/ ("files", e.g. newBC's wallCalibration from
+--calibration), and which libraries it loads. The variants differ only in those walls; everything
+else is the template. The tracked files are never edited: the case is written to --out.
 
-usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 45x60x3]
+usage: make_case.py --variant newBC|JJ|LB --out DIR [--calibration FILE] [--cells 45x60x3]
                     [--end-time T] [--delta-t DT] [--fixed-step] [--write-interval W]
                     [--purge-write N] [--start-from-latest] [--lib-dir DIR]
                     [--velocity U] [--restitution E] [--friction-angle DEG] [--np N] [--prepare]
@@ -13,12 +15,14 @@ usage: make_case.py --variant newBC|JJ --out DIR [--calibration FILE] [--cells 4
                     [--gas-density RHO] [--gas-viscosity MU] [--bed-height H0]
                     [--initial-solids-fraction A0] [--wall-restitution E] [--specularity S]
                     [--alpha-max A] [--alpha-min-friction A] [--drag Beetstra|Gidaspow]
+                    [--wall-friction MU]
 
 Every option left out keeps the template's value: the paper's bed and case 1.
 
 --prepare runs blockMesh, copies 0.orig to 0, runs setFields and (with --np > 1) decomposePar.
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -26,6 +30,20 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+VARIANTS = os.path.join(HERE, "variants")
+
+
+def variants():
+    """The wall variants: name -> variant.json's entry (in its "order")."""
+    found = {}
+    for name in os.listdir(VARIANTS):
+        path = os.path.join(VARIANTS, name, "variant.json")
+        if os.path.isfile(path):
+            with open(path) as f:
+                found[name] = json.load(f)
+    return dict(sorted(found.items(), key=lambda item: item[1]["order"]))
+
+
 def set_entry(path, key, value):
     """Replace the value of a top-level `key value;` line (the key must be there once)."""
     with open(path) as f:
@@ -62,6 +80,11 @@ def set_braced(path, outer, inner, value):
         f.write(text)
 
 
+def has_entry(path, key):
+    with open(path) as f:
+        return re.search(rf"^\s*{re.escape(key)}\s", f.read(), re.M) is not None
+
+
 def run(cmd, cwd):
     log = os.path.join(cwd, "log." + os.path.basename(cmd[0]))
     with open(log, "w") as out:
@@ -71,10 +94,13 @@ def run(cmd, cwd):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--variant", required=True, choices=["newBC", "JJ"])
+    walls = variants()
+    ap.add_argument("--variant", required=True, choices=list(walls))
     ap.add_argument("--out", required=True)
     ap.add_argument("--calibration", help="wallCalibration file (A, B, Z) for newBC; "
                     "default: the provisional cases/tfm/variants/newBC/wallCalibration")
+    ap.add_argument("--wall-friction", type=float, help="particle-wall friction coefficient mu_w of the walls "
+                    "that take one (LB; template tan 30 deg)")
     ap.add_argument("--cells", help="nx x ny x nz (default 45x60x3, or W / 3.333 mm x 60 x 3 with --width)")
     ap.add_argument("--width", type=float, help="bed width W [m] (default 0.15; the demo's reduced bed is narrower)")
     ap.add_argument("--end-time", type=float)
@@ -121,8 +147,12 @@ def main():
     m = re.fullmatch(r"(\d+)x(\d+)x(\d+)", a.cells)
     if not m:
         sys.exit(f"make_case.py: --cells '{a.cells}' is not NXxNYxNZ, e.g. 45x60x3")
-    if a.variant == "JJ" and a.calibration:
-        sys.exit("make_case.py: --calibration is for --variant newBC only")
+    wall = walls[a.variant]
+    if a.calibration and "calibration" not in wall["files"].values():
+        takers = [n for n, w in walls.items() if "calibration" in w["files"].values()]
+        sys.exit(f"make_case.py: --calibration is for --variant {' or '.join(takers)} only")
+    if a.wall_friction is not None and not 0 < a.wall_friction <= 10:
+        sys.exit(f"make_case.py: --wall-friction {a.wall_friction}: must be in (0, 10]")
 
     for name, value, lo, hi in (("--velocity", a.velocity, 0.0, 20.0), ("--restitution", a.restitution, 0.0, 1.0),
                                 ("--friction-angle", a.friction_angle, 0.0, 90.0),
@@ -146,12 +176,12 @@ def main():
     shutil.copytree(os.path.join(HERE, "template"), out)
     walls = os.path.join(out, "constant", "frontRearWalls")
     os.makedirs(walls)
-    variant = os.path.join(HERE, "variants", a.variant)
-    for name in ("U.particles", "Theta.particles"):
-        shutil.copy(os.path.join(variant, name), walls)
-    if a.variant == "newBC":
-        shutil.copy(a.calibration or os.path.join(variant, "wallCalibration"),
-                    os.path.join(out, "constant", "wallCalibration"))
+    variant = os.path.join(VARIANTS, a.variant)
+    wall_files = [os.path.join(walls, n) for n in ("U.particles", "Theta.particles")]
+    for path in wall_files:
+        shutil.copy(os.path.join(variant, os.path.basename(path)), walls)
+    for name, option in wall["files"].items():
+        shutil.copy(getattr(a, option) or os.path.join(variant, name), os.path.join(out, "constant", name))
 
     if a.width is not None or a.height is not None or a.thickness is not None:
         W, H, Z = a.width or 0.15, a.height or 0.2, a.thickness or 0.01
@@ -175,18 +205,24 @@ def main():
     if a.restitution is not None:
         set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "e", repr(a.restitution), 1)
     wall_e = a.wall_restitution if a.wall_restitution is not None else a.restitution
-    if wall_e is not None:
+    if wall_e is not None:   # the side walls' granular temperature
         set_keyword(os.path.join(out, "0.orig", "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
-        # both variants' front and rear walls have JJ's granular-temperature condition
-        set_keyword(os.path.join(walls, "Theta.particles"), "restitutionCoefficient", repr(wall_e), 1)
     if a.friction_angle is not None:
         set_keyword(os.path.join(out, "constant", "turbulenceProperties.particles"), "phi", repr(a.friction_angle), 1)
     constant = os.path.join(out, "constant")
-    if a.specularity is not None:
-        for path in [os.path.join(out, "0.orig", n) for n in ("U.particles", "Theta.particles")] + (
-                [os.path.join(walls, n) for n in ("U.particles", "Theta.particles")] if a.variant == "JJ"
-                else [os.path.join(walls, "Theta.particles")]):
+    if a.specularity is not None:   # the side walls
+        for path in [os.path.join(out, "0.orig", n) for n in ("U.particles", "Theta.particles")]:
             set_keyword(path, "specularityCoefficient", repr(a.specularity), 1)
+    # the front and rear walls: each entry the variant takes, in whichever of its files has it
+    values = {"specularity": a.specularity, "wall_restitution": wall_e, "wall_friction": a.wall_friction}
+    for key, option in wall["settings"].items():
+        if values[option] is None:
+            continue
+        holders = [p for p in wall_files if has_entry(p, key)]
+        if not holders:
+            sys.exit(f"make_case.py: variants/{a.variant}/variant.json sets '{key}', which neither wall file has")
+        for path in holders:
+            set_keyword(path, key, repr(values[option]), 1)
     if a.alpha_max is not None:
         set_keyword(os.path.join(constant, "phaseProperties"), "alphaMax", repr(a.alpha_max), 1)
         set_keyword(os.path.join(constant, "turbulenceProperties.particles"), "alphaMax", repr(a.alpha_max), 1)
@@ -246,10 +282,14 @@ def main():
         if a.purge_write < 0:
             sys.exit(f"make_case.py: --purge-write {a.purge_write}: must be >= 0 (0 keeps every write)")
         set_entry(control, "purgeWrite", str(a.purge_write))
+    if wall["libraries"] and not a.lib_dir:
+        sys.exit(f"make_case.py: --variant {a.variant} needs --lib-dir (its wall patches are ligfoam's: "
+                 f"{', '.join(wall['libraries'])})")
     if a.theta_slip_production == "off" and not a.lib_dir:
         sys.exit("make_case.py: --theta-slip-production off needs --lib-dir (its fvOption is ligfoam's)")
     if a.lib_dir:
-        names = ["libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so", "libligfoamTfmJohnsonJackson.so"]
+        names = ["libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so", "libligfoamTfmJohnsonJackson.so",
+                 *wall["libraries"]]
         if a.theta_slip_production == "off":
             names.append("libligfoamTfmThetaSources.so")
         libs = " ".join(f'"{os.path.join(os.path.abspath(a.lib_dir), n)}"' for n in names)

@@ -60,6 +60,18 @@ ligfoam_tfm_library(ligfoamTfmJohnsonJackson
   EXTRA_INCLUDES ${_tpef}/phaseCompressibleTurbulenceModels
   EXTRA_LIBS phaseCompressibleTurbulenceModels)
 
+# Li & Benyahia's (2012) wall: JJ's slip and Theta conditions with the specularity of each face
+# from its slip (TypeNames ligfoamLiBenyahiaParticleSlip, ligfoamLiBenyahiaParticleTheta); the
+# specularity itself is analysis/LiBenyahia.hpp, header-only, unit-tested in the core.
+ligfoam_tfm_library(ligfoamTfmLiBenyahia
+  LiBenyahiaWall/LiBenyahiaParticleSlipFvPatchVectorField.C
+  EXTRA_INCLUDES ${_tpef}/phaseCompressibleTurbulenceModels
+  EXTRA_LIBS phaseCompressibleTurbulenceModels)
+target_sources(ligfoamTfmLiBenyahia PRIVATE LiBenyahiaWall/LiBenyahiaParticleThetaFvPatchScalarField.C)
+set_source_files_properties(LiBenyahiaWall/LiBenyahiaParticleThetaFvPatchScalarField.C PROPERTIES LANGUAGE CXX)
+target_include_directories(ligfoamTfmLiBenyahia PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/LiBenyahiaWall
+  ${PROJECT_SOURCE_DIR}/analysis/include)
+
 # An fvOption that takes v1912's mean-slip production J2 out of the kinetic theory's Theta
 # equation (TypeName ligfoamNoThetaSlipProduction; MFIX's Syamlal-O'Brien model has none).
 ligfoam_tfm_library(ligfoamTfmThetaSources noThetaSlipProduction/noThetaSlipProduction.C)

@@ -54,7 +54,7 @@ add_test(NAME tfm.thetaSlipProduction
 set_tests_properties(tfm.thetaSlipProduction PROPERTIES LABELS integration ENVIRONMENT "${_tfm_env}" TIMEOUT 300)
 
 # ---- short twoPhaseEulerFoam runs of cases/tfm with both libraries (15 x 20 x 3 cells) ------
-foreach(variant newBC JJ)
+foreach(variant newBC JJ LB)
   foreach(np 1 2)
     add_test(NAME tfm.run.${variant}.np${np}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py run

@@ -7,7 +7,7 @@ solver's ligfoamReconstructTest).
                                                         make the bed case on a 15 x 20 x 3 mesh,
                                                         run <solver> for <steps> steps of
                                                         2e-4 s (serial or mpirun -np <np>); it must
-                                                        end, load both libraries and (newBC) log
+                                                        end, load its libraries and (newBC) log
                                                         the bound counts at each write
   tfm_case.py check <test app> <work dir> <check>       run one check of the app; it must print
                                                         "PASS <check>"; for `counters` the log
@@ -60,7 +60,7 @@ def main():
         if n_steps != steps:
             errors.append(f"{n_steps} time steps, expected {steps}")
         for lib in ("libligfoamTfmWallSlip.so", "libligfoamTfmBeetstraDrag.so",
-                    "libligfoamTfmJohnsonJackson.so"):
+                    "libligfoamTfmJohnsonJackson.so") + (("libligfoamTfmLiBenyahia.so",) if variant == "LB" else ()):
             if f"{lib}" not in open(os.path.join(work, "system", "controlDict")).read():
                 errors.append(f"{lib} is not in libs")
         if "Could not load" in out:
@@ -76,7 +76,7 @@ def main():
             if any(not 0 <= int(n) <= 300 for _, _, n in logs):
                 errors.append(f"face counts outside [0, 300]: {logs}")
         elif logs:
-            errors.append("JJ run logged calibratedParticleSlip lines")
+            errors.append(f"{variant} run logged calibratedParticleSlip lines")
         if errors:
             sys.exit("FAIL: " + "; ".join(errors) + f" (see {work}/log.twoPhaseEulerFoam)")
         print(f"OK: {variant} on {np} rank(s), {n_steps} steps; bound logs {logs}")

@@ -11,7 +11,8 @@ add_executable(ligfoam_analysis_tests
   CalibrationOutputTest.cpp
   BlockBootstrapTest.cpp
   BatchMeansTest.cpp
-  Hdf5StringAttributeTest.cpp)
+  Hdf5StringAttributeTest.cpp
+  LiBenyahiaTest.cpp)
 # WallSamplerBlock.hpp (internal to analysis/) for the test of its instruction-set variants
 target_include_directories(ligfoam_analysis_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 target_link_libraries(ligfoam_analysis_tests PRIVATE ligfoam::analysis ligfoam::analysis_testing GTest::gtest_main
