@@ -176,6 +176,11 @@ add_test(NAME launcher.compareParts
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/compare_parts.py ${PROJECT_SOURCE_DIR}
           ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-compare-parts)
 set_tests_properties(launcher.compareParts PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+# The TFM wall conditions as data: each variant consistent with its files, the names, a plan's walls.
+add_test(NAME launcher.walls
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/walls.py ${PROJECT_SOURCE_DIR}
+          ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-walls)
+set_tests_properties(launcher.walls PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
 add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"
@@ -250,6 +255,11 @@ add_test(NAME analysis.paperFindingsIntervals
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/paper_findings_intervals.py ${PROJECT_SOURCE_DIR}
           ${LIGFOAM_TEST_OUTPUT_DIR}/paper-findings-intervals)
 set_tests_properties(analysis.paperFindingsIntervals PROPERTIES LABELS unit)
+
+# wall_ranking.py's rule for the wall condition closest to the DEM, on made-up Welch intervals
+add_test(NAME analysis.wallRanking
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/analysis/wall_ranking.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(analysis.wallRanking PROPERTIES LABELS unit)
 
 # tests/validation/tfm_controls.py's statistics (t quantiles, the Welch check's size and power)
 add_test(NAME analysis.tfmControlsStatistics

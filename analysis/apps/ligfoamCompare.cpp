@@ -81,18 +81,41 @@ std::vector<std::pair<std::string, SourceSums>> readSumsFile(const std::string& 
     return sources;
 }
 
+// --tfm LABEL=FILE arguments: (label, file), refused with the argument when malformed, labelled
+// as a source of its own (DEM, TFM new BC, TFM JJ) or given twice.
+std::vector<std::pair<std::string, std::string>> labelledSources(const std::vector<std::string>& arguments) {
+    std::vector<std::pair<std::string, std::string>> sources;
+    for (const std::string& a : arguments) {
+        const auto eq = a.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == a.size()) {
+            throw CompareError(fmt::format("--tfm '{}': expected LABEL=FILE, e.g. 'TFM LB=fieldSnapshots.h5'", a));
+        }
+        const std::string label = a.substr(0, eq);
+        const bool taken = std::any_of(sources.begin(), sources.end(), [&](const auto& s) { return s.first == label; });
+        if (label == "DEM" || label == "TFM new BC" || label == "TFM JJ" || taken) {
+            throw CompareError(fmt::format("--tfm '{}': the label '{}' is {}", a, label,
+                                           taken ? "given twice" : "another option's source (--dem, --tfm-new, --tfm-jj)"));
+        }
+        sources.emplace_back(label, a.substr(eq + 1));
+    }
+    return sources;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"ligfoam-compare: DEM and TFM solids hold-up, velocity profiles, convection cells and bubbles"};
     std::string dem, tfmNew, tfmJJ, outputDir = ".";
-    std::vector<std::string> reuse, sumsFiles;
+    std::vector<std::string> reuse, sumsFiles, tfmOthers;
     std::vector<double> fieldWindow, bubbleWindow, demWindow, tfmWindow;
     bool noFigures = false, sumsOnly = false;
     CompareOptions o;
     app.add_option("--dem", dem, "DEM particle snapshots (ligfoam-particles HDF5)");
     app.add_option("--tfm-new", tfmNew, "TFM field snapshots, new BC (ligfoam-fields HDF5)");
     app.add_option("--tfm-jj", tfmJJ, "TFM field snapshots, Johnson & Jackson BC");
+    app.add_option("--tfm", tfmOthers,
+                   "LABEL=FILE: TFM field snapshots of another wall condition, compared as source LABEL "
+                   "(e.g. 'TFM LB=fieldSnapshots.h5'; repeatable)");
     app.add_option("--reuse", reuse,
                    "compare.json of an earlier comparison: each of its sources (DEM, TFM new BC, TFM JJ) not given "
                    "above joins this one as analysed then (same options required; windows as they were)");
@@ -136,9 +159,11 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     try {
-        if (dem.empty() && tfmNew.empty() && tfmJJ.empty() && reuse.empty() && sumsFiles.empty()) {
-            throw CompareError("no source: give at least one of --dem, --tfm-new, --tfm-jj, --sums, --reuse");
+        if (dem.empty() && tfmNew.empty() && tfmJJ.empty() && tfmOthers.empty() && reuse.empty() &&
+            sumsFiles.empty()) {
+            throw CompareError("no source: give at least one of --dem, --tfm-new, --tfm-jj, --tfm, --sums, --reuse");
         }
+        const std::vector<std::pair<std::string, std::string>> otherTfm = labelledSources(tfmOthers);
         if (fieldWindow.size() == 2) o.fieldWindow = TimeWindow{fieldWindow[0], fieldWindow[1]};
         if (bubbleWindow.size() == 2) o.bubbleWindow = TimeWindow{bubbleWindow[0], bubbleWindow[1]};
         o.validate();
@@ -161,6 +186,9 @@ int main(int argc, char** argv) {
         if (!dem.empty()) summed.emplace_back("DEM", sumDem(SnapshotReader(dem), demOptions, bothWindows));
         if (!tfmNew.empty()) summed.emplace_back("TFM new BC", sumTfm(FieldSnapshotReader(tfmNew), tfmOptions, bothWindows));
         if (!tfmJJ.empty()) summed.emplace_back("TFM JJ", sumTfm(FieldSnapshotReader(tfmJJ), tfmOptions, bothWindows));
+        for (const auto& [label, path] : otherTfm) {
+            summed.emplace_back(label, sumTfm(FieldSnapshotReader(path), tfmOptions, bothWindows));
+        }
         const nlohmann::json mine = analysisOptions(o.toJson());
         for (const std::string& path : sumsFiles) {
             for (auto& [label, part] : readSumsFile(path)) {
@@ -182,7 +210,7 @@ int main(int argc, char** argv) {
             }
         }
         const auto rank = [](const std::string& label) {   // the DEM first: the others' reference
-            return label == "DEM" ? 0 : label == "TFM new BC" ? 1 : 2;
+            return label == "DEM" ? 0 : label == "TFM new BC" ? 1 : label == "TFM JJ" ? 2 : 3;
         };
         std::stable_sort(summed.begin(), summed.end(),
                          [&rank](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });

@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_json  # noqa: E402  (beside this script)
 
-STYLE = {"DEM": ("k", "o"), "TFM new BC": ("tab:blue", "s"), "TFM JJ": ("tab:red", "^")}
+STYLE = {"DEM": ("k", "o"), "TFM new BC": ("tab:blue", "s"), "TFM JJ": ("tab:red", "^"), "TFM LB": ("tab:green", "D")}
 
 
 def arr(values):

@@ -15,6 +15,24 @@ import re
 import sys
 
 
+def patch_type(path):
+    with open(path) as f:
+        m = re.search(r"^\s*type\s+(\w+)\s*;", f.read(), re.M)
+    return m.group(1) if m else None
+
+
+def case_variant(case):
+    """The wall variant (cases/tfm/variants) whose front and rear walls' solids condition the case has."""
+    mine = patch_type(os.path.join(case, "constant", "frontRearWalls", "U.particles"))
+    variants = os.path.join(os.path.dirname(os.path.abspath(__file__)), "variants")
+    found = [v for v in sorted(os.listdir(variants))
+             if patch_type(os.path.join(variants, v, "U.particles")) == mine]
+    if len(found) != 1:
+        sys.exit(f"add_field_snapshots.py: {case}: its front and rear walls ({mine}) are not one variant's; "
+                 "give --variant")
+    return found[0]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--case", required=True)
@@ -40,9 +58,7 @@ def main():
         text = f.read()
     if re.search(r"^functions\b", text, re.M):
         sys.exit(f"add_field_snapshots.py: {control} already has a 'functions' entry")
-    variant = a.variant
-    if variant is None:
-        variant = "newBC" if os.path.isfile(os.path.join(case, "constant", "wallCalibration")) else "JJ"
+    variant = a.variant or case_variant(case)
     # the kinetic theory's granular temperature, where the case has one (not phasePressure's)
     with open(os.path.join(case, "constant", "turbulenceProperties.particles")) as f:
         kinetic = re.search(r"^\s*RASModel\s+kineticTheory;", f.read(), re.M)

@@ -16,6 +16,7 @@ from .packed_bed import default_restart, missing_packed_bed, pack_bed, packed_be
 from .paths import RUN
 from .pipeline import demo, pipeline
 from .tfm import tfm_case
+from .walls import of_wall_bc
 
 USAGE = """ligfoam: one command per use of the ligfoam pipeline.
 
@@ -26,7 +27,7 @@ USAGE = """ligfoam: one command per use of the ligfoam pipeline.
                                          the coupled CFD-DEM run (ligfoamCoupledFoam); --resume
                                          continues it from its last checkpoint
   ligfoam calibrate <particles.h5> [-o DIR] [--from T]   the wall-BC fit (ligfoam-calibrate)
-  ligfoam tfm <case> --wall-bc <wallCalibration|jj> [--np N] [--end-time T] [--width W]
+  ligfoam tfm <case> --wall-bc <wallCalibration|jj|lb> [--np N] [--end-time T] [--width W]
                                          a twoPhaseEulerFoam rerun with the calibrated or the
                                          Johnson & Jackson front/rear-wall BC, sampled at 50 Hz
   ligfoam compare --dem F --tfm-new F --tfm-jj F [-o DIR] [...]   figures 4-6 and the report
@@ -108,7 +109,7 @@ def cmd_tfm(args):
         restart = require_packed_bed(bed, args.case, args.width, user="TFM rerun",
                                      why=f"{args.case} gives no U_mf: it is computed at the packed bed's alpha_s")
         bed = with_velocity(bed, restart)
-    out = fresh_dir(args.out or os.path.join(RUN, f"{name}-tfm-{'JJ' if args.wall_bc == 'jj' else 'newBC'}"))
+    out = fresh_dir(args.out or os.path.join(RUN, f"{name}-{of_wall_bc(args.wall_bc).stage}"))
     solver = tfm_case(bed, out, args.wall_bc, args.end_time, args.np)
     if args.dry_run:
         say(f"{name} TFM: case made in {out}; run it with: cd {out} && {' '.join(solver)}")
@@ -188,7 +189,8 @@ def parser():
     p.set_defaults(func=cmd_calibrate, passes_extra=True)
     p = sub.add_parser("tfm", help="twoPhaseEulerFoam rerun with the new or the JJ front/rear-wall BC")
     p.add_argument("case")
-    p.add_argument("--wall-bc", required=True, help="wallCalibration include file (new BC) or 'jj'")
+    p.add_argument("--wall-bc", required=True, help="the front and rear walls: a wallCalibration include file "
+                   "(the new BC), 'jj' (Johnson & Jackson) or 'lb' (Li & Benyahia)")
     p.add_argument("--np", type=RANKS, default=1)
     p.add_argument("--end-time", type=END_TIME)
     p.add_argument("--width", type=WIDTH, help="bed width [m] (default: the case's)")

@@ -14,11 +14,21 @@ import shutil
 
 from .comparison import compare_sums
 from .console import say
+from .walls import by_label
 
 EDGE_GAP = 1e-3  # s: below a frame interval (1 kHz), above written times' round-off
 BATCH = 1.0      # s: ligfoam-compare's --batch-length (its default); part edges are multiples of it
-SOURCE_FLAG = {"DEM": "--dem", "TFM new BC": "--tfm-new", "TFM JJ": "--tfm-jj"}
-FILE_STEM = {"DEM": "dem", "TFM new BC": "tfm-newBC", "TFM JJ": "tfm-JJ"}
+SOURCE_FLAG = {"DEM": "--dem", "TFM new BC": "--tfm-new", "TFM JJ": "--tfm-jj"}   # the others: --tfm LABEL=FILE
+
+
+def source_args(label, snapshots):
+    """ligfoam-compare's arguments of the source `label` read from `snapshots`."""
+    return [SOURCE_FLAG[label], snapshots] if label in SOURCE_FLAG else ["--tfm", f"{label}={snapshots}"]
+
+
+def file_stem(label):
+    """A source's part files: dem-*, or its wall condition's stage (tfm-JJ-*)."""
+    return "dem" if label == "DEM" else by_label(label).stage
 
 
 def on_batch_edge(t):
@@ -50,10 +60,10 @@ def sum_part(top, label, snapshots, start, end, field_from, bubble_from, flags, 
     with `key` (what the part was made from: the run, the windows' starts, the flags)."""
     folder = os.path.join(top, "compare-sums")
     os.makedirs(folder, exist_ok=True)
-    name = f"{FILE_STEM[label]}-{start:g}-{end:g}.json"
+    name = f"{file_stem(label)}-{start:g}-{end:g}.json"
     partial = os.path.join(folder, name + ".partial")
     shutil.rmtree(partial, ignore_errors=True)
-    compare_sums([SOURCE_FLAG[label], snapshots, *windows(start, end, field_from, bubble_from), *flags], partial)
+    compare_sums([*source_args(label, snapshots), *windows(start, end, field_from, bubble_from), *flags], partial)
     os.replace(os.path.join(partial, "sums.json"), os.path.join(folder, name))
     shutil.rmtree(partial, ignore_errors=True)
     say(f"compare: {label} summed over t = {start:g} .. {end:g} s (compare-sums/{name})")

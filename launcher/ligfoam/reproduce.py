@@ -49,13 +49,14 @@ from .coupled import make_coupled_case, solver_command
 from .packed_bed import default_restart, pack_bed, packed_bed_problems
 from .paths import ROOT, RUN
 from .reproduce_export import export as export_reproduction, seed as seed_from_export
-from .reproduce_plan import PAPER_PLAN, STAGES, plan_of, remaining
+from .reproduce_plan import PAPER_PLAN, STAGES, coupled_again, plan_of, remaining
 from .reproduce_files import EPS, Refused, code_version, hms, next_log, pairs, say, set_aside, sha256
 from .reproduce_state import (JJ_CURVE, SCHEMA, VERSION, migrate_calibration_inputs, migrate_tfm_inputs,
                               migrated_case, refuse_other_set_up, tfm_settings)
 # read here by tests/results/check_results.py
 from .reproduce_summary import BEGIN, END, analysis_script, paper_findings, summary_block  # noqa: F401
 from .reproduce_tfm import sum_tfm, tfm, tfm_bubbles_from
+from .walls import walls
 
 
 class Reproduction:
@@ -86,6 +87,10 @@ class Reproduction:
         if state.get("schema") != SCHEMA:
             raise Refused(f"{self.state_path}: not a reproduction state file (schema {state.get('schema')!r})")
         return state
+
+    def walls(self):
+        """The plan's TFM wall conditions (walls.py), the calibrated one first."""
+        return walls(self.state["plan"].get("walls"))   # a plan stored before it had walls: the default
 
     def save(self):
         tmp = self.state_path + ".tmp"
@@ -183,7 +188,8 @@ class Reproduction:
         if rec.get("elsewhere"):
             if rec["completedTo"] >= end - EPS:
                 say(f"coupled: done to t = {rec['completedTo']:g} s where the export was made (its snapshots are "
-                    "not here; it runs again here before the comparison)")
+                    "not here; " + ("it runs again here before the comparison)" if coupled_again(self.state)
+                                    else "the export's sums of them are, for the comparison)"))
                 return
             say(f"coupled: to extend it to t = {end:g} s it runs again here (its checkpoint is not in the export)")
             self.redo_coupled()
@@ -361,9 +367,10 @@ class Reproduction:
 
     def compare(self):
         plan, st = self.state["plan"], self.state["stages"]
-        if st["coupled"].get("elsewhere") and "compare" not in st:
-            say("compare: it needs the DEM's particle snapshots, which the export does not hold: the coupled run "
-                "runs again here, then its calibration (the new-BC rerun is kept if A, B and Z come out the same)")
+        if coupled_again(self.state):
+            say("compare: it needs the DEM's sums or particle snapshots, which the export does not hold: the "
+                "coupled run runs again here, then its calibration (the new-BC rerun is kept if A, B and Z come "
+                "out the same)")
             self.redo_coupled()
             self.calibration()
             tfm(self)
@@ -371,7 +378,7 @@ class Reproduction:
         sum_tfm(self)
         out = os.path.join(self.top, "compare")
         parts = self.state.get("compareSums", {})
-        missing = [label for label in ("DEM", "TFM new BC", "TFM JJ") if not parts.get(label)]
+        missing = [label for label in ["DEM"] + [w.label for w in self.walls()] if not parts.get(label)]
         if missing and "compare" in st:
             say(f"compare: kept as it was made ({os.path.join(out, 'report.md')}): the snapshots of "
                 f"{', '.join(missing)} are not here to sum")
@@ -379,10 +386,10 @@ class Reproduction:
         if missing:
             raise Refused(f"compare: no sums of {', '.join(missing)} (their snapshots are not in {self.top})")
         inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
-                  "tfmTo": [st[f"tfm-{v}"]["completedTo"] for v in ("newBC", "JJ")], "tfmDiscard": plan["tfmDiscard"],
+                  "tfmTo": [st[w.stage]["completedTo"] for w in self.walls()], "tfmDiscard": plan["tfmDiscard"],
                   "tfmBubblesFrom": tfm_bubbles_from(self),
                   # which runs: their calibration and [tfm] settings (a rerun to the same end time is another run)
-                  "tfmRuns": [st[f"tfm-{v}"]["inputs"] for v in ("newBC", "JJ")],
+                  "tfmRuns": [st[w.stage]["inputs"] for w in self.walls()],
                   "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"],
                   "options": self.own_flags["compare"],
                   "sums": {label: [[p["from"], p["to"]] for p in parts[label]] for label in sorted(parts)}}
@@ -427,6 +434,9 @@ def add_arguments(p):
                    f"{PAPER_PLAN['tfmEndTime']:g}: the paper's 55 s of averages)")
     p.add_argument("--block-frames", type=FRAMES, help="bootstrap block of the calibration [frames] (default: "
                    "the case file's [calibration] block_frames)")
+    p.add_argument("--walls", metavar="A,B,...", help="the TFM reruns' front and rear wall conditions, "
+                   f"folders of cases/tfm/variants (default {','.join(PAPER_PLAN['walls'])}: the paper's; "
+                   "also LB, Li & Benyahia's); they run two at a time")
     p.add_argument("--until", choices=STAGES[1:], help="stop after this stage")
     p.add_argument("--from-export", metavar="DIR", help="start a new reproduction folder from an export (e.g. "
                    "results/paper/<case>): its calibration is kept and the TFM reruns run from it; the coupled run "

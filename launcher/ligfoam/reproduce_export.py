@@ -9,6 +9,9 @@ import time
 from .packed_bed import default_restart
 from .paths import BUILD, ROOT, RUN
 from .reproduce_files import Refused, say, sha256
+from .reproduce_plan import dem_summed
+from . import tfm_restarts as restarts
+from .walls import walls
 from .reproduce_state import SCHEMA, refuse_other_set_up
 from .reproduce_summary import analysis_script, paper_findings, write_summary
 
@@ -69,6 +72,11 @@ def export(r, dest):
                 text = text.replace(old, new)
             with open(target, "w", encoding="utf-8") as f:
                 f.write(text)
+    for w in r.walls():   # the TFM runs' restarts at their last part edge (binary fields)
+        restart = r.state["stages"].get(w.stage, {}).get("restart")
+        if restart and os.path.isdir(os.path.join(r.top, restart["dir"])):
+            shutil.rmtree(os.path.join(dest, restarts.FOLDER, w.stage), ignore_errors=True)
+            shutil.copytree(os.path.join(r.top, restart["dir"]), os.path.join(dest, restart["dir"]))
     state = json.loads(json.dumps(r.state))
     state["identity"]["packedBed"]["report"] = report
     text = json.dumps(state, indent=1) + "\n"
@@ -141,16 +149,33 @@ def seed(r, export_dir):
     st["calibration"]["inputs"]["coupledRun"] = coupled["run"]
     # the export rewrote the file's paths: the TFM rerun takes its A, B, Z, not its SHA-256
     st["calibration"]["wallCalibrationSha256"] = sha256(os.path.join(r.top, "calibration", "wallCalibration"))
-    for variant in ("newBC", "JJ"):
+    # The DEM's sums are kept: the comparison then needs no coupled run here. A TFM run not compared
+    # yet goes on from its restart at its last part edge, with its sums up to it; one without a
+    # restart there is dropped with its sums (its fields are not exported) and runs again from t = 0.
+    exported_sums, sums = state.get("compareSums", {}), {}
+    dem = [p for p in exported_sums.get("DEM", []) if os.path.isfile(os.path.join(export_dir, p["file"]))]
+    if dem:
+        sums["DEM"] = dem
+    for w in walls(state["plan"].get("walls")):
+        rec = st.get(w.stage)
         if "compare" in st:
-            st[f"tfm-{variant}"]["elsewhere"] = True
-        else:   # not compared yet: their fields, which the comparison needs, are not exported
-            st.pop(f"tfm-{variant}", None)
-    state.pop("compareSums", None)   # made from snapshots that stayed where the export was made
+            st[w.stage]["elsewhere"] = True
+        elif rec is not None and restarts.restorable(state, export_dir, w):
+            shutil.copytree(os.path.join(export_dir, rec["restart"]["dir"]), os.path.join(r.top, rec["restart"]["dir"]))
+            rec["completedTo"] = rec["restart"]["time"]
+            sums[w.label] = exported_sums.get(w.label, [])
+        else:
+            st.pop(w.stage, None)
+    for p in (p for parts in sums.values() for p in parts):
+        os.makedirs(os.path.dirname(os.path.join(r.top, p["file"])), exist_ok=True)
+        shutil.copyfile(os.path.join(export_dir, p["file"]), os.path.join(r.top, p["file"]))
+    state["compareSums"] = sums
     # relative to this folder: an export of this reproduction holds no absolute path
     state["seededFrom"] = {"export": os.path.relpath(export_dir, r.top),
                            "at": time.strftime("%Y-%m-%d %H:%M:%S")}
     r.state = state
     r.save()
+    again = "is not run again here: its sums for the comparison are in the export" if dem_summed(state) else \
+        "is run again here only when the comparison needs it"
     say(f"seeded {r.top} from {export_dir}: calibration A, B of {state['identity']['case']} kept; the coupled "
-        f"run (t = 0 .. {coupled['completedTo']:g} s) is run again here only when the comparison needs it")
+        f"run (t = 0 .. {coupled['completedTo']:g} s) {again}")

@@ -4,6 +4,7 @@ import re
 
 from .paths import FULL_BED_WIDTH
 from .reproduce_files import EPS, Refused
+from .walls import DEFAULT as DEFAULT_WALLS, wall, walls
 
 STAGES = ("packed bed", "coupled", "calibration", "tfm", "compare")
 
@@ -17,7 +18,7 @@ PLANNING_TFM = 800.0
 # block_frames). tfmPartLength: the TFM runs stop every this many simulated seconds to sum their
 # new frames for the comparison (compare_parts.py), so that an export holds them.
 PAPER_PLAN = {"startUp": 1.0, "coupledEndTime": 11.0, "tfmDiscard": 5.0, "tfmEndTime": 60.0,
-              "blockFrames": None, "tfmBubbleWindow": 25.0, "tfmPartLength": 10.0}
+              "blockFrames": None, "tfmBubbleWindow": 25.0, "tfmPartLength": 10.0, "walls": list(DEFAULT_WALLS)}
 
 
 def plan_of(stored, args):
@@ -34,6 +35,13 @@ def plan_of(stored, args):
             raise Refused(f"{flag} {value:g}: this reproduction already runs to {stored[key]:g} s; an end "
                           "time can only be extended")
         plan[key] = value
+    if getattr(args, "walls", None):
+        try:
+            plan["walls"] = [wall(n).name for n in args.walls.split(",")]
+        except ValueError as e:
+            raise Refused(f"--walls {args.walls}: {e}") from None
+        if len(set(plan["walls"])) != len(plan["walls"]):
+            raise Refused(f"--walls {args.walls}: a wall condition given twice")
     if not plan["coupledEndTime"] > plan["startUp"]:
         raise Refused(f"--coupled-end-time {plan['coupledEndTime']:g} s: must exceed --start-up "
                       f"{plan['startUp']:g} s (the calibration uses the frames in between)")
@@ -41,6 +49,22 @@ def plan_of(stored, args):
         raise Refused(f"--tfm-end-time {plan['tfmEndTime']:g} s: must exceed --tfm-discard "
                       f"{plan['tfmDiscard']:g} s")
     return plan
+
+
+def dem_summed(state):
+    """Whether the DEM's sums for the comparison cover its whole window (start-up to the coupled
+    run's end): then the comparison needs none of its snapshots."""
+    parts = state.get("compareSums", {}).get("DEM", [])
+    end = state["stages"].get("coupled", {}).get("completedTo")
+    return bool(parts) and end is not None and min(p["from"] for p in parts) <= state["plan"]["startUp"] + EPS \
+        and max(p["to"] for p in parts) >= end - EPS
+
+
+def coupled_again(state):
+    """Whether a seeded reproduction runs its coupled run again here before the comparison: its
+    snapshots are where the export was made, and the export's DEM sums do not cover its window."""
+    st = state["stages"]
+    return bool(st.get("coupled", {}).get("elsewhere")) and "compare" not in st and not dem_summed(state)
 
 
 def rate(state, width, stage, planning):
@@ -57,10 +81,11 @@ def remaining(state, width, after):
     if STAGES.index(after) < STAGES.index("coupled"):
         done = st.get("coupled", {}).get("completedTo", 0.0)
         left += max(plan["coupledEndTime"] - done, 0) * rate(state, width, "coupled", PLANNING_COUPLED)
-    if st.get("coupled", {}).get("elsewhere") and "compare" not in st:   # run again before the comparison
+    if coupled_again(state):
         left += plan["coupledEndTime"] * rate(state, width, "coupled", PLANNING_COUPLED)
     if STAGES.index(after) < STAGES.index("tfm"):
-        done = min(st.get(f"tfm-{v}", {}).get("completedTo", 0.0) for v in ("newBC", "JJ"))
-        slower = max(rate(state, width, "tfm-newBC", PLANNING_TFM), rate(state, width, "tfm-JJ", PLANNING_TFM))
-        left += max(plan["tfmEndTime"] - done, 0) * slower
+        # the runs go side by side, two at a time (one core each)
+        behind = sorted((max(plan["tfmEndTime"] - st.get(w.stage, {}).get("completedTo", 0.0), 0)
+                         * rate(state, width, w.stage, PLANNING_TFM) for w in walls(plan["walls"])), reverse=True)
+        left += sum(behind[::2])
     return left

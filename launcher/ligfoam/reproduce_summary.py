@@ -6,6 +6,7 @@ import os
 
 from .paths import ROOT
 from .reproduce_files import hms
+from .walls import DEFAULT, walls
 
 
 def analysis_script(root, name):
@@ -72,7 +73,7 @@ def summary_block(dest):
                     + f"; coupled run on {ident['np']} rank(s)"),
             ("plan", f"DEM start-up {plan['startUp']:g} s, coupled run to {plan['coupledEndTime']:g} s; TFM runs to "
                      f"{plan['tfmEndTime']:g} s, the first {plan['tfmDiscard']:g} s left out")]
-    for name, label in (("coupled", "coupled CFD-DEM"), ("tfm-newBC", "TFM, new BC"), ("tfm-JJ", "TFM, JJ")):
+    for name, label in [("coupled", "coupled CFD-DEM")] + [(w.stage, w.title) for w in walls(plan.get("walls", DEFAULT))]:
         rec = stages.get(name, {})
         sim, wall, cpu = stage_time(rec)
         reached = f"t = 0 .. {rec['completedTo']:g} s" if "completedTo" in rec else \
@@ -135,7 +136,8 @@ def summary_block(dest):
                + (f" --packing-seed {ident['packingSeed']}" if ident.get("packingSeed") else "")
                + f" --start-up {plan['startUp']:g} --coupled-end-time {plan['coupledEndTime']:g}"
                + f" --tfm-discard {plan['tfmDiscard']:g} --tfm-end-time {plan['tfmEndTime']:g}"
-               + (f" --block-frames {plan['blockFrames']}" if plan.get("blockFrames") else ""))
+               + (f" --block-frames {plan['blockFrames']}" if plan.get("blockFrames") else "")
+               + (f" --walls {','.join(plan['walls'])}" if tuple(plan.get("walls", DEFAULT)) != DEFAULT else ""))
     figures = [f for f in ("calibration/figures/figure1_scatter.png", "calibration/figures/figure2_hwZ.png",
                            "compare/fig4_alpha_map.png", "compare/fig5_holdup_velocity.png", "compare/fig6_bubbles.png")
                if os.path.isfile(os.path.join(dest, f))]
@@ -145,6 +147,10 @@ def summary_block(dest):
         lines += ["", "Figures: " + ", ".join(f"[{os.path.basename(f)}]({f})" for f in figures)
                   + (". The paper's findings next to ours: [findings.md](findings.md)."
                      if os.path.isfile(os.path.join(dest, "findings.md")) else ".")]
+    ranking = analysis_script(ROOT, "wall_ranking").markdown(cmp_) if cmp_ else ""
+    if ranking:   # two or more wall conditions compared with intervals
+        lines += ["", "Which wall condition is closest to the DEM, metric by metric (the rule: "
+                  "analysis/scripts/wall_ranking.py, fixed before these runs):", "", ranking.rstrip("\n")]
     lines += ["", END]
     return "\n".join(lines)
 

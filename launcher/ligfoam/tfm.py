@@ -6,7 +6,7 @@ import subprocess
 import sys
 import time
 
-from . import casefile, cases
+from . import casefile, cases, walls
 from .console import fail, mpi_env, run_checked, say
 from .paths import BUILD, ROOT, TFM_SOLVER
 
@@ -29,7 +29,8 @@ def closure_flags(bed):
     return ["--restitution", repr(bed["tfmRestitution"]), "--wall-restitution", repr(bed["wallRestitution"]),
             "--friction-angle", repr(bed["frictionAngleDeg"]), "--specularity", repr(bed["specularity"]),
             "--alpha-max", repr(bed["alphaMax"]), "--alpha-min-friction", repr(bed["alphaMinFriction"]),
-            "--drag", cases.tfm_drag(bed), "--theta-slip-production", bed["thetaSlipProduction"]]
+            "--drag", cases.tfm_drag(bed), "--theta-slip-production", bed["thetaSlipProduction"],
+            "--wall-friction", repr(bed["wallFrictionCoefficient"])]
 
 
 def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=None, resumable=False):
@@ -53,18 +54,20 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
         make += ["--purge-write", str(purge_write)]
     if resumable:
         make += ["--start-from-latest"]
-    if wall_bc == "jj":
-        make += ["--variant", "JJ"]
+    wall = walls.of_wall_bc(wall_bc)
+    if not wall.calibrated:
+        make += ["--variant", wall.name]
     else:
         if not os.path.isfile(wall_bc):
             fail(f"--wall-bc {wall_bc!r}: no such calibration file (give the wallCalibration include "
-                 "file written by ligfoam calibrate, or 'jj')")
+                 "file written by ligfoam calibrate, or one of "
+                 f"{', '.join(repr(w.name.lower()) for w in walls.all_walls() if not w.calibrated)})")
         missing = [k for k in ("A", "B", "Z") if k not in wall_coefficients(wall_bc)]
         if missing:
             fail(f"--wall-bc {wall_bc}: no numeric {', '.join(missing)} entr{'y' if len(missing) == 1 else 'ies'} "
                  "(a wallCalibration file of ligfoam calibrate holds 'A <number>;', 'B <number>;' and "
                  "'Z <number>;' lines)")
-        make += ["--variant", "newBC", "--calibration", wall_bc]
+        make += ["--variant", wall.name, "--calibration", wall_bc]
     if end_time:
         make += ["--end-time", repr(end_time)]
     run_checked(make, "making the TFM case")

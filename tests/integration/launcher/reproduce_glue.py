@@ -16,7 +16,8 @@
      packed bed), and the committed-results check on
      what it wrote: it passes, and fails once a figure the README states is changed;
   6. --from-export: the TFM reruns of a new folder from an export's calibration, no coupled run;
-     then the comparison, before which the coupled run runs again and is recalibrated: the new-BC
+     with the export's DEM sums the comparison needs none either (its DEM entry is the export's);
+     without them the comparison runs the coupled run again first, and recalibrates: the new-BC
      rerun is kept if A, B and Z come out the same, and redone otherwise; the JJ rerun is kept.
      Seeded with other [calibration] options, the calibration is refused (its snapshots are not
      there), and the export's is kept;
@@ -225,6 +226,56 @@ def main():
         exported["stages"].pop(stage)
     with open(os.path.join(early, "reproduce.json"), "w") as f:
         json.dump(exported, f)
+    # an export with the DEM's sums for the comparison: a folder seeded from it compares with no
+    # coupled run here, from those sums; the others below are seeded from one without them
+    early_sums = early + "-with-sums"
+    shutil.copytree(early, early_sums)
+    shutil.rmtree(os.path.join(early, "compare-sums"))
+    exported.pop("compareSums")
+    with open(os.path.join(early, "reproduce.json"), "w") as f:
+        json.dump(exported, f)
+    seeded_sums = os.path.join(work, "seeded-with-sums")
+    # its TFM reruns to 1 s: their part ends on a batch edge, where a run's restart is kept
+    r = run("reproduce", case_file, "--from-export", early_sums, "--out", seeded_sums, "--tfm-end-time", "1")
+    check("is not run again here" in r.stdout and not os.path.exists(os.path.join(seeded_sums, "coupled")),
+          f"seeded with the DEM's sums, the coupled run ran again: {r.stdout[-600:]}")
+    with open(os.path.join(dest, "compare", "compare.json")) as f:
+        dem_there = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]
+                     if x.get("label") == "DEM"]   # the case: its path, made relative by the export
+    with open(os.path.join(seeded_sums, "compare", "compare.json")) as f:
+        dem_here = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]
+                    if x.get("label") == "DEM"]
+    check(len(dem_here) == 1 and dem_here == dem_there,
+          "the comparison from the export's DEM sums differs from the export's in its DEM entry")
+    #    an export taken while the TFM reruns run (their part to 1 s summed, not compared): a folder
+    #    seeded from it goes on from their restarts at 1 s, and its comparison to 1.2 s is the one of
+    #    the folder the export was taken from, continued there; so are the field frames
+    mid_run = os.path.join(work, "results-mid-run", "glue_case")
+    run("reproduce", case_file, "--out", seeded_sums, "--export", mid_run)
+    with open(os.path.join(mid_run, "reproduce.json")) as f:
+        exported_mid = json.load(f)
+    exported_mid["stages"].pop("compare")
+    with open(os.path.join(mid_run, "reproduce.json"), "w") as f:
+        json.dump(exported_mid, f)
+    restored = os.path.join(work, "seeded-mid-run")
+    run("reproduce", case_file, "--from-export", mid_run, "--out", restored, "--tfm-end-time", "1.2")
+    run("reproduce", case_file, "--out", seeded_sums, "--tfm-end-time", "1.2")
+    for v in ("newBC", "JJ"):
+        check(os.path.isfile(os.path.join(restored, f"tfm-{v}", "log.restore")),
+              f"tfm-{v} of the folder seeded mid-run was not restored from its restart")
+        with h5py.File(os.path.join(restored, f"tfm-{v}", "fieldSnapshots.h5"), "r") as f:
+            t_here, a_here = f["frames/time"][:], f["fields/alpha_s"][:]
+        with h5py.File(os.path.join(seeded_sums, f"tfm-{v}", "fieldSnapshots.h5"), "r") as f:
+            t_there = f["frames/time"][:]
+            a_there = f["fields/alpha_s"][:][t_there >= 1.0 - 1e-9]
+        check(np.allclose(t_here, np.arange(100, 121) * 0.01, atol=1e-9) and np.array_equal(a_here, a_there),
+              f"tfm-{v} restored: frames at {list(t_here)}, alpha_s the continued run's: "
+              f"{a_here.shape == a_there.shape and np.array_equal(a_here, a_there)}")
+    with open(os.path.join(restored, "compare", "compare.json")) as f:
+        here = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]]
+    with open(os.path.join(seeded_sums, "compare", "compare.json")) as f:
+        there = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]]
+    check(here == there, "the comparison of the folder seeded mid-run differs from the continued one's")
     # seeded with other [calibration] options: refused at the calibration (its snapshots are not
     # here), naming the option, and the export's calibration kept as it was
     other_case = os.path.join(work, "glue_case_other", "glue_case.toml")

@@ -73,3 +73,22 @@ add_test(NAME tfm.solverIdentity
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solver_identity.py ${PROJECT_SOURCE_DIR}/cases/tfm/make_case.py
           ${CMAKE_BINARY_DIR}/lib ${_tfm_out}/solverIdentity $<TARGET_FILE:ligfoamTwoPhaseEulerFoam>)
 set_tests_properties(tfm.solverIdentity PROPERTIES LABELS integration ENVIRONMENT "${_tfm_env}" TIMEOUT 300)
+
+# ---- the Li & Benyahia wall patches in the LB run's case: closed forms face by face and the
+#      wall-shear and Theta flux balances of Johnson & Jackson with their phi(r)
+add_executable(ligfoamTfmLiBenyahiaTest ligfoamTfmLiBenyahiaTest.C)
+set_source_files_properties(ligfoamTfmLiBenyahiaTest.C PROPERTIES LANGUAGE CXX)
+openfoam_target(ligfoamTfmLiBenyahiaTest
+  INCLUDES ${LIGFOAM_TFM_INCLUDES}
+  RAW_INCLUDES ${LIGFOAM_TFM_RAW_INCLUDES}
+  LIBS ${LIGFOAM_TFM_LIBS} phaseCompressibleTurbulenceModels turbulenceModels
+       compressibleTurbulenceModels incompressibleTransportModels fvOptions sampling)
+target_include_directories(ligfoamTfmLiBenyahiaTest PRIVATE ${PROJECT_SOURCE_DIR}/analysis/include)
+target_link_libraries(ligfoamTfmLiBenyahiaTest PRIVATE ligfoamTfmLiBenyahia ligfoam::warnings)
+foreach(check slip theta)
+  add_test(NAME tfm.liBenyahia.${check}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tfm_case.py check
+            $<TARGET_FILE:ligfoamTfmLiBenyahiaTest> ${_tfm_out}/run.LB.np1 ${check})
+  set_tests_properties(tfm.liBenyahia.${check} PROPERTIES LABELS integration
+    ENVIRONMENT "${_tfm_env}" FIXTURES_REQUIRED tfmRun.LB.np1)
+endforeach()

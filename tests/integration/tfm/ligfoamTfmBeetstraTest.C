@@ -22,21 +22,16 @@ Description
 #include "twoPhaseSystem.H"
 #include "phaseModel.H"
 #include "coupling/BeetstraDrag.hpp"
+#include "tfmTestChecks.H"
 
 #include <cmath>
 #include <string>
 
 using namespace Foam;
+using ligfoamTfmTest::close;
 
 namespace
 {
-
-int nFailures = 0;
-
-bool close(const double a, const double b, const double rel)
-{
-    return std::abs(a - b) <= rel*std::max(std::abs(a), std::abs(b));
-}
 
 void checkKernel()
 {
@@ -56,7 +51,7 @@ void checkKernel()
             ++n;
             if (!close(tfm, core, 1e-12))
             {
-                ++nFailures;
+                ++ligfoamTfmTest::nFailures;
                 Info<< "FAIL F(" << phi << ", " << Re << ") = " << tfm
                     << ", core " << core << endl;
             }
@@ -65,7 +60,7 @@ void checkKernel()
     // F -> 1 for phi -> 0, Re -> 0 (docs/physics.md check value), exact
     if (dragModels::BeetstraMonodisperse::F(0, 0) != 1)
     {
-        ++nFailures;
+        ++ligfoamTfmTest::nFailures;
         Info<< "FAIL F(0, 0) = " << dragModels::BeetstraMonodisperse::F(0, 0) << endl;
     }
     Info<< "kernel: " << n << " (phi, Re) points, worst relative difference "
@@ -128,8 +123,8 @@ void checkK(const Time& runTime, const fvMesh& mesh)
         ++nChecked;
         if (!close(K[celli], core, 1e-12))
         {
-            ++nFailures;
-            if (nFailures < 10)
+            ++ligfoamTfmTest::nFailures;
+            if (ligfoamTfmTest::nFailures < 10)
             {
                 Info<< "FAIL cell " << celli << ": K " << K[celli] << ", core n beta_p "
                     << core << " (phi " << phi << ", Re " << Re << ")" << endl;
@@ -165,11 +160,5 @@ int main(int argc, char *argv[])
         FatalErrorInFunction << "unknown -check " << check << exit(FatalError);
     }
 
-    if (nFailures)
-    {
-        Info<< nFailures << " failure(s) in " << check << endl;
-        return 1;
-    }
-    Info<< "PASS " << check << endl;
-    return 0;
+    return ligfoamTfmTest::finish(check);
 }

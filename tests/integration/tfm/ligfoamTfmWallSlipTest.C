@@ -27,26 +27,17 @@ Description
 #include "IStringStream.H"
 #include "OStringStream.H"
 #include "calibratedParticleSlipFvPatchVectorField.H"
+#include "tfmTestChecks.H"
 
 #include <cmath>
 #include <string>
 #include <vector>
 
 using namespace Foam;
+using ligfoamTfmTest::expect;
 
 namespace
 {
-
-int nFailures = 0;
-
-void expect(const bool ok, const std::string& what)
-{
-    if (!ok)
-    {
-        ++nFailures;
-        Info<< "FAIL " << what.c_str() << endl;
-    }
-}
 
 std::string num(const double x)
 {
@@ -371,11 +362,5 @@ int main(int argc, char *argv[])
         FatalErrorInFunction << "unknown -check " << check << exit(FatalError);
     }
 
-    if (nFailures)
-    {
-        Info<< nFailures << " failure(s) in " << check << endl;
-        return 1;
-    }
-    Info<< "PASS " << check << endl;
-    return 0;
+    return ligfoamTfmTest::finish(check);
 }
