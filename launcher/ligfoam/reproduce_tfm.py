@@ -109,9 +109,9 @@ def start_run(r, w, end):
         shutil.rmtree(partial, ignore_errors=True)
         cmd = tfm_case(r.bed, partial, calibration_file(r) if w.calibrated else w.name, end, 1,
                        write_interval=0.1, purge_write=3, resumable=True)
-        if "restart" in rec:   # seeded from an export: from its last part edge
-            restarts.restore(r, w, partial)
         os.rename(partial, out)
+        if "restart" in rec:   # seeded from an export: from its last part edge
+            restarts.restore(r, w, out)
     else:
         set_end_time(out, end)
         cmd = [TFM_SOLVER]

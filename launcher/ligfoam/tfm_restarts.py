@@ -9,11 +9,12 @@ first frame is written from the restored fields by the solver's -postProcess mod
 """
 import os
 import shutil
+import subprocess
 
 from .compare_parts import on_batch_edge
-from .console import run_checked
+from .console import mpi_env
 from .paths import TFM_SOLVER
-from .reproduce_files import EPS, say, time_dirs
+from .reproduce_files import EPS, Refused, say, set_aside, time_dirs
 
 FOLDER = "tfm-restart"
 
@@ -53,13 +54,18 @@ def restorable(state, top, w):
 
 
 def restore(r, w, case):
-    """Put `w`'s restart into the new case `case` (made to start from its latest time) and write
-    the frame of the restart time into its field snapshots."""
+    """Put `w`'s restart into its new case `case` (in place: the snapshots record the case's name;
+    made to start from its latest time) and write the frame of the restart time into its field
+    snapshots. On a failure the case is set aside, so that the next command makes it again."""
     restart = r.state["stages"][w.stage]["restart"]
     name = os.path.basename(restart["dir"])
     shutil.copytree(os.path.join(r.top, restart["dir"]), os.path.join(case, name))
-    log = run_checked([TFM_SOLVER, "-postProcess", "-time", name],
-                      f"{w.stage}: the frame of its restart at t = {restart['time']:g} s", cwd=case)
+    p = subprocess.run([TFM_SOLVER, "-postProcess", "-time", name], cwd=case, env=mpi_env(),
+                       capture_output=True, text=True)
     with open(os.path.join(case, "log.restore"), "w") as f:
-        f.write(log)
+        f.write(p.stdout + p.stderr)
+    if p.returncode != 0:
+        aside = set_aside(case, "restore-failed")
+        raise Refused(f"{w.stage}: the frame of its restart at t = {restart['time']:g} s was not written "
+                      f"(exit {p.returncode}; see {os.path.join(aside, 'log.restore')})")
     say(f"{w.stage}: restored from its restart at t = {restart['time']:g} s ({restart['dir']})")

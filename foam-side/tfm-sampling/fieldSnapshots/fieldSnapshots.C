@@ -510,6 +510,19 @@ bool Foam::functionObjects::fieldSnapshots::read(const dictionary& dict)
         ny_ = max(label(1), label(std::round(bedSize_.y()/nominalCellSize)));
         nz_ = max(label(1), label(std::round(bedSize_.z()/nominalCellSize)));
     }
+    if (functionObject::postProcess)
+    {
+        // -postProcess constructs the function objects before it reads the fields: the file
+        // is opened at the first write
+        dict_ = dict;
+        return true;
+    }
+    return open(dict);
+}
+
+
+bool Foam::functionObjects::fieldSnapshots::open(const dictionary& dict)
+{
     if (!mesh_.foundObject<volScalarField>(alphaName_))
     {
         FatalIOErrorInFunction(dict)
@@ -563,6 +576,10 @@ bool Foam::functionObjects::fieldSnapshots::execute()
 
 bool Foam::functionObjects::fieldSnapshots::write()
 {
+    if (functionObject::postProcess && localGridIndex_.empty())
+    {
+        open(dict_);
+    }
     const volScalarField& alpha = mesh_.lookupObject<volScalarField>(alphaName_);
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
 

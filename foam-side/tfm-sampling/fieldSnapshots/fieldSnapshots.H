@@ -106,6 +106,9 @@ class fieldSnapshots
         bool resume_;
         std::string caseJson_;
 
+        //- -postProcess: the dictionary, for the open at the first write
+        dictionary dict_;
+
         //- Grid index of each local cell
         labelList localGridIndex_;
 
@@ -119,6 +122,10 @@ class fieldSnapshots
 
 
     // Private Member Functions
+
+        //- The fields checked, the case JSON, the cell map and the file
+        //  (created or resumed)
+        bool open(const dictionary& dict);
 
         //- Grid and mesh checks, cell-to-grid map, gathered on the master
         void mapCells();

@@ -240,10 +240,10 @@ def main():
     check("is not run again here" in r.stdout and not os.path.exists(os.path.join(seeded_sums, "coupled")),
           f"seeded with the DEM's sums, the coupled run ran again: {r.stdout[-600:]}")
     with open(os.path.join(dest, "compare", "compare.json")) as f:
-        dem_there = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]
-                     if x.get("label") == "DEM"]   # the case: its path, made relative by the export
+        dem_there = [{k: v for k, v in x.items() if k not in ("case", "path")} for x in json.load(f)["sources"]
+                     if x.get("label") == "DEM"]   # the snapshots' path, made relative by the export
     with open(os.path.join(seeded_sums, "compare", "compare.json")) as f:
-        dem_here = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]
+        dem_here = [{k: v for k, v in x.items() if k not in ("case", "path")} for x in json.load(f)["sources"]
                     if x.get("label") == "DEM"]
     check(len(dem_here) == 1 and dem_here == dem_there,
           "the comparison from the export's DEM sums differs from the export's in its DEM entry")
@@ -255,6 +255,7 @@ def main():
     with open(os.path.join(mid_run, "reproduce.json")) as f:
         exported_mid = json.load(f)
     exported_mid["stages"].pop("compare")
+    shutil.rmtree(os.path.join(mid_run, "compare"))
     with open(os.path.join(mid_run, "reproduce.json"), "w") as f:
         json.dump(exported_mid, f)
     restored = os.path.join(work, "seeded-mid-run")
@@ -271,10 +272,11 @@ def main():
         check(np.allclose(t_here, np.arange(100, 121) * 0.01, atol=1e-9) and np.array_equal(a_here, a_there),
               f"tfm-{v} restored: frames at {list(t_here)}, alpha_s the continued run's: "
               f"{a_here.shape == a_there.shape and np.array_equal(a_here, a_there)}")
+    # all but the snapshot files' paths, which name the folders and the exported parts
     with open(os.path.join(restored, "compare", "compare.json")) as f:
-        here = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]]
+        here = [{k: v for k, v in x.items() if k not in ("case", "path")} for x in json.load(f)["sources"]]
     with open(os.path.join(seeded_sums, "compare", "compare.json")) as f:
-        there = [{k: v for k, v in x.items() if k != "case"} for x in json.load(f)["sources"]]
+        there = [{k: v for k, v in x.items() if k not in ("case", "path")} for x in json.load(f)["sources"]]
     check(here == there, "the comparison of the folder seeded mid-run differs from the continued one's")
     # seeded with other [calibration] options: refused at the calibration (its snapshots are not
     # here), naming the option, and the export's calibration kept as it was
