@@ -1,6 +1,7 @@
 """The TFM reruns of a reproduction, one per wall condition of its plan (walls.py), two at a time,
 in parts of the plan's tfmPartLength with their new frames summed for the comparison after each
-(compare_parts.py). Functions of a Reproduction (launcher/ligfoam/reproduce.py)."""
+(compare_parts.py) and their restart kept (tfm_restarts.py). Functions of a Reproduction
+(launcher/ligfoam/reproduce.py)."""
 import os
 import shutil
 import time
@@ -9,59 +10,74 @@ from .compare_parts import bring_up_to, part_edges
 from .console import last_time_in_log, set_end_time, start_logged
 from .paths import TFM_SOLVER
 from .reproduce_files import EPS, Refused, drop_incomplete_newest, hms, newest_time, next_log, say, set_aside
+from .reproduce_plan import remaining
 from .reproduce_state import tfm_settings
 from .tfm import tfm_case, wall_coefficients
 from . import tfm_restarts as restarts
 
 
-def tfm(r):
-    """Every wall condition's run to the plan's end, stopping at each part edge to sum their new frames."""
-    plan = r.state["plan"]
-    for edge in part_edges(plan["tfmDiscard"], plan["tfmEndTime"], plan["tfmPartLength"])[1:]:
-        tfm_to(r, edge)
-        for w in r.walls():
-            rec = r.state["stages"][w.stage]
-            if abs(rec.get("completedTo", -1.0) - edge) < EPS and rec.get("restart", {}).get("time") != edge:
-                restarts.keep(r, w, edge)
-        sum_tfm(r)
-
-
 SIDE_BY_SIDE = 2   # TFM runs at a time, one core each
 
 
-def tfm_to(r, end):
-    """Every wall condition's run to `end`, two at a time."""
-    waiting = [w for w in r.walls() if not done_to(r, w, end)]
-    running, finished, failed = [], {}, []
-    last = 0.0
-    while waiting or len(finished) < len(running):
-        while waiting and len(running) - len(finished) < SIDE_BY_SIDE:
-            running.append(start_run(r, waiting.pop(0), end))
+def tfm(r):
+    """Every wall condition's run to the plan's end in parts, two at a time. A run that ends a
+    part has its restart kept and its new frames summed, and its core goes to the run furthest
+    behind (a condition added to the plan later catches up without a core left idle)."""
+    plan, st = r.state["plan"], r.state["stages"]
+    edges = part_edges(plan["tfmDiscard"], plan["tfmEndTime"], plan["tfmPartLength"])[1:]
+    todo = [w for w in r.walls() if not done_to(r, w, plan["tfmEndTime"])]
+    for w in r.walls():   # a part ended before a stop: its restart and sums
+        keep_restart(r, w)
+    sum_tfm(r)
+
+    def next_edge(w):
+        return next((e for e in edges if e > st[w.stage].get("completedTo", -1.0) + EPS), None)
+
+    running, failed, last = [], {}, 0.0
+    while True:
+        busy = {run[0].name for run in running}
+        ready = sorted((w for w in todo if w.name not in busy and w.name not in failed and next_edge(w) is not None),
+                       key=lambda w: st[w.stage].get("completedTo", 0.0))   # stable: the plan's order in ties
+        while ready and len(running) < SIDE_BY_SIDE:
+            w = ready.pop(0)
+            running.append(start_run(r, w, next_edge(w)))
+        if not running:
+            break
         time.sleep(2)
-        for w, *_, p in running:
-            if w.name not in finished and p.poll() is not None:
-                finished[w.name] = time.time()
-                failed += close_run(r, running, w, end)
-        if time.time() - last < 60:
-            continue
-        last = time.time()
-        parts = []
-        slowest = 0.0
-        for w, out, segment, t_from, started, log, p in running:
-            if w.name in finished:
+        for run in [run for run in running if run[-1].poll() is not None]:
+            running.remove(run)
+            w = run[0]
+            problem = close_run(r, run)
+            if problem:
+                failed[w.name] = problem
                 continue
-            t = last_time_in_log(os.path.join(out, log)) or t_from
-            r.advance(segment, t, time.time() - started)
-            rate = (time.time() - started) / (t - t_from) if t > t_from else None
-            eta = rate * (end - t) if rate else None
-            slowest = max(slowest, eta or 0.0)
-            parts.append(f"{w.name} t = {t:.2f} of {end:g} s"
-                         + (f", {rate:.0f} wall-s per simulated s" if rate else ""))
-        if parts:
-            say("TFM: " + "; ".join(parts) + (f"; ETA {hms(slowest)}" if slowest else ""))
+            keep_restart(r, w)
+            sum_tfm(r, [w])
+        if time.time() - last >= 60 and running:
+            last = time.time()
+            say("TFM: " + "; ".join(progress(r, run) for run in running)
+                + f"; ETA of the reruns {hms(remaining(r.state, r.width, 'calibration'))}")
     r.save()
     if failed:
-        raise Refused("twoPhaseEulerFoam failed: " + "; ".join(failed))
+        raise Refused("twoPhaseEulerFoam failed: " + "; ".join(failed.values()))
+
+
+def progress(r, run):
+    """A running part's simulated time and rate, its segment's record brought up to date."""
+    w, end, out, segment, t_from, started, log, _ = run
+    t = last_time_in_log(os.path.join(out, log)) or t_from
+    r.advance(segment, t, time.time() - started)
+    rate = (time.time() - started) / (t - t_from) if t > t_from else None
+    return f"{w.name} t = {t:.2f} of {end:g} s" + (f", {rate:.0f} wall-s per simulated s" if rate else "")
+
+
+def keep_restart(r, w):
+    """`w`'s time directory at the part edge it has reached, as its restart (once per edge)."""
+    rec = r.state["stages"].get(w.stage, {})
+    done = rec.get("completedTo")
+    if done is not None and not rec.get("elsewhere") and rec.get("restart", {}).get("time") != done \
+            and os.path.isdir(os.path.join(r.top, w.stage)):
+        restarts.keep(r, w, done)
 
 
 def run_inputs(r, w):
@@ -122,19 +138,19 @@ def start_run(r, w, end):
     log = next_log(out, "log.twoPhaseEulerFoam")
     segment = r.open_segment(rec, t_from, log, out)
     say(f"{w.stage}: t = {t_from:g} -> {end:g} s (one core)")
-    return (w, out, segment, t_from, time.time(), log,
+    return (w, end, out, segment, t_from, time.time(), log,
             start_logged(cmd, out, log, pass_fds=(r.lock_file.fileno(),)))
 
 
-def close_run(r, running, w, end):
-    """The finished run's record: its segment closed and its end reached, or its failure."""
-    _, out, segment, _, started, log, p = next(x for x in running if x[0] is w)
+def close_run(r, run):
+    """The finished part's record: its segment closed and its end reached; or its failure, said."""
+    w, end, out, segment, _, started, log, p = run
     if p.returncode != 0:
-        return [f"{w.stage} (exit {p.returncode}; see {os.path.join(out, log)})"]
+        return f"{w.stage} (exit {p.returncode}; see {os.path.join(out, log)})"
     r.close_segment(segment, end, time.time() - started)
     r.state["stages"][w.stage]["completedTo"] = end
     r.save()
-    return []
+    return None
 
 
 def tfm_bubbles_from(r):
@@ -142,12 +158,12 @@ def tfm_bubbles_from(r):
     return max(plan["tfmDiscard"], plan["tfmEndTime"] - plan["tfmBubbleWindow"])
 
 
-def sum_tfm(r):
-    """Each TFM run's frames after the discard time, summed in parts of tfmPartLength as far as
-    the run has got."""
+def sum_tfm(r, which=None):
+    """Each TFM run's frames after the discard time (of `which` runs, default all: none of them
+    may be running), summed in parts of tfmPartLength as far as the run has got."""
     plan, st = r.state["plan"], r.state["stages"]
     sums = r.state.setdefault("compareSums", {})
-    for w in r.walls():
+    for w in which or r.walls():
         label = w.label
         rec = st.get(w.stage, {})
         snapshots = os.path.join(r.top, w.stage, "fieldSnapshots.h5")
