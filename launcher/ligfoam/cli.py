@@ -28,8 +28,9 @@ USAGE = """ligfoam: one command per use of the ligfoam pipeline.
                                          continues it from its last checkpoint
   ligfoam calibrate <particles.h5> [-o DIR] [--from T]   the wall-BC fit (ligfoam-calibrate)
   ligfoam tfm <case> --wall-bc <wallCalibration|jj|lb> [--np N] [--end-time T] [--width W]
-                                         a twoPhaseEulerFoam rerun with the calibrated or the
-                                         Johnson & Jackson front/rear-wall BC, sampled at 50 Hz
+                                         a twoPhaseEulerFoam rerun with the calibrated, Johnson &
+                                         Jackson's or Li & Benyahia's front/rear-wall BC; field
+                                         frames at the case's [tfm] frame_rate
   ligfoam compare --dem F --tfm-new F --tfm-jj F [-o DIR] [...]   figures 4-6 and the report
   ligfoam pipeline <case> [--np N] [--end-time T] [--width W] [--calibrate-from T]
                                          run, calibrate, both TFM reruns, compare
@@ -187,7 +188,7 @@ def parser():
     p.add_argument("--restitution", type=in_range(0.0, 1.0), default=0.9, help="e of the case, for the JJ curve")
     p.add_argument("--from", dest="first_time", type=START, help="first snapshot time used [s]")
     p.set_defaults(func=cmd_calibrate, passes_extra=True)
-    p = sub.add_parser("tfm", help="twoPhaseEulerFoam rerun with the new or the JJ front/rear-wall BC")
+    p = sub.add_parser("tfm", help="twoPhaseEulerFoam rerun with the new, the JJ or the LB front/rear-wall BC")
     p.add_argument("case")
     p.add_argument("--wall-bc", required=True, help="the front and rear walls: a wallCalibration include file "
                    "(the new BC), 'jj' (Johnson & Jackson) or 'lb' (Li & Benyahia)")

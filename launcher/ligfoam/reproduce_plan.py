@@ -86,6 +86,6 @@ def remaining(state, width, after):
     if STAGES.index(after) < STAGES.index("tfm"):
         # the runs go side by side, two at a time (one core each)
         behind = sorted((max(plan["tfmEndTime"] - st.get(w.stage, {}).get("completedTo", 0.0), 0)
-                         * rate(state, width, w.stage, PLANNING_TFM) for w in walls(plan["walls"])), reverse=True)
+                         * rate(state, width, w.stage, PLANNING_TFM) for w in walls(plan.get("walls"))), reverse=True)
         left += sum(behind[::2])
     return left
