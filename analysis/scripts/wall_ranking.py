@@ -3,7 +3,8 @@
 compare.json (ligfoam-compare: each TFM source's difference from the DEM with its Welch interval,
 docs/compare.md). The rule is fixed here, before the runs it judges:
 
-- a scalar metric (bed surface, bubbles per frame, mean D_b, ...): each condition's distance from
+- a scalar metric (bed surface, bubbles per frame, mean D_b, ...; not the solids height, which
+  the solids' conservation makes the same in every run): each condition's distance from
   the DEM is |Δ|, known to lie in [d_lo, d_hi], the |·| of its Welch interval (d_lo = 0 when
   the interval holds 0). The condition of smallest |Δ| is **closest** when its d_hi is below every
   other condition's d_lo: the two intervals of distance do not overlap. Otherwise it **ties** with
@@ -24,7 +25,6 @@ import sys
 
 SCALARS = [
     ("surfaceHeight_m", "bed surface", 100.0, "cm"),
-    ("solidsHeight_m", "solids height", 100.0, "cm"),
     ("bubblesPerFrame", "bubbles per frame", 1.0, ""),
     ("bubbleAreaFraction", "bubble area fraction", 100.0, "%"),
     ("lowestBubbleHeight_m", "lowest bubble", 100.0, "cm"),
