@@ -40,7 +40,10 @@ def tfm(r):
                        key=lambda w: st[w.stage].get("completedTo", 0.0))   # stable: the plan's order in ties
         while ready and len(running) < SIDE_BY_SIDE:
             w = ready.pop(0)
-            running.append(start_run(r, w, next_edge(w)))
+            try:
+                running.append(start_run(r, w, next_edge(w)))
+            except (Refused, SystemExit) as e:   # its case could not be made or restored: the others go on
+                failed[w.name] = str(e)
         if not running:
             break
         time.sleep(2)
