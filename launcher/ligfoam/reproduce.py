@@ -12,7 +12,8 @@ Stages, each in a folder of the reproduction (default <run dir>/paper/<case>):
                  after --tfm-discard
 
 The stages are here; their state and its migrations in reproduce_state.py, the plan and ETA in
-reproduce_plan.py, the TFM reruns in reproduce_tfm.py, --export and --from-export in
+reproduce_plan.py, the TFM reruns in reproduce_tfm.py (their restarts in tfm_restarts.py), the
+comparison in reproduce_compare.py, --export and --from-export in
 reproduce_export.py, the export's README block in reproduce_summary.py.
 
 Running the same command again continues: each stage from its last checkpoint (the coupled run's
@@ -41,8 +42,6 @@ import uuid
 from . import casefile
 from .calibration import DEFAULT_ESTIMATOR, calibrate, tool_flags
 from .cases import case_label, case_or_fail, dem_checked_or_fail, tfm_drag_or_fail, with_velocity
-from .compare_parts import bring_up_to
-from .comparison import compare
 from .console import (END_TIME, FRAMES, PACKING_SEED_HELP, RANKS, START, WIDTH, cpu_seconds_in_log, fail,
                       packing_seed, progress_run, run_checked, set_end_time)
 from .coupled import make_coupled_case, solver_command
@@ -55,7 +54,8 @@ from .reproduce_state import (JJ_CURVE, SCHEMA, VERSION, migrate_calibration_inp
                               migrated_case, refuse_other_set_up, tfm_settings)
 # read here by tests/results/check_results.py
 from .reproduce_summary import BEGIN, END, analysis_script, paper_findings, summary_block  # noqa: F401
-from .reproduce_tfm import sum_tfm, tfm, tfm_bubbles_from
+from .reproduce_compare import compare_stage, sum_dem
+from .reproduce_tfm import tfm
 from .walls import walls
 
 
@@ -196,7 +196,7 @@ class Reproduction:
             return
         if rec.get("completedTo", -1.0) >= end - EPS:
             say(f"coupled: done to t = {rec['completedTo']:g} s")
-            self.sum_dem()
+            sum_dem(self)
             return
         manifest = os.path.join(out, "checkpoint", "latest.json")
         if os.path.isdir(out) and not os.path.isfile(manifest):
@@ -224,24 +224,11 @@ class Reproduction:
         self.close_segment(segment, end, wall)
         rec["completedTo"] = end
         self.save()
-        self.sum_dem()
-
-    # ---- the comparison's sums, part by part (compare_parts.py) ----------------------------------
+        sum_dem(self)
 
     def compare_flags(self):
+        """ligfoam-compare's flags of the case file's [compare] (the comparison and its parts)."""
         return tool_flags(self.bed, "compare", self.own_flags["compare"])
-
-    def sum_dem(self):
-        """The DEM's frames after start-up, summed for the comparison once the coupled run has them."""
-        plan, coupled = self.state["plan"], self.state["stages"]["coupled"]
-        snapshots = os.path.join(self.top, "coupled", "particles.h5")
-        end = coupled["completedTo"]
-        if coupled.get("elsewhere") or not os.path.isfile(snapshots) or end <= plan["startUp"]:
-            return
-        sums = self.state.setdefault("compareSums", {})
-        sums["DEM"] = bring_up_to(self.top, sums.get("DEM", []), "DEM", snapshots, plan["startUp"], end,
-                                  plan["startUp"], plan["startUp"], self.compare_flags(), coupled.get("run"))
-        self.save()
 
     # A segment is one solver process. Its record is kept up to date while it runs (every minute),
     # so one ended by a kill or the end of a session still counts in the wall time: the next
@@ -365,50 +352,13 @@ class Reproduction:
         if partial is not None:
             self.calibrate_into(partial, f"calibration-{other}", inputs, flags)
 
-    def compare(self):
-        plan, st = self.state["plan"], self.state["stages"]
-        if coupled_again(self.state):
-            say("compare: it needs the DEM's sums or particle snapshots, which the export does not hold: the "
-                "coupled run runs again here, then its calibration (the new-BC rerun is kept if A, B and Z come "
-                "out the same)")
-            self.redo_coupled()
-            self.calibration()
-            tfm(self)
-        self.sum_dem()
-        sum_tfm(self)
-        out = os.path.join(self.top, "compare")
-        parts = self.state.get("compareSums", {})
-        missing = [label for label in ["DEM"] + [w.label for w in self.walls()] if not parts.get(label)]
-        if missing and "compare" in st:
-            say(f"compare: kept as it was made ({os.path.join(out, 'report.md')}): the snapshots of "
-                f"{', '.join(missing)} are not here to sum")
-            return
-        if missing:
-            raise Refused(f"compare: no sums of {', '.join(missing)} (their snapshots are not in {self.top})")
-        inputs = {"coupledTo": st["coupled"]["completedTo"], "startUp": plan["startUp"],
-                  "tfmTo": [st[w.stage]["completedTo"] for w in self.walls()], "tfmDiscard": plan["tfmDiscard"],
-                  "tfmBubblesFrom": tfm_bubbles_from(self),
-                  # which runs: their calibration and [tfm] settings (a rerun to the same end time is another run)
-                  "tfmRuns": [st[w.stage]["inputs"] for w in self.walls()],
-                  "wallCalibrationSha256": st["calibration"]["wallCalibrationSha256"],
-                  "options": self.own_flags["compare"],
-                  "sums": {label: [[p["from"], p["to"]] for p in parts[label]] for label in sorted(parts)}}
-        partial = self.short_stage("compare", inputs, "report.md")
-        if partial is None:
-            return
-        t0 = time.time()
-        compare(None, None, None, partial, None, self.compare_flags(),
-                sums=[os.path.join(self.top, p["file"]) for label in sorted(parts) for p in parts[label]])
-        os.rename(partial, out)
-        st["compare"] = {"inputs": inputs, "wallSeconds": round(time.time() - t0, 1), "code": code_version(ROOT)}
-        self.save()
-
     def run(self, until):
         t0 = time.time()
         say(f"{self.case_name} in {self.top}: plan {json.dumps(self.state['plan'])}; "
             f"estimated {hms(remaining(self.state, self.width, 'packed bed'))} of runs left")
         for stage in STAGES[1:]:
-            tfm(self) if stage == "tfm" else getattr(self, stage)()
+            run_stage = {"tfm": tfm, "compare": compare_stage}.get(stage) or getattr(Reproduction, stage)
+            run_stage(self)
             if stage == until:
                 say(f"stopped after {stage} (--until)")
                 break
