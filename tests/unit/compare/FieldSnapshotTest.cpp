@@ -282,3 +282,36 @@ TEST(CompareCommand, PartsMergedBySumsEqualTheWholeWindow) {
     const std::string message = readText(dir + "/overlap.txt");
     EXPECT_NE(message.find("both hold frames of the batch t = 0 .. 0.1 s"), std::string::npos) << message;
 }
+
+// A TFM source of another wall condition (--tfm LABEL=FILE) is analysed as --tfm-jj's is: the
+// same file under a label of its own gives the same metrics and difference from the DEM, ranked
+// after the paper's two. Malformed arguments and labels of the other options are refused.
+TEST(CompareCommand, LabelledTfmSourceIsAnalysedAsTheOthers) {
+    const std::string dir = outDir + "/labelled";
+    std::filesystem::remove_all(dir);
+    writeSyntheticSources(dir);
+    const std::string dem = "--dem " + dir + "/dem.h5";
+    ASSERT_EQ(std::system(compareCommand(dir, dem + " --tfm-jj " + dir + "/jj.h5", "jj").c_str()), 0);
+    ASSERT_EQ(std::system(compareCommand(dir, dem + " --tfm 'TFM LB=" + dir + "/jj.h5' --tfm-new " + dir + "/new.h5",
+                                         "lb").c_str()), 0);
+    const nlohmann::json jj = readJson(dir + "/jj/compare.json"), lb = readJson(dir + "/lb/compare.json");
+    ASSERT_EQ(lb["sources"].size(), 3u);
+    EXPECT_EQ(lb["sources"][1]["label"], "TFM new BC");
+    EXPECT_EQ(lb["sources"][2]["label"], "TFM LB");
+    nlohmann::json asJJ = lb["sources"][2], diffAsJJ = lb["differences"][1];
+    asJJ["label"] = "TFM JJ";
+    diffAsJJ["source"] = "TFM JJ";
+    EXPECT_EQ(asJJ, jj["sources"][1]);
+    EXPECT_EQ(diffAsJJ, jj["differences"][0]);
+
+    for (const auto& [argument, says] : std::vector<std::pair<std::string, std::string>>{
+             {"'TFM LB'", "expected LABEL=FILE"},
+             {"'=" + dir + "/jj.h5'", "expected LABEL=FILE"},
+             {"'TFM JJ=" + dir + "/jj.h5'", "another option's source"},
+             {"'TFM LB=" + dir + "/jj.h5' --tfm 'TFM LB=" + dir + "/new.h5'", "given twice"}}) {
+        const std::string out = "bad" + std::to_string(says.size()) + std::to_string(argument.size());
+        EXPECT_NE(std::system(compareCommand(dir, dem + " --tfm " + argument, out).c_str()), 0) << argument;
+        const std::string message = readText(dir + "/" + out + ".txt");
+        EXPECT_NE(message.find(says), std::string::npos) << argument << ": " << message;
+    }
+}
