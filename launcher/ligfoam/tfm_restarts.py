@@ -17,6 +17,9 @@ from .paths import TFM_SOLVER
 from .reproduce_files import EPS, Refused, say, set_aside, time_dirs
 
 FOLDER = "tfm-restart"
+# fields twoPhaseEulerFoam writes but does not read back (NO_READ: the mixture velocity and the
+# slip); a quarter of a time directory
+WRITTEN_ONLY = ("U", "Ur")
 
 
 def keep(r, w, t):
@@ -32,7 +35,8 @@ def keep(r, w, t):
     partial = dest + ".partial"
     shutil.rmtree(partial, ignore_errors=True)
     os.makedirs(partial)
-    shutil.copytree(os.path.join(out, names[0]), os.path.join(partial, names[0]))
+    shutil.copytree(os.path.join(out, names[0]), os.path.join(partial, names[0]),
+                    ignore=lambda _, files: [f for f in files if f in WRITTEN_ONLY])
     shutil.rmtree(dest, ignore_errors=True)
     os.rename(partial, dest)
     rec["restart"] = {"time": t, "dir": os.path.join(FOLDER, w.stage, names[0])}
