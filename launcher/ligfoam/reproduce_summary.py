@@ -73,7 +73,7 @@ def summary_block(dest):
                     + f"; coupled run on {ident['np']} rank(s)"),
             ("plan", f"DEM start-up {plan['startUp']:g} s, coupled run to {plan['coupledEndTime']:g} s; TFM runs to "
                      f"{plan['tfmEndTime']:g} s, the first {plan['tfmDiscard']:g} s left out")]
-    for name, label in [("coupled", "coupled CFD-DEM")] + [(w.stage, w.title) for w in walls(plan.get("walls", DEFAULT))]:
+    for name, label in [("coupled", "coupled CFD-DEM")] + [(w.stage, w.title) for w in walls(plan.get("walls"))]:
         rec = stages.get(name, {})
         sim, wall, cpu = stage_time(rec)
         reached = f"t = 0 .. {rec['completedTo']:g} s" if "completedTo" in rec else \

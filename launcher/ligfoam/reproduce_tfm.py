@@ -5,6 +5,7 @@ in parts of the plan's tfmPartLength with their new frames summed for the compar
 import os
 import shutil
 import time
+from typing import NamedTuple
 
 from .compare_parts import bring_up_to, part_edges
 from .console import last_time_in_log, set_end_time, start_logged
@@ -17,6 +18,18 @@ from . import tfm_restarts as restarts
 
 
 SIDE_BY_SIDE = 2   # TFM runs at a time, one core each
+
+
+class Part(NamedTuple):
+    """A running part of a wall condition's run: its solver process to `end`, and its segment."""
+    wall: object
+    end: float
+    out: str
+    segment: dict
+    t_from: float
+    started: float
+    log: str
+    process: object
 
 
 def tfm(r):
@@ -35,7 +48,7 @@ def tfm(r):
 
     running, failed, last = [], {}, 0.0
     while True:
-        busy = {run[0].name for run in running}
+        busy = {run.wall.name for run in running}
         ready = sorted((w for w in todo if w.name not in busy and w.name not in failed and next_edge(w) is not None),
                        key=lambda w: st[w.stage].get("completedTo", 0.0))   # stable: the plan's order in ties
         while ready and len(running) < SIDE_BY_SIDE:
@@ -47,9 +60,9 @@ def tfm(r):
         if not running:
             break
         time.sleep(2)
-        for run in [run for run in running if run[-1].poll() is not None]:
+        for run in [run for run in running if run.process.poll() is not None]:
             running.remove(run)
-            w = run[0]
+            w = run.wall
             problem = close_run(r, run)
             if problem:
                 failed[w.name] = problem
@@ -67,11 +80,10 @@ def tfm(r):
 
 def progress(r, run):
     """A running part's simulated time and rate, its segment's record brought up to date."""
-    w, end, out, segment, t_from, started, log, _ = run
-    t = last_time_in_log(os.path.join(out, log)) or t_from
-    r.advance(segment, t, time.time() - started)
-    rate = (time.time() - started) / (t - t_from) if t > t_from else None
-    return f"{w.name} t = {t:.2f} of {end:g} s" + (f", {rate:.0f} wall-s per simulated s" if rate else "")
+    t = last_time_in_log(os.path.join(run.out, run.log)) or run.t_from
+    r.advance(run.segment, t, time.time() - run.started)
+    rate = (time.time() - run.started) / (t - run.t_from) if t > run.t_from else None
+    return f"{run.wall.name} t = {t:.2f} of {run.end:g} s" + (f", {rate:.0f} wall-s per simulated s" if rate else "")
 
 
 def keep_restart(r, w):
@@ -141,17 +153,16 @@ def start_run(r, w, end):
     log = next_log(out, "log.twoPhaseEulerFoam")
     segment = r.open_segment(rec, t_from, log, out)
     say(f"{w.stage}: t = {t_from:g} -> {end:g} s (one core)")
-    return (w, end, out, segment, t_from, time.time(), log,
-            start_logged(cmd, out, log, pass_fds=(r.lock_file.fileno(),)))
+    return Part(w, end, out, segment, t_from, time.time(), log,
+                start_logged(cmd, out, log, pass_fds=(r.lock_file.fileno(),)))
 
 
 def close_run(r, run):
     """The finished part's record: its segment closed and its end reached; or its failure, said."""
-    w, end, out, segment, _, started, log, p = run
-    if p.returncode != 0:
-        return f"{w.stage} (exit {p.returncode}; see {os.path.join(out, log)})"
-    r.close_segment(segment, end, time.time() - started)
-    r.state["stages"][w.stage]["completedTo"] = end
+    if run.process.returncode != 0:
+        return f"{run.wall.stage} (exit {run.process.returncode}; see {os.path.join(run.out, run.log)})"
+    r.close_segment(run.segment, run.end, time.time() - run.started)
+    r.state["stages"][run.wall.stage]["completedTo"] = run.end
     r.save()
     return None
 

@@ -1,13 +1,13 @@
 """The TFM reruns' front and rear wall conditions: one folder of cases/tfm/variants each, described
 by its variant.json (cases/tfm/make_case.py writes the case from it). A reproduction, the comparison
 in parts, the export and the README iterate over these; adding a condition is adding a folder."""
-import json
+import functools
+import importlib.util
 import os
 from dataclasses import dataclass
 
 from .paths import ROOT
 
-VARIANTS = os.path.join(ROOT, "cases", "tfm", "variants")
 DEFAULT = ("newBC", "JJ")   # the paper's two
 
 
@@ -24,17 +24,19 @@ class Wall:
         return f"tfm-{self.name}"
 
 
+@functools.lru_cache(maxsize=None)
+def _variants():
+    """The variants as make_case.py, which makes their cases, reads them (once a process)."""
+    spec = importlib.util.spec_from_file_location("make_case", os.path.join(ROOT, "cases", "tfm", "make_case.py"))
+    make_case = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_case)
+    return tuple(Wall(name, v["label"], v["title"], v["summary"], "calibration" in v.get("files", {}).values())
+                 for name, v in make_case.variants().items())
+
+
 def all_walls():
     """Every wall condition, in variant.json's order."""
-    found = []
-    for name in os.listdir(VARIANTS):
-        path = os.path.join(VARIANTS, name, "variant.json")
-        if os.path.isfile(path):
-            with open(path) as f:
-                v = json.load(f)
-            found.append((v["order"], Wall(name, v["label"], v["title"], v["summary"],
-                                           "calibration" in v.get("files", {}).values())))
-    return [w for _, w in sorted(found, key=lambda item: item[0])]
+    return list(_variants())
 
 
 def wall(name):

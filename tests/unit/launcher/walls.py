@@ -38,7 +38,7 @@ def main():
           "labels and stages are distinct")
     check([w.name for w in every if w.calibrated] == ["newBC"], "one calibrated wall, the new BC")
     for w in every:
-        folder = os.path.join(walls.VARIANTS, w.name)
+        folder = os.path.join(src, "cases", "tfm", "variants", w.name)
         with open(os.path.join(folder, "variant.json")) as f:
             v = json.load(f)
         texts = [open(os.path.join(folder, n)).read() for n in ("U.particles", "Theta.particles")]
