@@ -13,6 +13,7 @@ add_library(ligfoam_coupling
   src/NarrowSphereBlock.cpp
   src/CouplingSchedule.cpp
   src/DistributedExchange.cpp
+  src/LocalExchange.cpp
   src/DidYouMean.cpp)
 add_library(ligfoam::coupling ALIAS ligfoam_coupling)
 # The vectorised kernels: the batched wedge/corner kernel (moved from analysis/), the exchange

@@ -21,11 +21,14 @@ add_executable(ligfoamCoupledFoam
   ${_src}/coupledCaseChecks.C
   ${_src}/coupledCheckpoint.C
   ${_src}/particleCoupling.C
+  ${_src}/particleCouplingOpen.C
+  ${_src}/particleForcesDump.C
   ${_src}/particleSnapshots.C)
 set_source_files_properties(
   ${_src}/ligfoamCoupledFoam.C ${_src}/cartesianMeshQuery.C ${_src}/cartesianMGPreconditioner.C
   ${_src}/couplingPropertiesReader.C ${_src}/coupledCaseChecks.C ${_src}/coupledCheckpoint.C
-  ${_src}/particleCoupling.C ${_src}/particleSnapshots.C
+  ${_src}/particleCoupling.C ${_src}/particleCouplingOpen.C ${_src}/particleForcesDump.C
+  ${_src}/particleSnapshots.C
   PROPERTIES LANGUAGE CXX)
 target_include_directories(ligfoamCoupledFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
 openfoam_target(ligfoamCoupledFoam

@@ -3,6 +3,7 @@
 // cell faces, edges, corners and the domain walls.
 #include "coupling/CouplingSchedule.hpp"
 #include "coupling/ParticleCellExchangeReference.hpp"
+#include "coupling/ParticleExchange.hpp"
 
 #include "BedParticles.hpp"
 
@@ -13,6 +14,7 @@
 #include <numeric>
 #include <map>
 #include <random>
+#include <stdexcept>
 
 namespace lc = ligfoam::coupling;
 
@@ -345,4 +347,40 @@ TEST(ParticleCellExchange, InterpolationOfAnyComponentCountIsTheWeightedSum) {
             }
         }
     }
+}
+
+TEST(LocalExchange, ThroughTheInterfaceIsTheSerialPassBitForBit) {
+    // The serial solver's step through ParticleExchange: the weights, the routed particles, beta,
+    // u, K and S and the interpolation after the gas step are those of the free functions.
+    const lc::GridMeshQuery mesh(bedGrid);
+    const auto particles = randomParticles(5000, 61);
+    const auto w = lc::computeExchangeWeights(mesh, particles);
+    const auto [alpha, gasVelocity, gradP] = cellFields(w, particles, mesh, 67);
+    lc::ParticleFluidForces direct, viaExchange;
+    lc::GasMomentumExchange gasDirect, gasViaExchange;
+    lc::computeDragAndGasMomentum(w, particles, alpha, gasVelocity, lc::DragSettings{}, mesh, direct, gasDirect);
+
+    lc::LocalExchange local(mesh);
+    lc::ParticleExchange& exchange = local;
+    exchange.route(particles);
+    EXPECT_EQ(&exchange.routedParticles(), &particles);
+    EXPECT_EQ(exchange.routedWeights().cell, w.cell);
+    EXPECT_EQ(exchange.routedWeights().weight, w.weight);
+    exchange.forces(alpha, gasVelocity, gradP, lc::DragSettings{}, viaExchange, gasViaExchange);
+    EXPECT_EQ(viaExchange.dragCoefficient, direct.dragCoefficient);
+    EXPECT_EQ(viaExchange.fluidVelocity, direct.fluidVelocity);
+    EXPECT_EQ(gasViaExchange.implicitCoefficient, gasDirect.implicitCoefficient);
+    EXPECT_EQ(gasViaExchange.explicitSource, gasDirect.explicitSource);
+
+    std::vector<double> atParticles, expected;
+    exchange.interpolateToOwners(gradP, 3, atParticles);
+    lc::interpolateToParticles(w, gradP, 3, expected);
+    EXPECT_EQ(atParticles, expected);
+    EXPECT_EQ(exchange.traffic().doublesSent, 0);
+}
+
+TEST(LocalExchange, RoutedParticlesBeforeARouteIsAnError) {
+    const lc::GridMeshQuery mesh(bedGrid);
+    lc::LocalExchange exchange(mesh);
+    EXPECT_THROW(exchange.routedParticles(), std::logic_error);
 }

@@ -20,43 +20,29 @@
 
 #include "coupling/MeshQuery.hpp"
 #include "coupling/ParticleCellExchange.hpp"
+#include "coupling/ParticleExchange.hpp"
 
 namespace ligfoam::coupling {
 
-// What one rank sent in one coupling step (route() to route()): particle copies routed to CFD
-// ranks, and doubles in all messages; "off-rank" leaves out the copies a rank sends itself.
-struct ExchangeTraffic {
-    long long copiesSent = 0, offRankCopiesSent = 0;
-    long long doublesSent = 0, offRankDoublesSent = 0;
-
-    ExchangeTraffic& operator+=(const ExchangeTraffic& o) {
-        copiesSent += o.copiesSent;
-        offRankCopiesSent += o.offRankCopiesSent;
-        doublesSent += o.doublesSent;
-        offRankDoublesSent += o.offRankDoublesSent;
-        return *this;
-    }
-};
-
-class DistributedExchange {
+class DistributedExchange final : public ParticleExchange {
 public:
     // Collective. `cfdBox`: the bounding box of this rank's CFD cells; `demBox`: this rank's DEM
     // subdomain; `reach`: how far a local particle's surface may lie outside demBox (largest
     // diameter + neighbour skin) [m].
     DistributedExchange(MPI_Comm comm, const MeshQuery& localMesh, const AxisAlignedBox& cfdBox,
                         const AxisAlignedBox& demBox, double reach);
-    ~DistributedExchange();
+    ~DistributedExchange() override;
     DistributedExchange(const DistributedExchange&) = delete;
     DistributedExchange& operator=(const DistributedExchange&) = delete;
 
     // Collective. Routes this rank's DEM particles to the CFD ranks they overlap. Throws
     // std::runtime_error if a particle reaches a CFD rank outside the neighbourhood. `demParticles`
     // must stay alive and unchanged until forces() returns.
-    void route(const ParticleBatch& demParticles);
+    void route(const ParticleBatch& demParticles) override;
 
     // CFD side, after route(): particles overlapping this rank's cells and their weights.
-    const ParticleBatch& routedParticles() const { return routed_; }
-    const ExchangeWeights& routedWeights() const { return weights_; }
+    const ParticleBatch& routedParticles() const override { return routed_; }
+    const ExchangeWeights& routedWeights() const override { return weights_; }
 
     // Collective, after route(). `ownerForces` receives the forces on this rank's DEM particles
     // (order of route()'s batch); `gas` the K_c, S_c of this rank's CFD cells. A law that uses
@@ -64,16 +50,17 @@ public:
     void forces(const std::vector<double>& cellSolidsFraction, const std::vector<double>& cellGasVelocity,
                 const std::vector<double>& cellPressureGradient, const DragSettings& settings,
                 ParticleFluidForces& ownerForces, GasMomentumExchange& gas,
-                const std::vector<double>& cellSolidsPerDiameter = {});
+                const std::vector<double>& cellSolidsPerDiameter = {}) override;
 
     // Collective, after route(): q(x_i) = Σ_c w_ic q_c of this rank's DEM particles (order of
     // route()'s batch) for a field with `components` values per local CFD cell. Each CFD rank
     // interpolates over its own cells; the owner sums the shares (one backward message). The
     // solver calls it after the gas step, for the new gas velocity and pressure gradient.
-    void interpolateToOwners(const std::vector<double>& cellField, int components, std::vector<double>& ownerField);
+    void interpolateToOwners(const std::vector<double>& cellField, int components,
+                             std::vector<double>& ownerField) override;
 
     // Traffic of the last step on this rank, and neighbour counts, for the docs.
-    const ExchangeTraffic& traffic() const { return traffic_; }
+    const ExchangeTraffic& traffic() const override { return traffic_; }
     int cfdNeighbours() const { return static_cast<int>(cfdRanks_.size()); }
 
 private:

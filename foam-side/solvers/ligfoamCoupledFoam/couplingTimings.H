@@ -18,6 +18,9 @@ Description
 #include "label.H"
 #include "scalar.H"
 
+#include <fstream>
+#include <string>
+
 namespace Foam
 {
 
@@ -43,6 +46,22 @@ struct couplingTimings
             << " checkpoints " << 1e3*checkpoints/n << nl;
     }
 };
+
+
+//- This process's peak resident memory [MB] (VmHWM, Linux), -1 if unknown
+inline double peakMemoryMB()
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+    {
+        if (line.rfind("VmHWM:", 0) == 0)
+        {
+            return std::stod(line.substr(6))/1024.0;
+        }
+    }
+    return -1;
+}
 
 } // End namespace Foam
 

@@ -16,10 +16,15 @@ Description
 
 #include "Ostream.H"
 #include "IOmanip.H"
+#include "volFields.H"
 
 #include <mpi.h>
 
 #include <cmath>
+
+#include "coupling/MeshQuery.hpp"
+#include "coupling/ParticleBatch.hpp"
+#include "coupling/ParticleCellExchange.hpp"
 
 namespace Foam
 {
@@ -29,6 +34,44 @@ struct momentumBudget
     double particleDrag[3] = {0, 0, 0};
     double gasSource[3] = {0, 0, 0};
     double sumOfMagnitudes = 0;
+
+    //- This rank's budget: the drag beta_i (u(x_i) - v_i) of its DEM
+    //  particles, and the gas sources of its cells at gas velocity U
+    static momentumBudget ofDrag
+    (
+        const ::ligfoam::coupling::ParticleBatch& particles,
+        const ::ligfoam::coupling::ParticleFluidForces& forces,
+        const ::ligfoam::coupling::GasMomentumExchange& gas,
+        const volVectorField& U,
+        const ::ligfoam::coupling::MeshQuery& mesh
+    )
+    {
+        momentumBudget budget;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            double magF2 = 0;
+            for (int d = 0; d < 3; ++d)
+            {
+                const double f =
+                    forces.dragCoefficient[i]
+                   *(forces.fluidVelocity[3*i + d] - particles.velocity[3*i + d]);
+                budget.particleDrag[d] += f;
+                magF2 += f*f;
+            }
+            budget.sumOfMagnitudes += std::sqrt(magF2);
+        }
+        forAll(U, celli)
+        {
+            const double v = mesh.cellVolume(celli);
+            for (direction d = 0; d < 3; ++d)
+            {
+                budget.gasSource[d] -=
+                    (gas.implicitCoefficient[celli]*U[celli][d]
+                   - gas.explicitSource[3*celli + d])*v;
+            }
+        }
+        return budget;
+    }
 
     //- Sum over the ranks of `comm` (one reduction of the 7 numbers)
     void sumOverRanks(MPI_Comm comm)

@@ -1,18 +1,11 @@
 #include "particleCoupling.H"
 #include "momentumBudget.H"
 
-#include <nlohmann/json.hpp>
-
-#include "dem/DemParameterTable.hpp"
-
 #include "cartesianMeshQuery.H"
 #include "coupledCaseChecks.H"
 #include "OSspecific.H"
 #include "Time.H"
 #include "IOmanip.H"
-#include "boundBox.H"
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
@@ -54,152 +47,6 @@ void sumOverRanks(MPI_Comm comm, double* values, int n)
 Foam::fileName Foam::particleCoupling::inCase(const fileName& file) const
 {
     return inCaseDirectory(mesh_.time(), file);
-}
-
-
-void Foam::particleCoupling::openDem()
-{
-    // LIGGGHTS writes its log on its rank 0 only; a resumed run keeps the
-    // first run's log.
-    const fileName log
-    (
-        inCase
-        (
-            resume_ ? "log.liggghts.resume-" + resume_->timeName : "log.liggghts"
-        )
-    );
-    const std::string where(inCase("constant/couplingProperties"));
-    const lc::CouplingSettings& s = input_.settings;
-    try
-    {
-        if (resume_)
-        {
-            const fileName restart
-            (
-                checkpointDirectory(mesh_.time())/resume_->demRestart
-            );
-            dem_ = ld::DemSession::restartedBed
-            (
-                comm_, input_.dem, where, std::string(restart), std::string(log)
-            );
-        }
-        else if (s.particleSource == lc::ParticleSource::restart)
-        {
-            const fileName restart(inCase(s.restartFile));
-            dem_ = ld::DemSession::restartedBed
-            (
-                comm_, input_.dem, where, std::string(restart), std::string(log)
-            );
-        }
-        else
-        {
-            dem_ = ld::DemSession::emptyBed
-            (
-                comm_, input_.dem, where, std::string(log)
-            );
-            dem_->addParticles
-            (
-                s.particlePositions, input_.dem.particleDiameter,
-                input_.dem.particleDensity
-            );
-            dem_->setExpectedParticleCount(dem_->globalParticleCount());
-        }
-    }
-    catch (const ld::DemInputError& e)
-    {
-        FatalErrorInFunction
-            << e.what() << exit(FatalError);
-    }
-    if (!s.frozenParticles)
-    {
-        // LIGGGHTS initialises the new per-atom fluid-force properties in the
-        // setup of the next run: a setup now, so the values set before the
-        // first coupled run are not zeroed.
-        dem_->enableFluidForces();
-        dem_->run(0, true);
-    }
-}
-
-
-void Foam::particleCoupling::openDistributedExchange()
-{
-    // The exchange neighbourhood: a particle's sphere reaches at most a
-    // diameter plus the skin beyond its DEM subdomain (LIGGGHTS migrates
-    // particles only when it re-neighbours, i.e. before they move half the
-    // skin).
-    dem_->readLocalParticles(particles_);
-    double maxDiameter = 0;
-    for (const double d : particles_.diameter)
-    {
-        maxDiameter = std::max(maxDiameter, d);
-    }
-    MPI_Allreduce(MPI_IN_PLACE, &maxDiameter, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    const double reach = maxDiameter + dem_->neighbourSkin();
-
-    const boundBox local(mesh_.points(), false);
-    const lc::AxisAlignedBox cfdBox
-    {
-        {local.min().x(), local.min().y(), local.min().z()},
-        {local.max().x(), local.max().y(), local.max().z()}
-    };
-    exchange_ = std::make_unique<lc::DistributedExchange>
-    (
-        comm_, query_, cfdBox, dem_->subdomain(), reach
-    );
-    label neighbours = exchange_->cfdNeighbours();
-    reduce(neighbours, maxOp<label>());
-    Info<< "Coupling: distributed exchange over " << Pstream::nProcs()
-        << " ranks, at most " << neighbours << " CFD ranks per DEM rank,"
-        << " reach " << reach << " m" << nl;
-}
-
-
-void Foam::particleCoupling::openForcesDump()
-{
-    const std::string& name = input_.settings.particleForcesFile;
-    if (name.empty())
-    {
-        return;
-    }
-    const fileName file(inCase(name + "." + Foam::name(Pstream::myProcNo())));
-    forcesDump_ = std::make_unique<std::ofstream>
-    (
-        file, resume_ ? std::ios::app : std::ios::trunc
-    );
-    if (!*forcesDump_)
-    {
-        FatalErrorInFunction
-            << "constant/couplingProperties particleForcesFile: cannot write "
-            << file << exit(FatalError);
-    }
-    *forcesDump_ << "# t [s], id, beta [kg/s], drag beta (u(x) - v) [N]\n";
-}
-
-
-void Foam::particleCoupling::dumpForces()
-{
-    if (!forcesDump_)
-    {
-        return;
-    }
-    const double t = particleTime();
-    std::string out;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-    {
-        const double beta = forces_.dragCoefficient[i];
-        out += fmt::format("{:.9g} {} {:.17g}", t, particles_.id[i], beta);
-        for (int d = 0; d < 3; ++d)
-        {
-            out += fmt::format
-            (
-                " {:.17g}",
-                beta
-               *(forces_.fluidVelocity[3*i + d] - particles_.velocity[3*i + d])
-            );
-        }
-        out += '\n';
-    }
-    *forcesDump_ << out << std::flush;
 }
 
 
@@ -369,11 +216,15 @@ Foam::particleCoupling::particleCoupling
     const lc::CouplingSettings& s = input_.settings;
 
     openDem();
-    if (Pstream::parRun())
+    openExchange();
+    if (!s.particleForcesFile.empty())
     {
-        openDistributedExchange();
+        forcesDump_ = std::make_unique<particleForcesDump>
+        (
+            inCase(s.particleForcesFile + "." + Foam::name(Pstream::myProcNo())),
+            bool(resume_)
+        );
     }
-    openForcesDump();
 
     Info<< "Coupling: " << nParticles() << " particles, "
         << query_.grid().cells()[0] << " x " << query_.grid().cells()[1]
@@ -383,62 +234,7 @@ Foam::particleCoupling::particleCoupling
         << schedule_.cfdTimeStep << " s"
         << (s.frozenParticles ? ", particles frozen" : "") << nl;
 
-    if (s.snapshotRate > 0)
-    {
-        const fileName file(inCase(s.snapshotFile));
-        // what the snapshots are of, for the readers' provenance
-        nlohmann::json provenance
-        {
-            {"solver", "ligfoamCoupledFoam"},
-            {"case", std::string(mesh.time().globalPath())},
-            {"frozenParticles", bool(s.frozenParticles)},
-            {"cfdTimeStep", schedule_.cfdTimeStep},
-            {"demTimeStep", schedule_.demTimeStep},
-            {"particleCount", nParticles()},
-            {"contactModel", ld::contactModelName(input_.dem.contactModel)},
-            {"restitution", input_.dem.restitution},
-            {"frictionCoefficient", input_.dem.frictionCoefficient},
-            {"wallRestitution", ld::wallRestitution(input_.dem)},
-            {"wallFrictionCoefficient", ld::wallFrictionCoefficient(input_.dem)},
-            {"particleDiameter", input_.dem.particleDiameter},
-            {"particleDensity", input_.dem.particleDensity},
-            {"gasDensity", s.drag.gas.density},
-            {"gasDynamicViscosity", s.drag.gas.dynamicViscosity},
-            {"dragModel", std::string(s.drag.law->name())}
-        };
-        if (!input_.dem.sizeClasses.empty())
-        {
-            // a distribution: [diameter, mass fraction] per class (particleDiameter is unused)
-            for (const auto& c : input_.dem.sizeClasses)
-            {
-                provenance["sizeClasses"].push_back({c.diameter, c.massFraction});
-            }
-        }
-        const std::string caseJson = provenance.dump();
-        snapshots_ = std::make_unique<particleSnapshots>
-        (
-            comm_, file, demStepsPerSnapshot_, caseJson,
-            std::array<double, 3>
-            {
-                input_.dem.box.width, input_.dem.box.height,
-                input_.dem.box.thickness
-            },
-            resume_ ? resume_->snapshotFrames : -1
-        );
-        Info<< "Coupling: particle snapshots every "
-            << label(demStepsPerSnapshot_) << " DEM steps to " << file;
-        if (resume_)
-        {
-            // The frame at the checkpoint time, if one is due, was written
-            // before the checkpoint.
-            Info<< ", continued after frame " << resume_->snapshotFrames << nl;
-        }
-        else
-        {
-            Info<< nl;
-            writeSnapshot();
-        }
-    }
+    openSnapshots();
 }
 
 
@@ -499,60 +295,43 @@ Foam::label Foam::particleCoupling::updateGasSources
         std::fill(particles_.velocity.begin(), particles_.velocity.end(), 0.0);
         sums[1] = sums[2] = sums[3] = 0;
     }
-    // The particles overlapping this rank's cells, with their weights: this
-    // rank's own (serial), or those routed here from their DEM owners.
-    const lc::ParticleBatch* cellParticles = &particles_;
-    const lc::ExchangeWeights* cellWeights = &weights_;
     try
     {
-        if (exchange_)
-        {
-            exchange_->route(particles_);
-            cellParticles = &exchange_->routedParticles();
-            cellWeights = &exchange_->routedWeights();
-        }
-        else
-        {
-            lc::computeExchangeWeights(query_, particles_, weights_);
-        }
+        exchange_->route(particles_);
     }
     catch (const std::exception& e)
     {
         FatalErrorInFunction
             << "particle exchange: " << e.what() << exit(FatalError);
     }
+    // The particles overlapping this rank's cells, with their weights: this
+    // rank's own (serial), or those routed here from their DEM owners.
+    const lc::ParticleBatch& cellParticles = exchange_->routedParticles();
+    const lc::ExchangeWeights& cellWeights = exchange_->routedWeights();
     std::vector<double> particleVelocity;
     lc::accumulateSolidsFractionAndVelocity
     (
-        *cellWeights, *cellParticles, query_, cellSolidsFraction_,
+        cellWeights, cellParticles, query_, cellSolidsFraction_,
         particleVelocity
     );
     if (s.drag.law->usesLocalSauterDiameter())
     {
         lc::accumulateSolidsPerDiameter
         (
-            *cellWeights, *cellParticles, query_, cellSolidsPerDiameter_
+            cellWeights, cellParticles, query_, cellSolidsPerDiameter_
         );
     }
-    if (exchange_)
+    // beta, u and K, S; the pressure force on the particles comes from the
+    // new gas fields (advanceParticles)
+    exchange_->forces
+    (
+        cellSolidsFraction_, cellVectors(U), cellVectors(gradP), s.drag,
+        forces_, gas_, cellSolidsPerDiameter_
+    );
+    if (forcesDump_)
     {
-        exchange_->forces
-        (
-            cellSolidsFraction_, cellVectors(U), cellVectors(gradP), s.drag,
-            forces_, gas_, cellSolidsPerDiameter_
-        );
+        forcesDump_->write(particleTime(), particles_, forces_);
     }
-    else
-    {
-        // beta, u and K, S; the pressure force on the particles comes from
-        // the new gas fields (advanceParticles)
-        lc::computeDragAndGasMomentum
-        (
-            weights_, particles_, cellSolidsFraction_, cellVectors(U), s.drag,
-            query_, forces_, gas_, cellSolidsPerDiameter_
-        );
-    }
-    dumpForces();
 
     const double rhoGas = s.drag.gas.density;
     std::vector<double> cellVoidFraction;
@@ -621,15 +400,8 @@ void Foam::particleCoupling::advanceParticles
             cellRecords[6*celli + 3 + d] = gradP[celli][d];
         }
     }
-    if (exchange_)
-    {
-        exchange_->interpolateToOwners(cellRecords, 6, atParticles);
-        traffic_ += exchange_->traffic();
-    }
-    else
-    {
-        lc::interpolateToParticles(weights_, cellRecords, 6, atParticles);
-    }
+    exchange_->interpolateToOwners(cellRecords, 6, atParticles);
+    traffic_ += exchange_->traffic();
     const std::size_t n = particles_.size();
     forces_.fluidVelocity.resize(3*n);
     forces_.pressureForce.resize(3*n);
@@ -645,30 +417,8 @@ void Foam::particleCoupling::advanceParticles
 
     // The drag's momentum budget (momentumBudget.H): the particles' drag and
     // the gas sources, from the same beta, v and weights.
-    momentumBudget budget;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        double magF2 = 0;
-        for (int d = 0; d < 3; ++d)
-        {
-            const double f =
-                forces_.dragCoefficient[i]
-               *(forces_.fluidVelocity[3*i + d] - particles_.velocity[3*i + d]);
-            budget.particleDrag[d] += f;
-            magF2 += f*f;
-        }
-        budget.sumOfMagnitudes += std::sqrt(magF2);
-    }
-    forAll(U, celli)
-    {
-        const double v = query_.cellVolume(celli);
-        for (direction d = 0; d < 3; ++d)
-        {
-            budget.gasSource[d] -=
-                (gas_.implicitCoefficient[celli]*U[celli][d]
-               - gas_.explicitSource[3*celli + d])*v;
-        }
-    }
+    momentumBudget budget =
+        momentumBudget::ofDrag(particles_, forces_, gas_, U, query_);
     budget.sumOverRanks(comm_);
     budget.print(Info);
     timings_.exchange += secondsSince(start);
@@ -727,7 +477,7 @@ void Foam::particleCoupling::printTimings
 ) const
 {
     timings_.print(Info, totalSeconds);
-    if (exchange_)
+    if (Pstream::parRun())
     {
         // each rank its own line: the traffic model of docs/parallel-exchange.md, measured
         const double n = std::max(1.0, double(timings_.steps));
@@ -741,20 +491,5 @@ void Foam::particleCoupling::printTimings
     }
 }
 
-
-double Foam::particleCoupling::peakMemoryMB()
-{
-    // VmHWM: the resident set's high-water mark (Linux)
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-    {
-        if (line.rfind("VmHWM:", 0) == 0)
-        {
-            return std::stod(line.substr(6))/1024.0;
-        }
-    }
-    return -1;
-}
 
 // ************************************************************************* //

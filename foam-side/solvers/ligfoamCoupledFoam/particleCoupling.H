@@ -46,16 +46,16 @@ SourceFiles
 #include <mpi.h>
 
 #include <chrono>
-#include <fstream>
 #include <memory>
 
 #include "coupling/CouplingSchedule.hpp"
-#include "coupling/DistributedExchange.hpp"
 #include "coupling/MeshQuery.hpp"
 #include "coupling/ParticleCellExchange.hpp"
+#include "coupling/ParticleExchange.hpp"
 #include "coupledCheckpoint.H"
 #include "couplingPropertiesReader.H"
 #include "couplingTimings.H"
+#include "particleForcesDump.H"
 #include "particleSnapshots.H"
 
 namespace ligfoam
@@ -83,10 +83,10 @@ class particleCoupling
         std::unique_ptr<::ligfoam::dem::DemSession> dem_;
         //- Only if couplingProperties snapshotRate > 0
         std::unique_ptr<particleSnapshots> snapshots_;
-        //- Only in parallel runs
-        std::unique_ptr<::ligfoam::coupling::DistributedExchange> exchange_;
+        //- Local in serial runs, distributed in parallel ones
+        std::unique_ptr<::ligfoam::coupling::ParticleExchange> exchange_;
         //- Diagnostic per-particle forces (particleForcesFile), or null
-        std::unique_ptr<std::ofstream> forcesDump_;
+        std::unique_ptr<particleForcesDump> forcesDump_;
         std::int64_t demStepsPerSnapshot_;
         //- Simulated time at which this run starts [s]
         const double startTime_;
@@ -97,7 +97,6 @@ class particleCoupling
         bool demSetupDone_;
 
         ::ligfoam::coupling::ParticleBatch particles_;
-        ::ligfoam::coupling::ExchangeWeights weights_;
         ::ligfoam::coupling::ParticleFluidForces forces_;
         ::ligfoam::coupling::GasMomentumExchange gas_;
         std::vector<double> cellSolidsFraction_;
@@ -122,9 +121,9 @@ class particleCoupling
         //  absolute, with environment variables expanded.
         fileName inCase(const fileName& file) const;
         void openDem();
-        void openDistributedExchange();
-        void openForcesDump();
-        void dumpForces();
+        //- LocalExchange, or in parallel runs DistributedExchange
+        void openExchange();
+        void openSnapshots();
         void writeSnapshot();
         //- FatalError naming the first particle with a non-finite position
         //  or velocity (collective)
@@ -189,9 +188,6 @@ public:
 
         //- Wall-time split per CFD step, printed at the end of the run.
         void printTimings(const scalar totalSeconds) const;
-
-        //- This process's peak resident memory [MB] (VmHWM), -1 if unknown
-        static double peakMemoryMB();
 
         const couplingInput& input() const { return input_; }
         label nParticles() const;

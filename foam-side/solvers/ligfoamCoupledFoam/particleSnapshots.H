@@ -26,7 +26,9 @@ SourceFiles
 #include <memory>
 #include <string>
 
+#include "coupling/CouplingSchedule.hpp"
 #include "coupling/ParticleBatch.hpp"
+#include "couplingPropertiesReader.H"
 
 namespace ligfoam
 {
@@ -84,6 +86,18 @@ public:
 
         std::int64_t frameCount() const;
 };
+
+
+//- What the snapshots are of, for their readers (the file's case JSON): the
+//  solver, the case directory `casePath`, the steps, the particles, their
+//  contacts and the gas
+std::string snapshotProvenance
+(
+    const couplingInput& input,
+    const ::ligfoam::coupling::CouplingSchedule& schedule,
+    const std::int64_t particleCount,
+    const fileName& casePath
+);
 
 } // End namespace Foam
 
