@@ -48,7 +48,7 @@ add_library(ligfoam::analysis_testing ALIAS ligfoam_analysis_testing)
 target_include_directories(ligfoam_analysis_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing)
 target_link_libraries(ligfoam_analysis_testing PUBLIC ligfoam::analysis PRIVATE PkgConfig::HDF5MPI ligfoam::warnings)
 
-add_executable(ligfoam-calibrate apps/ligfoamCalibrate.cpp)
+add_executable(ligfoam-calibrate apps/ligfoam-calibrate.cpp)
 target_compile_definitions(ligfoam-calibrate PRIVATE
   LIGFOAM_CODE_VERSION="${PROJECT_VERSION}+${_ligfoam_git}")
 target_link_libraries(ligfoam-calibrate PRIVATE ligfoam::analysis CLI11::CLI11 fmt::fmt ligfoam::warnings)
@@ -62,7 +62,7 @@ target_compile_definitions(ligfoam_bench_calibration PRIVATE
   LIGFOAM_NUMPY_BENCH="${PROJECT_SOURCE_DIR}/bench/calibration_binning_numpy.py")
 
 # ligfoam-compare: DEM and TFM metrics of docs/physics.md §5, figures 4-6 (scripts/plot_compare.py).
-add_executable(ligfoam-compare apps/ligfoamCompare.cpp)
+add_executable(ligfoam-compare apps/ligfoam-compare.cpp)
 target_compile_definitions(ligfoam-compare PRIVATE
   LIGFOAM_CODE_VERSION="${PROJECT_VERSION}+${_ligfoam_git}"
   LIGFOAM_PYTHON="${Python3_EXECUTABLE}"
