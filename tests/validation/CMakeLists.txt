@@ -42,20 +42,22 @@ foreach(check settling dragReaction terminal terminalSteady hydrostatic)
     ENVIRONMENT "${_val_env}" TIMEOUT 300)
 endforeach()
 
-# U_mf from a stepped sweep up and down on a wider bed (4640 spheres, 0.02 x 0.01 m; 15 holds of 0.2 s, ~20 min on a free core).
+# U_mf from a stepped sweep up and down on a wider bed (4640 spheres, 0.02 x 0.01 m, frictionless
+# walls; 15 holds of 0.4 s, ~30 min of a core: a fluidized hold's mean scatters by 2-4 % of the
+# weight over 0.2 s, too much for the plateau's 3 %).
 add_test(NAME validation.coupled.umfSweep.pack
   COMMAND ${Python3_EXECUTABLE} ${_val_py} pack ${_val_args} --work ${_val_out}/sweep
           --particles 4640 --width 0.02)
 set_tests_properties(validation.coupled.umfSweep.pack PROPERTIES LABELS "validation;slow"
   ENVIRONMENT "${_val_env}" FIXTURES_SETUP coupledSweepBed TIMEOUT 600)
 add_test(NAME validation.coupled.umfSweep
-  COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep ${_val_args} --work ${_val_out}/sweep --width 0.02)
+  COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep ${_val_args} --work ${_val_out}/sweep --width 0.02 --hold 0.4)
 set_tests_properties(validation.coupled.umfSweep PROPERTIES LABELS "validation;slow"
   ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledSweepBed TIMEOUT 7200)
 # the same sweep with the other drag laws, each against its own U_mf (the reference's law)
 foreach(law Gidaspow DiFelice)
   add_test(NAME validation.coupled.umfSweep${law}
-    COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep${law} ${_val_args} --work ${_val_out}/sweep --width 0.02)
+    COMMAND ${Python3_EXECUTABLE} ${_val_py} umfSweep${law} ${_val_args} --work ${_val_out}/sweep --width 0.02 --hold 0.4)
   set_tests_properties(validation.coupled.umfSweep${law} PROPERTIES LABELS "validation;slow"
     ENVIRONMENT "${_val_env}" FIXTURES_REQUIRED coupledSweepBed TIMEOUT 7200)
 endforeach()

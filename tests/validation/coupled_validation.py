@@ -15,8 +15,12 @@ Checks (each prints its figures and PASS/FAIL with the tolerance and its reason)
   umfUp        the up branch alone on the small bed: the fixed-bed holds and U_mf vs the bed's
                structure (umf_offset.py's network of Beetstra cells), 1 %, and vs the bulk alpha_s, 5 %
   umfUpGidaspow, umfUpDiFelice  the same with that drag law, vs its own closed form
-  umfSweep     stepped velocity sweep up and down: U_mf and plateau vs Beetstra (slow)
-  umfSweepGidaspow, umfSweepDiFelice  the same sweep with that drag law, vs its U_mf (slow)
+  umfSweep     stepped velocity sweep up and down (--hold per speed): each branch as umfUp checks
+               its one, against the structure it ran on (1 %) and the bulk alpha_s (5 %); the
+               plateau against the weight (3 %) (slow)
+  umfSweepGidaspow, umfSweepDiFelice  the same sweep with that drag law, vs its own closed form (slow)
+
+--analyse-only checks the runs already in --work again (after a change to a check, say).
 """
 import argparse
 import json
@@ -58,6 +62,11 @@ def run(cmd, cwd, log):
 
 def make_and_run(a, preset, name, *extra):
     case = os.path.join(a.work, name)
+    if a.analyse_only:
+        if not os.path.exists(os.path.join(case, "log.run")):
+            sys.exit(f"FAIL: --analyse-only, but {case} has no run (log.run) to analyse")
+        print(f"{name}: analysing the run in {case} (--analyse-only)")
+        return case
     shutil.rmtree(case, ignore_errors=True)
     run([sys.executable, a.make_case, preset, case, *extra], a.work, os.path.join(a.work, name + ".make.log"))
     run([a.blockmesh], case, os.path.join(case, "log.blockMesh"))
@@ -85,11 +94,14 @@ def verdict(ok, what):
     return ok
 
 
-def frame0(case):
+def frame_at(case, frame):
+    """Centres and diameters of the case's particles.h5 frame `frame` (negative from the end)."""
     import h5py
     with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
-        n = int(f["frames/count"][0])
-        return f["particles/position"][:n], f["particles/diameter"][:n]
+        offsets, counts = f["frames/offset"][:], f["frames/count"][:]
+        frame = frame % len(counts)
+        rows = slice(int(offsets[frame]), int(offsets[frame] + counts[frame]))
+        return f["particles/position"][rows], f["particles/diameter"][rows]
 
 
 def check_pack(a):
@@ -118,7 +130,7 @@ def frozen_bed(a, name, U, *extra):
     H = FIXED_BED_H
     case = make_and_run(a, "fixedBed", name, "--restart", restart(a), "--velocity", str(U),
                         "--width", str(a.width), "--snapshot-rate", "100", *extra)
-    x, d = frame0(case)
+    x, d = frame_at(case, 0)
     dps = [float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * H
            for l in log_lines(case, "bedPressure")[-2:]]
     return x, d, dps, ref.layer_solids_fraction(x[:, 1], d, a.width, H, 0.01, FIXED_BED_LAYERS)
@@ -250,8 +262,8 @@ def check_umf_up_polydisperse(a):
     weight = volume * (RHO_S - ref.RHO_G) * ref.G / (a.width * 0.01)
     expected = mixture_umf(profiles, sizes, slab * len(profiles[0]), weight)
     speeds = [round(f * expected, 2) for f in (0.3, 0.5, 0.7, 0.85, 1.4, 1.6)]
-    case, means = sweep_holds(a, "umfUpPolydisperse", speeds, "BeetstraPolydisperse", *bidisperse_flags())
-    x, d = frame0(case)
+    case, means, _ = sweep_holds(a, "umfUpPolydisperse", speeds, "BeetstraPolydisperse", *bidisperse_flags())
+    x, d = frame_at(case, 0)
     layers = class_layers(x, d, a.width)
     if layers is None:
         return verdict(False, f"umfUpPolydisperse: diameters other than {BIDISPERSE_SIZES} in the bed")
@@ -555,7 +567,8 @@ def law_umf(alpha_s, law):
 
 def sweep_holds(a, name, speeds, law="Beetstra", *extra):
     """Run the sweep preset through `speeds` (a.hold each) on the packed bed: the case and the
-    bed's dynamic pressure drop [Pa] per hold (the mean over its second half)."""
+    bed's dynamic pressure drop [Pa] per hold (the mean over its second half, and its standard
+    deviation there)."""
     hold = a.hold
     case = make_and_run(a, "sweep", name, "--restart", restart(a), "--width", str(a.width),
                         "--sweep", ",".join(map(str, speeds)), "--hold", str(hold), "--binary",
@@ -564,7 +577,8 @@ def sweep_holds(a, name, speeds, law="Beetstra", *extra):
     dp = np.array([float(l.split()[2]) - float(l.split()[4]) - ref.RHO_G * ref.G * 0.2
                    for l in log_lines(case, "bedPressure")])
     tp = np.arange(1, len(dp) + 1) * 1e-4
-    return case, [float(dp[(tp > (i + 0.5) * hold) & (tp <= (i + 1) * hold)].mean()) for i in range(len(speeds))]
+    halves = [dp[(tp > (i + 0.5) * hold) & (tp <= (i + 1) * hold)] for i in range(len(speeds))]
+    return case, [float(h.mean()) for h in halves], [float(h.std()) for h in halves]
 
 
 def bulk_packing(y, d, width):
@@ -576,51 +590,66 @@ def bulk_packing(y, d, width):
     return float(np.mean(filled[2:-2]))
 
 
-def bulk_packings(case, width, frames):
-    """bulk_packing of each of `frames` of the case's particles.h5."""
-    import h5py
-    with h5py.File(os.path.join(case, "particles.h5"), "r") as f:
-        offsets, counts = f["frames/offset"][:], f["frames/count"][:]
-        packings = []
-        for frame in frames:
-            frame = frame % len(counts)
-            rows = slice(int(offsets[frame]), int(offsets[frame] + counts[frame]))
-            packings.append(bulk_packing(f["particles/position"][rows][:, 1], f["particles/diameter"][rows], width))
-    return packings
+def sweep_branch(a, name, branch, points, x, d, weight, law):
+    """One branch of the sweep against the structure it was run on (x, d: the branch's fixed bed):
+    its fixed-bed holds (U <= 0.55 m/s) and their U_mf crossed with the weight, vs the structure's
+    network (TOL_UMF_STRUCTURE) and vs the law at the bulk alpha_s (5 %)."""
+    fixed = [(u, p) for u, p in points if u <= 0.55]
+    curves, (umf_net, umf_low, umf_high), cells = offset.structure_umf(x, d, a.width, 0.2, 0.01, CELL,
+                                                                        [u for u, _ in fixed], law)
+    umf = offset.sweep_crossing(fixed, weight)
+    bulk = bulk_packing(x[:, 1], d, a.width)
+    umf_bulk = law_umf(bulk, law)
+    print(f"{name}: {branch} branch, fixed bed U [m/s] -> dp [Pa], the structure's network [its bounds] "
+          f"({cells.shape[0]} x {cells.shape[1]} cells):")
+    for (u, p), c in zip(fixed, curves):
+        print(f"    {u:.2f}  {p:9.2f}  {c[0]:9.2f} ({p / c[0] - 1:+.2%}) [{c[1]:.2f}, {c[2]:.2f}]")
+    worst = max(abs(p / c[0] - 1) for (_, p), c in zip(fixed, curves))
+    print(f"{name}: {branch} branch U_mf {umf:.4f} m/s; the structure's {umf_net:.4f} ({umf / umf_net - 1:+.2%}; "
+          f"bounds {umf_low:.4f} .. {umf_high:.4f}); {law} at the bulk alpha_s {bulk:.4f}: {umf_bulk:.4f} "
+          f"({umf / umf_bulk - 1:+.2%})")
+    ok = verdict(all(c[1] <= c[0] <= c[2] for c in curves), f"{name}: {branch} branch, the network lies within its bounds")
+    ok &= verdict(worst < TOL_UMF_STRUCTURE, f"{name}: {branch} branch fixed-bed holds |dp / dp_structure - 1| = "
+                                             f"{worst:.2%}, limit {TOL_UMF_STRUCTURE:.0%}")
+    ok &= verdict(abs(umf / umf_net - 1) < TOL_UMF_STRUCTURE,
+                  f"{name}: {branch} branch |U_mf / U_mf,structure - 1| = {abs(umf / umf_net - 1):.2%}, "
+                  f"limit {TOL_UMF_STRUCTURE:.0%}")
+    ok &= verdict(abs(umf / umf_bulk - 1) < 0.05, f"{name}: {branch} branch |U_mf / U_mf,{law}(bulk) - 1| = "
+                                                  f"{abs(umf / umf_bulk - 1):.2%}, limit 5 %")
+    summary = {"fixed": fixed, "structure": [c[0] for c in curves], "umf": umf, "umfStructure": umf_net,
+               "bulkSolidsFraction": bulk, "umfBulk": umf_bulk}
+    return ok, summary
 
 
 def check_umf_sweep(a, law="Beetstra"):
-    # Up and down around U_mf (~0.6 m/s): three fixed-bed points, three fluidized ones.
+    """Up and down around U_mf (~0.65-0.7 m/s), a.hold per speed: four fixed-bed holds
+    (U <= 0.55 m/s) each way, fluidized ones between. Each branch is checked as umfUp checks its one:
+    its fixed-bed holds and their U_mf against the network of the structure they ran on (the
+    packed bed going up; the bed as it re-settled from fluidization, its last frame, going down),
+    and against the law at that structure's bulk alpha_s. U_mf is crossed with the buoyant
+    weight, as the law's U_mf is defined; the plateau is checked apart, against the weight."""
     up = [0.15, 0.3, 0.45, 0.55, 0.65, 0.75, 0.9, 1.05]
     speeds = up + up[-2::-1]
     name = "umfSweep" + ("" if law == "Beetstra" else law)
-    case, means = sweep_holds(a, name, speeds, law)
-    report = json.load(open(os.path.join(a.work, "packedBed", "packedBed.json")))
-    n = report["particles"]
-    m = math.pi / 6.0 * D_P**3 * RHO_S
-    weight = n * m * ref.G * (1.0 - ref.RHO_G / RHO_S) / (a.width * 0.01)
-    # the up branch at the start's packing, the down branch's fixed bed (re-settled from
-    # fluidization: looser) at the end's
-    bulk_up, bulk_down = bulk_packings(case, a.width, (0, -1))
-
+    # Frictionless walls: with wall friction a slugging bed's rising plugs hang on the walls and
+    # its pressure drop exceeds the weight by what they carry (Gidaspow, 0.4 s holds: +3-8 % at
+    # 0.75-1.05 m/s, +4.2 +- 0.6 % at 0.9 m/s down), which nothing here predicts; without it the
+    # walls carry no weight, so a fluidized hold's mean is the weight up to its fluctuations.
+    case, means, spreads = sweep_holds(a, name, speeds, law, "--dem", "wallFrictionCoefficient=0")
+    x0, d0 = frame_at(case, 0)
+    weight = offset.buoyant_weight(d0, a.width, 0.01)
+    print(f"{name}: U [m/s] -> dp [Pa] (mean over the second half of each hold, its standard deviation):")
+    for u, p, s in zip(speeds, means, spreads):
+        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight, sd {s / weight:.3f})")
+    ok_up, s_up = sweep_branch(a, name, "up", list(zip(speeds[:len(up)], means[:len(up)])), x0, d0, weight, law)
     down = list(zip(speeds[len(up) - 1:], means[len(up) - 1:]))
+    ok_down, s_down = sweep_branch(a, name, "down", down, *frame_at(case, -1), weight, law)
     plateau = float(np.mean([p for u, p in down if u >= 0.75]))
-    umf = offset.sweep_crossing(down, plateau, weight)
-    umf_up = offset.sweep_crossing(list(zip(speeds[:len(up)], means[:len(up)])), plateau, weight)
-    umf_pred = law_umf(bulk_down, law)
-    umf_pred_up = law_umf(bulk_up, law)
-    print(f"{name}: U [m/s] -> dp [Pa] (mean over the second half of each hold):")
-    for u, p in zip(speeds, means):
-        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight)")
-    print(f"{name}: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
-    print(f"{name}: down branch U_mf {umf:.4f} m/s, {law} at its packing (alpha_s {bulk_down:.4f} at the "
-          f"end) {umf_pred:.4f} m/s ({umf / umf_pred - 1:+.2%})")
-    print(f"{name}: up branch U_mf {umf_up:.4f} m/s, {law} at its packing (alpha_s {bulk_up:.4f} at the "
-          f"start) {umf_pred_up:.4f} m/s ({umf_up / umf_pred_up - 1:+.2%})")
+    print(f"{name}: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%}; "
+          f"the down branch's holds at U >= 0.75 m/s)")
     with open(os.path.join(a.work, name + ".json"), "w") as f:
-        json.dump({"speeds": speeds, "dp": means, "weight": weight, "plateau": plateau, "umf": umf,
-                   "umfBeetstra": umf_pred, "bulkSolidsFractionEnd": bulk_down,
-                   "umfUp": umf_up, "umfBeetstraUp": umf_pred_up, "bulkSolidsFractionStart": bulk_up}, f, indent=1)
+        json.dump({"law": law, "hold": a.hold, "speeds": speeds, "dp": means, "dpStandardDeviation": spreads,
+                   "weight": weight, "plateau": plateau, "up": s_up, "down": s_down}, f, indent=1)
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -628,9 +657,10 @@ def check_umf_sweep(a, law="Beetstra"):
         fig, ax = plt.subplots(figsize=(5, 3.5))
         ax.plot(speeds[:len(up)], means[:len(up)], "o-", label="up")
         ax.plot(speeds[len(up) - 1:], means[len(up) - 1:], "s--", label="down")
+        for s, style, branch in ((s_up, "r:", "up"), (s_down, "r-", "down")):
+            ax.plot([u for u, _ in s["fixed"]], s["structure"], style, lw=0.8,
+                    label=f"structure's network, {branch} (U_mf {s['umfStructure']:.3f} m/s)")
         ax.axhline(weight, color="k", lw=0.8, label="bed weight / area")
-        ax.axvline(umf_pred, color="r", lw=0.8, label=f"{law} U_mf, end packing {umf_pred:.3f} m/s")
-        ax.axvline(umf_pred_up, color="r", ls=":", lw=0.8, label=f"{law} U_mf, start packing {umf_pred_up:.3f} m/s")
         ax.set_xlabel("superficial velocity U [m/s]")
         ax.set_ylabel("bed pressure drop [Pa]")
         ax.legend(fontsize=7)
@@ -639,12 +669,11 @@ def check_umf_sweep(a, law="Beetstra"):
         print(f"{name}: figure {os.path.join(a.work, name + '.png')}")
     except ImportError:
         pass
-    # 5 % on U_mf and 3 % on the plateau: the issue's tolerances (U_mf: the quadratic through the
-    # three fixed-bed points of the down branch meets the plateau; plateau: wall friction and the
-    # bed's fluctuations, averaged over the second half of each hold).
-    ok = verdict(abs(umf / umf_pred - 1) < 0.05, f"{name}: down branch |U_mf / U_mf,{law} - 1| < 0.05")
-    ok &= verdict(abs(umf_up / umf_pred_up - 1) < 0.05, f"{name}: up branch |U_mf / U_mf,{law} - 1| < 0.05")
-    return ok & verdict(abs(plateau / weight - 1) < 0.03, f"{name}: |plateau / weight - 1| < 0.03")
+    # 3 % on the plateau: the slugs' fluctuations (a standard deviation of 5-9 % of the weight,
+    # correlation times of 0.02-0.05 s: a standard error of 2-4 % over a 0.2 s half-hold, hence
+    # holds of 0.4 s; docs/coupled-solver.md).
+    return ok_up & ok_down & verdict(abs(plateau / weight - 1) < 0.03, f"{name}: |plateau / weight - 1| = "
+                                                                       f"{abs(plateau / weight - 1):.2%}, limit 3 %")
 
 
 def check_umf_up(a, law="Beetstra"):
@@ -655,8 +684,8 @@ def check_umf_up(a, law="Beetstra"):
     than the sweep's 5 % against the bulk alpha_s, which stays checked beside it."""
     speeds = [0.15, 0.3, 0.45, 0.55, 0.9, 1.05]
     name = "umfUp" + ("" if law == "Beetstra" else law)
-    case, means = sweep_holds(a, name, speeds, law)
-    x, d = frame0(case)
+    case, means, _ = sweep_holds(a, name, speeds, law)
+    x, d = frame_at(case, 0)
     weight = offset.buoyant_weight(d, a.width, 0.01)
     fixed = [(u, p) for u, p in zip(speeds, means) if u <= 0.55]
     plateau = float(np.mean([p for u, p in zip(speeds, means) if u >= 0.9]))
@@ -700,6 +729,8 @@ def main():
     ap.add_argument("--particles", type=int, default=2320)
     ap.add_argument("--width", type=float, default=0.01)
     ap.add_argument("--hold", type=float, default=0.2)
+    ap.add_argument("--analyse-only", action="store_true",
+                    help="check the runs already in --work (the same options) instead of running them again")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     checks = {"pack": check_pack, "fixedBed": check_fixed_bed, "settling": check_settling,
