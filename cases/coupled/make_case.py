@@ -95,9 +95,9 @@ def main():
     ap.add_argument("--gas-viscosity", type=float, help="mu_g [Pa s] (default 1.8e-5)")
     ap.add_argument("--contact-model", choices=["hooke/stiffness", "hertz"], default="hooke/stiffness",
                     help="the DEM contact law (the hertz material: --dem youngsModulus=... poissonRatio=...)")
-    ap.add_argument("--drag-model", choices=["Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"],
-                    default="Beetstra",
-                    help="the coupled run's drag law (coupling/DragLaw.hpp)")
+    ap.add_argument("--drag-model", default="Beetstra",
+                    help="the coupled run's drag law, one of coupling/DragLaw.hpp's (ligfoam-umf --list-laws; "
+                         "the solver refuses another before it starts)")
     ap.add_argument("--sweep", help="sweep preset: comma-separated superficial velocities [m/s]")
     ap.add_argument("--hold", type=float, default=0.25, help="sweep preset: time per velocity [s]")
     ap.add_argument("--snapshot-rate", type=float)

@@ -1,6 +1,6 @@
 // ligfoam-umf: the minimum fluidization velocity of a drag law at a packing (coupling/
 // MinimumFluidization.hpp), for the launcher's case files with U_mf = "computed": the coupled
-// run's own laws, so the launcher restates no drag formula.
+// run's own laws, so the launcher restates no drag formula; --list-laws names them.
 #include "coupling/DragLaw.hpp"
 #include "coupling/MinimumFluidization.hpp"
 
@@ -22,6 +22,14 @@ int main(int argc, char** argv) {
     app.add_option("--particle-density", rhoS, "[kg/m^3]")->required();
     app.add_option("--gas-density", rhoG, "[kg/m^3]")->capture_default_str();
     app.add_option("--gas-viscosity", mu, "dynamic viscosity [Pa s]")->capture_default_str();
+    // The launcher's case-file check asks for the laws here rather than keeping a list of its own.
+    app.add_flag_callback(
+        "--list-laws",
+        [] {
+            for (const auto& n : lc::dragLawNames()) std::cout << n << "\n";
+            throw CLI::Success();
+        },
+        "print the drag laws, one a line, and exit");
     CLI11_PARSE(app, argc, argv);
     const auto drag = lc::makeDragLaw(law);
     if (!drag) {

@@ -14,7 +14,7 @@ import tomllib
 from . import minimum_fluidization
 # the key tables (read here and by the launcher's commands as casefile.KEYS, ...)
 from .casefile_keys import (EITHER, HERTZ_KEYS, INTEGER, KEYS, LINEAR_KEYS, LISTS, OPTIONAL, TABLES,  # noqa: F401
-                            TOOL_KEYS, WORDS)
+                            TOOL_KEYS, words)
 
 SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "cases")
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
@@ -90,13 +90,14 @@ def _read(path, chain):
                 continue
             spec = KEYS[(table, key)]
             unit, lo, hi, closed, meaning = spec.unit, spec.low, spec.high, spec.low_included, spec.meaning
-            if (table, key) in WORDS and value in WORDS[(table, key)]:
+            choices = words(table, key)
+            if value in choices:
                 values[(table, key)] = (value, path)
                 continue
             if unit == "word":
-                hint = difflib.get_close_matches(str(value), WORDS[(table, key)], 1)
+                hint = difflib.get_close_matches(str(value), choices, 1)
                 problems.append(f"{path}: [{table}] {key} = {value!r}: must be one of "
-                                f"{', '.join(repr(w) for w in WORDS[(table, key)])} ({meaning})"
+                                f"{', '.join(repr(w) for w in choices)} ({meaning})"
                                 + (f"; did you mean {hint[0]!r}?" if hint else ""))
                 continue
             if (table, key) in LISTS:
@@ -117,9 +118,9 @@ def _read(path, chain):
                 number = None
             if number is None or not math.isfinite(number) or not ((lo <= number) if closed else (lo < number)) \
                     or number > hi:
-                words = "".join(f" or {w!r}" for w in WORDS.get((table, key), ()))
+                alternatives = "".join(f" or {w!r}" for w in choices)
                 problems.append(f"{path}: [{table}] {key} = {value!r}: must be {'an integer' if integer else 'a number'} "
-                                f"in {'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit}{words} "
+                                f"in {'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit}{alternatives} "
                                 f"({meaning})")
                 continue
             values[(table, key)] = (number if integer else float(number), path)

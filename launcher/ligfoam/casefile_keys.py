@@ -3,6 +3,8 @@ comparison's options) the tool flag it is passed as (launcher/ligfoam/casefile.p
 with them; docs/case-files.md lists them)."""
 import collections
 
+from .minimum_fluidization import drag_law_names
+
 # (table, key): (unit, low, high, low included, meaning[, int]): every key a stage reads from the
 # case file. All are required (directly or through `base`) except those in OPTIONAL, whose
 # meaning says what holds without them; case1.toml writes out the paper's bed.
@@ -69,10 +71,20 @@ OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles",
             ("tfm", "restitution"), ("tfm", "theta_slip_production"), ("tfm", "frame_rate")}
 # Keys that take a list of numbers (each in the key's range), and how many
 LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
-# Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words.
-WORDS = {("fluidization", "U_mf"): ("computed",), ("drag", "law"): ("Beetstra", "Gidaspow", "DiFelice", "BeetstraPolydisperse"),
+# Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words,
+# the coupled run's laws as its coupling core lists them (words()).
+WORDS = {("fluidization", "U_mf"): ("computed",),
          ("contact", "model"): ("hooke/stiffness", "hertz"), ("calibration", "estimator"): ("noise-corrected", "paper"),
          ("tfm", "theta_slip_production"): ("on", "off"), ("tfm", "restitution"): ("effective",)}
+QUERIED_WORDS = {("drag", "law"): drag_law_names}
+
+
+def words(table, key):
+    """The words [table] key takes (none for a key that takes only numbers)."""
+    queried = QUERIED_WORDS.get((table, key))
+    return queried() if queried else WORDS.get((table, key), ())
+
+
 # What the Hertz law needs in [contact], and what only the linear law does
 HERTZ_KEYS = ("youngs_modulus", "poisson_ratio", "max_impact_velocity")
 LINEAR_KEYS = (("contact", "normal_stiffness"), ("contact", "tangential_stiffness"))
