@@ -181,6 +181,11 @@ add_test(NAME launcher.walls
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/walls.py ${PROJECT_SOURCE_DIR}
           ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-walls)
 set_tests_properties(launcher.walls PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+# The TFM case writer: the case file's ranges, its command line writing the function's case, refusals.
+add_test(NAME launcher.tfmWriter
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/tfm_writer.py ${PROJECT_SOURCE_DIR}
+          ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-tfm-writer)
+set_tests_properties(launcher.tfmWriter PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
 add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Add HDF5 field snapshots (the ligfoamFieldSnapshots function object of
-foam-side/tfm-sampling) to a TFM case made by make_case.py: alpha_s and the solids velocity, and
+foam-side/tfm-sampling) to a TFM case made by make_case.py (the command line of
+launcher/ligfoam/tfm_writer.py's add_field_snapshots): alpha_s and the solids velocity, and
 Theta where the solids' model is the kinetic theory.
 
 Writes <case>/system/fieldSnapshots and includes it from the case's controlDict
@@ -11,26 +12,11 @@ usage: add_field_snapshots.py --case DIR --lib-dir DIR [--interval 0.02] [--file
 """
 import argparse
 import os
-import re
 import sys
 
-
-def patch_type(path):
-    with open(path) as f:
-        m = re.search(r"^\s*type\s+(\w+)\s*;", f.read(), re.M)
-    return m.group(1) if m else None
-
-
-def case_variant(case):
-    """The wall variant (cases/tfm/variants) whose front and rear walls' solids condition the case has."""
-    mine = patch_type(os.path.join(case, "constant", "frontRearWalls", "U.particles"))
-    variants = os.path.join(os.path.dirname(os.path.abspath(__file__)), "variants")
-    found = [v for v in sorted(os.listdir(variants))
-             if patch_type(os.path.join(variants, v, "U.particles")) == mine]
-    if len(found) != 1:
-        sys.exit(f"add_field_snapshots.py: {case}: its front and rear walls ({mine}) are not one variant's; "
-                 "give --variant")
-    return found[0]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                "launcher"))
+from ligfoam.tfm_writer import CaseWriteError, add_field_snapshots, cells_of  # noqa: E402
 
 
 def main():
@@ -46,48 +32,12 @@ def main():
     mode.add_argument("--resume", action="store_true", help="a restarted run continues an existing output "
                       "file, dropping its frames after the start time")
     a = ap.parse_args()
-
-    case = os.path.abspath(a.case)
-    control = os.path.join(case, "system", "controlDict")
-    if not os.path.isfile(control):
-        sys.exit(f"add_field_snapshots.py: no {control} (make the case with make_case.py first)")
-    lib = os.path.join(os.path.abspath(a.lib_dir), "libligfoamTfmSampling.so")
-    if not os.path.isfile(lib):
-        sys.exit(f"add_field_snapshots.py: {lib} not found (build the target ligfoamTfmSampling)")
-    with open(control) as f:
-        text = f.read()
-    if re.search(r"^functions\b", text, re.M):
-        sys.exit(f"add_field_snapshots.py: {control} already has a 'functions' entry")
-    variant = a.variant or case_variant(case)
-    # the kinetic theory's granular temperature, where the case has one (not phasePressure's)
-    with open(os.path.join(case, "constant", "turbulenceProperties.particles")) as f:
-        kinetic = re.search(r"^\s*RASModel\s+kineticTheory;", f.read(), re.M)
-    theta = "    granularTemperature Theta.particles;\n" if kinetic else ""
-    cells = ""
-    if a.cells:
-        m = re.fullmatch(r"(\d+)x(\d+)x(\d+)", a.cells)
-        if not m:
-            sys.exit(f"add_field_snapshots.py: --cells '{a.cells}' is not NXxNYxNZ, e.g. 45x60x3")
-        cells = f"    cells           ({' '.join(m.groups())});\n"
-    entry = (
-        "// ligfoam: alpha.particles, U.particles (and Theta) on the bed grid into HDF5 (add_field_snapshots.py)\n"
-        "fieldSnapshots\n{\n"
-        "    type            ligfoamFieldSnapshots;\n"
-        f'    libs            ("{lib}");\n'
-        "    writeControl    adjustableRunTime;\n"
-        f"    writeInterval   {a.interval!r};\n"
-        f'    file            "{a.file}";\n'
-        f"{cells}"
-        f"{theta}"
-        f"    overwrite       {'true' if a.overwrite else 'false'};\n"
-        f"    resume          {'true' if a.resume else 'false'};\n"
-        f"    caseInfo        {{ variant {variant}; }}\n"
-        "}\n")
-    with open(os.path.join(case, "system", "fieldSnapshots"), "w") as f:
-        f.write(entry)
-    with open(control, "a") as f:
-        f.write('\nfunctions\n{\n    #include "fieldSnapshots"\n}\n')
-    print(f"field snapshots every {a.interval} s into {os.path.join(case, a.file)}")
+    try:
+        path = add_field_snapshots(a.case, a.lib_dir, a.interval, cells_of(a.cells) if a.cells else None, a.variant,
+                                   a.file, a.overwrite, a.resume)
+    except CaseWriteError as e:
+        sys.exit(f"add_field_snapshots.py: {e}")
+    print(f"field snapshots every {a.interval} s into {path}")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Short TFM closure experiments on a narrow bed (issue: a TFM that bubbles like the bed it models).
 
-Each experiment is the JJ-walled TFM case of case 1 (cases/tfm/make_case.py) narrowed to
+Each experiment is the JJ-walled TFM case of case 1 (launcher/ligfoam/tfm_writer.py) narrowed to
 --width (default 0.05 m: 15 x 60 x 3 cells), run to --end-time with field frames every
 --frame-interval (200 Hz), and changed in one thing from the baseline (EXPERIMENTS below). The
 diagnostics of each run's frames after --from: bubbles per frame and bubble area fraction
@@ -30,12 +30,14 @@ BUILD = os.environ.get("LIGFOAM_BUILD_DIR", os.path.join(ROOT, "build"))
 
 sys.path.insert(0, os.path.join(ROOT, "launcher"))
 from ligfoam import casefile, tfm as launcher_tfm  # noqa: E402
+from ligfoam.tfm_writer import TfmCase, add_field_snapshots, write  # noqa: E402
 
 # Chialvo & Sundaresan (2013): the kinetic theory's effective restitution for frictional spheres,
 # e_eff = e - 1.5 mu exp(-3 mu); for the DEM's e = 0.9, mu = 0.577: 0.747.
 E_EFFECTIVE = casefile.effective_restitution(0.9, 0.577)
-# The closures that case 1's file ships ([tfm] and [contact]), as `ligfoam tfm case1` passes them
-SHIPPED = launcher_tfm.closure_flags(casefile.load("case1"))
+E_EFFECTIVE_3 = float(f"{E_EFFECTIVE:.3f}")   # as the tables give it
+# The closures that case 1's file ships ([tfm] and [contact]), as `ligfoam tfm case1` writes them
+SHIPPED = launcher_tfm.closures(casefile.load("case1"))
 
 
 def sub(path, pattern, replacement):
@@ -166,28 +168,28 @@ def combined(*edits):
 
 # The 2-D control's grid and walls, and the third round's kinetic theory at the DEM's Theta (no
 # J2, e_eff for the DEM's friction; the walls keep e 0.9), shared by the experiments built on them.
-TWO_D = ["--cells", "NXx60x1"]
+TWO_D = {"cells": "NXx60x1"}
 TWO_D_NO_SLIP = combined(two_dimensional, no_slip_side_walls)
-DEM_THETA = ["--restitution", f"{E_EFFECTIVE:.3f}", "--wall-restitution", "0.9", "--theta-slip-production", "off"]
+DEM_THETA = {"restitution": E_EFFECTIVE_3, "wall_restitution": 0.9, "theta_slip_production": "off"}
 E_TEXT = f"e = {E_EFFECTIVE:.3f}"
 
-# name: (make_case.py flags, an edit of the made case or None, what it changes)
+# name: (TfmCase values, an edit of the written case or None, what it changes)
 EXPERIMENTS = {
-    "baseline": ([], None, "the first closures: JohnsonJackson friction from alpha_s 0.5, e = 0.9, uniform bed"),
+    "baseline": ({}, None, "the first closures: JohnsonJackson friction from alpha_s 0.5, e = 0.9, uniform bed"),
     "shipped": (SHIPPED, None, "case 1's shipped [tfm] closures: no J2, e_eff, friction from alpha_s 0.59 (docs/tfm.md)"),
     "shipped-outer2": (SHIPPED, outer_correctors(2), "the shipped closures with two outer correctors instead of "
                        "three (a solver control: docs/tfm.md)"),
-    "friction-0.59": (["--alpha-min-friction", "0.59"], None,
+    "friction-0.59": ({"alpha_min_friction": 0.59}, None,
                       "JohnsonJackson friction from alpha_s 0.59 (near the packing limit, as MFIX's usual onset)"),
-    "schaeffer-0.59": (["--alpha-min-friction", "0.59"], schaeffer,
+    "schaeffer-0.59": ({"alpha_min_friction": 0.59}, schaeffer,
                        "Schaeffer's friction (MFIX's usual model) from alpha_s 0.59"),
-    "seed-1": ([], seeded_bed(1), "initial alpha_s perturbed +-5 % cell by cell (seed 1)"),
-    "seed-2": ([], seeded_bed(2), "initial alpha_s perturbed +-5 % cell by cell (seed 2)"),
-    "e-eff": (["--restitution", f"{E_EFFECTIVE:.3f}", "--wall-restitution", "0.9"], None,
+    "seed-1": ({}, seeded_bed(1), "initial alpha_s perturbed +-5 % cell by cell (seed 1)"),
+    "seed-2": ({}, seeded_bed(2), "initial alpha_s perturbed +-5 % cell by cell (seed 2)"),
+    "e-eff": ({"restitution": E_EFFECTIVE_3, "wall_restitution": 0.9}, None,
               f"kinetic-theory e = {E_EFFECTIVE:.3f}: the DEM's friction folded in (Chialvo & Sundaresan 2013)"),
-    "co-0.25": ([], courant(0.25), "maxCo 0.25 instead of 0.5"),
-    "inlet-noise": ([], inlet_noise(1), "inlet superficial velocity +-20 % face by face, a fixed random pattern"),
-    "drag-gidaspow": (["--drag", "Gidaspow"], None, "Gidaspow's drag (OpenFOAM's GidaspowErgunWenYu) instead of Beetstra's"),
+    "co-0.25": ({}, courant(0.25), "maxCo 0.25 instead of 0.5"),
+    "inlet-noise": ({}, inlet_noise(1), "inlet superficial velocity +-20 % face by face, a fixed random pattern"),
+    "drag-gidaspow": ({"drag": "Gidaspow"}, None, "Gidaspow's drag (OpenFOAM's GidaspowErgunWenYu) instead of Beetstra's"),
     "2d": (TWO_D, two_dimensional, "2-D control: no front and rear walls (one cell across, empty)"),
     "2d-noslip-sides": (TWO_D, TWO_D_NO_SLIP,
                         "2-D control with no-slip side walls for the solids"),
@@ -195,7 +197,7 @@ EXPERIMENTS = {
                           "2-D, no-slip side walls, the tutorial's phasePressure solids stress (no kinetic theory)"),
     "2d-kt-no-viscosity": (TWO_D, combined(TWO_D_NO_SLIP, kinetic_theory(viscosityModel="none")),
                            "2-D, no-slip side walls, kinetic theory without its viscosity (viscosityModel none)"),
-    "2d-kt-no-friction": (TWO_D + ["--alpha-min-friction", "0.62"], TWO_D_NO_SLIP,
+    "2d-kt-no-friction": ({**TWO_D, "alpha_min_friction": 0.62}, TWO_D_NO_SLIP,
                           "2-D, no-slip side walls, kinetic theory, friction only from alpha_s 0.62"),
     "2d-kt-equilibrium": (TWO_D, combined(TWO_D_NO_SLIP, kinetic_theory(equilibrium="on")),
                           "2-D, no-slip side walls, kinetic theory with algebraic (equilibrium) Theta"),
@@ -203,55 +205,48 @@ EXPERIMENTS = {
         viscosityModel="Gidaspow", conductivityModel="Gidaspow", granularPressureModel="Lun",
         radialModel="SinclairJackson")),
         "2-D, no-slip side walls, the tutorial's kinetic-theory set (Gidaspow, Lun, SinclairJackson)"),
-    "2d-kt-no-slip-production": (TWO_D + ["--theta-slip-production", "off"], TWO_D_NO_SLIP,
+    "2d-kt-no-slip-production": ({**TWO_D, "theta_slip_production": "off"}, TWO_D_NO_SLIP,
                                  "2-D, no-slip side walls, kinetic theory without v1912's mean-slip production of Theta (J2)"),
-    "2d-kt-no-slip-production-e-eff": (TWO_D + DEM_THETA, TWO_D_NO_SLIP,
+    "2d-kt-no-slip-production-e-eff": ({**TWO_D, **DEM_THETA}, TWO_D_NO_SLIP,
                                         f"2-D, no-slip side walls, no J2, and {E_TEXT} (the DEM's friction folded in)"),
-    "2d-kt-dem-theta-no-friction": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.62"], TWO_D_NO_SLIP,
+    "2d-kt-dem-theta-no-friction": ({**TWO_D, **DEM_THETA, "alpha_min_friction": 0.62}, TWO_D_NO_SLIP,
                                      f"2-D, no-slip side walls, no J2, {E_TEXT}, friction only from alpha_s 0.62"),
-    "2d-kt-dem-theta-friction-0.59": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.59"], TWO_D_NO_SLIP,
+    "2d-kt-dem-theta-friction-0.59": ({**TWO_D, **DEM_THETA, "alpha_min_friction": 0.59}, TWO_D_NO_SLIP,
                                        f"2-D, no-slip side walls, no J2, {E_TEXT}, friction from alpha_s 0.59"),
-    "2d-kt-dem-theta-alpha-max-0.61": (TWO_D + DEM_THETA + ["--alpha-max", "0.61", "--alpha-min-friction", "0.60"],
+    "2d-kt-dem-theta-alpha-max-0.61": ({**TWO_D, **DEM_THETA, "alpha_max": 0.61, "alpha_min_friction": 0.6},
                                         TWO_D_NO_SLIP, f"2-D, no-slip side walls, no J2, {E_TEXT}, packing limit 0.61 "
                                         "(the DEM's packed bed), friction from 0.60"),
-    "2d-kt-dem-theta-schaeffer": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.59"],
+    "2d-kt-dem-theta-schaeffer": ({**TWO_D, **DEM_THETA, "alpha_min_friction": 0.59},
                                    combined(TWO_D_NO_SLIP, schaeffer),
                                    f"2-D, no-slip side walls, no J2, {E_TEXT}, Schaeffer's friction from 0.59"),
-    "2d-fine-kt-dem-theta-no-friction": (["--cells", "2NXx120x1"] + DEM_THETA + ["--alpha-min-friction", "0.62"],
+    "2d-fine-kt-dem-theta-no-friction": ({"cells": "2NXx120x1", **DEM_THETA, "alpha_min_friction": 0.62},
                                           TWO_D_NO_SLIP, "2d-kt-dem-theta-no-friction on a 1.667 mm grid"),
-    "2d-kt-dem-theta-inlet-noise": (TWO_D + DEM_THETA + ["--alpha-min-friction", "0.62"],
+    "2d-kt-dem-theta-inlet-noise": ({**TWO_D, **DEM_THETA, "alpha_min_friction": 0.62},
                                      combined(TWO_D_NO_SLIP, inlet_noise(1)),
                                      "2d-kt-dem-theta-no-friction with the inlet's +-20 % fixed random pattern"),
-    "kt-dem-theta-no-friction": (DEM_THETA + ["--alpha-min-friction", "0.62"], None,
+    "kt-dem-theta-no-friction": ({**DEM_THETA, "alpha_min_friction": 0.62}, None,
                                  f"the baseline (3-D, JJ walls) with no J2, {E_TEXT}, friction only from alpha_s 0.62"),
-    "kt-no-slip-production": (["--theta-slip-production", "off"], None,
+    "kt-no-slip-production": ({"theta_slip_production": "off"}, None,
                               "the baseline without v1912's mean-slip production of Theta (J2)"),
-    "2d-fine": (["--cells", "2NXx120x1"], two_dimensional, "2-D control on a 1.667 mm grid (half the cell size)"),
-    "noslip-sides": ([], no_slip_side_walls, "side walls no-slip for the solids (front and rear JJ as the baseline)"),
+    "2d-fine": ({"cells": "2NXx120x1"}, two_dimensional, "2-D control on a 1.667 mm grid (half the cell size)"),
+    "noslip-sides": ({}, no_slip_side_walls, "side walls no-slip for the solids (front and rear JJ as the baseline)"),
 }
 
 
 def run_experiment(name, a):
-    flags, edit, _ = EXPERIMENTS[name]
+    values, edit, _ = EXPERIMENTS[name]
     case = os.path.join(a.out, name)
     nx = round(a.width / (0.01 / 3))
-    cells = (nx, 60, 3)
-    if "--cells" in flags:   # an experiment's own grid ("NX" the width's)
-        flags = list(flags)
-        given = flags.pop(flags.index("--cells") + 1).replace("2NX", str(2 * nx)).replace("NX", str(nx))
-        flags.remove("--cells")
-        cells = tuple(int(n) for n in given.split("x"))
+    values = dict(values)
+    # an experiment's own grid ("NX" the width's)
+    cells = tuple(int(n) for n in values.pop("cells", "NXx60x3").replace("2NX", str(2 * nx)).replace("NX", str(nx))
+                  .split("x"))
     if not os.path.isdir(case):
-        subprocess.run([sys.executable, os.path.join(HERE, "make_case.py"), "--variant", "JJ", "--out", case,
-                        "--lib-dir", os.path.join(BUILD, "lib"), "--width", repr(a.width),
-                        "--cells", "x".join(map(str, cells)), "--end-time", repr(a.end_time),
-                        "--write-interval", "0.5", "--prepare", *flags], check=True, stdout=subprocess.DEVNULL)
+        write(TfmCase(variant="JJ", lib_dir=os.path.join(BUILD, "lib"), width=a.width, cells=cells,
+                      end_time=a.end_time, write_interval=0.5, prepare=True, **values), case)
         if edit:
             edit(case, cells)
-        subprocess.run([sys.executable, os.path.join(HERE, "add_field_snapshots.py"), "--case", case,
-                        "--lib-dir", os.path.join(BUILD, "lib"), "--interval", repr(a.frame_interval),
-                        "--cells", "x".join(map(str, cells)), "--variant", name], check=True,
-                       stdout=subprocess.DEVNULL)
+        add_field_snapshots(case, os.path.join(BUILD, "lib"), a.frame_interval, cells, variant=name)
     snapshots = os.path.join(case, "fieldSnapshots.h5")
     if not os.path.exists(os.path.join(case, "done")):
         env = dict(os.environ, WM_PROJECT_DIR="/usr/share/openfoam")

@@ -1,14 +1,14 @@
-"""The TFM reruns (twoPhaseEulerFoam): a case of a bed with the calibrated or the Johnson & Jackson
-front/rear walls (cases/tfm/make_case.py), its field snapshots, and runs side by side."""
+"""The TFM reruns (twoPhaseEulerFoam): the case of a bed with one wall condition's front and rear
+walls (written by tfm_writer.py), its field snapshots, and runs side by side."""
 import os
 import re
 import subprocess
-import sys
 import time
 
 from . import casefile, cases, walls
-from .console import fail, mpi_env, run_checked, say
-from .paths import BUILD, ROOT, TFM_SOLVER
+from .console import fail, mpi_env, say
+from .paths import BUILD, TFM_SOLVER
+from .tfm_writer import CaseWriteError, TfmCase, add_field_snapshots, write
 
 
 def wall_coefficients(path):
@@ -21,43 +21,30 @@ def wall_coefficients(path):
 
 
 def tfm_cells(bed):
-    return "x".join(str(round(length / bed["cellSize"])) for length in bed["box"])
+    """The TFM grid of the bed: its box in [mesh] cell_size cells."""
+    return tuple(round(length / bed["cellSize"]) for length in bed["box"])
 
 
-def closure_flags(bed):
-    """make_case.py's flags of the bed's contact and [tfm] closures."""
-    return ["--restitution", repr(bed["tfmRestitution"]), "--wall-restitution", repr(bed["wallRestitution"]),
-            "--friction-angle", repr(bed["frictionAngleDeg"]), "--specularity", repr(bed["specularity"]),
-            "--alpha-max", repr(bed["alphaMax"]), "--alpha-min-friction", repr(bed["alphaMinFriction"]),
-            "--drag", cases.tfm_drag(bed), "--theta-slip-production", bed["thetaSlipProduction"],
-            "--wall-friction", repr(bed["wallFrictionCoefficient"])]
+def closures(bed):
+    """The TfmCase values of the bed's contact and [tfm] closures."""
+    return {"restitution": bed["tfmRestitution"], "wall_restitution": bed["wallRestitution"],
+            "friction_angle": bed["frictionAngleDeg"], "specularity": bed["specularity"],
+            "alpha_max": bed["alphaMax"], "alpha_min_friction": bed["alphaMinFriction"],
+            "drag": cases.tfm_drag(bed), "theta_slip_production": bed["thetaSlipProduction"],
+            "wall_friction": bed["wallFrictionCoefficient"]}
 
 
 def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=None, resumable=False):
-    """Make the TFM rerun of `bed` (a case narrowed to its width, its U_mf known) in `out`: its
+    """Write the TFM rerun of `bed` (a case narrowed to its width, its U_mf known) to `out`: its
     box and mesh, particles, gas, velocity, contact and closures, and an initial bed at the case's
-    alpha_s holding the DEM's solids volume. Returns its solver command. `resumable`: it restarts
-    from its newest time directory, and its field snapshots continue their file."""
+    alpha_s holding the DEM's solids volume (tfm_writer.py). Returns its solver command.
+    `resumable`: it restarts from its newest time directory, and its field snapshots continue
+    their file."""
     W, H, Z = bed["box"]
     solids = bed["particleCount"] * casefile.mean_particle_volume(bed)
     a0 = bed["tfmInitialSolidsFraction"]
-    make = [sys.executable, os.path.join(ROOT, "cases", "tfm", "make_case.py"), "--out", out,
-            "--lib-dir", os.path.join(BUILD, "lib"), "--np", str(np_), "--prepare",
-            "--width", repr(W), "--height", repr(H), "--thickness", repr(Z), "--cells", tfm_cells(bed),
-            "--diameter", repr(bed["particleDiameter"]), "--particle-density", repr(bed["particleDensity"]),
-            "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
-            "--bed-height", repr(solids / (a0 * W * Z)), "--initial-solids-fraction", repr(a0),
-            "--velocity", repr(bed["superficialVelocity"]), *closure_flags(bed)]
-    if write_interval is not None:
-        make += ["--write-interval", repr(write_interval)]
-    if purge_write is not None:
-        make += ["--purge-write", str(purge_write)]
-    if resumable:
-        make += ["--start-from-latest"]
     wall = walls.of_wall_bc(wall_bc)
-    if not wall.calibrated:
-        make += ["--variant", wall.name]
-    else:
+    if wall.calibrated:
         if not os.path.isfile(wall_bc):
             fail(f"--wall-bc {wall_bc!r}: no such calibration file (give the wallCalibration include "
                  "file written by ligfoam calibrate, or one of "
@@ -67,14 +54,18 @@ def tfm_case(bed, out, wall_bc, end_time, np_, write_interval=None, purge_write=
             fail(f"--wall-bc {wall_bc}: no numeric {', '.join(missing)} entr{'y' if len(missing) == 1 else 'ies'} "
                  "(a wallCalibration file of ligfoam calibrate holds 'A <number>;', 'B <number>;' and "
                  "'Z <number>;' lines)")
-        make += ["--variant", wall.name, "--calibration", wall_bc]
-    if end_time:
-        make += ["--end-time", repr(end_time)]
-    run_checked(make, "making the TFM case")
-    run_checked([sys.executable, os.path.join(ROOT, "cases", "tfm", "add_field_snapshots.py"), "--case", out,
-                 "--lib-dir", os.path.join(BUILD, "lib"), "--cells", tfm_cells(bed),
-                 "--interval", repr(1.0 / bed["tfmFrameRate"]), *(["--resume"] if resumable else [])],
-                "adding the field snapshots")
+    case = TfmCase(
+        variant=wall.name, calibration=wall_bc if wall.calibrated else None, cells=tfm_cells(bed),
+        width=W, height=H, thickness=Z, diameter=bed["particleDiameter"], particle_density=bed["particleDensity"],
+        gas_density=bed["gasDensity"], gas_viscosity=bed["gasViscosity"], bed_height=solids / (a0 * W * Z),
+        initial_solids_fraction=a0, velocity=bed["superficialVelocity"], **closures(bed),
+        lib_dir=os.path.join(BUILD, "lib"), np=np_, end_time=end_time or None, write_interval=write_interval,
+        purge_write=purge_write, start_from_latest=resumable, prepare=True)
+    try:
+        write(case, out)
+        add_field_snapshots(out, os.path.join(BUILD, "lib"), 1.0 / bed["tfmFrameRate"], case.cells, resume=resumable)
+    except CaseWriteError as e:
+        fail(f"making the TFM case in {out}: {e}")
     return [TFM_SOLVER] if np_ == 1 else ["mpirun", "-np", str(np_), TFM_SOLVER, "-parallel"]
 
 

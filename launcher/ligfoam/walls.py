@@ -1,19 +1,17 @@
 """The TFM reruns' front and rear wall conditions: one folder of cases/tfm/variants each, described
-by its variant.json (cases/tfm/make_case.py writes the case from it). A reproduction, the comparison
+by its variant.json (tfm_writer.py writes the case from it). A reproduction, the comparison
 in parts, the export and the README iterate over these; adding a condition is adding a folder."""
 import functools
-import importlib.util
-import os
 from dataclasses import dataclass
 
-from .paths import ROOT
+from .tfm_writer import variants
 
 DEFAULT = ("newBC", "JJ")   # the paper's two
 
 
 @dataclass(frozen=True)
 class Wall:
-    name: str        # make_case.py --variant, and the reproduction's stage tfm-<name>
+    name: str        # the case writer's variant (make_case.py --variant), and the reproduction's stage tfm-<name>
     label: str       # the comparison's source ("TFM JJ")
     title: str       # the README's ("TFM, JJ")
     summary: str
@@ -26,12 +24,9 @@ class Wall:
 
 @functools.lru_cache(maxsize=None)
 def _variants():
-    """The variants as make_case.py, which makes their cases, reads them (once a process)."""
-    spec = importlib.util.spec_from_file_location("make_case", os.path.join(ROOT, "cases", "tfm", "make_case.py"))
-    make_case = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(make_case)
+    """The variants as the case writer reads them (once a process)."""
     return tuple(Wall(name, v["label"], v["title"], v["summary"], "calibration" in v.get("files", {}).values())
-                 for name, v in make_case.variants().items())
+                 for name, v in variants().items())
 
 
 def all_walls():
