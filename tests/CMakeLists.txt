@@ -186,6 +186,11 @@ add_test(NAME launcher.tfmWriter
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/tfm_writer.py ${PROJECT_SOURCE_DIR}
           ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-tfm-writer)
 set_tests_properties(launcher.tfmWriter PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+# The coupled case writer: its command line writing the function's case, the DEM values, refusals.
+add_test(NAME launcher.coupledWriter
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/launcher/coupled_writer.py ${PROJECT_SOURCE_DIR}
+          ${LIGFOAM_TEST_OUTPUT_DIR}/launcher-coupled-writer)
+set_tests_properties(launcher.coupledWriter PROPERTIES LABELS unit ENVIRONMENT "LIGFOAM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # A wall-BC file without A, B and Z is refused before a case is made (it failed inside twoPhaseEulerFoam).
 add_test(NAME launcher.tfm.wallBcWithoutCoefficients.setUp
   COMMAND ${Python3_EXECUTABLE} -c "import sys; open(sys.argv[1], 'w').write('A 0.5;\\n// no B, no Z\\n')"

@@ -38,9 +38,14 @@ int main(int argc, char** argv) {
             ++i;
             continue;
         }
+        if (arg == "--list-contact-models") {   // for the launcher's case-file check
+            for (const auto& name : ld::contactModelNames()) std::cout << name << '\n';
+            return 0;
+        }
         if (arg == "--help" || arg == "-h") {
             std::cout << "usage: ligfoam-dem-check [--where SOURCE] [--cfd-time-step DT] [--snapshot-rate HZ] "
                          "[contactModel=hooke/stiffness|hertz] key=value ...\n"
+                         "       ligfoam-dem-check --list-contact-models\n"
                          "  --cfd-time-step: also check that the CFD step is a whole number of DEM steps\n"
                          "  --snapshot-rate: also check that the snapshot interval is a whole number of DEM steps\n"
                          "keys:\n";

@@ -82,15 +82,26 @@ const char* contactModelName(ContactModel model) {
     return model == ContactModel::hertz ? "hertz" : "hooke/stiffness";
 }
 
+namespace {
+constexpr ContactModel allContactModels[] = {ContactModel::hookeStiffness, ContactModel::hertz};
+}
+
+std::vector<std::string> contactModelNames() {
+    std::vector<std::string> names;
+    for (ContactModel m : allContactModels) names.emplace_back(contactModelName(m));
+    return names;
+}
+
 std::vector<std::string> applyContactModel(const std::string& name, const std::string& where, DemParameters& p) {
-    for (ContactModel m : {ContactModel::hookeStiffness, ContactModel::hertz}) {
+    for (ContactModel m : allContactModels) {
         if (name == contactModelName(m)) {
             p.contactModel = m;
             return {};
         }
     }
-    const std::string hint = coupling::closestMatch(name, {"hooke/stiffness", "hertz"});
-    return {fmt::format("{}: contactModel = {}: must be one of: hooke/stiffness hertz{}", where, name,
+    const std::vector<std::string> names = contactModelNames();
+    const std::string hint = coupling::closestMatch(name, names);
+    return {fmt::format("{}: contactModel = {}: must be one of: {}{}", where, name, fmt::join(names, " "),
                         hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))};
 }
 

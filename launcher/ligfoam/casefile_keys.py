@@ -3,7 +3,7 @@ comparison's options) the tool flag it is passed as (launcher/ligfoam/casefile.p
 with them; docs/case-files.md lists them)."""
 import collections
 
-from .minimum_fluidization import drag_law_names
+from .program_lists import contact_model_names, drag_law_names
 
 # (table, key): (unit, low, high, low included, meaning[, int]): every key a stage reads from the
 # case file. All are required (directly or through `base`) except those in OPTIONAL, whose
@@ -71,12 +71,12 @@ OPTIONAL = {("particles", "diameter"), ("particles", "diameters"), ("particles",
             ("tfm", "restitution"), ("tfm", "theta_slip_production"), ("tfm", "frame_rate")}
 # Keys that take a list of numbers (each in the key's range), and how many
 LISTS = {("particles", "diameters"): (2, 8), ("particles", "mass_fractions"): (2, 8)}
-# Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law only words,
-# the coupled run's laws as its coupling core lists them (words()).
+# Keys that take a word: U_mf also "computed" (minimum_fluidization.py); [drag] law and [contact]
+# model only words, the lists of the programs that own them (program_lists.py, through words()).
 WORDS = {("fluidization", "U_mf"): ("computed",),
-         ("contact", "model"): ("hooke/stiffness", "hertz"), ("calibration", "estimator"): ("noise-corrected", "paper"),
+         ("calibration", "estimator"): ("noise-corrected", "paper"),
          ("tfm", "theta_slip_production"): ("on", "off"), ("tfm", "restitution"): ("effective",)}
-QUERIED_WORDS = {("drag", "law"): drag_law_names}
+QUERIED_WORDS = {("drag", "law"): drag_law_names, ("contact", "model"): contact_model_names}
 
 
 def words(table, key):

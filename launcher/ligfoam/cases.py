@@ -54,19 +54,24 @@ def with_velocity(bed, restart):
 HERTZ_KEYS = ("youngsModulus", "poissonRatio", "maxImpactVelocity")
 
 
-def dem_values(bed, *keys):
-    """`--dem KEY=VALUE` pairs of the case's DEM parameters (the keys of ligfoam-dem-check); with
+def dem_parameters(bed, *keys):
+    """The case's DEM parameters `keys` by their DEM names (the keys of ligfoam-dem-check); with
     the Hertz law also its material and impact speed, with a size distribution its classes."""
     names = {"width": bed["box"][0], "height": bed["box"][1], "thickness": bed["box"][2]}
-    out = []
+    out = {}
     hertz = bed["contactModel"] == "hertz"
     for key in keys + (HERTZ_KEYS if hertz else ()):
         if hertz and key in LINEAR_ONLY and bed.get(key) is None:
             continue   # a Hertz file need not give the linear springs; LIGGGHTS' Hertz law does not read them
-        out += ["--dem", f"{key}={names.get(key, bed.get(key))!r}"]
+        out[key] = names.get(key, bed.get(key))
     for k, (d, w) in enumerate(bed.get("sizeClasses") or (), start=1):   # a size distribution
-        out += ["--dem", f"sizeClass{k}Diameter={d!r}", "--dem", f"sizeClass{k}MassFraction={w!r}"]
+        out[f"sizeClass{k}Diameter"], out[f"sizeClass{k}MassFraction"] = d, w
     return out
+
+
+def dem_values(bed, *keys):
+    """dem_parameters as the programs' `--dem KEY=VALUE` flags."""
+    return [flag for key, value in dem_parameters(bed, *keys).items() for flag in ("--dem", f"{key}={value!r}")]
 
 
 LINEAR_ONLY = ("normalStiffness", "tangentialStiffness")

@@ -1,14 +1,14 @@
-"""The coupled CFD-DEM run (ligfoamCoupledFoam): its case (cases/coupled/make_case.py), a run, a
+"""The coupled CFD-DEM run (ligfoamCoupledFoam): its case (coupled_writer.py), a run, a
 resume from its last checkpoint, and the solver's own check of a case (-check-only)."""
 import json
 import os
 import subprocess
-import sys
 import tempfile
 
-from .cases import dem_values
+from .cases import dem_parameters
+from .coupled_writer import CaseWriteError, CoupledCase, write
 from .console import end_time_of, fail, mpi_env, progress_run, run_checked, say, set_end_time
-from .paths import ROOT, SOLVER
+from .paths import SOLVER
 
 
 def solver_command(np_, *extra):
@@ -21,19 +21,18 @@ def make_coupled_case(bed, out, end_time, restart, np_=1):
     """The coupled case of `bed` (a case narrowed to its width, its U_mf known) in `out`, meshed
     (and decomposed for np_ > 1)."""
     W, H, Z = bed["box"]
-    make = [sys.executable, os.path.join(ROOT, "cases", "coupled", "make_case.py"), "bed", out,
-            "--restart", os.path.abspath(restart), "--velocity", repr(bed["superficialVelocity"]), "--binary",
-            "--np", str(np_), "--width", repr(W), "--height", repr(H), "--thickness", repr(Z),
-            "--cell-size", repr(bed["cellSize"]), "--delta-t", repr(bed["cfdTimeStep"]),
-            "--snapshot-rate", repr(bed["snapshotRate"]),
-            "--gas-density", repr(bed["gasDensity"]), "--gas-viscosity", repr(bed["gasViscosity"]),
-            "--drag-model", bed["dragLaw"], "--contact-model", bed["contactModel"],
-            *dem_values(bed, "particleDiameter", "particleDensity", "normalStiffness", "tangentialStiffness",
-                        "restitution", "frictionCoefficient", "wallRestitution", "wallFrictionCoefficient",
-                        "timeStep", "stepsPerDampingRatio")]
-    if end_time:
-        make += ["--end-time", repr(end_time)]
-    run_checked(make, "making the coupled case")
+    case = CoupledCase(
+        "bed", restart=os.path.abspath(restart), velocity=bed["superficialVelocity"], binary=True, np=np_,
+        width=W, height=H, thickness=Z, cell_size=bed["cellSize"], delta_t=bed["cfdTimeStep"],
+        snapshot_rate=bed["snapshotRate"], gas_density=bed["gasDensity"], gas_viscosity=bed["gasViscosity"],
+        drag_model=bed["dragLaw"], contact_model=bed["contactModel"], end_time=end_time or None,
+        dem=dem_parameters(bed, "particleDiameter", "particleDensity", "normalStiffness", "tangentialStiffness",
+                           "restitution", "frictionCoefficient", "wallRestitution", "wallFrictionCoefficient",
+                           "timeStep", "stepsPerDampingRatio"))
+    try:
+        write(case, out)
+    except CaseWriteError as e:
+        fail(f"making the coupled case in {out}: {e}")
     run_checked(["blockMesh"], "blockMesh", cwd=out)
     if np_ > 1:
         run_checked(["decomposePar"], "decomposePar", cwd=out)

@@ -3,13 +3,9 @@ drag law, in a uniform fixed bed at the packed bed's solids fraction, carries th
 weight. The coupled run's own laws compute it (ligfoam-umf, coupling/MinimumFluidization.hpp),
 so the launcher restates no drag formula.
 """
-import functools
-import os
 import subprocess
 
-from .paths import BUILD
-
-UMF = os.path.join(BUILD, "coupling", "ligfoam-umf")
+from .paths import UMF
 
 
 def minimum_fluidization_velocity(phi, diameter, particle_density, gas_density, gas_viscosity, law="Beetstra"):
@@ -24,15 +20,3 @@ def minimum_fluidization_velocity(phi, diameter, particle_density, gas_density, 
     if r.returncode != 0:
         raise RuntimeError(r.stderr.strip() or f"{' '.join(cmd)} exited {r.returncode}")
     return float(r.stdout)
-
-
-@functools.lru_cache(maxsize=None)
-def drag_law_names():
-    """The coupled run's drag laws, as the coupling core names them (ligfoam-umf --list-laws)."""
-    try:
-        r = subprocess.run([UMF, "--list-laws"], capture_output=True, text=True)
-    except FileNotFoundError:
-        raise RuntimeError(f"{UMF} is not built (cmake --build build --target ligfoam-umf)") from None
-    if r.returncode != 0 or not r.stdout.split():
-        raise RuntimeError(f"{UMF} --list-laws exited {r.returncode}: {r.stderr.strip()}")
-    return tuple(r.stdout.split())

@@ -16,4 +16,5 @@ CALIBRATE = os.path.join(BUILD, "analysis", "ligfoam-calibrate")
 COMPARE = os.path.join(BUILD, "analysis", "ligfoam-compare")
 PACK_BED = os.path.join(BUILD, "dem-side", "ligfoam-pack-bed")
 DEM_CHECK = os.path.join(BUILD, "dem-side", "ligfoam-dem-check")
+UMF = os.path.join(BUILD, "coupling", "ligfoam-umf")
 FULL_BED_WIDTH = 0.15  # the paper's (cases/case1.toml), where the packed bed is run/packedBed

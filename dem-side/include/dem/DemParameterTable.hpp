@@ -27,6 +27,9 @@ const std::vector<DemParameterKey>& demParameterKeys();
 // hint, if the name is not one of them. Apply it before the numbers: their checks depend on it.
 std::vector<std::string> applyContactModel(const std::string& name, const std::string& where, DemParameters& p);
 const char* contactModelName(ContactModel model);
+// Every contact law's name, the paper's first (ligfoam-dem-check --list-contact-models prints them
+// for the launcher, which keeps no copy).
+std::vector<std::string> contactModelNames();
 
 std::vector<std::string> applyDemParameters(const std::vector<std::pair<std::string, double>>& values,
                                             const std::string& where, DemParameters& p);

@@ -93,6 +93,9 @@ BAD = {
     "unknown_drag_law": ('base = "case1"\n[drag]\nlaw = "Gidaspov"\n',
                          [r"\[drag\] law = 'Gidaspov': must be one of 'Beetstra', 'Gidaspow', 'DiFelice', "
                           r"'BeetstraPolydisperse' .*did you mean 'Gidaspow'\?"]),
+    "unknown_contact_model": ('base = "case1"\n[contact]\nmodel = "herz"\n',
+                              [r"\[contact\] model = 'herz': must be one of 'hooke/stiffness', 'hertz' .*"
+                               r"did you mean 'hertz'\?"]),
     "count_not_an_integer": ('base = "case1"\n[particles]\ncount = 1e4\n',
                              [r"\[particles\] count = 10000.0: must be an integer in \[1, 1e\+08\]"]),
     "diameter_and_diameters": ('base = "case1"\n[particles]\ndiameter = 1e-3\ndiameters = [1e-3, 2e-3]\n'
