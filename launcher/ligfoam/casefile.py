@@ -11,7 +11,7 @@ import os
 import re
 import tomllib
 
-from . import minimum_fluidization
+from . import grid, minimum_fluidization
 # the key tables (read here and by the launcher's commands as casefile.KEYS, ...)
 from .casefile_keys import (EITHER, HERTZ_KEYS, INTEGER, KEYS, LINEAR_KEYS, LISTS, OPTIONAL, TABLES,  # noqa: F401
                             TOOL_KEYS, words)
@@ -285,25 +285,20 @@ def narrowed(case, width):
             "particleCount": round(case["particleCount"] * width / case["box"][0])}
 
 
-def whole(ratio):
-    return abs(ratio - round(ratio)) <= 1e-6 * max(1.0, abs(ratio)) and round(ratio) >= 1
-
-
 def derived_problems(case, where):
     """The checks that need several keys: the mesh fits the box in whole cells no smaller than a
     particle; the CFD step is a whole number of DEM steps; the TFM's initial bed fits the box.
     (The DEM step against the collision time is ligfoam-dem-check's, which `check` runs.)"""
     problems = []
     cell = case["cellSize"]
-    for axis, length in zip(("width", "height", "thickness"), case["box"]):
-        if not whole(length / cell):
-            problems.append(f"{where}: [mesh] cell_size = {cell:g} m: the bed {axis} {length:g} m is "
-                            f"{length / cell:.4g} cells; it must be a whole number of cells")
+    for axis, length, n in grid.misfits(case["box"], cell):
+        problems.append(f"{where}: [mesh] cell_size = {cell:g} m: the bed {axis} {length:g} m is "
+                        f"{n:.4g} cells; it must be a whole number of cells")
     largest = max(d for d, _ in size_classes(case))
     if cell < largest:
         problems.append(f"{where}: [mesh] cell_size = {cell:g} m: smaller than the particle diameter "
                         f"{largest:g} m (the void fraction of a cell needs several particles)")
-    if not whole(case["cfdTimeStep"] / case["timeStep"]):
+    if not grid.whole(case["cfdTimeStep"] / case["timeStep"]):
         problems.append(f"{where}: [cfd] time_step = {case['cfdTimeStep']:g} s: must be a whole number of DEM steps "
                         f"({case['timeStep']:g} s); it is {case['cfdTimeStep'] / case['timeStep']:.4g}")
     if case["tfmRestitution"] < 0:   # only "effective" can make it: e small, friction near 1/3

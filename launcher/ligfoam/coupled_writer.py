@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from . import coupled_files
+from .grid import counts
 
 PRESETS = {
     # size (W H Z) [m], cells, walls, inlet superficial velocity [m/s], deltaT, endTime, write
@@ -124,10 +125,10 @@ def grid(case):
     cell = H / cells[1]   # the bed presets' cubes
     W, H, Z = case.width or W, case.height or H, case.thickness or Z
     if case.preset in BED_PRESETS:
-        cell = case.cell_size if case.cell_size is not None else cell
-        cells = tuple(max(1, round(length / cell)) for length in (W, H, Z))
-        if any(abs(n * cell - length) > 1e-6 * length for n, length in zip(cells, (W, H, Z))):
-            raise CaseWriteError(f"{W:g} x {H:g} x {Z:g} m is not a whole number of {cell:g} m cells")
+        try:
+            cells = counts((W, H, Z), case.cell_size if case.cell_size is not None else cell)
+        except ValueError as e:
+            raise CaseWriteError(f"{W:g} x {H:g} x {Z:g} m: {e}") from None
     return (W, H, Z), cells
 
 

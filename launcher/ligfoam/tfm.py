@@ -5,7 +5,7 @@ import re
 import subprocess
 import time
 
-from . import casefile, cases, walls
+from . import casefile, cases, grid, walls
 from .console import fail, mpi_env, say
 from .paths import BUILD, TFM_SOLVER
 from .tfm_writer import CaseWriteError, TfmCase, add_field_snapshots, write
@@ -21,8 +21,8 @@ def wall_coefficients(path):
 
 
 def tfm_cells(bed):
-    """The TFM grid of the bed: its box in [mesh] cell_size cells."""
-    return tuple(round(length / bed["cellSize"]) for length in bed["box"])
+    """The TFM grid of the bed: its box in [mesh] cell_size cells (the case file was checked to fit)."""
+    return grid.counts(bed["box"], bed["cellSize"])
 
 
 def closures(bed):

@@ -70,7 +70,7 @@ def main():
                       (CoupledCase("sweep", restart=restart), "the sweep preset needs --sweep"),
                       (CoupledCase("bed", restart=restart, dem={"box": 1.0}), "--dem box=1.0: expected KEY=NUMBER"),
                       (CoupledCase("bed", restart=restart, np=0), "--np 0: must be at least 1"),
-                      (CoupledCase("bed", restart=restart, width=0.051), "is not a whole number of")):
+                      (CoupledCase("bed", restart=restart, width=0.051), "the width 0.051 m is 15.3 cells")):
         out = os.path.join(work, "refused")
         try:
             write(bad, out)
