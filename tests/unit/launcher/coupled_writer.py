@@ -14,18 +14,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "support"))
 from checks import Checks  # noqa: E402  (tests/support)
+from trees import tree  # noqa: E402
 
 check = Checks()
-
-
-def tree(top):
-    """Every file under `top` (relative path -> bytes, `top` itself read as X)."""
-    out = {}
-    for d, _, names in os.walk(top):
-        for n in names:
-            with open(os.path.join(d, n), "rb") as f:
-                out[os.path.relpath(os.path.join(d, n), top)] = f.read().replace(top.encode(), b"X")
-    return out
 
 
 def main():

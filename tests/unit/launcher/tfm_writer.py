@@ -14,6 +14,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "support"))
 from checks import Checks  # noqa: E402  (tests/support)
+from trees import tree  # noqa: E402
 
 check = Checks()
 
@@ -21,17 +22,6 @@ check = Checks()
 def entries(path, key):
     with open(path) as f:
         return re.findall(rf"^\s*{re.escape(key)}\s+([^;]+);", f.read(), re.M)
-
-
-def tree(top):
-    """Every file under `top` (relative path -> bytes, `top` itself read as X)."""
-    out = {}
-    for d, _, names in os.walk(top):
-        for n in names:
-            path = os.path.join(d, n)
-            with open(path, "rb") as f:
-                out[os.path.relpath(path, top)] = f.read().replace(top.encode(), b"X")
-    return out
 
 
 def main():
