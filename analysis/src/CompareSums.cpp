@@ -309,7 +309,11 @@ SourceMetrics metricsFromSums(const SourceSums& s, const CompareOptions& options
         total.scaleSquared += b.scaleSquared;
         addBins(total.riseByDiameter, b.riseByDiameter);
     }
-    if (total.bubbleFrames == 0) throw CompareError(fmt::format("'{}': its bubble window holds no frame", s.path));
+    if (total.bubbleFrames == 0) {   // e.g. the parts of a run summed before its bubble window (its last 25 s)
+        throw CompareError(fmt::format("'{}': its bubble window holds no frame: its sums hold field frames of t = {} .. {} s "
+                                       "and none from the bubble window, which began later when they were summed",
+                                       s.path, s.fieldFirst, s.fieldLast));
+    }
     m.bubbleFrames = static_cast<std::size_t>(total.bubbleFrames);
     m.bubbleFirst = s.bubbleFirst;
     m.bubbleLast = s.bubbleLast;

@@ -209,3 +209,25 @@ TEST(CompareSums, PartsMergeIntoTheWholeWindowBitForBit) {
     otherCase.caseJson = R"({"case":"case2"})";
     EXPECT_THROW(mergeSums(first, otherCase), CompareError);
 }
+
+// A part summed before its run's bubble window (a 60 s run's 5-10 s, its bubbles from 35 s) has
+// field metrics but no bubble frame: the refusal says which frames its sums hold and why.
+TEST(CompareSums, APartBeforeTheBubbleWindowSaysWhy) {
+    CompareOptions o;
+    o.profileHeight = 0.05;
+    o.fieldWindow = TimeWindow{0.5, 1.99};
+    o.bubbleWindow = TimeWindow{3.0, 3.9};
+    std::vector<double> times;
+    for (int k = 0; k < 100; ++k) times.push_back(0.02 * k);   // to t = 1.98 s
+    SourceSums early = sumFrames(grid, times, [](std::size_t i, PlaneFrame& f) { f = risingDiscs(static_cast<int>(i)); },
+                                 o, /*requireBothWindows=*/false);   // as a reproduction sums its parts
+    early.path = "part.h5";
+    ASSERT_GT(early.mapFrames, 0);
+    try {
+        metricsFromSums(early, o);
+        FAIL() << "no error";
+    } catch (const CompareError& e) {
+        EXPECT_NE(std::string(e.what()).find("its bubble window holds no frame: its sums hold field frames of "
+                                             "t = 0.5 .. 1.98 s"), std::string::npos) << e.what();
+    }
+}
