@@ -1,5 +1,6 @@
 #include "SnapshotTestWriter.hpp"
 
+#include "coupling/Hdf5Attributes.hpp"
 #include "coupling/ParticleSnapshotSchema.hpp"
 
 #include <hdf5.h>
@@ -17,14 +18,12 @@ void check(herr_t status, const char* what) {
 }
 
 void writeStringAttribute(hid_t file, const char* name, const std::string& value) {
-    const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, value.size() + 1);
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Awrite(attr, type, value.c_str()), name);
-    H5Aclose(attr);
-    H5Sclose(space);
-    H5Tclose(type);
+    check(coupling::hdf5::writeStringAttribute(file, name, value) ? 0 : -1, name);
+}
+
+void writeNumberAttribute(hid_t file, const char* name, hid_t fileType, hid_t memType, const void* values,
+                          hsize_t count) {
+    check(coupling::hdf5::writeNumberAttribute(file, name, fileType, memType, values, count) ? 0 : -1, name);
 }
 
 void createExtendible(hid_t file, const char* name, hid_t type, hsize_t columns, hsize_t chunkRows) {
@@ -79,25 +78,12 @@ SnapshotTestWriter::SnapshotTestWriter(const std::string& path, const BedSize& b
     if (file_ < 0) throw std::runtime_error("SnapshotTestWriter: cannot create " + path);
     writeStringAttribute(file_, schema::attrSchema,
                          faults_.schemaName.empty() ? std::string(schema::schemaName) : faults_.schemaName);
-    {
-        const std::int64_t version = faults_.version < 0 ? schema::version : faults_.version;
-        const hid_t space = H5Screate(H5S_SCALAR);
-        const hid_t attr = H5Acreate2(file_, schema::attrVersion, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-        check(H5Awrite(attr, H5T_NATIVE_INT64, &version), "schema_version");
-        H5Aclose(attr);
-        H5Sclose(space);
-    }
+    const std::int64_t version = faults_.version < 0 ? schema::version : faults_.version;
+    writeNumberAttribute(file_, schema::attrVersion, H5T_STD_I64LE, H5T_NATIVE_INT64, &version, 0);
     writeStringAttribute(file_, schema::attrUnits, schema::unitsJson);
     writeStringAttribute(file_, schema::attrCase, R"({"case":"synthetic","restitution":0.9})");
-    {
-        const double size[3] = {bed.width, bed.height, bed.thickness};
-        const hsize_t three = 3;
-        const hid_t space = H5Screate_simple(1, &three, nullptr);
-        const hid_t attr = H5Acreate2(file_, schema::attrBedSize, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-        check(H5Awrite(attr, H5T_NATIVE_DOUBLE, size), "bed_size");
-        H5Aclose(attr);
-        H5Sclose(space);
-    }
+    const double size[3] = {bed.width, bed.height, bed.thickness};
+    writeNumberAttribute(file_, schema::attrBedSize, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, size, 3);
     const struct {
         const char* name;
         hid_t type;

@@ -9,11 +9,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "coupling/Hdf5Attributes.hpp"
 #include "coupling/ParticleSnapshotSchema.hpp"
 
 namespace ligfoam::dem {
 
 namespace schema = coupling::snapshot_schema;
+namespace hdf5 = coupling::hdf5;
 
 namespace {
 
@@ -44,17 +46,6 @@ void createExtendable(hid_t file, const char* name, hid_t type, int columns, hsi
     H5Dclose(set);
     H5Pclose(props);
     H5Sclose(space);
-}
-
-void writeStringAttribute(hid_t object, const char* name, const std::string& value) {
-    hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, value.size() + 1);
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(attr, type, value.c_str());
-    H5Aclose(attr);
-    H5Sclose(space);
-    H5Tclose(type);
 }
 
 // Grows dataset `name` to `newRows` and writes `count` rows at `start` from `data` (collective;
@@ -153,23 +144,14 @@ SnapshotWriter::SnapshotWriter(MPI_Comm comm, const std::filesystem::path& file,
     H5Pclose(access);
     fileId_ = id;
 
-    writeStringAttribute(id, schema::attrSchema, schema::schemaName);
-    {
-        hid_t space = H5Screate(H5S_SCALAR);
-        hid_t attr = H5Acreate2(id, schema::attrVersion, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-        const std::int64_t version = schema::version;
-        H5Awrite(attr, H5T_NATIVE_INT64, &version);
-        H5Aclose(attr);
-        H5Sclose(space);
-        const hsize_t three = 3;
-        space = H5Screate_simple(1, &three, nullptr);
-        attr = H5Acreate2(id, schema::attrBedSize, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-        H5Awrite(attr, H5T_NATIVE_DOUBLE, bedSize.data());
-        H5Aclose(attr);
-        H5Sclose(space);
-    }
-    writeStringAttribute(id, schema::attrUnits, schema::unitsJson);
-    writeStringAttribute(id, schema::attrCase, caseJson);
+    const std::int64_t version = schema::version;
+    const bool attributes =
+        hdf5::writeStringAttribute(id, schema::attrSchema, schema::schemaName) &&
+        hdf5::writeNumberAttribute(id, schema::attrVersion, H5T_STD_I64LE, H5T_NATIVE_INT64, &version, 0) &&
+        hdf5::writeNumberAttribute(id, schema::attrBedSize, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, bedSize.data(), 3) &&
+        hdf5::writeStringAttribute(id, schema::attrUnits, schema::unitsJson) &&
+        hdf5::writeStringAttribute(id, schema::attrCase, caseJson);
+    if (!attributes) throw std::runtime_error(fmt::format("HDF5: writing the root attributes failed for '{}'", file_.string()));
     H5Gclose(checkId(H5Gcreate2(id, schema::framesGroup, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "frames", file_));
     H5Gclose(checkId(H5Gcreate2(id, schema::particlesGroup, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "particles", file_));
     createExtendable(id, schema::frameTime, H5T_IEEE_F64LE, 1, frameChunk, file_);

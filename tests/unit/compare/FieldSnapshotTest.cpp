@@ -4,6 +4,7 @@
 #include "analysis/FieldSnapshotReader.hpp"
 #include "SnapshotTestWriter.hpp"
 #include "coupling/FieldSnapshotSchema.hpp"
+#include "coupling/Hdf5Attributes.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -25,24 +26,12 @@ namespace {
 const std::string outDir = std::string(LIGFOAM_TEST_OUTPUT_DIR) + "/compare";
 
 void stringAttr(hid_t f, const char* name, const std::string& v) {
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, v.size() + 1);
-    hid_t s = H5Screate(H5S_SCALAR);
-    hid_t a = H5Acreate2(f, name, t, s, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(a, t, v.c_str());
-    H5Aclose(a);
-    H5Sclose(s);
-    H5Tclose(t);
+    ASSERT_TRUE(ligfoam::coupling::hdf5::writeStringAttribute(f, name, v)) << name;
 }
 
 template <typename T>
 void arrayAttr(hid_t f, const char* name, hid_t type, const std::vector<T>& v) {
-    hsize_t n = v.size();
-    hid_t s = H5Screate_simple(1, &n, nullptr);
-    hid_t a = H5Acreate2(f, name, type, s, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(a, type, v.data());
-    H5Aclose(a);
-    H5Sclose(s);
+    ASSERT_TRUE(ligfoam::coupling::hdf5::writeNumberAttribute(f, name, type, type, v.data(), v.size())) << name;
 }
 
 void dataset(hid_t f, const char* name, hid_t type, const std::vector<hsize_t>& dims, const void* data) {
