@@ -678,43 +678,27 @@ def check_umf_sweep(a, law="Beetstra"):
 
 def check_umf_up(a, law="Beetstra"):
     """The up branch alone on the small column (CI's U_mf check, 3.5 min): four fixed-bed holds and
-    two fluidized ones, with `law`. Its reference prices the bed's structure in
-    (umf_offset.structure_umf: every CFD cell its own alpha_s from the particles, the law's closed
-    form in each, the gas's redistribution between the cells solved), so the band is tighter
-    than the sweep's 5 % against the bulk alpha_s, which stays checked beside it."""
+    two fluidized ones, with `law`, checked as each branch of the sweep is (sweep_branch). Its
+    reference prices the bed's structure in (umf_offset.structure_umf: every CFD cell its own
+    alpha_s from the particles, the law's closed form in each, the gas's redistribution between
+    the cells solved), so the band is tighter than the 5 % against the bulk alpha_s, which stays
+    checked beside it."""
     speeds = [0.15, 0.3, 0.45, 0.55, 0.9, 1.05]
     name = "umfUp" + ("" if law == "Beetstra" else law)
     case, means, _ = sweep_holds(a, name, speeds, law)
     x, d = frame_at(case, 0)
     weight = offset.buoyant_weight(d, a.width, 0.01)
-    fixed = [(u, p) for u, p in zip(speeds, means) if u <= 0.55]
     plateau = float(np.mean([p for u, p in zip(speeds, means) if u >= 0.9]))
-    # crossed with the weight, not the plateau: the fluidized holds are 0.1 s of a slugging
-    # column (std 3-6 % of the weight, correlation time 0.02 s: a standard error of 2-3 %; below)
-    umf = offset.sweep_crossing(fixed, weight)
-    curves, (umf_net, umf_low, umf_high), cells = offset.structure_umf(x, d, a.width, 0.2, 0.01, CELL,
-                                                                        [u for u, _ in fixed], law)
-    bulk = bulk_packing(x[:, 1], d, a.width)
-    umf_bulk = law_umf(bulk, law)
-    print(f"{name}: {law} drag; U [m/s] -> dp [Pa] (mean over the second half of each hold), the structure's network "
-          f"[its bounds] ({cells.shape[0]} x {cells.shape[1]} cells):")
-    for i, (u, p) in enumerate(zip(speeds, means)):
-        ref_ = f"  {curves[i][0]:9.2f} ({p / curves[i][0] - 1:+.2%}) [{curves[i][1]:.2f}, {curves[i][2]:.2f}]" \
-            if i < len(curves) else ""
-        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight){ref_}")
-    print(f"{name}: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
-    print(f"{name}: U_mf {umf:.4f} m/s; the structure's {umf_net:.4f} ({umf / umf_net - 1:+.2%}; bounds "
-          f"{umf_low:.4f} .. {umf_high:.4f}); {law} at the bulk alpha_s {bulk:.4f}: {umf_bulk:.4f} "
-          f"({umf / umf_bulk - 1:+.2%})")
-    worst = max(abs(p / c[0] - 1) for (_, p), c in zip(fixed, curves))
-    ok = verdict(all(c[1] <= c[0] <= c[2] for c in curves), f"{name}: the network's pressure drops lie within their bounds")
-    ok &= verdict(worst < TOL_UMF_STRUCTURE, f"{name}: fixed-bed holds |dp / dp_structure - 1| = {worst:.2%}, "
-                                             f"limit {TOL_UMF_STRUCTURE:.0%}")
-    ok &= verdict(abs(umf / umf_net - 1) < TOL_UMF_STRUCTURE,
-                  f"{name}: |U_mf / U_mf,structure - 1| = {abs(umf / umf_net - 1):.2%}, limit {TOL_UMF_STRUCTURE:.0%}")
+    print(f"{name}: {law} drag; U [m/s] -> dp [Pa] (mean over the second half of each hold):")
+    for u, p in zip(speeds, means):
+        print(f"    {u:.2f}  {p:9.2f}  ({p / weight:.3f} of the weight)")
     # The plateau is reported, not checked: the 1 cm column slugs at 0.9-1.05 m/s, and the slugs'
     # wall friction and acceleration put it 4-7 % above the weight (umfSweep checks it on 2 cm).
-    return ok & verdict(abs(umf / umf_bulk - 1) < 0.05, f"{name}: |U_mf / U_mf,{law}(bulk) - 1| < 5 %")
+    # U_mf is crossed with the weight, not the plateau: the fluidized holds are 0.1 s of a slugging
+    # column (std 3-6 % of the weight, correlation time 0.02 s: a standard error of 2-3 %).
+    print(f"{name}: bed weight per area {weight:.2f} Pa, plateau {plateau:.2f} Pa ({plateau / weight - 1:+.2%})")
+    ok, _ = sweep_branch(a, name, "up", list(zip(speeds, means)), x, d, weight, law)
+    return ok
 
 
 def main():
