@@ -52,8 +52,6 @@ from .reproduce_plan import PAPER_PLAN, STAGES, coupled_again, plan_of, remainin
 from .reproduce_files import EPS, Refused, code_version, hms, next_log, pairs, say, set_aside, sha256
 from .reproduce_state import (JJ_CURVE, SCHEMA, VERSION, migrate_calibration_inputs, migrate_tfm_inputs,
                               migrated_case, refuse_other_set_up, tfm_settings)
-# read here by tests/results/check_results.py
-from .reproduce_summary import BEGIN, END, analysis_script, paper_findings, summary_block  # noqa: F401
 from .reproduce_compare import compare_stage, sum_dem
 from .reproduce_tfm import tfm
 from .walls import walls
@@ -297,7 +295,6 @@ class Reproduction:
 
     def calibration(self):
         plan, st = self.state["plan"], self.state["stages"]
-        out = os.path.join(self.top, "calibration")
         options = dict(pairs(self.own_flags["calibration"]))
         options.setdefault("--estimator", DEFAULT_ESTIMATOR)   # explicit, so that a default's change is an input's
         if plan["blockFrames"] is not None:

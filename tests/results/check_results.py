@@ -9,7 +9,7 @@ For every folder with a reproduce.json under the given root:
   - every commit the stages were run with is in this repository's history (a '-dirty' suffix
     says the tree had uncommitted changes then);
   - the figures block of README.md is the one its files give (frames, particles, A, B, wall
-    times: launcher/ligfoam/reproduce.py summary_block), and so is findings.md, the paper's findings next
+    times: launcher/ligfoam/reproduce_summary.py summary_block), and so is findings.md, the paper's findings next
     to ours (analysis/scripts/paper_findings.py), so the prose cannot claim other numbers;
   - no absolute paths in the text files, and at most 10 MB in all.
 And results/paper/figure3, if there: its figures and figure3.json, and its findings.md the table
@@ -27,7 +27,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "launcher"))
-from ligfoam import reproduce  # noqa: E402  (launcher/ligfoam/reproduce.py)
+from ligfoam import reproduce_summary  # noqa: E402  (launcher/ligfoam/reproduce_summary.py)
 
 # by the stage that writes them; an export holds the stages its reproduce.json says are done
 REQUIRED = {
@@ -98,7 +98,7 @@ def check_folder(path):
         if not re.fullmatch(r"[0-9a-f]{40}", commit) or not in_history(commit):
             problems.append(f"reproduce.json: code {code} is not a commit in this repository's history")
     if "compare" in stages:
-        findings = reproduce.paper_findings(ROOT)
+        findings = reproduce_summary.paper_findings(ROOT)
         expected = findings.markdown(findings.findings(path))
         have = open(os.path.join(path, "findings.md"), encoding="utf-8").read() \
             if os.path.isfile(os.path.join(path, "findings.md")) else None
@@ -107,10 +107,10 @@ def check_folder(path):
                             "(analysis/scripts/paper_findings.py); export again")
     with open(os.path.join(path, "README.md"), encoding="utf-8") as f:
         readme = f.read()
-    expected = reproduce.summary_block(path)
+    expected = reproduce_summary.summary_block(path)
     if expected not in readme:
-        have = readme[readme.find(reproduce.BEGIN):readme.find(reproduce.END) + len(reproduce.END)] \
-            if reproduce.BEGIN in readme else "(no figures block)"
+        have = readme[readme.find(reproduce_summary.BEGIN):readme.find(reproduce_summary.END) + len(reproduce_summary.END)] \
+            if reproduce_summary.BEGIN in readme else "(no figures block)"
         diff = [line for line in expected.splitlines() if line not in have.splitlines()]
         problems.append("README.md: its figures block is not the one its files give; differing rows: "
                         + "; ".join(diff[:5]))
@@ -126,7 +126,7 @@ def check_figure3(path):
         with open(os.path.join(path, name), "rb") as f:
             if name.endswith(".png") and not f.read(8) == b"\x89PNG\r\n\x1a\n":
                 problems.append(f"{name}: not a PNG")
-    figure3 = reproduce.analysis_script(ROOT, "figure3")
+    figure3 = reproduce_summary.analysis_script(ROOT, "figure3")
     cases = figure3.load_cases(os.path.dirname(path))
     with open(os.path.join(path, "figure3.json")) as f:
         stored = sorted(json.load(f).get("cases", {}))
