@@ -10,6 +10,7 @@
 #include "OSspecific.H"
 
 #include "coupling/FieldSnapshotSchema.hpp"
+#include "coupling/Hdf5Attributes.hpp"
 
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
@@ -38,17 +39,14 @@ namespace schema = ligfoam::coupling::field_schema;
 //  45 x 60 x 3 grid of cases/tfm (round(0.2/3.3e-3) would be 61)
 constexpr double nominalCellSize = 0.01/3.0;
 
+//- The root attributes, written by coupling/Hdf5Attributes.hpp; a refused one ends the run
 void writeStringAttribute(hid_t object, const char* name, const std::string& value)
 {
-    const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, value.size() + 1);
-    H5Tset_strpad(type, H5T_STR_NULLTERM);
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(attr, type, value.c_str());
-    H5Aclose(attr);
-    H5Sclose(space);
-    H5Tclose(type);
+    if (!ligfoam::coupling::hdf5::writeStringAttribute(object, name, value))
+    {
+        FatalErrorInFunction
+            << "cannot write the HDF5 attribute " << name << Foam::exit(Foam::FatalError);
+    }
 }
 
 template<class T>
@@ -58,12 +56,17 @@ void writeArrayAttribute
     const std::vector<T>& values
 )
 {
-    const hsize_t n = values.size();
-    const hid_t space = H5Screate_simple(1, &n, nullptr);
-    const hid_t attr = H5Acreate2(object, name, fileType, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(attr, memType, values.data());
-    H5Aclose(attr);
-    H5Sclose(space);
+    if
+    (
+        !ligfoam::coupling::hdf5::writeNumberAttribute
+        (
+            object, name, fileType, memType, values.data(), values.size()
+        )
+    )
+    {
+        FatalErrorInFunction
+            << "cannot write the HDF5 attribute " << name << Foam::exit(Foam::FatalError);
+    }
 }
 
 //- An extendible dataset of frames of shape `frame`, chunked one frame a chunk
