@@ -14,7 +14,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "support"))
 from checks import Checks  # noqa: E402  (tests/support)
-from trees import tree  # noqa: E402
+from written_cases import refused, tree  # noqa: E402
 
 check = Checks()
 
@@ -62,13 +62,7 @@ def main():
                       (CoupledCase("bed", restart=restart, dem={"box": 1.0}), "--dem box=1.0: expected KEY=NUMBER"),
                       (CoupledCase("bed", restart=restart, np=0), "--np 0: must be at least 1"),
                       (CoupledCase("bed", restart=restart, width=0.051), "the width 0.051 m is 15.3 cells")):
-        out = os.path.join(work, "refused")
-        try:
-            write(bad, out)
-            check(False, f"{bad.preset} written")
-        except CaseWriteError as e:
-            check(says in str(e), f"refusal says {says!r}: {e}")
-        check(not os.path.exists(out), f"nothing written for a refused case: {says}")
+        refused(check, write, bad, os.path.join(work, "refused"), says, CaseWriteError)
     r = subprocess.run([sys.executable, os.path.join(src, "cases", "coupled", "make_case.py"), "bed",
                         os.path.join(work, "x"), "--restart", restart, "--dem", "restitution=high"],
                        capture_output=True, text=True)

@@ -14,7 +14,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "support"))
 from checks import Checks  # noqa: E402  (tests/support)
-from trees import tree  # noqa: E402
+from written_cases import refused, tree  # noqa: E402
 
 check = Checks()
 
@@ -52,13 +52,7 @@ def main():
                        (TfmCase(variant="JJ", bed_height=0.3), "--bed-height 0.3: must be above 0 and below the box"),
                        (TfmCase(variant="JJ", cells=(15, 0, 3)), "--cells (15, 0, 3): must be three whole counts"),
                        (TfmCase(variant="JJ", theta_slip_production="off"), "needs --lib-dir (its fvOption")):
-        out = os.path.join(work, "refused")
-        try:
-            write(case, out)
-            check(False, f"{case} written")
-        except CaseWriteError as e:
-            check(says in str(e), f"refusal says {says!r}: {e}")
-        check(not os.path.exists(out), f"nothing written for a refused case ({case.variant})")
+        refused(check, write, case, os.path.join(work, "refused"), says, CaseWriteError)
 
     # values in the files the solver reads; a whole number written as the float it stands for
     lib = os.path.join(work, "lib")
