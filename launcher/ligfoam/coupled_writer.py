@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from . import coupled_files
+from .foam_dict import CaseWriteError
 from .grid import counts
 
 PRESETS = {
@@ -57,10 +58,6 @@ PRESETS = {
 }
 BED_PRESETS = ("bed", "sweep")   # cubic cells of a size; the others have their own grid
 SWEEP_RAMP = 0.01   # s: the ramps between a sweep's plateaus
-
-
-class CaseWriteError(Exception):
-    """A coupled case that cannot be written: what, where, and what is allowed."""
 
 
 @dataclass

@@ -1,5 +1,6 @@
 """Edits of OpenFOAM dictionary files in a case being written (tfm_writer.py): each replaces an
-entry that must be there as often as it says, and otherwise says where it expected it."""
+entry that must be there as often as it says, and otherwise says where it expected it; and the
+writers' one error (coupled_writer.py raises it too)."""
 import os
 import re
 import subprocess
