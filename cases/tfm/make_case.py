@@ -23,6 +23,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "launcher"))
+from ligfoam.casefile_keys import words  # noqa: E402
 from ligfoam.tfm_writer import DRAG_LAWS, CaseWriteError, TfmCase, cells_of, default_cells, variants, write  # noqa: E402
 
 
@@ -67,7 +68,7 @@ def main():
     ap.add_argument("--alpha-min-friction", type=float, help="alphaMinFriction (template 0.5)")
     ap.add_argument("--drag", choices=list(DRAG_LAWS), help="drag law: ligfoam's Beetstra (the "
                     "template's) or OpenFOAM's GidaspowErgunWenYu")
-    ap.add_argument("--theta-slip-production", choices=["on", "off"], default="on",
+    ap.add_argument("--theta-slip-production", choices=words("tfm", "theta_slip_production"), default="on",
                     help="v1912's production of Theta by the mean slip (Koch's J2): on (v1912's), or off "
                          "(MFIX's model; the fvOption ligfoamNoThetaSlipProduction takes it out; needs --lib-dir)")
     ap.add_argument("--prepare", action="store_true")

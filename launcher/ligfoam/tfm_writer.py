@@ -17,7 +17,7 @@ import shutil
 from dataclasses import dataclass, fields
 from typing import Optional
 
-from .casefile_keys import KEYS
+from .casefile_keys import KEYS, words
 from .foam_dict import (CaseWriteError, has_entry, read, replace_once, run, set_braced, set_entry, set_keyword,
                         write_text)
 from .paths import ROOT
@@ -128,8 +128,9 @@ def problems(case):
         out.append(f"--calibration is for --variant {' or '.join(takers)} only")
     if case.drag is not None and case.drag not in DRAG_LAWS:
         out.append(f"--drag {case.drag!r}: must be one of {', '.join(DRAG_LAWS)}")
-    if case.theta_slip_production not in ("on", "off"):
-        out.append(f"--theta-slip-production {case.theta_slip_production!r}: must be on or off")
+    if case.theta_slip_production not in words("tfm", "theta_slip_production"):
+        out.append(f"--theta-slip-production {case.theta_slip_production!r}: must be one of "
+                   f"{', '.join(words('tfm', 'theta_slip_production'))} ([tfm] theta_slip_production)")
     if case.purge_write is not None and case.purge_write < 0:
         out.append(f"--purge-write {case.purge_write}: must be >= 0 (0 keeps every write)")
     if case.np < 1:
