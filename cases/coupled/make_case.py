@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Write a ligfoamCoupledFoam case: the bed of case 1 or a validation case. The command line of
-the launcher's coupled case writer (launcher/ligfoam/coupled_writer.py, which lists the presets);
+the launcher's coupled case writer (launcher/ligfoam/coupled_writer.py; its presets are below);
 `ligfoam run` writes a case file's run with the same writer.
 
     make_case.py <preset> <output dir> [--restart FILE] [--velocity U] [--end-time T] [...]
 
 The output directory must not exist (runs never overwrite anything).
+
 """
 import argparse
 import os
@@ -13,7 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                 "launcher"))
-from ligfoam.coupled_writer import PRESETS, CaseWriteError, CoupledCase, write  # noqa: E402
+from ligfoam.coupled_writer import PRESET_SUMMARY, PRESETS, CaseWriteError, CoupledCase, write  # noqa: E402
 
 
 def dem_value(item):
@@ -29,7 +30,7 @@ def dem_value(item):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__ + PRESET_SUMMARY, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("preset", choices=sorted(PRESETS))
     ap.add_argument("output")
     ap.add_argument("--restart", help="packed-bed restart (ligfoam-pack-bed's packedBed.restart)")

@@ -3,7 +3,20 @@ from a preset, with a CoupledCase's values written into the files the solver rea
 
 The launcher writes its runs' cases from the loaded case file (coupled.py);
 cases/coupled/make_case.py is this writer's command line, for the validation cases, tests and
-benchmarks. Presets (the same files, different parameters; cases/coupled/README.md):
+benchmarks. The presets are PRESET_SUMMARY's (the same files, different parameters;
+cases/coupled/README.md). The output folder must not exist (runs never overwrite anything).
+"""
+import json
+import os
+from dataclasses import dataclass, field
+from typing import Optional
+
+from . import coupled_files
+from .foam_dict import CaseWriteError
+from .grid import counts
+
+PRESET_SUMMARY = """\
+Presets:
   bed          case 1: 0.15 x 0.2 x 0.01 m, 45 x 60 x 3 cells of 3.333 mm, inlet superficial
                1.24 m/s = 2 U_mf, fixed pressure on top, gas no-slip on the walls, packed bed
                from the restart.
@@ -16,17 +29,7 @@ benchmarks. Presets (the same files, different parameters; cases/coupled/README.
                (the Beetstra terminal velocity: the sphere should stay where it is).
   hydrostatic  one neutrally buoyant sphere (rho_s = rho_g) at rest in the same column.
   sweep        a packed bed with a stepped inlet velocity table (sweep velocities, hold time).
-The output folder must not exist (runs never overwrite anything).
 """
-import json
-import os
-from dataclasses import dataclass, field
-from typing import Optional
-
-from . import coupled_files
-from .foam_dict import CaseWriteError
-from .grid import counts
-
 PRESETS = {
     # size (W H Z) [m], cells, walls, inlet superficial velocity [m/s], deltaT, endTime, write
     "bed": dict(size=(0.15, 0.2, 0.01), cells=(45, 60, 3), walls="noSlip", velocity=1.24,
