@@ -14,7 +14,7 @@ import tomllib
 from . import grid, minimum_fluidization
 # the key tables (read here and by the launcher's commands as casefile.KEYS, ...)
 from .casefile_keys import (EITHER, HERTZ_KEYS, INTEGER, KEYS, LINEAR_KEYS, LISTS, OPTIONAL, TABLES,  # noqa: F401
-                            TOOL_KEYS, words)
+                            TOOL_KEYS, holds, interval, words)
 
 SHIPPED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "cases")
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
@@ -89,7 +89,7 @@ def _read(path, chain):
                                 + (f"; did you mean {hint[0]!r}?" if hint else ""))
                 continue
             spec = KEYS[(table, key)]
-            unit, lo, hi, closed, meaning = spec.unit, spec.low, spec.high, spec.low_included, spec.meaning
+            unit, meaning = spec.unit, spec.meaning
             choices = words(table, key)
             if value in choices:
                 values[(table, key)] = (value, path)
@@ -104,10 +104,10 @@ def _read(path, chain):
                 fewest, most = LISTS[(table, key)]
                 good = isinstance(value, list) and fewest <= len(value) <= most and all(
                     isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-                    and ((lo <= x) if closed else (lo < x)) and x <= hi for x in value)
+                    and holds(spec, x) for x in value)
                 if not good:
                     problems.append(f"{path}: [{table}] {key} = {value!r}: must be a list of {fewest} to {most} "
-                                    f"numbers, each in {'[' if closed else '('}{lo:g}, {hi:g}]"
+                                    f"numbers, each in {interval(spec)}"
                                     f"{'' if unit == '-' else ' ' + unit} ({meaning})")
                     continue
                 values[(table, key)] = ([float(x) for x in value], path)
@@ -116,11 +116,10 @@ def _read(path, chain):
             number = value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
             if integer and not isinstance(number, int):
                 number = None
-            if number is None or not math.isfinite(number) or not ((lo <= number) if closed else (lo < number)) \
-                    or number > hi:
+            if number is None or not math.isfinite(number) or not holds(spec, number):
                 alternatives = "".join(f" or {w!r}" for w in choices)
                 problems.append(f"{path}: [{table}] {key} = {value!r}: must be {'an integer' if integer else 'a number'} "
-                                f"in {'[' if closed else '('}{lo:g}, {hi:g}]{'' if unit == '-' else ' ' + unit}{alternatives} "
+                                f"in {interval(spec)}{'' if unit == '-' else ' ' + unit}{alternatives} "
                                 f"({meaning})")
                 continue
             values[(table, key)] = (number if integer else float(number), path)

@@ -138,3 +138,13 @@ TOOL_KEYS = {k: Key(*v[:6], v[6] if len(v) > 6 else float) for k, v in TOOL_KEYS
 KEYS = {**{k: Key(*v[:5], None, v[5] if len(v) > 5 else float) for k, v in KEYS.items()}, **TOOL_KEYS}
 INTEGER = {k for k, v in KEYS.items() if v.kind is int}
 TABLES = sorted({t for t, _ in KEYS})
+
+
+def holds(key, x):
+    """Whether the range of `key` (a Key) holds the number x."""
+    return (key.low <= x if key.low_included else key.low < x) and x <= key.high
+
+
+def interval(key):
+    """The range of `key` as the messages write it: (low, high] or [low, high]."""
+    return f"{'[' if key.low_included else '('}{key.low:g}, {key.high:g}]"

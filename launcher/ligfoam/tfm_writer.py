@@ -17,7 +17,7 @@ import shutil
 from dataclasses import dataclass, fields
 from typing import Optional
 
-from .casefile_keys import KEYS, words
+from .casefile_keys import KEYS, holds, interval, words
 from .foam_dict import (CaseWriteError, has_entry, read, replace_once, run, set_braced, set_entry, set_keyword,
                         write_text)
 from .paths import ROOT
@@ -112,9 +112,8 @@ def problems(case):
     wall = walls[case.variant]
     for name, (table, key) in RANGE_KEYS.items():
         value, k = getattr(case, name), KEYS[(table, key)]
-        if value is not None and not ((k.low <= value if k.low_included else k.low < value) and value <= k.high):
-            out.append(f"{option(name)} {value}: must be in {'[' if k.low_included else '('}{k.low:g}, {k.high:g}]"
-                       f" ({k.unit}; [{table}] {key})")
+        if value is not None and not holds(k, value):
+            out.append(f"{option(name)} {value}: must be in {interval(k)} ({k.unit}; [{table}] {key})")
     if case.bed_height is not None and not 0 < case.bed_height < (case.height or TEMPLATE_HEIGHT):
         out.append(f"--bed-height {case.bed_height}: must be above 0 and below the box height "
                    f"{case.height or TEMPLATE_HEIGHT} m")
