@@ -13,17 +13,19 @@ namespace schema = coupling::snapshot_schema;
 
 namespace {
 
-void check(herr_t status, const char* what) {
-    if (status < 0) throw std::runtime_error(std::string("SnapshotTestWriter: ") + what);
+void check(bool ok, const char* what) {
+    if (!ok) throw std::runtime_error(std::string("SnapshotTestWriter: ") + what);
 }
 
+void check(herr_t status, const char* what) { check(status >= 0, what); }
+
 void writeStringAttribute(hid_t file, const char* name, const std::string& value) {
-    check(coupling::hdf5::writeStringAttribute(file, name, value) ? 0 : -1, name);
+    check(coupling::hdf5::writeStringAttribute(file, name, value), name);
 }
 
 void writeNumberAttribute(hid_t file, const char* name, hid_t fileType, hid_t memType, const void* values,
                           hsize_t count) {
-    check(coupling::hdf5::writeNumberAttribute(file, name, fileType, memType, values, count) ? 0 : -1, name);
+    check(coupling::hdf5::writeNumberAttribute(file, name, fileType, memType, values, count), name);
 }
 
 void createExtendible(hid_t file, const char* name, hid_t type, hsize_t columns, hsize_t chunkRows) {
